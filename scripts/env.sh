@@ -1,0 +1,18 @@
+# Source this to use the stack from a shell:  source scripts/env.sh
+# Puts the venv (the ROS 2 prefix here) and the built workspace on the paths, as `source /opt/ros/jazzy/setup.bash`
+# followed by `source install/setup.bash` would on a robot with ROS 2 installed.
+_prom_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+export VIRTUAL_ENV=$_prom_root/.venv
+export PATH=$VIRTUAL_ENV/bin:$PATH
+export RMW_IMPLEMENTATION=${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}
+export MUJOCO_GL=${MUJOCO_GL:-egl}
+if [ -f "$_prom_root/ros2_ws/install/setup.bash" ]; then
+  # shellcheck disable=SC1091
+  source "$_prom_root/ros2_ws/install/setup.bash"
+fi
+# The wheels do not set AMENT_PREFIX_PATH; the venv is the ROS prefix (message packages, rmw, ament index).
+case ":${AMENT_PREFIX_PATH:-}:" in
+  *":$VIRTUAL_ENV:"*) ;;
+  *) export AMENT_PREFIX_PATH=${AMENT_PREFIX_PATH:+$AMENT_PREFIX_PATH:}$VIRTUAL_ENV ;;
+esac
+unset _prom_root

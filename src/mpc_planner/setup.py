@@ -1,0 +1,25 @@
+from setuptools import find_packages, setup
+
+package_name = 'mpc_planner'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+    ],
+    install_requires=['setuptools'],
+    extras_require={'test': ['pytest']},
+    zip_safe=True,
+    maintainer='PROM-Net stack maintainers',
+    maintainer_email='maintainers@prom-net.dev',
+    description="MPPI planner that emits cmd_vel around obstacles in predicted camera frames.",
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'node = mpc_planner.node:main',
+        ],
+    },
+)

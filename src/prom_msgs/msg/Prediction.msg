@@ -1,0 +1,28 @@
+# One PROM-Net prediction: the next N frames the camera is expected to see, plus the encoder state.
+#
+# header.stamp    = stamp of the newest input frame the prediction was made from (copied, not "now"),
+#                   so consumers can associate the prediction with the camera frame it extends.
+# header.frame_id = the camera's optical frame (copied from the input images).
+std_msgs/Header header
+
+# Time between consecutive predicted frames (the model's frame period, e.g. 0.1 s for a 10 Hz model).
+# frames[k] shows the scene at header.stamp + (k + 1) * frame_period.
+builtin_interfaces/Duration frame_period
+
+# The predicted frames in time order, oldest first; len(frames) is the model's horizon (10 for the shipped model).
+# Each is a complete sensor_msgs/Image (mono8 for the grey model, rgb8 for the RGB one) at the model's frame size;
+# each frame's header.stamp is the time it predicts.
+sensor_msgs/Image[] frames
+
+# The encoder's state after the last input frame, row-major float32, the representation handed to the controller.
+# latent_shape gives its dimensions, outermost first (channels, height, width), e.g. [32, 8, 8];
+# len(latent) == product(latent_shape).
+float32[] latent
+uint32[] latent_shape
+
+# Identity of the model that produced this prediction: the model card's id (name and weight hash).
+string model_id
+
+# Stamps of the input frames the prediction was made from, oldest first (len = the model's n_in).
+# Lets a consumer check the input spacing and pair predictions with the frames they extrapolate.
+builtin_interfaces/Time[] input_stamps

@@ -1,0 +1,138 @@
+"""What the integration tests use to run the real node executables and watch them over real Fast DDS.
+
+`NodeProcess` starts an installed executable (ros2_ws/install/<pkg>/lib/<pkg>/<name>, what `ros2 run` would start)
+in its own process; `Probe` is an rclpy node in this test process, in its own context, spun by a background thread,
+that subscribes, publishes and waits for conditions. Nothing here mocks ROS or DDS.
+"""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import tempfile
+import threading
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import rclpy
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
+
+REPO = Path(__file__).resolve().parents[1]
+INSTALL = REPO / 'ros2_ws' / 'install'
+
+
+def executable(package: str, name: str = 'node') -> Path:
+    """The installed executable `ros2 run <package> <name>` would start."""
+    path = INSTALL / package / 'lib' / package / name
+    if not path.is_file():
+        raise FileNotFoundError(f'{path} is not built: run `make setup` first')
+    return path
+
+
+def ros_args(params: dict[str, Any] | None = None, remaps: dict[str, str] | None = None) -> list[str]:
+    """`--ros-args -p name:=value ... -r from:=to ...` for the given parameters and remappings."""
+    out = ['--ros-args']
+    for key, value in (params or {}).items():
+        text = str(value).lower() if isinstance(value, bool) else str(value)
+        out += ['-p', f'{key}:={text}']
+    for src, dst in (remaps or {}).items():
+        out += ['-r', f'{src}:={dst}']
+    return out
+
+
+class NodeProcess:
+    """An installed executable running in its own process; its output goes to a log file read on demand."""
+
+    def __init__(self, package: str, name: str = 'node', args: Sequence[str] = (),
+                 params: dict[str, Any] | None = None, remaps: dict[str, str] | None = None,
+                 env: dict[str, str] | None = None) -> None:
+        cmd = [str(executable(package, name)), *args]
+        if params or remaps:
+            cmd += ros_args(params, remaps)
+        self.cmd = cmd
+        self._log = tempfile.NamedTemporaryFile(prefix=f'{package}-{name}-', suffix='.log', delete=False)
+        self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                     env={**os.environ, 'PYTHONUNBUFFERED': '1', **(env or {})})
+
+    def output(self) -> str:
+        return Path(self._log.name).read_text(errors='replace')
+
+    def running(self) -> bool:
+        return self.proc.poll() is None
+
+    def wait(self, timeout: float) -> int:
+        """Wait for the process to exit by itself; its exit code."""
+        return self.proc.wait(timeout=timeout)
+
+    def interrupt(self, timeout: float = 10.0) -> int:
+        """Ctrl-C, as a user or a launch system would; the exit code. Killed (and an error) if it hangs."""
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+            try:
+                return self.proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+                raise AssertionError(f'{self.cmd[0]} ignored SIGINT for {timeout} s:\n{self.output()}') from None
+        return self.proc.returncode
+
+    def __enter__(self) -> NodeProcess:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait()
+        self._log.close()
+        os.unlink(self._log.name)
+
+
+class Probe:
+    """An rclpy node for the test process, in its own context, spun in a background thread."""
+
+    def __init__(self, name: str = 'test_probe') -> None:
+        self.context = Context()
+        rclpy.init(context=self.context)
+        self.node = Node(name, context=self.context)
+        self._executor = SingleThreadedExecutor(context=self.context)
+        self._executor.add_node(self.node)
+        self._thread = threading.Thread(target=self._spin, daemon=True)
+        self._thread.start()
+
+    def _spin(self) -> None:
+        try:
+            while self.context.ok():
+                self._executor.spin_once(timeout_sec=0.05)
+        except Exception:  # noqa: BLE001 - the context was shut down under the executor
+            pass
+
+    def collect(self, msg_type: Any, topic: str, qos: QoSProfile | int = 10) -> list[Any]:
+        """Subscribe and append every received message (with its receive time) to the returned list."""
+        received: list[Any] = []
+        self.node.create_subscription(msg_type, topic, received.append, qos)
+        return received
+
+    def publisher(self, msg_type: Any, topic: str, qos: QoSProfile | int = 10) -> Any:
+        return self.node.create_publisher(msg_type, topic, qos)
+
+    def node_names(self) -> list[str]:
+        return self.node.get_node_names()
+
+    @staticmethod
+    def wait_until(condition: Callable[[], bool], timeout: float, interval: float = 0.02) -> bool:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if condition():
+                return True
+            time.sleep(interval)
+        return condition()
+
+    def close(self) -> None:
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+        self._thread.join(timeout=2.0)

@@ -1,0 +1,43 @@
+"""The workspace as a ROS 2 user meets it: colcon sees every package with its ROS build type, `ros2 run` targets exist,
+and every node starts, joins the graph and exits cleanly on Ctrl-C."""
+from __future__ import annotations
+
+import os
+import subprocess
+
+import pytest
+from ros_harness import REPO, NodeProcess, executable
+
+PACKAGES = {
+    'prom_msgs': 'ros.ament_cmake',
+    'camera_replay': 'ros.ament_python',
+    'prom_predictor': 'ros.ament_python',
+    'mpc_planner': 'ros.ament_python',
+    'prom_sim': 'ros.ament_python',
+}
+
+# package -> (node name in the graph, parameters it needs to start)
+NODES: dict[str, tuple[str, dict]] = {
+    'camera_replay': ('camera_replay', {}),
+    'prom_predictor': ('prom_predictor', {}),
+    'mpc_planner': ('mpc_planner', {}),
+    'prom_sim': ('prom_sim', {}),
+}
+
+
+def test_colcon_sees_every_package_with_its_ros_build_type():
+    out = subprocess.run(['colcon', 'list'], cwd=REPO / 'ros2_ws', capture_output=True, text=True,
+                         env=os.environ.copy(), check=True).stdout
+    found = {line.split('\t')[0]: line.split('\t')[2].strip('()') for line in out.splitlines() if line}
+    assert found == PACKAGES
+
+
+@pytest.mark.parametrize('package', sorted(NODES))
+def test_node_starts_joins_graph_and_exits_cleanly_on_sigint(package, probe):
+    name, params = NODES[package]
+    assert os.access(executable(package), os.X_OK)
+    with NodeProcess(package, params=params) as node:
+        joined = probe.wait_until(lambda: name in probe.node_names() or not node.running(), timeout=30)
+        assert node.running(), f'{package} node exited early:\n{node.output()}'
+        assert joined, f'{package} node never appeared in the ROS graph:\n{node.output()}'
+        assert node.interrupt() == 0, node.output()
