@@ -10,6 +10,7 @@ from ros_harness import REPO, NodeProcess, executable
 
 PACKAGES = {
     'prom_msgs': 'ros.ament_cmake',
+    'prom_common': 'ros.ament_python',
     'camera_replay': 'ros.ament_python',
     'prom_predictor': 'ros.ament_python',
     'mpc_planner': 'ros.ament_python',

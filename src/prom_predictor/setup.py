@@ -20,6 +20,9 @@ setup(
     entry_points={
         'console_scripts': [
             'node = prom_predictor.node:main',
+            'train = prom_predictor.train:main',
+            'evaluate = prom_predictor.evaluate:main',
+            'export = prom_predictor.export:main',
         ],
     },
 )

@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>prom_common</name>
+  <version>0.1.0</version>
+  <description>What every node of the PROM-Net stack shares: one configuration path (dataclass to ROS parameters with
+    descriptors and validation), the Jazzy node runner, command-line error handling, and diagnostics helpers.</description>
+  <maintainer email="maintainers@prom-net.dev">PROM-Net stack maintainers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

@@ -1,0 +1,86 @@
+"""The one configuration path: dataclass → ROS parameters, with validation a user can see."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import pytest
+import rclpy
+from prom_common.errors import ConfigError
+from prom_common.params import bind_parameters, from_values, markdown_table, param
+from rclpy.parameter import Parameter
+
+
+@dataclass
+class ReplaySettings:
+    source: str = field(default='', metadata=param('What to play', read_only=True))
+    rate: float = field(default=1.0, metadata=param('Speed multiplier', min=0.01, max=100.0))
+    depth: int = field(default=10, metadata=param('Queue depth', min=1, max=1000))
+    loop: bool = field(default=False, metadata=param('Start again at the end'))
+    encoding: str = field(default='passthrough', metadata=param('Output encoding', choices=('passthrough', 'mono8')))
+    size: list[int] = field(default_factory=list, metadata=param('Resize to [width, height]; empty keeps it'))
+    gains: list[float] = field(default_factory=lambda: [1.0, 0.5], metadata=param('Gains', min=0.0))
+
+    def validate(self) -> None:
+        if self.size and len(self.size) != 2:
+            raise ValueError(f'size must be [width, height] or empty, got {self.size}')
+
+
+def test_from_values_applies_and_checks_ranges_choices_and_cross_field_rules():
+    cfg = from_values(ReplaySettings, {'rate': 2, 'size': [64, 48]})
+    assert cfg.rate == 2.0 and isinstance(cfg.rate, float) and cfg.size == [64, 48]
+    with pytest.raises(ConfigError, match="'rate'.*below the minimum"):
+        from_values(ReplaySettings, {'rate': -1.0})
+    with pytest.raises(ConfigError, match="'encoding'.*not one of"):
+        from_values(ReplaySettings, {'encoding': 'yuv'})
+    with pytest.raises(ConfigError, match='size must be'):
+        from_values(ReplaySettings, {'size': [1, 2, 3]})
+    with pytest.raises(ConfigError, match="'depth'.*not a int"):
+        from_values(ReplaySettings, {'depth': 'ten'})
+    with pytest.raises(ConfigError, match='unknown parameter.*speed'):
+        from_values(ReplaySettings, {'speed': 2.0})
+    with pytest.raises(ConfigError, match="'gains'.*below"):
+        from_values(ReplaySettings, {'gains': [1.0, -0.1]})
+
+
+def test_markdown_table_lists_every_field_with_default_and_range():
+    table = markdown_table(ReplaySettings)
+    assert '| `rate` | float | `1.0` | 0.01 … 100.0 | Speed multiplier |' in table
+    assert 'read-only at run time' in table.split('`source`')[1].splitlines()[0]
+    assert len(table.splitlines()) == 2 + 7
+
+
+@pytest.fixture
+def ros():
+    rclpy.init()
+    yield
+    rclpy.try_shutdown()
+
+
+def test_binding_reads_overrides_and_rejects_bad_values_at_start(ros):
+    node = rclpy.create_node('bound', parameter_overrides=[Parameter('rate', value=3), Parameter('loop', value=True)])
+    binding = bind_parameters(node, ReplaySettings)
+    assert binding.config.rate == 3.0 and binding.config.loop is True
+    d = node.describe_parameter('rate')
+    assert d.description == 'Speed multiplier' and d.floating_point_range[0].to_value == 100.0
+    node.destroy_node()
+    bad = rclpy.create_node('bad', parameter_overrides=[Parameter('encoding', value='yuv')])
+    with pytest.raises(ConfigError, match='not one of'):
+        bind_parameters(bad, ReplaySettings)
+    bad.destroy_node()
+
+
+def test_runtime_set_takes_effect_or_is_rejected_with_a_reason(ros):
+    node = rclpy.create_node('live')
+    changes = []
+    binding = bind_parameters(node, ReplaySettings, on_change=lambda cfg, names: changes.append((cfg, names)))
+    ok = node.set_parameters([Parameter('rate', value=2.5)])[0]
+    assert ok.successful and binding.config.rate == 2.5
+    assert changes[-1][1] == {'rate'} and changes[-1][0].rate == 2.5
+    rejected = node.set_parameters([Parameter('encoding', value='yuv')])[0]
+    assert not rejected.successful and 'not one of' in rejected.reason
+    assert binding.config.encoding == 'passthrough' and len(changes) == 1
+    cross = node.set_parameters([Parameter('size', value=[1, 2, 3])])[0]
+    assert not cross.successful and 'size must be' in cross.reason
+    frozen = node.set_parameters([Parameter('source', value='/other')])[0]
+    assert not frozen.successful and binding.config.source == ''
+    node.destroy_node()
