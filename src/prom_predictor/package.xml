@@ -11,7 +11,13 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>prom_msgs</exec_depend>
+  <exec_depend>prom_common</exec_depend>
+  <!-- training and evaluation read datasets through prom_sim's ARM-layout loader -->
+  <exec_depend>prom_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <!-- not in rosdep: onnxruntime, torch (CPU 2.13.0) and safetensors come from pip (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -1,3 +1,6 @@
+from glob import glob
+import os
+
 from setuptools import find_packages, setup
 
 package_name = 'prom_predictor'
@@ -9,6 +12,10 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
+        # The shipped models (src/prom_predictor/models links to the repository's models/), so that on a robot
+        # `ros2 run prom_predictor node` finds its default model under share/prom_predictor/models/.
+        *[(os.path.join('share', package_name, os.path.dirname(f)), [f])
+          for f in sorted(glob('models/*/*')) if os.path.isfile(f)],
     ],
     install_requires=['setuptools'],
     extras_require={'test': ['pytest']},
