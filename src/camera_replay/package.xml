@@ -7,10 +7,14 @@
   <maintainer email="maintainers@prom-net.dev">PROM-Net stack maintainers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>prom_common</exec_depend>
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <!-- rosbags (pure-Python rosbag2 reader/writer) has no rosdep key: it comes from pip (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -20,6 +20,7 @@ setup(
     entry_points={
         'console_scripts': [
             'node = camera_replay.node:main',
+            'convert = camera_replay.convert:cli',
         ],
     },
 )

@@ -1,28 +1,134 @@
-"""Placeholder node: joins the graph, says it is not implemented yet, and exits cleanly on SIGINT."""
+"""camera_replay node: plays a source (video, image folder, ARM folder, rosbag2) as a camera driver would.
+
+Publishes sensor_msgs/Image on camera/image_raw and CameraInfo on camera/camera_info (REP-2003: reliable, depth
+`qos_depth`), and /clock when `publish_clock` is set. A playback thread keeps the absolute schedule of
+`camera_replay.playback`; the executor only waits for the end. At the end of a non-looped source the node logs how many
+frames it sent and exits 0 (1 if the source broke during playback).
+"""
 from __future__ import annotations
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
+import array
+import threading
+import time
+
+from builtin_interfaces.msg import Time
+from prom_common.errors import PromError
+from prom_common.node import run_node
+from prom_common.params import bind_parameters
+from rclpy.duration import Duration
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.task import Future
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image
+
+from camera_replay.config import ReplayConfig
+from camera_replay.frames import data_bytes
+from camera_replay.playback import ScheduledFrame
+from camera_replay.replay import OutputFrame, Replay
 
 
-class PlaceholderNode(Node):
+def _time(stamp_ns: int) -> Time:
+    return Time(sec=stamp_ns // 1_000_000_000, nanosec=stamp_ns % 1_000_000_000)
+
+
+def image_msg(out: OutputFrame, stamp: Time) -> Image:
+    msg = Image()
+    msg.header.stamp, msg.header.frame_id = stamp, out.frame_id
+    msg.height, msg.width = int(out.image.shape[0]), int(out.image.shape[1])
+    msg.encoding, msg.is_bigendian = out.encoding, 0
+    data, msg.step = data_bytes(out.image)
+    msg.data = array.array('B', data)   # the array.array path skips rclpy's per-byte check
+    return msg
+
+
+def camera_info_msg(out: OutputFrame, stamp: Time) -> CameraInfo:
+    cam = out.camera
+    msg = CameraInfo()
+    msg.header.stamp, msg.header.frame_id = stamp, out.frame_id
+    msg.width, msg.height, msg.distortion_model = cam.width, cam.height, cam.distortion_model
+    msg.k, msg.d, msg.p = list(cam.K), list(cam.D), list(cam.projection())
+    msg.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    return msg
+
+
+class ReplayNode(Node):
     def __init__(self) -> None:
         super().__init__('camera_replay')
-        self.get_logger().warning('camera_replay: not yet implemented (placeholder node); waiting for SIGINT')
+        self.params = bind_parameters(self, ReplayConfig)
+        cfg = self.params.config
+        self.replay = Replay(cfg)
+        reliability = ReliabilityPolicy.RELIABLE if cfg.qos_reliability == 'reliable' else \
+            ReliabilityPolicy.BEST_EFFORT
+        qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=cfg.qos_depth, reliability=reliability,
+                         durability=DurabilityPolicy.VOLATILE)
+        self.image_pub = self.create_publisher(Image, 'camera/image_raw', qos)
+        self.info_pub = self.create_publisher(CameraInfo, 'camera/camera_info', qos)
+        # reliable: matches the best-effort subscription of rclpy's TimeSource as well as reliable ones
+        self.clock_pub = self.create_publisher(Clock, '/clock', QoSProfile(depth=cfg.qos_depth)) \
+            if cfg.publish_clock else None
+        self.done = Future()
+        self._result = 0
+        self._finished = self.create_guard_condition(lambda: self.done.set_result(self._result))
+        self._stop = threading.Event()
+        self._late = 0
+        self.get_logger().info(f'playing {self.replay.source.description} at rate {cfg.rate:g}'
+                               + (' (looped)' if cfg.loop else ''))
+        self._thread = threading.Thread(target=self._play, name='camera_replay', daemon=True)
+        self._thread.start()
+
+    def _play(self) -> None:
+        player = None
+        try:
+            self._wait_for_subscribers()
+            player = self.replay.player(self.get_clock().now().nanoseconds, self._stop)
+            for scheduled in player:
+                self._publish(scheduled)
+            if not self._stop.is_set():
+                for pub in (self.image_pub, self.info_pub):
+                    pub.wait_for_all_acked(Duration(seconds=5.0))
+                self.get_logger().info(f'end of source: sent {player.sent} frames'
+                                       + (f' ({self._late} more than a frame period late)' if self._late else ''))
+        except PromError as e:
+            self.get_logger().error(f'{e}')
+            self._result = 1
+        except Exception as e:  # noqa: BLE001 - the context shut down under the thread on Ctrl-C
+            if not self._stop.is_set():
+                self.get_logger().error(f'playback stopped: {type(e).__name__}: {e}')
+                self._result = 1
+        if not self._stop.is_set():
+            self._finished.trigger()
+
+    def _wait_for_subscribers(self) -> None:
+        wanted = self.params.config.wait_for_subscribers
+        if wanted and self.image_pub.get_subscription_count() < wanted:
+            self.get_logger().info(f'waiting for {wanted} subscriber(s) on {self.image_pub.topic_name}')
+        while self.image_pub.get_subscription_count() < wanted and not self._stop.wait(0.02):
+            pass
+        if wanted:
+            time.sleep(0.1)   # matched on our side; give the subscriber's side a moment to match us too
+
+    def _publish(self, scheduled: ScheduledFrame) -> None:
+        out = self.replay.output(scheduled.frame)
+        stamp = _time(scheduled.stamp_ns)
+        if self.clock_pub is not None:
+            self.clock_pub.publish(Clock(clock=_time(scheduled.clock_ns)))
+        self.info_pub.publish(camera_info_msg(out, stamp))
+        self.image_pub.publish(image_msg(out, stamp))
+        if scheduled.lateness > self.replay.wall_period:
+            self._late += 1
+            self.get_logger().warning(f'{self._late} frame(s) published more than a frame period late: the source '
+                                      'decodes slower than the rate asks', throttle_duration_sec=5.0)
+
+    def destroy_node(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=5.0)
+        super().destroy_node()
 
 
-def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = PlaceholderNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(ReplayNode, args)
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())

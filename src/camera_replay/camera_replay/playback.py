@@ -1,0 +1,100 @@
+"""Pacing: when each frame goes out and what time it carries.
+
+The schedule is absolute: frame k is due at `wall_start + play_time_k / rate` on the monotonic clock, however long
+decoding and publishing took, so a long replay does not drift. `play_time` is media time that runs on across loops:
+pass n+1 starts one frame period after the last frame of pass n, so stamps and /clock never go backwards.
+
+Stamps: frames of videos and image folders are stamped `start_stamp + play_time` (start time + index / fps, in media
+time: at rate 2 stamps advance twice as fast as the wall clock, as `ros2 bag play --rate 2 --clock` does); frames of
+bags keep their recorded header stamp, shifted by the loop offset on later passes. The clock is the stamp for videos and
+the recorded receive time (same shift) for bags.
+"""
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+from camera_replay.errors import SourceError
+from camera_replay.frames import Frame
+from camera_replay.sources import FrameSource
+
+
+@dataclass(frozen=True)
+class Timing:
+    rate: float = 1.0            # playback speed multiplier (media seconds per wall second)
+    fps: float | None = None     # re-time the source at index / fps instead of its own times
+    loop: bool = False
+    start_offset: float = 0.0    # media seconds skipped at the start of every pass
+
+
+@dataclass(frozen=True)
+class ScheduledFrame:
+    frame: Frame
+    stamp_ns: int       # header.stamp to publish
+    clock_ns: int       # /clock to publish with it (never decreases)
+    play_time: float    # media seconds since the first frame of the replay, across loops
+    loop: int           # which pass over the source, from 0
+    due: float          # monotonic time it was due at
+    lateness: float     # seconds after `due` it was handed out (jitter)
+
+
+class Player:
+    """Iterate to get each frame at its due time; `stop` (an Event) ends the replay early from another thread."""
+
+    def __init__(self, source: FrameSource, timing: Timing, start_stamp_ns: int,
+                 clock: Callable[[], float] = time.monotonic, stop: threading.Event | None = None) -> None:
+        self.source, self.timing, self.start_stamp_ns = source, timing, start_stamp_ns
+        self.clock = clock
+        self.stop = stop or threading.Event()
+        self.period = 1.0 / (timing.fps or source.fps)
+        self.sent = 0
+
+    def _wait_until(self, due: float) -> None:
+        while not self.stop.is_set():
+            remaining = due - self.clock()
+            if remaining <= 0:
+                return
+            self.stop.wait(remaining)
+
+    def __iter__(self) -> Iterator[ScheduledFrame]:
+        timing = self.timing
+        wall_start: float | None = None
+        loop, loop_offset, last_clock = 0, 0.0, -1
+        while not self.stop.is_set():
+            first_media: float | None = None
+            play_time = loop_offset
+            for index, frame in enumerate(self.source.frames()):
+                media = index / timing.fps if timing.fps else frame.media_time
+                if media < timing.start_offset - 1e-9:
+                    continue
+                if first_media is None:
+                    first_media = media
+                play_time = loop_offset + (media - first_media)
+                if wall_start is None:
+                    wall_start = self.clock()
+                due = wall_start + play_time / timing.rate
+                self._wait_until(due)
+                if self.stop.is_set():
+                    return
+                stamp, clock = self._times(frame, play_time, loop_offset, media)
+                clock = max(clock, last_clock)
+                last_clock = clock
+                self.sent += 1
+                yield ScheduledFrame(frame, stamp, clock, play_time, loop, due, self.clock() - due)
+            if first_media is None:
+                raise SourceError(f'start_offset {timing.start_offset:g} s is past the end of the source '
+                                  f'({self.source.description}): lower it')
+            if not timing.loop:
+                return
+            loop, loop_offset = loop + 1, play_time + self.period
+
+    def _times(self, frame: Frame, play_time: float, loop_offset: float, media: float) -> tuple[int, int]:
+        if frame.recorded_stamp_ns is None or self.timing.fps:
+            stamp = self.start_stamp_ns + round(play_time * 1e9)
+            return stamp, stamp
+        # a bag: the recorded stamp and receive time, moved on by the loop offset on later passes
+        shift = round(loop_offset * 1e9)
+        t0 = getattr(self.source, 't0', self.start_stamp_ns)
+        return frame.recorded_stamp_ns + shift, int(t0) + round(media * 1e9) + shift

@@ -1,0 +1,65 @@
+"""Synthetic footage with known pixels, for tests, benchmarks and demos: lossless videos (FFV1), PNG folders, ARM
+folders with a manifest. Every frame differs from the others (its index is written into its first pixels)."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from camera_replay.sources import MANIFEST_FORMAT
+
+
+def frames(count: int, width: int = 32, height: int = 24, channels: int = 3, seed: int = 0) -> list[np.ndarray]:
+    """`count` random uint8 frames, (H, W) for channels=1 else (H, W, C); frame i starts with pixels i // 256, i % 256."""
+    rng = np.random.default_rng(seed)
+    shape = (height, width) if channels == 1 else (height, width, channels)
+    out = []
+    for i in range(count):
+        image = rng.integers(0, 256, shape, dtype=np.uint8)
+        image.reshape(-1)[:2] = (i // 256, i % 256)
+        out.append(image)
+    return out
+
+
+def write_video(path: Path, images: list[np.ndarray], fps: float = 30.0, codec: str = 'FFV1') -> Path:
+    """A video of `images` (FFV1 .avi is lossless: they decode back exactly, as 3-channel BGR)."""
+    import cv2
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    height, width = images[0].shape[:2]
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*codec), fps, (width, height),
+                             isColor=images[0].ndim == 3)
+    if not writer.isOpened():
+        raise RuntimeError(f'OpenCV cannot write {codec} to {path}')
+    for image in images:
+        writer.write(image)
+    writer.release()
+    return path
+
+
+def write_image_folder(folder: Path, images: list[np.ndarray]) -> Path:
+    import cv2
+
+    folder.mkdir(parents=True, exist_ok=True)
+    for i, image in enumerate(images):
+        cv2.imwrite(str(folder / f'frame_{i:05d}.png'), image)
+    return folder
+
+
+def write_arm_folder(root: Path, videos: dict[str, list[np.ndarray]], fps: float = 30.0,
+                     camera_k: list[float] | None = None) -> Path:
+    """An ARM-layout folder: `videos` maps '<environment>/<trajectory_type>/<name>.avi' to frames; with `camera_k`,
+    a prom-arm-manifest/1 manifest.json carrying those intrinsics too."""
+    entries = []
+    for relative, images in videos.items():
+        write_video(root / relative, images, fps)
+        height, width = images[0].shape[:2]
+        env, kind, _ = relative.split('/')
+        entries.append({'path': relative, 'environment': env, 'trajectory_type': kind, 'fps': fps,
+                        'frames': len(images), 'width': width, 'height': height,
+                        'camera': {'width': width, 'height': height, 'K': camera_k, 'D': [0.0] * 5,
+                                   'distortion_model': 'plumb_bob', 'frame_id': 'camera_optical_frame'}})
+    if camera_k is not None:
+        (root / 'manifest.json').write_text(json.dumps({'format': MANIFEST_FORMAT, 'videos': entries}, indent=1))
+    return root
