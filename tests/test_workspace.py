@@ -19,7 +19,7 @@ PACKAGES = {
 
 # package -> (node name in the graph, parameters it needs to start)
 NODES: dict[str, tuple[str, dict]] = {
-    'camera_replay': ('camera_replay', {}),
+    'camera_replay': ('camera_replay', {'source': REPO / 'src/camera_replay/test/data/images', 'loop': True}),
     'prom_predictor': ('prom_predictor', {}),
     'mpc_planner': ('mpc_planner', {}),
     'prom_sim': ('prom_sim', {}),

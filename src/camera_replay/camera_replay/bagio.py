@@ -73,7 +73,8 @@ class BagSource:
                 expected = sum(c.msgcount for c in self._connections)
                 if expected and len(self.timestamps) != expected:
                     raise BagError(f"bag {path} is truncated or corrupt: {len(self.timestamps)} of the {expected} "
-                                   f"messages on '{self.topic}' its index lists can be read: re-record or re-convert it")
+                                   f"messages on '{self.topic}' its index lists can be read: re-record or "
+                                   're-convert it')
                 self.camera: CameraModel | None = None
                 for connection, _, raw in reader.messages(connections=info):
                     self.camera = _camera_from_info(typestore().deserialize_cdr(raw, connection.msgtype))

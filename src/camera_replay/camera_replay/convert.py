@@ -46,7 +46,7 @@ def write_video(frames: Iterable[Frame], out: Path, fps: float) -> int:
             if encoding not in ('mono8', 'bgr8', '8UC1', '8UC3'):
                 raise ConvertError(f"cannot write '{encoding}' frames to a video: use --encoding mono8 or bgr8")
             if writer is None:
-                writer = cv2.VideoWriter(str(out), cv2.VideoWriter_fourcc(*codec), fps,
+                writer = cv2.VideoWriter(str(out), cv2.VideoWriter.fourcc(*codec), fps,
                                          (frame.width, frame.height), isColor=image.ndim == 3)
                 if not writer.isOpened():
                     raise ConvertError(f'OpenCV cannot write {codec} video {out}')

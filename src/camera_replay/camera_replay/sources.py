@@ -222,7 +222,7 @@ class ArmFolderSource:
 
 
 def _bag_source(path: Path, options: SourceOptions, fps: float | None) -> FrameSource:
-    from camera_replay.bagio import BagSource   # rosbags is imported only when a bag is played
+    from camera_replay.bagio import BagSource  # rosbags is imported only when a bag is played
 
     return BagSource(path, options.topic, fps)
 

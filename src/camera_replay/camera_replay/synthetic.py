@@ -11,7 +11,7 @@ from camera_replay.sources import MANIFEST_FORMAT
 
 
 def frames(count: int, width: int = 32, height: int = 24, channels: int = 3, seed: int = 0) -> list[np.ndarray]:
-    """`count` random uint8 frames, (H, W) for channels=1 else (H, W, C); frame i starts with pixels i // 256, i % 256."""
+    """`count` random uint8 frames, (H, W) for channels=1 else (H, W, C); frame i starts with pixels i//256, i%256."""
     rng = np.random.default_rng(seed)
     shape = (height, width) if channels == 1 else (height, width, channels)
     out = []
@@ -28,7 +28,7 @@ def write_video(path: Path, images: list[np.ndarray], fps: float = 30.0, codec: 
 
     path.parent.mkdir(parents=True, exist_ok=True)
     height, width = images[0].shape[:2]
-    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*codec), fps, (width, height),
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter.fourcc(*codec), fps, (width, height),
                              isColor=images[0].ndim == 3)
     if not writer.isOpened():
         raise RuntimeError(f'OpenCV cannot write {codec} to {path}')
