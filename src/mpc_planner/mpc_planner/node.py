@@ -1,28 +1,127 @@
-"""Placeholder node: joins the graph, says it is not implemented yet, and exits cleanly on SIGINT."""
+"""mpc_planner node: predictions, camera_info and a goal in; /cmd_vel and the chosen rollout (/mpc/plan) out.
+
+Everything that decides anything lives in `MpcPlanner`; this file only turns messages into its calls and its plans
+back into messages.
+"""
 from __future__ import annotations
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
+import math
+
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Path
 from rclpy.node import Node
+from rclpy.qos import qos_profile_sensor_data
+from sensor_msgs.msg import CameraInfo, Image
+
+from mpc_planner.config import PlannerConfig
+from mpc_planner.data import CameraFrame, Plan
+from mpc_planner.errors import MpcError, PredictionRejected
+from mpc_planner.inputs import grey_image, seconds
+from mpc_planner.planner import MpcPlanner
+from prom_common.node import run_node
+from prom_common.params import bind_parameters
+from prom_msgs.msg import Prediction
+
+THROTTLE_S = 5.0
+STATUS_LINES = {
+    'stale': 'no prediction newer than prediction_timeout: publishing zero velocity',
+    'no_camera_info': 'waiting for camera_info: publishing zero velocity',
+    'warming_up': 'background estimate warming up: publishing zero velocity',
+    'goal_reached': 'goal reached: stopped',
+    'ok': 'planning',
+}
 
 
-class PlaceholderNode(Node):
+class MpcPlannerNode(Node):
     def __init__(self) -> None:
         super().__init__('mpc_planner')
-        self.get_logger().warning('mpc_planner: not yet implemented (placeholder node); waiting for SIGINT')
+        self.params = bind_parameters(self, PlannerConfig, on_change=self._on_params)
+        config = self.params.config
+        self.planner = MpcPlanner(config)
+        self.status = ''
+        self.cmd_publisher = self.create_publisher(Twist, 'cmd_vel', 10)
+        self.plan_publisher = self.create_publisher(Path, 'mpc/plan', 10)
+        # Subscribers take the sensor-data QoS (REP-2003): best effort matches both reliable and best-effort
+        # publishers, and only the newest prediction matters.
+        self.create_subscription(Prediction, 'prom/prediction', self._on_prediction, qos_profile_sensor_data)
+        self.create_subscription(CameraInfo, 'camera/camera_info', self._on_camera_info, qos_profile_sensor_data)
+        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, 10)
+        if config.obstacle_predictor == 'constant_velocity':
+            self.create_subscription(Image, 'camera/image_raw', self._on_image, qos_profile_sensor_data)
+        self.create_timer(1.0 / config.control_rate, self._on_timer)
+        self.get_logger().info(f'planning with {config.obstacle_predictor} obstacles, {config.samples} samples, '
+                               f"critics {', '.join(config.critics)}; goal ({config.goal_x}, {config.goal_y})")
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _on_params(self, config: PlannerConfig, changed: set[str]) -> None:
+        self.planner.reconfigure(config)
+        if changed & {'goal_x', 'goal_y'}:
+            self.planner.set_goal(config.goal_x, config.goal_y)
+
+    def _on_prediction(self, msg: Prediction) -> None:
+        try:
+            self.planner.on_prediction_message(msg, self._now())
+        except PredictionRejected as e:
+            self.get_logger().warning(f'rejected a prediction ({self.planner.rejected} so far): {e}',
+                                      throttle_duration_sec=THROTTLE_S)
+
+    def _on_camera_info(self, msg: CameraInfo) -> None:
+        camera = self.planner.camera
+        if camera is not None and (camera.width, camera.height) == (msg.width, msg.height) \
+                and list(camera.K.ravel()) == list(msg.k):
+            return
+        try:
+            self.planner.set_camera(list(msg.k), msg.width, msg.height)
+        except MpcError as e:
+            self.get_logger().warning(str(e), throttle_duration_sec=THROTTLE_S)
+
+    def _on_image(self, msg: Image) -> None:
+        try:
+            self.planner.observe(CameraFrame(seconds(msg.header.stamp), grey_image(msg)))
+        except ValueError as e:
+            self.get_logger().warning(f'camera image dropped: {e}', throttle_duration_sec=THROTTLE_S)
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        frame = self.params.config.robot_frame
+        if msg.header.frame_id not in ('', frame):
+            self.get_logger().warning(f"goal in frame '{msg.header.frame_id}' ignored: send it in '{frame}' "
+                                      '(the planner has no tf)', throttle_duration_sec=THROTTLE_S)
+            return
+        self.planner.set_goal(msg.pose.position.x, msg.pose.position.y)
+        self.get_logger().info(f'new goal ({msg.pose.position.x:.2f}, {msg.pose.position.y:.2f}) in {frame}')
+
+    def _on_timer(self) -> None:
+        now = self._now()
+        plan = self.planner.step(now)
+        v, w = plan.command
+        twist = Twist()
+        twist.linear.x, twist.angular.z = v, w
+        self.cmd_publisher.publish(twist)
+        self.plan_publisher.publish(self._path(plan))
+        if plan.status != self.status:   # say each change of state once, not every cycle
+            log = self.get_logger().info if plan.status in ('ok', 'goal_reached') else self.get_logger().warning
+            log(STATUS_LINES.get(plan.status, plan.status) + (f' (predictions accepted {self.planner.accepted}, '
+                                                              f'rejected {self.planner.rejected})'))
+            self.status = plan.status
+
+    def _path(self, plan: Plan) -> Path:
+        path = Path()
+        path.header.stamp = self.get_clock().now().to_msg()
+        path.header.frame_id = self.params.config.robot_frame
+        for x, y, yaw in [(0.0, 0.0, 0.0), *plan.poses.tolist()]:
+            pose = PoseStamped()
+            pose.header = path.header
+            pose.pose.position.x, pose.pose.position.y = float(x), float(y)
+            pose.pose.orientation.z, pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+            path.poses.append(pose)
+        return path
 
 
-def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = PlaceholderNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(MpcPlannerNode, args)
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())

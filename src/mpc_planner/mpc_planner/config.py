@@ -1,0 +1,104 @@
+"""The planner's settings: one dataclass, the only list of defaults (the node declares its ROS parameters from it).
+
+Units: metres, seconds, radians; the robot frame is REP-103 (x forward, y left, z up).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from prom_common.params import param
+
+ALL_CRITICS = ['goal', 'obstacles', 'area_growth', 'smoothness', 'prefer_forward']
+
+
+@dataclass
+class PlannerConfig:
+    # --- node: rates, watchdog, goal, input checks
+    control_rate: float = field(default=20.0, metadata=param('Rate of the MPPI cycle and of /cmd_vel (Hz)',
+                                                             min=1.0, max=100.0, read_only=True))
+    prediction_timeout: float = field(default=0.5, metadata=param(
+        'No prediction newer than this (s, node clock) → zero velocity until fresh ones return', min=0.01, max=10.0))
+    goal_x: float = field(default=2.0, metadata=param('Goal x in the robot frame at start-up (m); /goal_pose overrides',
+                                                      min=-100.0, max=100.0))
+    goal_y: float = field(default=0.0, metadata=param('Goal y in the robot frame at start-up (m)', min=-100.0, max=100.0))
+    robot_frame: str = field(default='base_link', metadata=param(
+        'The robot frame: goals must be given in it, plans are published in it'))
+    goal_tolerance: float = field(default=0.1, metadata=param('Within this distance of the goal the robot stops (m)',
+                                                              min=0.0, max=5.0))
+    horizon: int = field(default=10, metadata=param('Frames a prediction must carry (the model horizon)', min=1, max=100))
+    latent_shape: list[int] = field(default_factory=lambda: [32, 8, 8], metadata=param(
+        'Latent shape a prediction must carry (outermost first); empty = any'))
+    frame_encoding: str = field(default='mono8', metadata=param('Encoding the predicted frames must have',
+                                                                choices=('mono8', 'rgb8')))
+    obstacle_predictor: str = field(default='prom_net', metadata=param(
+        'Where future obstacles come from: the predicted frames, or the camera frames extrapolated at constant velocity',
+        choices=('prom_net', 'constant_velocity'), read_only=True))
+
+    # --- MPPI (names and defaults after nav2_mppi_controller where they exist)
+    samples: int = field(default=2000, metadata=param('Candidate control sequences per cycle (batch_size)',
+                                                      min=2, max=20000))
+    temperature: float = field(default=0.3, metadata=param('Softmax temperature of the sample weights',
+                                                           min=1e-4, max=100.0))
+    vx_std: float = field(default=0.2, metadata=param('Sampling noise of linear velocity (m/s)', min=0.0, max=5.0))
+    wz_std: float = field(default=0.4, metadata=param('Sampling noise of angular velocity (rad/s)', min=0.0, max=10.0))
+    vx_max: float = field(default=0.5, metadata=param('Forward speed limit (m/s)', min=0.0, max=5.0))
+    vx_min: float = field(default=-0.1, metadata=param('Reverse speed limit (m/s, ≤ 0)', min=-5.0, max=0.0))
+    wz_max: float = field(default=1.5, metadata=param('Turn rate limit (rad/s)', min=0.0, max=10.0))
+    ax_max: float = field(default=1.0, metadata=param('Linear acceleration limit (m/s²)', min=0.01, max=20.0))
+    az_max: float = field(default=3.0, metadata=param('Angular acceleration limit (rad/s²)', min=0.01, max=50.0))
+    seed: int = field(default=0, metadata=param('Seed of the sampling noise (runs are repeatable)', min=0,
+                                                max=2**31 - 1))
+
+    # --- critics (selected by name, as Nav2 loads them)
+    critics: list[str] = field(default_factory=lambda: list(ALL_CRITICS), metadata=param(
+        'Critics scoring the samples, by name: ' + ', '.join(ALL_CRITICS)))
+    goal_weight: float = field(default=20.0, metadata=param('Goal critic: cost per metre of mean distance to the goal',
+                                                           min=0.0, max=1e4))
+    obstacle_weight: float = field(default=20.0, metadata=param(
+        'Obstacles critic: cost per unit of inflated obstacle cost summed over the horizon', min=0.0, max=1e4))
+    collision_cost: float = field(default=1000.0, metadata=param(
+        'Obstacles critic: cost of a rollout that enters an obstacle (robot radius) at the matching time',
+        min=0.0, max=1e7))
+    area_growth_weight: float = field(default=20.0, metadata=param(
+        'Area-growth critic: cost of driving toward an obstacle whose area grows in the predicted frames',
+        min=0.0, max=1e4))
+    smoothness_weight: float = field(default=0.2, metadata=param(
+        'Smoothness critic: cost per (m/s)² and (rad/s)² of change between steps', min=0.0, max=1e4))
+    prefer_forward_weight: float = field(default=5.0, metadata=param(
+        'Prefer-forward critic: cost per metre driven backwards', min=0.0, max=1e4))
+
+    # --- obstacle cost map (robot frame, per future step)
+    robot_radius: float = field(default=0.2, metadata=param('Robot radius: obstacles are inflated by it (m)',
+                                                            min=0.0, max=5.0))
+    inflation_radius: float = field(default=0.4, metadata=param(
+        'Cost decays to zero this far beyond the robot radius (m)', min=0.0, max=5.0))
+    costmap_size: float = field(default=6.0, metadata=param('Side of the square cost map centred on the robot (m)',
+                                                            min=0.5, max=50.0))
+    costmap_resolution: float = field(default=0.05, metadata=param('Cost map cell size (m)', min=0.005, max=1.0))
+
+    # --- camera mounting on the robot (intrinsics come from /camera/camera_info)
+    camera_height: float = field(default=0.3, metadata=param('Camera optical centre above the floor (m)',
+                                                             min=0.01, max=10.0))
+    camera_pitch: float = field(default=0.0, metadata=param('Camera pitch, positive looking down (rad)',
+                                                            min=-1.5, max=1.5))
+    camera_x_offset: float = field(default=0.0, metadata=param('Camera ahead of the robot centre (m)',
+                                                               min=-5.0, max=5.0))
+
+    # --- foreground model
+    foreground_threshold: int = field(default=30, metadata=param(
+        'Grey-level difference from the background that counts as foreground', min=1, max=255))
+    background_frames: int = field(default=30, metadata=param(
+        'Frames in the background estimate (a per-pixel median over them)', min=1, max=500, read_only=True))
+    min_blob_pixels: int = field(default=3, metadata=param('Foreground blobs smaller than this are noise (pixels)',
+                                                           min=1, max=10000))
+    track_frames: int = field(default=5, metadata=param(
+        'Constant-velocity predictor: camera frames the velocity is fitted over', min=2, max=100, read_only=True))
+
+    def validate(self) -> None:
+        unknown = [c for c in self.critics if c not in ALL_CRITICS]
+        if unknown:
+            raise ValueError(f"critics: unknown {', '.join(unknown)}; choose from {', '.join(ALL_CRITICS)}")
+        if any(d <= 0 for d in self.latent_shape):
+            raise ValueError(f'latent_shape: {self.latent_shape} has a non-positive dimension')
+        if self.costmap_resolution * 4 > self.costmap_size:
+            raise ValueError('costmap_resolution: too coarse for costmap_size (fewer than 4 cells a side)')

@@ -1,0 +1,129 @@
+"""Cost terms of the MPPI optimiser, each a small class with its weight, scoring the whole batch at once.
+
+As in nav2_mppi_controller, critics are chosen by name from a registry (`critics` parameter) and their costs add.
+Every `score` is vectorised over the N samples: (N, K, ...) arrays in, (N,) costs out, no loop over samples.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from mpc_planner.config import PlannerConfig
+from mpc_planner.data import ObstacleCostMap, ObstacleForecast, RobotState, Trajectories
+from mpc_planner.errors import UnknownComponentError
+
+
+@dataclass
+class CriticInput:
+    """What the critics see in one cycle."""
+    batch: Trajectories               # rollouts in the robot frame now
+    state: RobotState
+    model_dt: float
+    goal: np.ndarray                  # (2,) robot frame now
+    forecast: ObstacleForecast | None
+    cost_map: ObstacleCostMap | None
+    forecast_x: np.ndarray            # (N, K) the rollouts in the robot frame at the forecast's stamp
+    forecast_y: np.ndarray
+    forecast_yaw: np.ndarray
+    forecast_steps: np.ndarray        # (K,) intp: the forecast step matching each horizon step's time
+
+
+class Critic(Protocol):
+    name: str
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        """(N,) weighted cost of each sample."""
+
+
+class GoalCritic:
+    """Goal progress: mean distance to the goal over the rollout (getting closer sooner costs less)."""
+    name = 'goal'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.weight = config.goal_weight
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        b = data.batch
+        return self.weight * np.hypot(b.x - data.goal[0], b.y - data.goal[1]).mean(axis=1)
+
+
+class ObstaclesCritic:
+    """Inflated obstacle cost at the matching future time, summed over the rollout; a rollout that enters an
+    obstacle (inside the robot radius) also pays `collision_cost`."""
+    name = 'obstacles'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.weight = config.obstacle_weight
+        self.collision_cost = config.collision_cost
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        if data.cost_map is None:
+            return np.zeros(len(data.batch.x))
+        cost = data.cost_map.lookup(data.forecast_x, data.forecast_y, data.forecast_steps)   # (N, K)
+        collides = (cost >= 1.0).any(axis=1)
+        return self.weight * cost.sum(axis=1) + self.collision_cost * collides
+
+
+class AreaGrowthCritic:
+    """The paper's reward, made to depend on the action: where the obstacles' area grows in the predicted frames,
+    driving toward them (forward speed along their bearing) costs in proportion to the growth, so slowing down or
+    turning away from a looming obstacle is what scores well."""
+    name = 'area_growth'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.weight = config.area_growth_weight
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        if data.forecast is None or not data.forecast.area_growth.any():
+            return np.zeros(len(data.batch.x))
+        growth = data.forecast.area_growth[data.forecast_steps].astype(np.float32)   # (K,)
+        bearing = data.forecast.bearing[data.forecast_steps].astype(np.float32)      # (K,)
+        toward = np.maximum(np.cos(data.forecast_yaw - bearing), 0.0)              # (N, K)
+        forward = np.maximum(data.batch.vx, 0.0)                                    # (N, K)
+        return self.weight * (growth * toward * forward).sum(axis=1) * data.model_dt
+
+
+class SmoothnessCritic:
+    """Control smoothness: squared change of v and w between steps, starting from the current velocity."""
+    name = 'smoothness'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.weight = config.smoothness_weight
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        total = np.zeros(len(data.batch.vx), dtype=np.float32)
+        for u, now in ((data.batch.vx, data.state.v), (data.batch.wz, data.state.w)):
+            change = np.diff(u, axis=1, prepend=np.full((len(u), 1), now, dtype=u.dtype))   # (N, K)
+            total += np.einsum('nk,nk->n', change, change)
+        return self.weight * total
+
+
+class PreferForwardCritic:
+    """Prefer forward: metres driven backwards cost (the camera looks forward; reversing is blind)."""
+    name = 'prefer_forward'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.weight = config.prefer_forward_weight
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        backwards = np.maximum(-data.batch.vx, 0.0)                      # (N, K)
+        return self.weight * backwards.sum(axis=1) * data.model_dt
+
+
+CRITICS: dict[str, Callable[[PlannerConfig], Critic]] = {
+    'goal': GoalCritic,
+    'obstacles': ObstaclesCritic,
+    'area_growth': AreaGrowthCritic,
+    'smoothness': SmoothnessCritic,
+    'prefer_forward': PreferForwardCritic,
+}
+
+
+def make_critics(names: list[str], config: PlannerConfig) -> list[Critic]:
+    unknown = [n for n in names if n not in CRITICS]
+    if unknown:
+        raise UnknownComponentError(f"critic(s) {', '.join(unknown)} not registered; choose from {', '.join(CRITICS)}")
+    return [CRITICS[n](config) for n in names]

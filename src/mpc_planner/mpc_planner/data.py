@@ -1,0 +1,104 @@
+"""Plain data passed between the planner's parts (no behaviour beyond small helpers).
+
+Shapes: N samples, K horizon steps, H × W image pixels, M points. Times are seconds on the node's clock.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class RobotState:
+    """The velocity the robot is driving at now (the last command); the pose is the robot frame's origin."""
+    v: float = 0.0   # m/s
+    w: float = 0.0   # rad/s
+
+
+@dataclass
+class PredictedFrames:
+    """One prediction, decoded: frames[k] shows the scene at stamp + (k + 1) · frame_period."""
+    stamp: float
+    frame_period: float
+    frames: np.ndarray            # (K, H, W) uint8 grey
+    latent: np.ndarray            # (C, h, w) float32, the encoder state (unused by the critics so far)
+    model_id: str = ''
+
+
+@dataclass
+class CameraFrame:
+    stamp: float
+    image: np.ndarray             # (H, W) uint8 grey
+
+
+@dataclass
+class ObstacleForecast:
+    """Where obstacles will be, in the robot frame at `stamp`: points[k] at stamp + (k + 1) · frame_period."""
+    stamp: float
+    frame_period: float
+    points: list[np.ndarray]      # K arrays (M_k, 2): obstacle ground-contact points (x, y), m
+    area_growth: np.ndarray       # (K,) ≥ 0: growth of the obstacles' apparent area relative to now
+    bearing: np.ndarray           # (K,) rad: direction of the obstacles' centroid (left positive); 0 where none
+
+    @property
+    def horizon(self) -> int:
+        return len(self.points)
+
+    @classmethod
+    def empty(cls, stamp: float, frame_period: float, horizon: int) -> ObstacleForecast:
+        return cls(stamp, frame_period, [np.zeros((0, 2)) for _ in range(horizon)], np.zeros(horizon),
+                   np.zeros(horizon))
+
+
+@dataclass
+class ObstacleCostMap:
+    """Inflated obstacle cost per future step on a square grid centred on the robot at `stamp`.
+
+    cost[k, i, j] is the cost of the cell whose centre is (origin + (j + 0.5) · resolution,
+    origin + (i + 0.5) · resolution), at stamp + (k + 1) · frame_period: 1 inside an obstacle inflated by the robot
+    radius (a collision), falling below 1 across the inflation band, 0 beyond it. Outside the grid: 0.
+    """
+    stamp: float
+    frame_period: float
+    cost: np.ndarray              # (K, G, G) float32, C-contiguous
+    origin: float                 # m, lower corner of the grid in x and in y
+    resolution: float             # m per cell
+
+    def lookup(self, x: np.ndarray, y: np.ndarray, steps: np.ndarray) -> np.ndarray:
+        """(N, K) positions and the (K,) cost-map step of each horizon step → (N, K) cost."""
+        K, G, _ = self.cost.shape
+        col = np.floor((x - self.origin) * (1.0 / self.resolution)).astype(np.intp)   # (N, K)
+        row = np.floor((y - self.origin) * (1.0 / self.resolution)).astype(np.intp)
+        inside = (col >= 0) & (col < G) & (row >= 0) & (row < G)
+        flat = np.where(inside, (steps * G + row) * G + col, 0)   # flat index into cost; 0 where off the grid
+        return np.where(inside, self.cost.reshape(-1)[flat], np.float32(0.0))
+
+
+@dataclass
+class Trajectories:
+    """A batch of candidate control sequences and their rollouts, one (N, K) array per quantity (as Nav2's
+    `models::Trajectories`; contiguous per quantity, so each vector operation streams through memory)."""
+    vx: np.ndarray                # (N, K) m/s applied over each step
+    wz: np.ndarray                # (N, K) rad/s
+    x: np.ndarray                 # (N, K) m, pose after each step
+    y: np.ndarray                 # (N, K)
+    yaw: np.ndarray               # (N, K) rad
+
+
+@dataclass
+class Plan:
+    """The chosen control sequence and its rollout; `controls[0]` is the command for now."""
+    controls: np.ndarray          # (K, 2)
+    poses: np.ndarray             # (K, 3) in the robot frame
+    model_dt: float
+    status: str = 'ok'            # ok | goal_reached | stale | no_camera_info | warming_up
+    costs: dict[str, float] = field(default_factory=dict)   # per critic, of the chosen plan's nearest sample
+
+    @property
+    def command(self) -> tuple[float, float]:
+        return float(self.controls[0, 0]), float(self.controls[0, 1])
+
+    @classmethod
+    def stop(cls, horizon: int, model_dt: float, status: str) -> Plan:
+        return cls(np.zeros((horizon, 2)), np.zeros((horizon, 3)), model_dt, status)

@@ -1,0 +1,20 @@
+"""What can go wrong in the planner, each with a message that says what to do."""
+from __future__ import annotations
+
+from prom_common.errors import PromError
+
+
+class MpcError(PromError):
+    """Base class of the planner's errors."""
+
+
+class PredictionRejected(MpcError):
+    """A prediction message does not match what the planner was configured for; it is treated as no prediction."""
+
+
+class CameraModelError(MpcError):
+    """The camera intrinsics are missing or unusable, so pixels cannot be put on the floor."""
+
+
+class UnknownComponentError(MpcError):
+    """A critic or obstacle predictor was asked for by a name that is not registered."""

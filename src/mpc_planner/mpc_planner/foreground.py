@@ -1,0 +1,68 @@
+"""Foreground model: what in a frame differs from the static background, and where it touches the floor.
+
+The background is a per-pixel median over the most recent frames: an obstacle that moves is in any one pixel for
+less than half of them, so it drops out, while the static scene (floor, walls) stays. Its weakness: an obstacle that
+stands still for more than half the window becomes background.
+"""
+from __future__ import annotations
+
+from collections import deque
+
+import cv2
+import numpy as np
+
+
+class BackgroundModel:
+    """Per-pixel median of the last `capacity` frames."""
+
+    def __init__(self, capacity: int) -> None:
+        self.frames: deque[np.ndarray] = deque(maxlen=capacity)   # each (H, W) uint8
+        self._estimate: np.ndarray | None = None
+
+    def __len__(self) -> int:
+        return len(self.frames)
+
+    def update(self, frame: np.ndarray) -> None:
+        if self.frames and self.frames[0].shape != frame.shape:
+            self.frames.clear()   # a new frame size: the old background says nothing about it
+        self.frames.append(frame)
+        self._estimate = None
+
+    def estimate(self) -> np.ndarray | None:
+        """(H, W) float32 background, or None before the first frame."""
+        if not self.frames:
+            return None
+        if self._estimate is None:
+            self._estimate = np.median(np.stack(self.frames), axis=0).astype(np.float32)
+        return self._estimate
+
+
+def foreground_mask(frame: np.ndarray, background: np.ndarray, threshold: int, min_blob_pixels: int) -> np.ndarray:
+    """(H, W) bool: pixels that differ from the background by at least `threshold`, in blobs of at least
+    `min_blob_pixels` pixels."""
+    mask = (np.abs(frame.astype(np.float32) - background) >= threshold).astype(np.uint8)
+    if min_blob_pixels > 1 and mask.any():
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+        keep = stats[:, cv2.CC_STAT_AREA] >= min_blob_pixels
+        keep[0] = False   # label 0 is the background
+        return keep[labels]
+    return mask.astype(bool)
+
+
+def ground_contacts(mask: np.ndarray) -> np.ndarray:
+    """(M, 2) pixels (u, v) where the foreground meets the floor: in each column, the bottom edge of its lowest
+    foreground pixel (things stand on the floor, so their lowest visible point is where they touch it)."""
+    H = mask.shape[0]
+    columns = np.flatnonzero(mask.any(axis=0))
+    lowest = H - 1 - np.argmax(mask[::-1, columns], axis=0)      # row of the lowest foreground pixel per column
+    return np.column_stack([columns.astype(np.float64), lowest + 0.5])
+
+
+def blob_bottom_centre(mask: np.ndarray) -> np.ndarray | None:
+    """(2,) pixel (u, v) at the bottom centre of the largest foreground blob; None when there is none."""
+    if not mask.any():
+        return None
+    n, labels, stats, centroids = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    largest = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    lowest_row = stats[largest, cv2.CC_STAT_TOP] + stats[largest, cv2.CC_STAT_HEIGHT] - 1
+    return np.array([centroids[largest, 0], lowest_row + 0.5])          # bottom edge of its lowest row

@@ -1,0 +1,229 @@
+"""Sources of future obstacles, behind one interface so the closed-loop comparison between them is fair.
+
+- `prom_net`: the predicted frames themselves: foreground (vs a background estimate) → ground contact pixels →
+  floor plane → obstacle points per predicted frame, plus the growth of the foreground area (the paper's signal).
+- `constant_velocity`: the camera frames the network sees, foreground blob tracked over the last few, extrapolated
+  at constant velocity to the same future times.
+- `oracle`: future obstacle positions handed over by a simulator (ground truth), for an upper bound.
+
+Each returns an `ObstacleForecast` in the robot frame at the prediction's stamp; `build_cost_map` turns it into the
+inflated per-step cost map the obstacles critic reads.
+"""
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Callable
+from typing import Protocol
+
+import cv2
+import numpy as np
+
+from mpc_planner.camera import CameraModel
+from mpc_planner.config import PlannerConfig
+from mpc_planner.data import CameraFrame, ObstacleCostMap, ObstacleForecast, PredictedFrames
+from mpc_planner.errors import UnknownComponentError
+from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, foreground_mask, ground_contacts
+
+# Frames the background must hold before foreground means anything (before that the robot waits).
+MIN_BACKGROUND_FRAMES = 5
+
+
+class ObstaclePredictor(Protocol):
+    name: str
+
+    def observe(self, frame: CameraFrame) -> None:
+        """A camera frame as it arrives (predictors that do not need them ignore it)."""
+
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+        """Obstacles at the prediction's future times; None while the predictor is not ready yet."""
+
+
+def _on_floor(points: np.ndarray) -> np.ndarray:
+    return points[np.isfinite(points).all(axis=1)]
+
+
+def _bearing(points: np.ndarray) -> float:
+    if len(points) == 0:
+        return 0.0
+    centre = points.mean(axis=0)
+    return float(np.arctan2(centre[1], centre[0]))
+
+
+def area_growth_from_distance(points: list[np.ndarray], now_points: np.ndarray) -> np.ndarray:
+    """(K,) apparent-area growth of obstacles given as floor points: area ∝ 1 / distance², relative to now."""
+    def nearest(p: np.ndarray) -> float:
+        return float(np.min(np.hypot(p[:, 0], p[:, 1]))) if len(p) else np.inf
+    d0 = nearest(now_points)
+    growth = [max(0.0, (d0 / max(nearest(p), 1e-3)) ** 2 - 1.0) if np.isfinite(d0) and len(p) else 0.0
+              for p in points]
+    return np.asarray(growth)
+
+
+class PromNetPredictor:
+    """Obstacles from the predicted frames. The background is estimated from the prediction stream itself (the
+    first predicted frame of each recent prediction), not from the camera: the predicted frames are blurred and
+    tone-shifted by the network, and a crisp camera background would light up that blur as foreground; it also costs
+    no second image subscription and no resize or time alignment."""
+
+    name = 'prom_net'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.config = config
+        self.background = BackgroundModel(config.background_frames)
+
+    def observe(self, frame: CameraFrame) -> None:
+        pass
+
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+        frames = prediction.frames                                   # (K, H, W)
+        K, H, W = frames.shape
+        self.background.update(frames[0])
+        if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
+            return None
+        background = self.background.estimate()
+        assert background is not None
+        cam = camera.scaled_to(W, H)
+        points, areas, bearings = [], np.zeros(K), np.zeros(K)
+        for k in range(K):   # K = 10 frames of 64 × 64: per-frame numpy work, no per-pixel loop
+            mask = foreground_mask(frames[k], background, self.config.foreground_threshold,
+                                   self.config.min_blob_pixels)
+            areas[k] = mask.sum()
+            if areas[k]:
+                bearings[k] = float(cam.bearing_of_column(np.array([np.nonzero(mask)[1].mean()]))[0])
+            points.append(_on_floor(cam.pixel_to_floor(ground_contacts(mask))))
+        # growth relative to the first predicted frame, over at least 1 % of the image so specks do not explode
+        reference = max(areas[0], 0.01 * H * W)
+        growth = np.clip((areas - areas[0]) / reference, 0.0, None)
+        return ObstacleForecast(prediction.stamp, prediction.frame_period, points, growth, bearings)
+
+
+class ConstantVelocityPredictor:
+    """The baseline: the largest foreground blob in the camera frames, its floor contact tracked over the last
+    `track_frames` frames, a least-squares velocity, and its contact points moved along it."""
+
+    name = 'constant_velocity'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.config = config
+        self.background = BackgroundModel(config.background_frames)
+        self.track: deque[tuple[float, np.ndarray]] = deque(maxlen=config.track_frames)  # (stamp, (2,) floor)
+        self.latest_points = np.zeros((0, 2))
+        self.latest_stamp = -np.inf
+        self._pending: deque[CameraFrame] = deque(maxlen=config.track_frames)
+        self.camera: CameraModel | None = None
+
+    def observe(self, frame: CameraFrame) -> None:
+        if self.camera is None:   # no intrinsics yet: keep the frames until they come
+            self._pending.append(frame)
+            return
+        self._process(frame, self.camera)
+
+    def _process(self, frame: CameraFrame, camera: CameraModel) -> None:
+        H, W = frame.image.shape
+        cam = camera.scaled_to(W, H)
+        self.background.update(frame.image)
+        if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
+            return
+        background = self.background.estimate()
+        assert background is not None
+        mask = foreground_mask(frame.image, background, self.config.foreground_threshold, self.config.min_blob_pixels)
+        self.latest_stamp = frame.stamp
+        self.latest_points = _on_floor(cam.pixel_to_floor(ground_contacts(mask)))
+        bottom = blob_bottom_centre(mask)
+        where = None if bottom is None else cam.pixel_to_floor(bottom)[0]
+        if where is None or not np.isfinite(where).all():
+            self.track.clear()   # lost it: a velocity across the gap would be made up
+            return
+        self.track.append((frame.stamp, where))
+
+    def velocity(self) -> np.ndarray:
+        """(2,) m/s of the tracked blob's floor contact; zero until two frames are tracked."""
+        if len(self.track) < 2:
+            return np.zeros(2)
+        t = np.array([s for s, _ in self.track])
+        xy = np.stack([p for _, p in self.track])                   # (T, 2)
+        t = t - t.mean()
+        denominator = float(t @ t)
+        return (t @ (xy - xy.mean(axis=0))) / denominator if denominator > 0 else np.zeros(2)
+
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+        if self.camera is None:
+            self.camera = camera
+            while self._pending:
+                self._process(self._pending.popleft(), camera)
+        if not np.isfinite(self.latest_stamp):
+            return None
+        K = prediction.frames.shape[0]
+        v = self.velocity()
+        times = prediction.stamp + prediction.frame_period * np.arange(1, K + 1) - self.latest_stamp
+        points = [self.latest_points + v * t for t in times]
+        growth = area_growth_from_distance(points, self.latest_points)
+        return ObstacleForecast(prediction.stamp, prediction.frame_period, points, growth,
+                                np.array([_bearing(p) for p in points]))
+
+
+class OraclePredictor:
+    """Ground truth from a simulator: call `set_future(centres, radii)` with where each obstacle will be at the
+    next prediction's future times; obstacles become points on their outlines."""
+
+    name = 'oracle'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.config = config
+        self.centres = np.zeros((0, 0, 2))   # (K, M, 2) robot frame at the prediction's stamp
+        self.radii = np.zeros(0)            # (M,)
+
+    def observe(self, frame: CameraFrame) -> None:
+        pass
+
+    def set_future(self, centres: np.ndarray, radii: np.ndarray) -> None:
+        self.centres, self.radii = np.asarray(centres, dtype=np.float64), np.asarray(radii, dtype=np.float64)
+
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+        K = prediction.frames.shape[0]
+        if self.centres.shape[0] < K:
+            return ObstacleForecast.empty(prediction.stamp, prediction.frame_period, K)
+        angles = np.linspace(0.0, 2 * np.pi, 16, endpoint=False)
+        ring = np.stack([np.cos(angles), np.sin(angles)], axis=-1)                      # (16, 2)
+        points = [(self.centres[k][:, None, :] + self.radii[:, None, None] * ring).reshape(-1, 2) for k in range(K)]
+        now = (self.centres[0][:, None, :] + self.radii[:, None, None] * ring).reshape(-1, 2)
+        growth = area_growth_from_distance(points, now)
+        return ObstacleForecast(prediction.stamp, prediction.frame_period, points, growth,
+                                np.array([_bearing(p) for p in points]))
+
+
+PREDICTORS: dict[str, Callable[[PlannerConfig], ObstaclePredictor]] = {
+    'prom_net': PromNetPredictor,
+    'constant_velocity': ConstantVelocityPredictor,
+    'oracle': OraclePredictor,
+}
+
+
+def make_predictor(name: str, config: PlannerConfig) -> ObstaclePredictor:
+    try:
+        return PREDICTORS[name](config)
+    except KeyError:
+        raise UnknownComponentError(f"obstacle predictor '{name}' is not registered; "
+                                    f"choose from {', '.join(PREDICTORS)}") from None
+
+
+def build_cost_map(forecast: ObstacleForecast, config: PlannerConfig) -> ObstacleCostMap:
+    """Per step: distance of every cell to the nearest obstacle point → 1 within the robot radius, then a quadratic
+    fall-off to 0 at robot_radius + inflation_radius (as Nav2's inflation layer, in spirit)."""
+    G = int(round(config.costmap_size / config.costmap_resolution))
+    origin = -0.5 * G * config.costmap_resolution
+    cost = np.zeros((forecast.horizon, G, G), dtype=np.float32)
+    for k, points in enumerate(forecast.points):   # K = 10 distance transforms on a G × G grid
+        if len(points) == 0:
+            continue
+        ij = np.floor((points - origin) / config.costmap_resolution).astype(np.intp)
+        ij = ij[((ij >= 0) & (ij < G)).all(axis=1)]
+        if len(ij) == 0:
+            continue
+        free = np.ones((G, G), dtype=np.uint8)
+        free[ij[:, 1], ij[:, 0]] = 0
+        distance = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * config.costmap_resolution
+        beyond = (distance - config.robot_radius) / max(config.inflation_radius, 1e-9)
+        inflation = 0.8 * np.clip(1.0 - beyond, 0.0, 1.0) ** 2
+        cost[k] = np.where(distance <= config.robot_radius, 1.0, inflation)
+    return ObstacleCostMap(forecast.stamp, forecast.frame_period, cost, origin, config.costmap_resolution)

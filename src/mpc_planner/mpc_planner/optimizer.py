@@ -1,0 +1,104 @@
+"""MPPI in the manner of nav2_mppi_controller: one cycle reads "shift the warm start, sample noise around it, clip to
+the limits, roll out, score with the critics, weight by softmax after subtracting the minimum cost, average".
+
+Motion model: unicycle (differential drive), Euler steps of `model_dt`: yaw advances by w·dt, the position by
+v·dt along the yaw at the start of the step.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from mpc_planner.config import PlannerConfig
+from mpc_planner.critics import Critic, CriticInput
+from mpc_planner.data import ObstacleCostMap, ObstacleForecast, Plan, RobotState, Trajectories
+
+
+def rollout(vx: np.ndarray, wz: np.ndarray, model_dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(N, K) controls → (N, K) x, y, yaw after each step, starting from the origin."""
+    yaw = np.cumsum(wz * model_dt, axis=-1)                              # after each step
+    yaw_start = yaw - wz * model_dt                                      # at the start of each step
+    step = vx * model_dt
+    x = np.cumsum(step * np.cos(yaw_start), axis=-1)
+    y = np.cumsum(step * np.sin(yaw_start), axis=-1)
+    return x, y, yaw
+
+
+def to_frame(x: np.ndarray, y: np.ndarray, yaw: np.ndarray, frame: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Poses in the current robot frame → the frame whose pose in the current one is `frame` (x, y, yaw)."""
+    c, s = np.cos(frame[2]), np.sin(frame[2])
+    dx, dy = x - frame[0], y - frame[1]
+    return c * dx + s * dy, c * dy - s * dx, yaw - frame[2]
+
+
+def relative_pose(pose: np.ndarray, frame: np.ndarray) -> np.ndarray:
+    """(3,) pose → the same pose seen from `frame` (both in one common frame)."""
+    return np.array(to_frame(pose[0], pose[1], pose[2], frame))
+
+
+class Optimizer:
+    """Samples in float32 (enough for metres and seconds over a 1 s horizon, half the memory traffic)."""
+
+    def __init__(self, config: PlannerConfig, critics: list[Critic], horizon: int, model_dt: float) -> None:
+        self.config = config
+        self.critics = critics
+        self.horizon = horizon
+        self.model_dt = model_dt
+        self.rng = np.random.default_rng(config.seed)
+        self.vx = np.zeros(horizon, dtype=np.float32)    # (K,) the warm start: last cycle's optimum
+        self.wz = np.zeros(horizon, dtype=np.float32)
+
+    def reset(self) -> None:
+        self.vx[:] = 0.0
+        self.wz[:] = 0.0
+
+    def shift(self, elapsed: float) -> None:
+        """Move the warm start `elapsed` seconds on (linear interpolation; the last control is held)."""
+        if elapsed <= 0:
+            return
+        t = np.arange(self.horizon) * self.model_dt
+        self.vx = np.interp(t + elapsed, t, self.vx).astype(np.float32)
+        self.wz = np.interp(t + elapsed, t, self.wz).astype(np.float32)
+
+    def sample(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
+        """(N, K) vx and wz around the warm start, within the velocity and acceleration limits. Sample 0 is the warm
+        start itself and sample 1 is "brake as hard as allowed", so both are always on the table."""
+        c, N, K = self.config, self.config.samples, self.horizon
+        noise = self.rng.standard_normal((2, N, K), dtype=np.float32)  # (2, N, K)
+        vx = noise[0] * np.float32(c.vx_std) + self.vx
+        wz = noise[1] * np.float32(c.wz_std) + self.wz
+        vx[0], wz[0] = self.vx, self.wz
+        vx[1], wz[1] = 0.0, 0.0
+        return (self.clip(vx, state.v, c.vx_min, c.vx_max, c.ax_max * self.model_dt),
+                self.clip(wz, state.w, -c.wz_max, c.wz_max, c.az_max * self.model_dt))
+
+    @staticmethod
+    def clip(u: np.ndarray, now: float, low: float, high: float, max_change: float) -> np.ndarray:
+        """(N, K) controls within [low, high] and changing by at most max_change per step, from `now` (in place)."""
+        previous = np.full(u.shape[0], min(max(now, low), high), dtype=np.float32)
+        for k in range(u.shape[1]):   # K steps, each over all samples at once
+            column = u[:, k]
+            np.minimum(column, previous + max_change, out=column)
+            np.maximum(column, previous - max_change, out=column)
+            np.minimum(column, high, out=column)
+            np.maximum(column, low, out=column)
+            previous = column
+        return u
+
+    def optimize(self, state: RobotState, goal: np.ndarray, forecast: ObstacleForecast | None,
+                 cost_map: ObstacleCostMap | None, forecast_frame: np.ndarray, forecast_steps: np.ndarray) -> Plan:
+        """One MPPI cycle. `forecast_frame`: the robot's pose at the forecast's stamp, in the current robot frame;
+        `forecast_steps`: (K,) forecast step matching each horizon step's time."""
+        vx, wz = self.sample(state)                                      # (N, K) each
+        x, y, yaw = rollout(vx, wz, self.model_dt)
+        data = CriticInput(Trajectories(vx, wz, x, y, yaw), state, self.model_dt, goal.astype(np.float32), forecast,
+                           cost_map, *to_frame(x, y, yaw, forecast_frame.astype(np.float32)), forecast_steps)
+        costs = np.zeros(len(vx))
+        for critic in self.critics:
+            costs += critic.score(data)
+        weights = np.exp(-(costs - costs.min()) / self.config.temperature)   # (N,)
+        weights = (weights / weights.sum()).astype(np.float32)
+        self.vx, self.wz = weights @ vx, weights @ wz                    # (K,) each
+        controls = np.stack([self.vx, self.wz], axis=-1).astype(np.float64)   # (K, 2)
+        px, py, pyaw = rollout(controls[None, :, 0], controls[None, :, 1], self.model_dt)
+        return Plan(controls, np.stack([px[0], py[0], pyaw[0]], axis=-1), self.model_dt)

@@ -1,0 +1,58 @@
+"""A tiny synthetic camera for tests, benchmarks and demos: a grey floor, a lighter wall above the horizon, and
+box obstacles standing on the floor (their faces towards the camera), rendered through a `CameraModel`."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from mpc_planner.camera import CameraModel
+from mpc_planner.data import PredictedFrames
+
+FLOOR, WALL, OBSTACLE = 110, 170, 30
+
+
+@dataclass(frozen=True)
+class Box:
+    x: float            # m, robot frame, centre of the face towards the camera
+    y: float
+    width: float = 0.3
+    height: float = 0.4
+
+
+def camera_64(mount_height: float = 0.3, pitch: float = 0.0, hfov: float = 1.2) -> CameraModel:
+    """A 320 × 240 camera (as the simulator's) seen through its 64 × 64 resize."""
+    f = 160.0 / np.tan(hfov / 2)
+    K = np.array([[f, 0.0, 159.5], [0.0, f, 119.5], [0.0, 0.0, 1.0]])
+    return CameraModel(K, 320, 240, mount_height, pitch, 0.0).scaled_to(64, 64)
+
+
+def render(camera: CameraModel, boxes: Sequence[Box]) -> np.ndarray:
+    """(H, W) uint8 frame of the boxes on the floor."""
+    H, W = camera.height, camera.width
+    image = np.full((H, W), FLOOR, dtype=np.uint8)
+    horizon = camera.point_to_pixel(np.array([[1e6, 0.0, camera.mount_height]]))[0, 1]
+    image[: int(np.clip(np.floor(horizon + 0.5), 0, H))] = WALL
+    u, v = np.arange(W), np.arange(H)
+    for box in sorted(boxes, key=lambda b: -b.x):   # far boxes first, near ones paint over them
+        corners = np.array([[box.x, box.y + s * box.width / 2, z] for s in (-1, 1) for z in (0.0, box.height)])
+        pixels = camera.point_to_pixel(corners)
+        if not np.isfinite(pixels).all():
+            continue
+        (u0, v0), (u1, v1) = pixels.min(axis=0), pixels.max(axis=0)
+        rows, cols = (v >= v0) & (v <= v1), (u >= u0) & (u <= u1)
+        image[np.ix_(rows, cols)] = OBSTACLE
+    return image
+
+
+def prediction(camera: CameraModel, boxes_per_frame: Sequence[Sequence[Box]], stamp: float,
+               frame_period: float = 0.1, latent_shape: tuple[int, ...] = (32, 8, 8)) -> PredictedFrames:
+    """A PredictedFrames whose frame k renders boxes_per_frame[k]."""
+    frames = np.stack([render(camera, boxes) for boxes in boxes_per_frame])
+    return PredictedFrames(stamp, frame_period, frames, np.zeros(latent_shape, dtype=np.float32), 'synthetic')
+
+
+def crossing(x: float, y0: float, vy: float, frames: int, frame_period: float) -> list[list[Box]]:
+    """A box at distance x crossing sideways at vy (m/s) from y0 at the stamp, for frames at stamp + (k + 1)·period."""
+    return [[Box(x, y0 + vy * (k + 1) * frame_period)] for k in range(frames)]

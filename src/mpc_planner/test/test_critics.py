@@ -1,0 +1,91 @@
+"""One test per critic: each must prefer, among hand-made samples, the one a driver would choose."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from mpc_planner.config import ALL_CRITICS, PlannerConfig
+from mpc_planner.critics import CRITICS, CriticInput, make_critics
+from mpc_planner.data import ObstacleForecast, RobotState, Trajectories
+from mpc_planner.errors import UnknownComponentError
+from mpc_planner.obstacles import build_cost_map
+from mpc_planner.optimizer import rollout
+
+K, DT = 10, 0.1
+CONFIG = PlannerConfig()
+
+
+def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), forecast=None, state=RobotState(),
+                 jitter: dict[str, float] | None = None) -> tuple[CriticInput, list[str]]:
+    """Samples with constant (v, w) each (plus an optional alternating wobble of v), named for the assertions."""
+    names = list(controls)
+    vx = np.array([[controls[n][0]] * K for n in names], dtype=np.float32)
+    wz = np.array([[controls[n][1]] * K for n in names], dtype=np.float32)
+    for name, amount in (jitter or {}).items():
+        vx[names.index(name)] += amount * np.array([(-1) ** k for k in range(K)], dtype=np.float32)
+    x, y, yaw = rollout(vx, wz, DT)
+    cost_map = None if forecast is None else build_cost_map(forecast, CONFIG)
+    data = CriticInput(Trajectories(vx, wz, x, y, yaw), state, DT, np.array(goal, dtype=np.float32), forecast,
+                       cost_map, x, y, yaw, np.arange(K))
+    return data, names
+
+
+def scores(critic_name: str, data: CriticInput, names: list[str]) -> dict[str, float]:
+    (critic,) = make_critics([critic_name], CONFIG)
+    cost = critic.score(data)
+    assert cost.shape == (len(names),)
+    return dict(zip(names, cost.tolist(), strict=True))
+
+
+def wall_ahead(x: float) -> ObstacleForecast:
+    """A row of obstacle points across the path at distance x, at every future step."""
+    wall = np.column_stack([np.full(21, x), np.linspace(-0.5, 0.5, 21)])
+    return ObstacleForecast(0.0, DT, [wall] * K, np.zeros(K), np.zeros(K))
+
+
+def test_every_configured_critic_is_registered():
+    assert sorted(CRITICS) == sorted(ALL_CRITICS)
+    with pytest.raises(UnknownComponentError, match='twirling'):
+        make_critics(['goal', 'twirling'], CONFIG)
+
+
+def test_goal_critic_prefers_driving_toward_the_goal_and_faster():
+    data, names = critic_input({'toward': (0.5, 0.0), 'slow': (0.2, 0.0), 'away': (-0.1, 0.0), 'turn': (0.5, 1.5)})
+    s = scores('goal', data, names)
+    assert s['toward'] < s['slow'] < s['away'] and s['toward'] < s['turn']
+
+
+def test_obstacles_critic_charges_a_collision_and_nothing_for_a_clear_path():
+    data, names = critic_input({'into': (0.5, 0.0), 'stop': (0.0, 0.0), 'short': (0.1, 0.0)},
+                               forecast=wall_ahead(0.5))
+    s = scores('obstacles', data, names)
+    assert s['into'] >= CONFIG.collision_cost        # reaches 0.5 m within the 1 s horizon
+    assert s['stop'] < s['short'] < CONFIG.collision_cost   # the nearer to the inflated wall, the dearer
+    assert s['stop'] >= 0.0
+
+
+def test_obstacles_critic_without_a_forecast_costs_nothing():
+    data, names = critic_input({'a': (0.5, 0.0), 'b': (0.0, 1.0)})
+    assert set(scores('obstacles', data, names).values()) == {0.0}
+
+
+def test_area_growth_critic_prefers_slowing_or_turning_away_from_a_looming_obstacle():
+    looming = ObstacleForecast(0.0, DT, [np.zeros((0, 2))] * K, np.linspace(0.1, 1.0, K), np.full(K, 0.0))
+    data, names = critic_input({'toward': (0.5, 0.0), 'slower': (0.2, 0.0), 'stop': (0.0, 0.0),
+                                'turn_away': (0.5, 1.5)}, forecast=looming)
+    s = scores('area_growth', data, names)
+    assert s['toward'] > s['slower'] > s['stop'] == 0.0
+    assert s['turn_away'] < s['toward']
+
+
+def test_smoothness_critic_prefers_steady_controls_close_to_the_current_velocity():
+    data, names = critic_input({'steady': (0.3, 0.0), 'wobbly': (0.3, 0.0), 'jump': (0.5, 0.0)},
+                               state=RobotState(0.3, 0.0), jitter={'wobbly': 0.1})
+    s = scores('smoothness', data, names)
+    assert s['steady'] == 0.0 and s['wobbly'] > 0.0 and s['jump'] > 0.0
+
+
+def test_prefer_forward_critic_charges_reversing_only():
+    data, names = critic_input({'forward': (0.4, 0.0), 'still': (0.0, 0.5), 'reverse': (-0.1, 0.0)})
+    s = scores('prefer_forward', data, names)
+    assert s['forward'] == 0.0 and s['still'] == 0.0 and s['reverse'] > 0.0

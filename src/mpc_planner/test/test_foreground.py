@@ -1,0 +1,40 @@
+"""Foreground model: the background estimate, the foreground mask and the ground contact of obstacles."""
+from __future__ import annotations
+
+import numpy as np
+
+from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, foreground_mask, ground_contacts
+from mpc_planner.synthetic import Box, camera_64, render
+
+
+def test_median_background_drops_a_moving_obstacle():
+    camera = camera_64()
+    background = BackgroundModel(9)
+    for i in range(9):
+        background.update(render(camera, [Box(1.2, -0.8 + 0.2 * i)]))
+    empty = render(camera, [])
+    estimate = background.estimate()
+    assert estimate is not None
+    assert np.abs(estimate - empty).max() == 0
+
+
+def test_ground_contact_of_a_box_projects_back_to_where_it_stands():
+    camera = camera_64()
+    frame = render(camera, [Box(1.5, 0.2, width=0.4)])
+    mask = foreground_mask(frame, render(camera, []).astype(np.float32), threshold=30, min_blob_pixels=3)
+    floor = camera.pixel_to_floor(ground_contacts(mask))
+    assert np.isfinite(floor).all()
+    # within one 64-pixel row of range and the box's width sideways
+    assert np.abs(floor[:, 0] - 1.5).max() < 0.15
+    assert floor[:, 1].min() > 0.2 - 0.25 and floor[:, 1].max() < 0.2 + 0.25
+    centre = camera.pixel_to_floor(blob_bottom_centre(mask))[0]
+    np.testing.assert_allclose(centre, [1.5, 0.2], atol=0.15)
+
+
+def test_specks_smaller_than_min_blob_pixels_are_not_foreground():
+    background = np.full((64, 64), 110.0, dtype=np.float32)
+    frame = np.full((64, 64), 110, dtype=np.uint8)
+    frame[40, 10] = 0               # one-pixel speck
+    frame[50:54, 30:34] = 0         # a 16-pixel blob
+    mask = foreground_mask(frame, background, threshold=30, min_blob_pixels=3)
+    assert not mask[40, 10] and mask[50:54, 30:34].all() and mask.sum() == 16
