@@ -20,18 +20,20 @@ class PlannerConfig:
         'No prediction newer than this (s, node clock) → zero velocity until fresh ones return', min=0.01, max=10.0))
     goal_x: float = field(default=2.0, metadata=param('Goal x in the robot frame at start-up (m); /goal_pose overrides',
                                                       min=-100.0, max=100.0))
-    goal_y: float = field(default=0.0, metadata=param('Goal y in the robot frame at start-up (m)', min=-100.0, max=100.0))
+    goal_y: float = field(default=0.0, metadata=param('Goal y in the robot frame at start-up (m)',
+                                                      min=-100.0, max=100.0))
     robot_frame: str = field(default='base_link', metadata=param(
         'The robot frame: goals must be given in it, plans are published in it'))
     goal_tolerance: float = field(default=0.1, metadata=param('Within this distance of the goal the robot stops (m)',
                                                               min=0.0, max=5.0))
-    horizon: int = field(default=10, metadata=param('Frames a prediction must carry (the model horizon)', min=1, max=100))
+    horizon: int = field(default=10, metadata=param('Frames a prediction must carry (the model horizon)',
+                                                    min=1, max=100))
     latent_shape: list[int] = field(default_factory=lambda: [32, 8, 8], metadata=param(
         'Latent shape a prediction must carry (outermost first); empty = any'))
     frame_encoding: str = field(default='mono8', metadata=param('Encoding the predicted frames must have',
                                                                 choices=('mono8', 'rgb8')))
     obstacle_predictor: str = field(default='prom_net', metadata=param(
-        'Where future obstacles come from: the predicted frames, or the camera frames extrapolated at constant velocity',
+        'Where future obstacles come from: the predicted frames, or camera frames extrapolated at constant velocity',
         choices=('prom_net', 'constant_velocity'), read_only=True))
 
     # --- MPPI (names and defaults after nav2_mppi_controller where they exist)

@@ -9,6 +9,8 @@ import math
 
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Path
+from prom_common.node import run_node
+from prom_common.params import bind_parameters
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
@@ -18,8 +20,6 @@ from mpc_planner.data import CameraFrame, Plan
 from mpc_planner.errors import MpcError, PredictionRejected
 from mpc_planner.inputs import grey_image, seconds
 from mpc_planner.planner import MpcPlanner
-from prom_common.node import run_node
-from prom_common.params import bind_parameters
 from prom_msgs.msg import Prediction
 
 THROTTLE_S = 5.0

@@ -31,8 +31,9 @@ MIN_BACKGROUND_FRAMES = 5
 class ObstaclePredictor(Protocol):
     name: str
 
-    def observe(self, frame: CameraFrame) -> None:
-        """A camera frame as it arrives (predictors that do not need them ignore it)."""
+    def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
+        """A camera frame as it arrives, and the camera model if known yet (predictors that do not need frames
+        ignore them)."""
 
     def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
         """Obstacles at the prediction's future times; None while the predictor is not ready yet."""
@@ -71,7 +72,7 @@ class PromNetPredictor:
         self.config = config
         self.background = BackgroundModel(config.background_frames)
 
-    def observe(self, frame: CameraFrame) -> None:
+    def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
         pass
 
     def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
@@ -109,21 +110,13 @@ class ConstantVelocityPredictor:
         self.track: deque[tuple[float, np.ndarray]] = deque(maxlen=config.track_frames)  # (stamp, (2,) floor)
         self.latest_points = np.zeros((0, 2))
         self.latest_stamp = -np.inf
-        self._pending: deque[CameraFrame] = deque(maxlen=config.track_frames)
-        self.camera: CameraModel | None = None
 
-    def observe(self, frame: CameraFrame) -> None:
-        if self.camera is None:   # no intrinsics yet: keep the frames until they come
-            self._pending.append(frame)
+    def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
+        self.background.update(frame.image)
+        if camera is None or len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
             return
-        self._process(frame, self.camera)
-
-    def _process(self, frame: CameraFrame, camera: CameraModel) -> None:
         H, W = frame.image.shape
         cam = camera.scaled_to(W, H)
-        self.background.update(frame.image)
-        if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
-            return
         background = self.background.estimate()
         assert background is not None
         mask = foreground_mask(frame.image, background, self.config.foreground_threshold, self.config.min_blob_pixels)
@@ -147,10 +140,6 @@ class ConstantVelocityPredictor:
         return (t @ (xy - xy.mean(axis=0))) / denominator if denominator > 0 else np.zeros(2)
 
     def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
-        if self.camera is None:
-            self.camera = camera
-            while self._pending:
-                self._process(self._pending.popleft(), camera)
         if not np.isfinite(self.latest_stamp):
             return None
         K = prediction.frames.shape[0]
@@ -173,7 +162,7 @@ class OraclePredictor:
         self.centres = np.zeros((0, 0, 2))   # (K, M, 2) robot frame at the prediction's stamp
         self.radii = np.zeros(0)            # (M,)
 
-    def observe(self, frame: CameraFrame) -> None:
+    def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
         pass
 
     def set_future(self, centres: np.ndarray, radii: np.ndarray) -> None:

@@ -76,7 +76,7 @@ class MpcPlanner:
             self.optimizer.reset()
 
     def observe(self, frame: CameraFrame) -> None:
-        self.predictor.observe(frame)
+        self.predictor.observe(frame, self.camera)
 
     def on_prediction_message(self, msg: Any, now: float) -> None:
         """A prom_msgs/Prediction as it arrives: decoded, checked, counted (PredictionRejected says why not)."""

@@ -2,8 +2,9 @@
 box obstacles standing on the floor (their faces towards the camera), rendered through a `CameraModel`."""
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -56,3 +57,43 @@ def prediction(camera: CameraModel, boxes_per_frame: Sequence[Sequence[Box]], st
 def crossing(x: float, y0: float, vy: float, frames: int, frame_period: float) -> list[list[Box]]:
     """A box at distance x crossing sideways at vy (m/s) from y0 at the stamp, for frames at stamp + (k + 1)·period."""
     return [[Box(x, y0 + vy * (k + 1) * frame_period)] for k in range(frames)]
+
+
+@dataclass
+class Drive:
+    times: np.ndarray       # (T,) s
+    poses: np.ndarray       # (T, 3) robot pose in the start frame after each cycle
+    commands: np.ndarray    # (T, 2) v, w
+    clearance: np.ndarray   # (T,) m from the robot centre to the nearest box face (inf without boxes)
+    statuses: list[str]
+
+
+def drive(planner: Any, camera: CameraModel, boxes_at: Callable[[float], Sequence[Box]], cycles: int,
+          frame_period: float = 0.1) -> Drive:
+    """Closed loop on the synthetic camera: each cycle renders the next `planner.config.horizon` frames of the world
+    (boxes given in the start frame) from where the robot is, hands them over as a prediction stamped now, and
+    steps the planner; the robot executes its commands exactly (so its dead reckoning is the truth)."""
+    from mpc_planner.optimizer import relative_pose
+
+    times, poses, commands, clearance, statuses = [], [], [], [], []
+    for i in range(cycles):
+        t = i * frame_period
+
+        def seen(boxes: Sequence[Box]) -> list[Box]:
+            out = []
+            for b in boxes:
+                x, y, _ = relative_pose(np.array([b.x, b.y, 0.0]), planner.pose)
+                out.append(Box(float(x), float(y), b.width, b.height))
+            return out
+
+        frames = [seen(boxes_at(t + (k + 1) * frame_period)) for k in range(planner.config.horizon)]
+        planner.on_prediction(prediction(camera, frames, stamp=t, frame_period=frame_period), t)
+        plan = planner.step(t)
+        times.append(t)
+        poses.append(planner.pose.copy())
+        commands.append(plan.command)
+        statuses.append(plan.status)
+        gaps = [np.hypot(b.x - planner.pose[0], np.clip(planner.pose[1], b.y - b.width / 2, b.y + b.width / 2)
+                         - planner.pose[1]) for b in boxes_at(t)]
+        clearance.append(min(gaps, default=np.inf))
+    return Drive(np.array(times), np.array(poses), np.array(commands), np.array(clearance), statuses)

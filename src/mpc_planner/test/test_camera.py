@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from mpc_planner.camera import CameraModel
 from mpc_planner.errors import CameraModelError
 from mpc_planner.synthetic import camera_64

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from mpc_planner.config import ALL_CRITICS, PlannerConfig
 from mpc_planner.critics import CRITICS, CriticInput, make_critics
 from mpc_planner.data import ObstacleForecast, RobotState, Trajectories
@@ -15,10 +14,11 @@ K, DT = 10, 0.1
 CONFIG = PlannerConfig()
 
 
-def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), forecast=None, state=RobotState(),
+def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), forecast=None, state=None,
                  jitter: dict[str, float] | None = None) -> tuple[CriticInput, list[str]]:
     """Samples with constant (v, w) each (plus an optional alternating wobble of v), named for the assertions."""
     names = list(controls)
+    state = state or RobotState()
     vx = np.array([[controls[n][0]] * K for n in names], dtype=np.float32)
     wz = np.array([[controls[n][1]] * K for n in names], dtype=np.float32)
     for name, amount in (jitter or {}).items():

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import numpy as np
-
 from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, foreground_mask, ground_contacts
 from mpc_planner.synthetic import Box, camera_64, render
 

@@ -1,0 +1,60 @@
+"""Prediction messages: good ones decoded, each kind of bad one rejected with the reason."""
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from mpc_planner.config import PlannerConfig
+from mpc_planner.errors import PredictionRejected
+from mpc_planner.inputs import decode_prediction, grey_image
+
+CONFIG = PlannerConfig()
+
+
+def image(encoding='mono8', size=64, value=100):
+    channels = {'mono8': 1, 'rgb8': 3}.get(encoding, 1)
+    return SimpleNamespace(encoding=encoding, height=size, width=size, step=size * channels,
+                           data=bytes([value]) * (size * size * channels))
+
+
+def message(frames=10, latent_shape=(32, 8, 8), encoding='mono8', **fields):
+    msg = SimpleNamespace(header=SimpleNamespace(stamp=SimpleNamespace(sec=12, nanosec=500_000_000)),
+                          frame_period=SimpleNamespace(sec=0, nanosec=100_000_000),
+                          frames=[image(encoding) for _ in range(frames)],
+                          latent=[0.0] * int(np.prod(latent_shape)), latent_shape=list(latent_shape),
+                          model_id='prom_net-test')
+    for key, value in fields.items():
+        setattr(msg, key, value)
+    return msg
+
+
+def test_a_good_prediction_is_decoded():
+    p = decode_prediction(message(), CONFIG)
+    assert p.frames.shape == (10, 64, 64) and p.frames.dtype == np.uint8 and p.stamp == 12.5
+    assert p.frame_period == pytest.approx(0.1) and p.latent.shape == (32, 8, 8)
+
+
+@pytest.mark.parametrize('bad, reason', [
+    (message(frames=5), '5 frames, expected 10'),
+    (message(latent_shape=(16, 8, 8)), 'latent shape'),
+    (message(encoding='rgb8'), "encoding 'rgb8'"),
+    (message(latent=[0.0] * 3), 'do not fill'),
+    (message(frame_period=SimpleNamespace(sec=0, nanosec=0)), 'not positive'),
+])
+def test_bad_predictions_are_rejected_with_the_reason(bad, reason):
+    with pytest.raises(PredictionRejected, match=reason):
+        decode_prediction(bad, CONFIG)
+
+
+def test_truncated_image_data_is_rejected():
+    msg = message()
+    msg.frames[3].data = msg.frames[3].data[:100]
+    with pytest.raises(PredictionRejected, match='frame 3'):
+        decode_prediction(msg, CONFIG)
+
+
+def test_rgb_frames_become_grey_when_the_model_is_rgb():
+    config = PlannerConfig(frame_encoding='rgb8')
+    assert decode_prediction(message(encoding='rgb8'), config).frames.max() == 100
+    assert grey_image(image('rgb8', value=50)).shape == (64, 64)

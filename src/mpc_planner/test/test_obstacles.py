@@ -1,0 +1,73 @@
+"""Obstacle predictors behind one interface, and the cost map built from their forecasts."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from mpc_planner.config import PlannerConfig
+from mpc_planner.data import CameraFrame, ObstacleForecast
+from mpc_planner.errors import UnknownComponentError
+from mpc_planner.obstacles import PREDICTORS, build_cost_map, make_predictor
+from mpc_planner.synthetic import Box, camera_64, prediction, render
+
+CAMERA = camera_64()
+CONFIG = PlannerConfig()
+EMPTY = [[] for _ in range(10)]
+
+
+def test_predictors_are_chosen_by_name():
+    assert set(PREDICTORS) == {'prom_net', 'constant_velocity', 'oracle'}
+    with pytest.raises(UnknownComponentError, match='prom_net'):
+        make_predictor('kalman', CONFIG)
+
+
+def test_prom_net_finds_each_predicted_frames_obstacle_on_the_floor_and_its_growth():
+    predictor = make_predictor('prom_net', CONFIG)
+    for i in range(4):   # the background comes from the stream itself: not ready for the first few
+        assert predictor.forecast(prediction(CAMERA, EMPTY, stamp=0.1 * i), CAMERA) is None
+    approaching = [[Box(2.0 - 0.1 * (k + 1), 0.3)] for k in range(10)]       # coming toward the robot
+    forecast = predictor.forecast(prediction(CAMERA, approaching, stamp=0.5), CAMERA)
+    assert forecast is not None and forecast.horizon == 10
+    for k, points in enumerate(forecast.points):
+        assert len(points) > 0
+        assert abs(np.median(points[:, 0]) - (2.0 - 0.1 * (k + 1))) < 0.2
+        assert abs(np.median(points[:, 1]) - 0.3) < 0.15
+    assert forecast.area_growth[-1] > forecast.area_growth[0] >= 0.0
+    assert forecast.bearing[-1] > 0.0                                        # to the left
+
+
+def test_constant_velocity_extrapolates_the_tracked_blob_from_the_camera_frames():
+    predictor = make_predictor('constant_velocity', CONFIG)
+    camera_320 = CAMERA.scaled_to(320, 240)
+    for i in range(-10, 0):   # the empty scene first: the background
+        predictor.observe(CameraFrame(0.1 * i, render(camera_320, [])), CAMERA)
+    for i in range(12):   # then a box crossing right to left at 0.5 m/s, 1.5 m ahead
+        predictor.observe(CameraFrame(0.1 * i, render(camera_320, [Box(1.5, -0.6 + 0.05 * i)])), CAMERA)
+    forecast = predictor.forecast(prediction(CAMERA, EMPTY, stamp=1.1), CAMERA)
+    assert forecast is not None
+    last_seen_y = -0.6 + 0.05 * 11
+    for k in (0, 9):
+        centre = np.median(forecast.points[k], axis=0)
+        assert abs(centre[0] - 1.5) < 0.2
+        assert abs(centre[1] - (last_seen_y + 0.5 * 0.1 * (k + 1))) < 0.1
+
+
+def test_oracle_puts_given_future_positions_into_the_forecast():
+    predictor = make_predictor('oracle', CONFIG)
+    centres = np.array([[[1.0 + 0.1 * k, 0.0]] for k in range(10)])         # (K, M=1, 2)
+    predictor.set_future(centres, np.array([0.1]))  # type: ignore[attr-defined]
+    forecast = predictor.forecast(prediction(CAMERA, EMPTY, stamp=0.0), CAMERA)
+    assert forecast is not None
+    np.testing.assert_allclose(forecast.points[3].mean(axis=0), [1.3, 0.0], atol=1e-9)
+
+
+def test_cost_map_is_lethal_within_the_robot_radius_and_fades_across_the_inflation():
+    point = np.array([[1.0, 0.0]])
+    forecast = ObstacleForecast(0.0, 0.1, [point, np.zeros((0, 2))], np.zeros(2), np.zeros(2))
+    cost_map = build_cost_map(forecast, CONFIG)
+    r, band = CONFIG.robot_radius, CONFIG.inflation_radius
+    xs = np.array([[1.0, 1.0 - r + 0.06, 1.0 - r - band / 2, 1.0 - r - band - 0.1]])
+    cost = cost_map.lookup(xs, np.zeros_like(xs), np.zeros(4, dtype=np.intp))[0]
+    assert cost[0] == 1.0 and cost[1] == 1.0 and 0.0 < cost[2] < 1.0 and cost[3] == 0.0
+    assert cost_map.lookup(xs, np.zeros_like(xs), np.ones(4, dtype=np.intp)).max() == 0.0   # empty step
+    far = np.array([[100.0]])
+    assert cost_map.lookup(far, far, np.zeros(1, dtype=np.intp))[0, 0] == 0.0              # off the grid

@@ -1,0 +1,86 @@
+"""The planner in closed loop on the synthetic camera: what a user of the robot would watch for."""
+from __future__ import annotations
+
+import numpy as np
+from mpc_planner.config import PlannerConfig
+from mpc_planner.planner import MpcPlanner
+from mpc_planner.synthetic import Box, camera_64, drive, prediction
+
+CAMERA = camera_64()
+
+
+def planner(**overrides) -> MpcPlanner:
+    p = MpcPlanner(PlannerConfig(**{'goal_x': 3.0, 'goal_y': 0.0, 'samples': 1000, **overrides}))
+    p.set_camera(CAMERA.K.ravel(), CAMERA.width, CAMERA.height)
+    return p
+
+
+def crossing_box(t: float) -> list[Box]:
+    """A box 1.2 m ahead crossing the robot's path from the left at 0.5 m/s; it is on the path around t = 2 s."""
+    return [Box(1.2, 1.0 - 0.5 * t)]
+
+
+def test_empty_scene_drives_straight_to_the_goal():
+    run = drive(planner(), CAMERA, lambda t: [], cycles=80)
+    moving = [s == 'ok' for s in run.statuses]
+    assert moving[-1] is False and run.statuses[-1] == 'goal_reached'
+    assert np.hypot(*(run.poses[-1, :2] - [3.0, 0.0])) <= 0.1 + 0.05
+    assert np.abs(run.poses[:, 1]).max() < 0.1                        # straight: no detour sideways
+    assert run.commands[:, 0].max() > 0.4                             # at close to the speed limit
+
+
+def test_an_obstacle_crossing_in_front_makes_the_robot_yield_and_not_collide():
+    free = drive(planner(), CAMERA, lambda t: [], cycles=55)
+    crossing = drive(planner(), CAMERA, crossing_box, cycles=55)
+    assert crossing.clearance.min() > PlannerConfig().robot_radius
+    # it yields: slower than in the empty scene while the box is on its path, or steers off the straight line
+    box_on_path = (crossing.times > 1.5) & (crossing.times < 2.5)
+    slower = crossing.commands[box_on_path, 0].mean() < 0.7 * free.commands[box_on_path, 0].mean()
+    steered = np.abs(crossing.poses[:, 1]).max() > 0.2
+    assert slower or steered
+    # and then carries on to the goal once it has passed
+    assert crossing.poses[-1, 0] > 1.2
+
+
+def test_goal_to_the_left_turns_left():
+    p = planner(goal_x=1.0, goal_y=1.5)
+    run = drive(p, CAMERA, lambda t: [], cycles=20)
+    assert run.poses[-1, 2] > 0.3 and run.poses[-1, 1] > 0.1
+
+
+def test_a_new_goal_is_kept_in_the_world_as_the_robot_moves():
+    p = planner()
+    drive(p, CAMERA, lambda t: [], cycles=20)
+    travelled = p.pose[0]
+    p.set_goal(1.0, 0.0)
+    np.testing.assert_allclose(p.goal_in_robot_frame(), [1.0, 0.0], atol=1e-9)
+    assert travelled > 0.3 and abs(p.goal[0] - (travelled + 1.0)) < 0.05
+
+
+def test_no_fresh_prediction_stops_the_robot_and_fresh_ones_resume():
+    p = planner()
+    run = drive(p, CAMERA, lambda t: [], cycles=15)
+    assert run.statuses[-1] == 'ok' and run.commands[-1, 0] > 0.1
+    last = run.times[-1]
+    assert p.step(last + 0.3).status == 'ok'                         # within prediction_timeout: keeps planning
+    stopped = p.step(last + 0.6)
+    assert stopped.status == 'stale' and stopped.command == (0.0, 0.0)
+    p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=last + 0.7), last + 0.7)
+    resumed = p.step(last + 0.7)
+    assert resumed.status == 'ok' and resumed.command[0] > 0.0
+
+
+def test_without_camera_info_or_before_the_background_is_known_the_robot_waits():
+    p = MpcPlanner(PlannerConfig())
+    p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=0.0), 0.0)
+    assert p.step(0.0).status == 'no_camera_info'
+    p.set_camera(CAMERA.K.ravel(), CAMERA.width, CAMERA.height)
+    p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=0.1), 0.1)
+    plan = p.step(0.1)
+    assert plan.status == 'warming_up' and plan.command == (0.0, 0.0)
+
+
+def test_same_seed_same_plan():
+    a = drive(planner(seed=7), CAMERA, crossing_box, cycles=12)
+    b = drive(planner(seed=7), CAMERA, crossing_box, cycles=12)
+    assert np.array_equal(a.commands, b.commands)
