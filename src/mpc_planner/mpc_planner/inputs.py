@@ -45,27 +45,28 @@ def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:
     match the configured horizon, latent shape or encoding."""
     if len(msg.frames) != config.horizon:
         raise PredictionRejected(f'{len(msg.frames)} frames, expected {config.horizon}: set the `horizon` '
-                                 "parameter to the predictor's horizon")
+                                 "parameter to the predictor's horizon", 'frames')
     shape = tuple(int(d) for d in msg.latent_shape)
     if config.latent_shape and shape != tuple(config.latent_shape):
         raise PredictionRejected(f'latent shape {list(shape)}, expected {config.latent_shape}: set `latent_shape` '
-                                 'to the model\'s (or [] to accept any)')
+                                 'to the model\'s (or [] to accept any)', 'latent')
     if len(msg.latent) != int(np.prod(shape)):
-        raise PredictionRejected(f'{len(msg.latent)} latent values do not fill latent_shape {list(shape)}')
+        raise PredictionRejected(f'{len(msg.latent)} latent values do not fill latent_shape {list(shape)}', 'latent')
     period = seconds(msg.frame_period)
     if not period > 0:
-        raise PredictionRejected(f'frame_period {period} s is not positive')
+        raise PredictionRejected(f'frame_period {period} s is not positive', 'period')
     frames = []
     for k, image in enumerate(msg.frames):
         if image.encoding != config.frame_encoding:
             raise PredictionRejected(f"frame {k} has encoding '{image.encoding}', expected "
-                                     f"'{config.frame_encoding}': set `frame_encoding` to the model's")
+                                     f"'{config.frame_encoding}': set `frame_encoding` to the model's", 'encoding')
         try:
             frames.append(grey_image(image))
         except ValueError as e:
-            raise PredictionRejected(f'frame {k}: {e}') from None
+            raise PredictionRejected(f'frame {k}: {e}', 'image') from None
         if frames[-1].shape != frames[0].shape:
             raise PredictionRejected(f'frame {k} is {frames[-1].shape[1]}×{frames[-1].shape[0]}, frame 0 '
-                                     f'{frames[0].shape[1]}×{frames[0].shape[0]}: all frames must have one size')
+                                     f'{frames[0].shape[1]}×{frames[0].shape[0]}: all frames must have one size',
+                                     'image')
     latent = np.asarray(msg.latent, dtype=np.float32).reshape(shape)
     return PredictedFrames(seconds(msg.header.stamp), period, np.stack(frames), latent, str(msg.model_id))

@@ -6,6 +6,7 @@ back into messages.
 from __future__ import annotations
 
 import math
+import time
 
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Path
@@ -39,6 +40,7 @@ class MpcPlannerNode(Node):
         config = self.params.config
         self.planner = MpcPlanner(config)
         self.status = ''
+        self.last_warning: dict[str, float] = {}   # per kind of rejection: steady time of its last warning
         self.cmd_publisher = self.create_publisher(Twist, 'cmd_vel', 10)
         self.plan_publisher = self.create_publisher(Path, 'mpc/plan', 10)
         # Subscribers take the sensor-data QoS (REP-2003): best effort matches both reliable and best-effort
@@ -64,8 +66,12 @@ class MpcPlannerNode(Node):
         try:
             self.planner.on_prediction_message(msg, self._now())
         except PredictionRejected as e:
-            self.get_logger().warning(f'rejected a prediction ({self.planner.rejected} so far): {e}',
-                                      throttle_duration_sec=THROTTLE_S)
+            # throttled per kind, so a second kind of fault is not hidden behind the first
+            now = time.monotonic()
+            if now - self.last_warning.get(e.kind, -math.inf) >= THROTTLE_S:
+                self.last_warning[e.kind] = now
+                self.get_logger().warning(f'rejected prediction ({e.kind}, {self.planner.rejected[e.kind]} so far; '
+                                          f'treated as no prediction): {e}')
 
     def _on_camera_info(self, msg: CameraInfo) -> None:
         camera = self.planner.camera
@@ -102,8 +108,9 @@ class MpcPlannerNode(Node):
         self.plan_publisher.publish(self._path(plan))
         if plan.status != self.status:   # say each change of state once, not every cycle
             log = self.get_logger().info if plan.status in ('ok', 'goal_reached') else self.get_logger().warning
-            log(STATUS_LINES.get(plan.status, plan.status) + (f' (predictions accepted {self.planner.accepted}, '
-                                                              f'rejected {self.planner.rejected})'))
+            rejected = sum(self.planner.rejected.values())
+            log(f'{STATUS_LINES.get(plan.status, plan.status)} (predictions accepted {self.planner.accepted}, '
+                f'rejected {rejected})')
             self.status = plan.status
 
     def _path(self, plan: Plan) -> Path:

@@ -48,7 +48,7 @@ class MpcPlanner:
         self.cost_map: ObstacleCostMap | None = None
         self.forecast_pose = np.zeros(3)      # dead-reckoned pose when the forecast arrived
         self.accepted = 0
-        self.rejected = 0
+        self.rejected: dict[str, int] = {}     # per kind of check that failed
 
     def reconfigure(self, config: PlannerConfig) -> None:
         """New settings (from `ros2 param set`): critics and the optimiser are rebuilt, goal, camera and forecast
@@ -82,15 +82,15 @@ class MpcPlanner:
         """A prom_msgs/Prediction as it arrives: decoded, checked, counted (PredictionRejected says why not)."""
         try:
             self.on_prediction(decode_prediction(msg, self.config), now)
-        except PredictionRejected:
-            self.rejected += 1
+        except PredictionRejected as e:
+            self.rejected[e.kind] = self.rejected.get(e.kind, 0) + 1
             raise
 
     def on_prediction(self, prediction: PredictedFrames, now: float) -> None:
         """Accept a decoded prediction (raises PredictionRejected when it cannot be used)."""
         if prediction.stamp > now + self.config.prediction_timeout:
             raise PredictionRejected(f'stamped {prediction.stamp - now:.3f} s in the future: do the predictor and '
-                                     'the planner use the same clock (use_sim_time)?')
+                                     'the planner use the same clock (use_sim_time)?', 'stamp')
         if prediction.stamp <= self.prediction_stamp:
             return   # older than what we have (reordered delivery): nothing new
         if self.camera is None:
