@@ -107,10 +107,13 @@ class MpcPlannerNode(Node):
         self.cmd_publisher.publish(twist)
         self.plan_publisher.publish(self._path(plan))
         if plan.status != self.status:   # say each change of state once, not every cycle
-            log = self.get_logger().info if plan.status in ('ok', 'goal_reached') else self.get_logger().warning
             rejected = sum(self.planner.rejected.values())
-            log(f'{STATUS_LINES.get(plan.status, plan.status)} (predictions accepted {self.planner.accepted}, '
-                f'rejected {rejected})')
+            line = (f'{STATUS_LINES.get(plan.status, plan.status)} (predictions accepted {self.planner.accepted}, '
+                    f'rejected {rejected})')
+            if plan.status in ('ok', 'goal_reached'):
+                self.get_logger().info(line)
+            else:
+                self.get_logger().warning(line)
             self.status = plan.status
 
     def _path(self, plan: Plan) -> Path:

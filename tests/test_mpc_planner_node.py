@@ -1,0 +1,137 @@
+"""mpc_planner node in its own process over real Fast DDS: fed synthetic predictions it drives toward the goal,
+stops when they stop, resumes when they return, and rejects predictions that do not fit."""
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterator
+
+import numpy as np
+import pytest
+from builtin_interfaces.msg import Duration
+from geometry_msgs.msg import Twist
+from mpc_planner.synthetic import camera_64, render
+from nav_msgs.msg import Path
+from ros_harness import NodeProcess, Probe
+from sensor_msgs.msg import CameraInfo, Image
+
+from prom_msgs.msg import Prediction
+
+CAMERA = camera_64()
+TIMEOUT = 0.5
+PARAMS = {'goal_x': 2.0, 'goal_y': 0.0, 'prediction_timeout': TIMEOUT, 'samples': 500}
+
+
+def camera_info(probe: Probe) -> CameraInfo:
+    info = CameraInfo()
+    info.header.stamp = probe.node.get_clock().now().to_msg()
+    info.header.frame_id = 'camera_optical_frame'
+    info.width, info.height = CAMERA.width, CAMERA.height
+    info.k = CAMERA.K.ravel().tolist()
+    return info
+
+
+def prediction(probe: Probe, frames: int = 10, latent_shape: tuple[int, ...] = (32, 8, 8),
+               encoding: str = 'mono8') -> Prediction:
+    """An empty scene seen by the synthetic camera, stamped now."""
+    msg = Prediction()
+    msg.header.stamp = probe.node.get_clock().now().to_msg()
+    msg.header.frame_id = 'camera_optical_frame'
+    msg.frame_period = Duration(sec=0, nanosec=100_000_000)
+    image = render(CAMERA, [])
+    channels = 3 if encoding == 'rgb8' else 1
+    for _ in range(frames):
+        img = Image()
+        img.header = msg.header
+        img.height, img.width, img.encoding, img.step = CAMERA.height, CAMERA.width, encoding, CAMERA.width * channels
+        img.data = np.repeat(image.reshape(-1), channels).tobytes()
+        msg.frames.append(img)
+    msg.latent_shape = list(latent_shape)
+    msg.latent = [0.0] * int(np.prod(latent_shape))
+    msg.model_id = 'synthetic'
+    return msg
+
+
+class Feeder:
+    """Publishes camera_info and what `make()` returns (a Prediction, or None for nothing) at 10 Hz."""
+
+    def __init__(self, probe: Probe) -> None:
+        self.probe = probe
+        self.info = probe.publisher(CameraInfo, '/camera/camera_info')
+        self.predictions = probe.publisher(Prediction, '/prom/prediction')
+        self.make: Callable[[], Prediction | None] = lambda: prediction(probe)
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        while not self._stop.wait(0.1):
+            self.info.publish(camera_info(self.probe))
+            msg = self.make()
+            if msg is not None:
+                self.predictions.publish(msg)
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=2.0)
+
+
+@pytest.fixture
+def planner(probe: Probe) -> Iterator[tuple[NodeProcess, Feeder, list, list]]:
+    twists: list[tuple[float, Twist]] = []
+    probe.node.create_subscription(Twist, '/cmd_vel', lambda m: twists.append((time.monotonic(), m)), 10)
+    plans = probe.collect(Path, '/mpc/plan')
+    with NodeProcess('mpc_planner', params=PARAMS) as node:
+        feeder = Feeder(probe)
+        try:
+            yield node, feeder, twists, plans
+            assert node.interrupt() == 0, node.output()
+        finally:
+            feeder.close()
+
+
+def moving(twists: list, since: float = 0.0) -> bool:
+    return any(t >= since and m.linear.x > 0.05 for t, m in twists)
+
+
+def all_stopped_after(twists: list, since: float) -> bool:
+    later = [m for t, m in twists if t >= since]
+    return bool(later) and all(m.linear.x == 0.0 and m.angular.z == 0.0 for m in later)
+
+
+def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(planner, probe):
+    node, feeder, twists, plans = planner
+    assert probe.wait_until(lambda: moving(twists), timeout=30), f'never drove:\n{node.output()}'
+    forward = [m for _, m in twists if m.linear.x > 0.05]
+    assert all(abs(m.angular.z) < 0.3 for m in forward), 'the goal is straight ahead: no turning away'
+    assert probe.wait_until(lambda: bool(plans) and plans[-1].poses[-1].pose.position.x > 0.05, timeout=5)
+    assert plans[-1].header.frame_id == 'base_link'
+
+    feeder.make = lambda: None
+    stopped_at = time.monotonic()
+    # zero velocity once the newest prediction is older than the timeout (plus a control period and DDS latency)
+    settle = stopped_at + TIMEOUT + 0.5
+    assert probe.wait_until(lambda: all_stopped_after(twists, settle) and time.monotonic() > settle + 0.5,
+                            timeout=10), f'kept driving without predictions:\n{node.output()}'
+    assert node.output().count('no prediction newer than prediction_timeout') == 1, 'say it once, not every cycle'
+
+    feeder.make = lambda: prediction(probe)
+    resumed_at = time.monotonic()
+    assert probe.wait_until(lambda: moving(twists, resumed_at), timeout=10), f'did not resume:\n{node.output()}'
+
+
+@pytest.mark.parametrize('bad, reason', [
+    (dict(frames=4), 'frames'),
+    (dict(latent_shape=(16, 4, 4)), 'latent'),
+    (dict(encoding='rgb8'), 'encoding'),
+])
+def test_bad_predictions_are_rejected_and_count_as_none(planner, probe, bad, reason):
+    node, feeder, twists, _ = planner
+    assert probe.wait_until(lambda: moving(twists), timeout=30), f'never drove:\n{node.output()}'
+    feeder.make = lambda: prediction(probe, **bad)
+    switched = time.monotonic()
+    settle = switched + TIMEOUT + 0.5
+    assert probe.wait_until(lambda: all_stopped_after(twists, settle) and time.monotonic() > settle + 0.5,
+                            timeout=10), f'drove on bad predictions:\n{node.output()}'
+    assert node.running()
+    assert f'rejected prediction ({reason}' in node.output()
