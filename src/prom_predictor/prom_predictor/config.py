@@ -1,0 +1,76 @@
+"""The prom_predictor node's settings: one dataclass, declared as ROS parameters by the node, set by
+ros2_ws/config/prom_predictor.yaml, tabulated in docs/prom_predictor.md. Plain Python (no rclpy)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from prom_common.params import param
+
+from prom_predictor.errors import ModelCardError
+
+DEFAULT_MODEL = Path('models') / 'prom_net_paper' / 'card.json'
+
+
+@dataclass
+class PredictorConfig:
+    model: str = field(default='', metadata=param(
+        "Model card (card.json or its folder); '' = the shipped models/prom_net_paper", read_only=True))
+    backend: str = field(default='onnxruntime', metadata=param(
+        'Inference backend (changing it reloads the model)', choices=('onnxruntime', 'torch')))
+    threads: int = field(default=2, metadata=param('Inference threads (changing it reloads the model)', min=1, max=64))
+    reliability: str = field(default='best_effort', metadata=param(
+        'Image subscription reliability (REP-2003: sensor data is best effort)', choices=('best_effort', 'reliable'),
+        read_only=True))
+    depth: int = field(default=5, metadata=param('Image subscription queue depth', min=1, max=100, read_only=True))
+    predict_rate: float = field(default=0.0, metadata=param(
+        'Predictions per second; 0 = one per newly resampled frame once the buffer is full', min=0.0, max=100.0))
+    max_gap: float = field(default=0.5, metadata=param(
+        'Longest stamp gap (s) bridged by holding the last frame; a longer gap resets the buffer', min=0.0, max=60.0))
+    float_max: float = field(default=1.0, metadata=param(
+        '32FC1 value shown as white (pixels are divided by it, then clipped to [0, 1])', min=1e-6, max=1e6))
+    publish_filmstrip: bool = field(default=True, metadata=param(
+        'Publish /prom/prediction_image (inputs and predictions side by side, mono8)'))
+    self_evaluation: bool = field(default=True, metadata=param(
+        'Score each prediction (SSIM/PSNR per horizon) once the real frames arrive'))
+    diagnostics_period: float = field(default=1.0, metadata=param(
+        'Seconds between /diagnostics messages', min=0.1, max=60.0))
+    input_timeout: float = field(default=2.0, metadata=param(
+        'No image for this long (node clock) → diagnostics WARN', min=0.1, max=3600.0))
+    stats_window: int = field(default=200, metadata=param(
+        'Predictions the latency percentiles and SSIM/PSNR means are taken over', min=10, max=100000))
+
+    def validate(self) -> None:
+        if self.model and not self.model.strip():
+            raise ValueError("parameter 'model': a blank path; leave it '' for the shipped model or name a card.json")
+
+
+def resolve_model_path(model: str, share_dir: Path | None = None, search_from: Path | None = None) -> Path:
+    """The card a `model` parameter names. '' → models/prom_net_paper/card.json under the package's share dir
+    (share/prom_predictor/models/..., where a ROS install puts it) and, failing that, under the repository's models/
+    folder (found by walking up from this source file, as in a --symlink-install workspace)."""
+    if model:
+        return Path(model).expanduser()
+    candidates = []
+    share = share_dir if share_dir is not None else _share_dir()
+    if share is not None:
+        candidates.append(share / DEFAULT_MODEL)
+    start = (search_from or Path(__file__)).resolve()
+    candidates += [parent / DEFAULT_MODEL for parent in start.parents]
+    for card in candidates:
+        if card.is_file():
+            return card
+    raise ModelCardError(f'no shipped model found ({DEFAULT_MODEL} under {share or "the package share dir"} or any '
+                         f'folder above {start.parent}); train and export one (issue 5) or set the parameter '
+                         "model:=<path to card.json>")
+
+
+def _share_dir() -> Path | None:
+    try:
+        from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
+    except ImportError:
+        return None
+    try:
+        return Path(get_package_share_directory('prom_predictor'))
+    except (PackageNotFoundError, ValueError):
+        return None

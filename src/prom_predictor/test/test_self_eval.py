@@ -1,0 +1,91 @@
+"""Predictions are scored once the frames they were about arrive; health turns the figures into one status."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from prom_predictor.metrics import psnr, ssim
+from prom_predictor.self_eval import ERROR, OK, WARN, HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
+
+
+def _scene(t: int) -> np.ndarray:
+    """(1, 32, 32): a bright square moving right one pixel per tick."""
+    frame = np.zeros((1, 32, 32), np.float32)
+    frame[0, 10:18, 4 + t:12 + t] = 1.0
+    return frame
+
+
+def test_each_horizon_is_scored_against_the_frame_that_filled_its_tick():
+    evaluator = SelfEvaluator(n_out=3, window=50)
+    predicted = np.stack([_scene(5)] * 3)  # copy-last made at tick 5: right at h0, wrong by h pixels after
+    evaluator.add_prediction(epoch=1, base_index=5, predicted=predicted)
+    for index in range(6, 9):
+        evaluator.observe(1, index, _scene(index))
+    ssims, psnrs = evaluator.means()
+    for h in range(3):
+        assert ssims[h] == pytest.approx(float(ssim(_scene(5)[0], _scene(6 + h)[0])))
+        assert psnrs[h] == pytest.approx(float(psnr(_scene(5)[0], _scene(6 + h)[0])))
+    assert ssims[0] > ssims[1] > ssims[2] and evaluator.scored == 3
+
+
+def test_frames_from_another_epoch_or_before_the_prediction_score_nothing():
+    evaluator = SelfEvaluator(n_out=2, window=50)
+    evaluator.add_prediction(1, 5, np.stack([_scene(5)] * 2))
+    evaluator.observe(1, 5, _scene(5))  # the prediction's own newest input
+    evaluator.observe(2, 6, _scene(6))  # after a reset: unrelated, and the pending prediction is forgotten
+    evaluator.observe(1, 6, _scene(6))
+    assert evaluator.scored == 0 and all(math.isnan(v) for v in evaluator.means()[0])
+
+
+def test_perfect_prediction_has_capped_psnr_and_ssim_one():
+    evaluator = SelfEvaluator(n_out=1, window=5)
+    evaluator.add_prediction(0, 0, _scene(1)[None])
+    evaluator.observe(0, 1, _scene(1))
+    ssims, psnrs = evaluator.means()
+    assert ssims == [pytest.approx(1.0)] and psnrs == [99.0]
+
+
+def test_latency_percentiles_over_the_last_window():
+    stats = LatencyStats(window=100)
+    assert math.isnan(stats.percentile(50))
+    for ms in range(1000):
+        stats.add(ms / 1000)
+    # only the last 100 count: 0.900 … 0.999
+    assert stats.percentile(50) == pytest.approx(0.9495) and stats.percentile(99) == pytest.approx(0.99801)
+
+
+def test_rate_follows_the_supplied_clock_and_forgets_a_clock_that_jumped_back():
+    meter = RateMeter(span=5.0)
+    for i in range(31):
+        meter.tick(100.0 + i / 10)
+    assert meter.rate(103.0) == pytest.approx(10.0)
+    assert meter.rate(1.0) == 0.0  # sim time restarted: old events do not count
+
+
+def _inputs(**changes) -> HealthInputs:
+    base = dict(model_id='m-1', backend='onnxruntime', input_rate=30.0, prediction_rate=10.0, since_last_image=0.01,
+                input_timeout=2.0, buffered=10, n_in=10, received=100, accepted=98, dropped={'encoding': 2},
+                resets=1, held=0, skipped=3, predictions=80, inference_p50=0.004, inference_p99=0.009,
+                end_to_end_p50=0.006, end_to_end_p99=0.012, ssim=[0.9, 0.8], psnr=[30.0, 25.0])
+    return HealthInputs(**(base | changes))
+
+
+@pytest.mark.parametrize('changes, level, message', [
+    ({}, OK, 'predicting'),
+    ({'buffered': 4}, OK, 'filling the buffer (4/10 frames)'),
+    ({'since_last_image': 3.5}, WARN, 'no image for 3.5 s'),
+    ({'since_last_image': float('inf')}, WARN, 'no image received yet'),
+    ({'dropped_recently': 2}, WARN, '2 bad image(s) dropped'),
+    ({'backend_error': 'RuntimeError: boom'}, ERROR, 'inference failing: RuntimeError: boom'),
+])
+def test_health_level_and_message(changes, level, message):
+    got_level, got_message, _ = health(_inputs(**changes))
+    assert got_level == level and message in got_message
+
+
+def test_health_values_carry_counts_latencies_and_per_horizon_scores():
+    values = dict(health(_inputs())[2])
+    assert values['images_dropped'] == '2' and values['dropped_encoding'] == '2'
+    assert values['inference_p50_ms'] == '4.00' and values['end_to_end_p99_ms'] == '12.00'
+    assert values['ssim_h2'] == '0.8000' and values['psnr_h1_db'] == '30.00' and values['skipped_windows'] == '3'
