@@ -7,11 +7,17 @@
   <maintainer email="maintainers@prom-net.dev">PROM-Net stack maintainers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>prom_common</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <!-- MuJoCo has no rosdep key: `pip install mujoco` (requirements.txt pins it). -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -20,6 +20,8 @@ setup(
     entry_points={
         'console_scripts': [
             'node = prom_sim.node:main',
+            'generate = prom_sim.generate:main',
+            'psnr_plot = prom_sim.psnr_plot:main',
         ],
     },
 )

@@ -1,0 +1,24 @@
+"""What can go wrong in prom_sim, each with a message that says what to do."""
+from __future__ import annotations
+
+from prom_common.errors import PromError
+
+
+class SimError(PromError):
+    """Base of prom_sim's errors."""
+
+
+class PresetError(SimError):
+    """An unknown preset or environment, or options a preset cannot honour."""
+
+
+class OutputError(SimError):
+    """The output folder cannot be created or written."""
+
+
+class DatasetLayoutError(SimError):
+    """A folder is not in the ARM layout (root/<environment>/<trajectory_type>/<video>) or its manifest is broken."""
+
+
+class VideoDecodeError(SimError):
+    """A video file OpenCV cannot open or decode, or one without frames."""
