@@ -11,6 +11,7 @@ the recorded receive time (same shift) for bags.
 """
 from __future__ import annotations
 
+import queue
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -40,12 +41,63 @@ class ScheduledFrame:
     lateness: float     # seconds after `due` it was handed out (jitter)
 
 
+_END = object()
+
+
+def prefetched(frames: Iterator[Frame], depth: int, stop: threading.Event) -> Iterator[Frame]:
+    """The same frames, decoded up to `depth` ahead in a thread of their own: OpenCV decodes without the GIL, so
+    decoding overlaps waiting and publishing and a frame is ready when it is due. Errors arrive in order."""
+    if depth <= 0:
+        yield from frames
+        return
+    ready: queue.Queue[object] = queue.Queue(maxsize=depth)
+    closed = threading.Event()      # the consumer stopped early
+
+    def put(item: object) -> bool:
+        while not (stop.is_set() or closed.is_set()):
+            try:
+                ready.put(item, timeout=0.05)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def decode() -> None:
+        try:
+            for frame in frames:
+                if not put(frame):
+                    return
+            put(_END)
+        except BaseException as e:  # noqa: BLE001 - handed to the consumer, raised there
+            put(e)
+        finally:
+            getattr(frames, 'close', lambda: None)()
+
+    threading.Thread(target=decode, name='camera_replay_decode', daemon=True).start()
+    try:
+        while not stop.is_set():
+            try:
+                item = ready.get(timeout=0.05)
+            except queue.Empty:
+                continue
+            if item is _END:
+                return
+            if isinstance(item, BaseException):
+                raise item
+            assert isinstance(item, Frame)
+            yield item
+    finally:
+        closed.set()
+
+
 class Player:
     """Iterate to get each frame at its due time; `stop` (an Event) ends the replay early from another thread."""
 
     def __init__(self, source: FrameSource, timing: Timing, start_stamp_ns: int,
-                 clock: Callable[[], float] = time.monotonic, stop: threading.Event | None = None) -> None:
+                 clock: Callable[[], float] = time.monotonic, stop: threading.Event | None = None,
+                 prefetch: int = 0) -> None:
         self.source, self.timing, self.start_stamp_ns = source, timing, start_stamp_ns
+        self.prefetch = prefetch
         self.clock = clock
         self.stop = stop or threading.Event()
         self.period = 1.0 / (timing.fps or source.fps)
@@ -65,7 +117,7 @@ class Player:
         while not self.stop.is_set():
             first_media: float | None = None
             play_time = loop_offset
-            for index, frame in enumerate(self.source.frames()):
+            for index, frame in enumerate(prefetched(self.source.frames(), self.prefetch, self.stop)):
                 media = index / timing.fps if timing.fps else frame.media_time
                 if media < timing.start_offset - 1e-9:
                     continue

@@ -108,3 +108,17 @@ def test_stop_ends_a_looped_replay(fake_time):
         if seen == 5:
             fake_time.set()
     assert seen == 5 and player.sent == 5
+
+
+def test_prefetching_gives_the_same_frames_in_order_and_passes_errors_on(fake_time):
+    source = ListSource([i / 10 for i in range(20)])
+    out = [s.frame.index for s in Player(source, Timing(), START, clock=fake_time, stop=fake_time, prefetch=3)]
+    assert out == list(range(20))
+
+    class Broken(ListSource):
+        def frames(self):
+            yield from super().frames()
+            raise SourceError('frame 3 cannot be decoded')
+
+    with pytest.raises(SourceError, match='frame 3'):
+        list(Player(Broken([0.0, 0.1, 0.2]), Timing(), START, clock=fake_time, stop=fake_time, prefetch=2))

@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""How steadily camera_replay publishes: rate achieved and jitter p50/p99 at 30 Hz and at the highest rate it
+sustains, for 320×240 mono8 and bgr8, as a Python subscriber in another process sees them over Fast DDS.
+
+The installed node plays a looped lossless FFV1 video of random 320×240 frames (the worst case for the decoder);
+this process subscribes (reliable) and records receive times. Jitter is |interval - nominal period| between two
+consecutive frames; `schedule_error` is each frame's distance from the absolute schedule of the first one (it would
+grow with drift). "max" asks for 2000 fps and reports what arrives. Writes docs/results/camera_replay_bench.json.
+
+    source scripts/env.sh && python scripts/bench/camera_replay_bench.py      # about 45 s, takes the CPU
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / 'tests'))
+os.environ.setdefault('ROS_DOMAIN_ID', '32')
+os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+
+from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
+from ros_harness import NodeProcess, Probe  # noqa: E402
+from sensor_msgs.msg import Image  # noqa: E402
+
+from camera_replay import synthetic  # noqa: E402
+
+
+def measure(probe: Probe, video: Path, encoding: str, fps: float, frames: int, warmup: int = 10) -> dict:
+    arrivals: list[float] = []
+    qos = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
+    sub = probe.node.create_subscription(Image, '/camera/image_raw', lambda m: arrivals.append(time.monotonic()), qos)
+    params = {'source': video, 'loop': True, 'fps': fps, 'encoding': encoding, 'wait_for_subscribers': 1,
+              'qos_depth': 50}
+    with NodeProcess('camera_replay', params=params) as node:
+        probe.wait_until(lambda: len(arrivals) >= warmup + frames or not node.running(), timeout=frames / 20 + 60)
+        node.interrupt()
+    probe.node.destroy_subscription(sub)
+    t = np.array(arrivals[warmup:warmup + frames])
+    if len(t) < frames:
+        raise RuntimeError(f'only {len(t)} of {frames} frames arrived:\n{node.output()}')
+    intervals = np.diff(t)
+    achieved = (len(t) - 1) / (t[-1] - t[0])
+    result = {'encoding': encoding, 'width': 320, 'height': 240, 'asked_fps': fps, 'frames': int(len(t)),
+              'achieved_hz': round(float(achieved), 2)}
+    period = 1.0 / fps if fps <= 1000 else 1.0 / achieved
+    jitter = np.abs(intervals - period) * 1e3
+    schedule = ((t - t[0]) - np.arange(len(t)) * period) * 1e3
+    schedule -= np.median(schedule)
+    result.update({'jitter_ms_p50': round(float(np.percentile(jitter, 50)), 3),
+                   'jitter_ms_p99': round(float(np.percentile(jitter, 99)), 3),
+                   'jitter_ms_max': round(float(jitter.max()), 3)})
+    if fps <= 1000:
+        result['schedule_error_ms_p99'] = round(float(np.percentile(np.abs(schedule), 99)), 3)
+    return result
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    parser.add_argument('--frames', type=int, default=300, help='frames measured at 30 Hz (default 300 = 10 s)')
+    parser.add_argument('--max-frames', type=int, default=1000, help='frames measured at the highest rate')
+    parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'camera_replay_bench.json')
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        video = synthetic.write_video(Path(tmp) / 'bench.avi', synthetic.frames(60, 320, 240, 3, seed=0), 30.0)
+        probe = Probe('camera_replay_bench')
+        try:
+            runs = []
+            for encoding in ('mono8', 'bgr8'):
+                for fps, count in ((30.0, args.frames), (2000.0, args.max_frames)):
+                    runs.append(measure(probe, video, encoding, fps, count))
+                    print(json.dumps(runs[-1]), flush=True)
+        finally:
+            probe.close()
+    report = {'command': 'python scripts/bench/camera_replay_bench.py', 'source': 'looped FFV1 .avi, random frames',
+              'transport': 'Fast DDS, reliable, node and subscriber in two processes', 'cpu_count': os.cpu_count(),
+              'machine': platform.processor() or platform.machine(), 'python': platform.python_version(),
+              'runs': runs}
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(report, indent=2) + '\n')
+    print(f'wrote {args.out}')
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

@@ -1,0 +1,186 @@
+"""camera_replay over real Fast DDS: the installed node and converter in their own processes, watched by a probe."""
+from __future__ import annotations
+
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from ros_harness import NodeProcess, executable
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image
+
+from camera_replay import synthetic
+
+RELIABLE = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
+K = [40.0, 0.0, 16.0, 0.0, 40.0, 12.0, 0.0, 0.0, 1.0]
+
+
+class Received(list):
+    """(message, monotonic receive time) pairs."""
+
+    def messages(self):
+        return [m for m, _ in self]
+
+
+def listen(probe, msg_type, topic):
+    received = Received()
+    probe.node.create_subscription(msg_type, topic, lambda m: received.append((m, time.monotonic())), RELIABLE)
+    return received
+
+
+def pixels(msg: Image) -> np.ndarray:
+    channels = {'mono8': 1, 'bgr8': 3}[msg.encoding]
+    shape = (msg.height, msg.width) if channels == 1 else (msg.height, msg.width, channels)
+    assert msg.step == msg.width * channels
+    return np.frombuffer(bytes(msg.data), np.uint8).reshape(shape)
+
+
+def stamp_ns(msg) -> int:
+    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+
+
+def run_to_end(params, timeout=60.0):
+    """Run the node until it exits by itself (end of source); its exit code and output."""
+    with NodeProcess('camera_replay', params={'wait_for_subscribers': 1, 'qos_depth': 200, **params}) as node:
+        try:
+            code = node.wait(timeout)
+        except subprocess.TimeoutExpired:
+            raise AssertionError(f'camera_replay did not finish in {timeout} s:\n{node.output()}') from None
+        return code, node.output()
+
+
+def settle(probe, received, count, timeout=10.0):
+    probe.wait_until(lambda: len(received) >= count, timeout)
+
+
+@pytest.fixture
+def clip(tmp_path):
+    frames = synthetic.frames(30, 32, 24, 3, seed=7)
+    return synthetic.write_video(tmp_path / 'clip.avi', frames, fps=30.0), frames
+
+
+def test_every_frame_of_a_lossless_video_arrives_byte_exact_in_order_with_stamps_at_its_rate(probe, clip):
+    path, frames = clip
+    images = listen(probe, Image, '/camera/image_raw')
+    infos = listen(probe, CameraInfo, '/camera/camera_info')
+    code, log = run_to_end({'source': path})
+    settle(probe, images, len(frames))
+    assert code == 0, log
+    assert 'sent 30 frames' in log
+    got = images.messages()
+    assert len(got) == len(frames), log
+    assert all(msg.encoding == 'bgr8' and np.array_equal(pixels(msg), f) for msg, f in zip(got, frames, strict=True))
+    stamps = [stamp_ns(m) for m in got]
+    assert [s - stamps[0] for s in stamps] == [round(i * 1e9 / 30) for i in range(30)]
+    assert abs(stamps[0] - time.time_ns()) < 30e9      # start time is now, not 1970
+    assert {m.header.frame_id for m in got} == {'camera_optical_frame'}
+    span = images[-1][1] - images[0][1]                 # 29 frame periods at 30 Hz, ~0.97 s
+    assert 0.8 * 29 / 30 < span < 2.5 * 29 / 30, span
+    assert {stamp_ns(m) for m in infos.messages()} <= set(stamps) and infos
+    assert all(m.width == 32 and m.height == 24 for m in infos.messages())
+
+
+@pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
+def test_bag_round_trip_convert_then_replay_gives_the_original_frames_and_recorded_stamps(probe, clip, tmp_path,
+                                                                                          storage):
+    path, frames = clip
+    bag = tmp_path / 'bag'
+    done = subprocess.run([str(executable('camera_replay', 'convert')), str(path), str(bag), '--storage', storage,
+                           '--start-time', '1700000000.5'], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert 'wrote 30 frames' in done.stdout
+    images = listen(probe, Image, '/camera/image_raw')
+    code, log = run_to_end({'source': bag, 'rate': 5.0})
+    settle(probe, images, len(frames))
+    assert code == 0, log
+    got = images.messages()
+    assert len(got) == len(frames)
+    assert all(np.array_equal(pixels(m), f) for m, f in zip(got, frames, strict=True))
+    assert [stamp_ns(m) for m in got] == [1_700_000_000_500_000_000 + round(i * 1e9 / 30) for i in range(30)]
+
+
+def test_looped_replay_publishes_monotonic_clock_and_stamps_across_loops(probe, tmp_path):
+    folder = synthetic.write_image_folder(tmp_path / 'pngs', synthetic.frames(4, 8, 8, 1))
+    clock = listen(probe, Clock, '/clock')
+    images = listen(probe, Image, '/camera/image_raw')
+    params = {'source': folder, 'loop': True, 'publish_clock': True, 'fps': 100.0, 'wait_for_subscribers': 1,
+              'qos_depth': 200}
+    with NodeProcess('camera_replay', params=params) as node:
+        settle(probe, images, 14)
+        assert node.interrupt() == 0, node.output()
+    ticks = [m.clock.sec * 1_000_000_000 + m.clock.nanosec for m in clock.messages()]
+    stamps = [stamp_ns(m) for m in images.messages()]
+    assert len(stamps) >= 14 and len(ticks) >= 14
+    assert all(b > a for a, b in zip(ticks, ticks[1:], strict=False)), 'clock went backwards or stood still'
+    assert [s - stamps[0] for s in stamps] == [i * 10_000_000 for i in range(len(stamps))]   # 3 loops, no jump
+    assert set(stamps) <= set(ticks) | {stamps[-1]}
+
+
+def test_arm_folder_with_manifest_gives_intrinsics_grayscale_and_resize(probe, tmp_path):
+    root = synthetic.write_arm_folder(tmp_path / 'arm', {'lab/linear/a.avi': synthetic.frames(3),
+                                                         'lab/random/b.avi': synthetic.frames(4, seed=3)},
+                                      fps=50.0, camera_k=K)
+    images = listen(probe, Image, '/camera/image_raw')
+    infos = listen(probe, CameraInfo, '/camera/camera_info')
+    code, log = run_to_end({'source': root, 'select': 'lab/random/*', 'encoding': 'mono8', 'width': 16})
+    settle(probe, images, 4)
+    assert code == 0, log
+    got = images.messages()
+    assert [(m.encoding, m.width, m.height) for m in got] == [('mono8', 16, 12)] * 4
+    assert infos and list(infos.messages()[-1].k) == [k / 2 for k in K[:8]] + [1.0]
+
+
+def _bad_inputs(tmp: Path) -> dict[str, tuple[dict, str]]:
+    """case -> (parameters, what the error line must say)"""
+    import cv2
+
+    noise = tmp / 'noise.mkv'
+    noise.write_bytes(np.random.default_rng(0).integers(0, 256, 4096, dtype=np.uint8).tobytes())
+    empty = tmp / 'empty.avi'
+    cv2.VideoWriter(str(empty), cv2.VideoWriter.fourcc(*'FFV1'), 30, (8, 8)).release()
+    (tmp / 'no_images').mkdir()
+    (tmp / 'no_images' / 'readme.txt').write_text('nothing')
+    bag = tmp / 'bag'
+    subprocess.run([str(executable('camera_replay', 'convert')), str(synthetic.write_image_folder(
+        tmp / 'pngs', synthetic.frames(10, 8, 8, 1))), str(bag)], check=True, capture_output=True, timeout=60)
+    truncated = tmp / 'truncated'
+    truncated.mkdir()
+    (truncated / 'metadata.yaml').write_bytes((bag / 'metadata.yaml').read_bytes())
+    (truncated / 'bag.mcap').write_bytes((bag / 'bag.mcap').read_bytes()[:2000])
+    return {
+        'missing file': ({'source': tmp / 'missing.avi'}, 'does not exist'),
+        'codec OpenCV cannot open': ({'source': noise}, 'OpenCV cannot open'),
+        'empty video': ({'source': empty}, 'has no frames'),
+        'folder without images': ({'source': tmp / 'no_images'}, 'nothing to play'),
+        'bag without the topic': ({'source': bag, 'topic': '/other/image'}, "no sensor_msgs/Image topic '/other"),
+        'truncated bag': ({'source': truncated}, 'truncated or corrupt'),
+        'negative rate': ({'source': bag, 'rate': -1.0}, "parameter 'rate'"),
+        'fps 0': ({'source': bag, 'fps': 0.0}, "'fps': 0 is not a frame rate"),
+    }
+
+
+def test_each_bad_input_is_one_clear_error_line_and_a_non_zero_exit(tmp_path):
+    for case, (params, message) in _bad_inputs(tmp_path).items():
+        with NodeProcess('camera_replay', params=params) as node:
+            code = node.wait(30)
+            log = node.output()
+        errors = [line for line in log.splitlines() if 'FATAL' in line or 'ERROR' in line]
+        assert code != 0, f'{case}: exit code {code}\n{log}'
+        assert 'Traceback' not in log, f'{case}:\n{log}'
+        assert len(errors) == 1 and message in errors[0], f'{case}: expected one line with {message!r}:\n{log}'
+
+
+def test_converter_rejects_a_truncated_bag_with_one_line(tmp_path):
+    bag = tmp_path / 'bag'
+    convert = str(executable('camera_replay', 'convert'))
+    folder = synthetic.write_image_folder(tmp_path / 'pngs', synthetic.frames(10, 8, 8, 1))
+    subprocess.run([convert, str(folder), str(bag)], check=True, capture_output=True, timeout=60)
+    data = bag / 'bag.mcap'
+    data.write_bytes(data.read_bytes()[:1500])
+    done = subprocess.run([convert, str(bag), str(tmp_path / 'out.avi')], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 1
+    assert done.stderr.count('\n') == 1 and 'truncated or corrupt' in done.stderr, done.stderr
+    assert not (tmp_path / 'out.avi').exists()
