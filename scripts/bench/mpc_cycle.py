@@ -1,0 +1,98 @@
+"""Time one MPPI cycle of mpc_planner (all critics, crossing-obstacle forecast) and its scaling with samples.
+
+    python scripts/bench/mpc_cycle.py            # writes docs/results/mpc_cycle.json
+
+A cycle is `MpcPlanner.step`: shift the warm start, sample, clip, roll out, score with every critic, weight,
+average. Forecast handling (foreground, projection, cost maps), done once per prediction, is timed separately.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+from mpc_planner.config import ALL_CRITICS, PlannerConfig
+from mpc_planner.planner import MpcPlanner
+from mpc_planner.synthetic import camera_64, crossing, prediction
+from prom_common.cli import run_cli
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def ready_planner(samples: int) -> tuple[MpcPlanner, float]:
+    camera = camera_64()
+    planner = MpcPlanner(PlannerConfig(samples=samples, critics=list(ALL_CRITICS), goal_x=3.0))
+    planner.set_camera(camera.K.ravel(), camera.width, camera.height)
+    t = 0.0
+    for i in range(6):   # warm the background up, then a box crossing 1.2 m ahead
+        t = 0.1 * i
+        planner.on_prediction(prediction(camera, crossing(1.2, 0.6 - 0.5 * t, -0.5, 10, 0.1), stamp=t), t)
+    return planner, t
+
+
+def time_cycles(samples: int, repeats: int) -> dict[str, float]:
+    planner, t = ready_planner(samples)
+    for _ in range(20):
+        planner.step(t + 0.01)
+    times = []
+    for i in range(repeats):
+        now = t + 0.01 + 1e-4 * i
+        start = time.perf_counter()
+        plan = planner.step(now)
+        times.append(time.perf_counter() - start)
+        assert plan.status == 'ok', plan.status
+    ms = np.array(times) * 1e3
+    return {'samples': samples, 'horizon': planner.config.horizon, 'p50_ms': round(float(np.percentile(ms, 50)), 3),
+            'p99_ms': round(float(np.percentile(ms, 99)), 3), 'mean_ms': round(float(ms.mean()), 3),
+            'repeats': repeats}
+
+
+def time_forecast(repeats: int) -> dict[str, float]:
+    camera = camera_64()
+    planner, t = ready_planner(2000)
+    messages = [prediction(camera, crossing(1.2, 0.3 - 0.05 * i, -0.5, 10, 0.1), stamp=t + 0.1 * (i + 1))
+                for i in range(repeats)]
+    times = []
+    for msg in messages:
+        start = time.perf_counter()
+        planner.on_prediction(msg, msg.stamp)
+        times.append(time.perf_counter() - start)
+    ms = np.array(times) * 1e3
+    return {'p50_ms': round(float(np.percentile(ms, 50)), 3), 'p99_ms': round(float(np.percentile(ms, 99)), 3),
+            'repeats': repeats}
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--samples', type=int, nargs='+', default=[250, 500, 1000, 2000, 4000])
+    parser.add_argument('--repeats', type=int, default=300)
+    parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'mpc_cycle.json')
+    args = parser.parse_args(argv)
+    scaling = [time_cycles(n, args.repeats) for n in args.samples]
+    for row in scaling:
+        print(f"{row['samples']:>6} samples x {row['horizon']} steps: p50 {row['p50_ms']:.2f} ms, "
+              f"p99 {row['p99_ms']:.2f} ms")
+    forecast = time_forecast(100)
+    print(f"forecast (10 frames 64x64 → cost maps), once per prediction: p50 {forecast['p50_ms']:.2f} ms")
+    result = {
+        'what': 'one MPPI cycle of mpc_planner (MpcPlanner.step), all critics, crossing-obstacle forecast',
+        'command': 'python scripts/bench/mpc_cycle.py',
+        'critics': list(ALL_CRITICS),
+        'goal_p50_ms_at_2000x10': 3.0,
+        'scaling': scaling,
+        'forecast_per_prediction': forecast,
+        'machine': {'cpu_count': os.cpu_count(), 'processor': platform.processor() or platform.machine(),
+                    'python': platform.python_version(), 'numpy': np.__version__},
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=2) + '\n')
+    print(f'wrote {args.out}')
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(run_cli(main))
