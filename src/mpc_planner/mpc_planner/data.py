@@ -4,7 +4,7 @@ Shapes: N samples, K horizon steps, H × W image pixels, M points. Times are sec
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -93,7 +93,6 @@ class Plan:
     poses: np.ndarray             # (K, 3) in the robot frame
     model_dt: float
     status: str = 'ok'            # ok | goal_reached | stale | no_camera_info | warming_up
-    costs: dict[str, float] = field(default_factory=dict)   # per critic, of the chosen plan's nearest sample
 
     @property
     def command(self) -> tuple[float, float]:
