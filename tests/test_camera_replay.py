@@ -150,7 +150,11 @@ def _bad_inputs(tmp: Path) -> dict[str, tuple[dict, str]]:
     truncated.mkdir()
     (truncated / 'metadata.yaml').write_bytes((bag / 'metadata.yaml').read_bytes())
     (truncated / 'bag.mcap').write_bytes((bag / 'bag.mcap').read_bytes()[:2000])
+    mixed = synthetic.write_image_folder(tmp / 'mixed', synthetic.frames(3, 8, 8, 1))
+    synthetic.write_image_folder(tmp / 'odd', synthetic.frames(1, 4, 4, 1))
+    (tmp / 'odd' / 'frame_00000.png').rename(mixed / 'frame_00001b.png')
     return {
+        'image of another size mid-replay': ({'source': mixed, 'rate': 10.0}, 'unlike the first image'),
         'missing file': ({'source': tmp / 'missing.avi'}, 'does not exist'),
         'codec OpenCV cannot open': ({'source': noise}, 'OpenCV cannot open'),
         'empty video': ({'source': empty}, 'has no frames'),
@@ -184,3 +188,26 @@ def test_converter_rejects_a_truncated_bag_with_one_line(tmp_path):
     assert done.returncode == 1
     assert done.stderr.count('\n') == 1 and 'truncated or corrupt' in done.stderr, done.stderr
     assert not (tmp_path / 'out.avi').exists()
+
+
+@pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
+def test_converted_bag_messages_are_the_cdr_rclpy_reads(tmp_path, clip, storage):
+    """`ros2 bag play` hands the stored CDR to the middleware as it is: rclpy must decode every field from it."""
+    from rclpy.serialization import deserialize_message
+    from rosbags.rosbag2 import Reader
+
+    path, frames = clip
+    bag = tmp_path / 'bag'
+    subprocess.run([str(executable('camera_replay', 'convert')), str(path), str(bag), '--storage', storage],
+                   check=True, capture_output=True, timeout=60)
+    types = {'sensor_msgs/msg/Image': Image, 'sensor_msgs/msg/CameraInfo': CameraInfo}
+    seen = {name: 0 for name in types}
+    with Reader(bag) as reader:
+        for connection, timestamp, raw in reader.messages():
+            msg = deserialize_message(bytes(raw), types[connection.msgtype])
+            assert msg.header.frame_id == 'camera_optical_frame' and (msg.width, msg.height) == (32, 24)
+            assert stamp_ns(msg) == timestamp
+            if connection.msgtype == 'sensor_msgs/msg/Image':
+                assert np.array_equal(pixels(msg), frames[seen[connection.msgtype]])
+            seen[connection.msgtype] += 1
+    assert seen == {'sensor_msgs/msg/Image': 30, 'sensor_msgs/msg/CameraInfo': 30}
