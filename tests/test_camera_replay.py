@@ -77,8 +77,9 @@ def test_every_frame_of_a_lossless_video_arrives_byte_exact_in_order_with_stamps
     assert [s - stamps[0] for s in stamps] == [round(i * 1e9 / 30) for i in range(30)]
     assert abs(stamps[0] - time.time_ns()) < 30e9      # start time is now, not 1970
     assert {m.header.frame_id for m in got} == {'camera_optical_frame'}
-    span = images[-1][1] - images[0][1]                 # 29 frame periods at 30 Hz, ~0.97 s
-    assert 0.8 * 29 / 30 < span < 2.5 * 29 / 30, span
+    arrivals = np.array([t for _, t in images])        # 30 Hz: 29 periods of 33 ms; a busy machine delays some
+    assert 0.8 / 30 < np.median(np.diff(arrivals)) < 1.25 / 30, np.diff(arrivals)
+    assert 0.5 * 29 / 30 < arrivals[-1] - arrivals[0] < 3 * 29 / 30, arrivals[-1] - arrivals[0]
     assert {stamp_ns(m) for m in infos.messages()} <= set(stamps) and infos
     assert all(m.width == 32 and m.height == 24 for m in infos.messages())
 
