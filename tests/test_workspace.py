@@ -22,7 +22,7 @@ NODES: dict[str, tuple[str, dict]] = {
     'camera_replay': ('camera_replay', {'source': REPO / 'src/camera_replay/test/data/images', 'loop': True}),
     'prom_predictor': ('prom_predictor', {}),
     'mpc_planner': ('mpc_planner', {}),
-    'prom_sim': ('prom_sim', {}),
+    'prom_sim': ('prom_sim', {'width': 64, 'height': 48}),
 }
 
 

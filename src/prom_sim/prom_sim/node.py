@@ -1,28 +1,150 @@
-"""Placeholder node: joins the graph, says it is not implemented yet, and exits cleanly on SIGINT."""
+"""prom_sim node: hosts the closed-loop environment (`SimEnv`) as a robot would appear to the stack.
+
+Publishes the ego camera on camera/image_raw (rgb8) + camera/camera_info, simulated time on /clock, ground truth on
+odom (ego, nav_msgs/Odometry), prom_sim/crossers (geometry_msgs/PoseArray), prom_sim/goal (PoseStamped) and one JSON
+line per finished episode on prom_sim/episode (std_msgs/String); subscribes cmd_vel (geometry_msgs/Twist). The world
+advances one step per timer tick, holding the latest command; a stale command (cmd_timeout) means stop.
+"""
 from __future__ import annotations
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
+import json
+import math
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Pose, PoseArray, PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from prom_common.errors import ConfigError
+from prom_common.node import run_node
+from prom_common.params import bind_parameters
 from rclpy.node import Node
+from rclpy.qos import qos_profile_sensor_data
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import String
+
+from .config import SimNodeConfig
+from .env import SimEnv, SimEnvConfig
 
 
-class PlaceholderNode(Node):
+def _stamp(seconds: float) -> Time:
+    ns = int(round(seconds * 1e9))
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def _pose(x: float, y: float, yaw: float) -> Pose:
+    p = Pose()
+    p.position.x, p.position.y = float(x), float(y)
+    p.orientation.z, p.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    return p
+
+
+class SimNode(Node):
     def __init__(self) -> None:
         super().__init__('prom_sim')
-        self.get_logger().warning('prom_sim: not yet implemented (placeholder node); waiting for SIGINT')
+        self.params = bind_parameters(self, SimNodeConfig)
+        cfg = self.params.config
+        try:
+            self.env = SimEnv(SimEnvConfig(environment=cfg.environment, width=cfg.width, height=cfg.height,
+                                           control_period=1.0 / cfg.step_rate, max_steps=cfg.max_steps,
+                                           crossers=cfg.crossers, goal_distance=cfg.goal_distance))
+        except Exception as e:  # noqa: BLE001 - MuJoCo/GL start-up failures become one clear line
+            raise ConfigError(f'cannot start the simulator: {e}') from None
+        self.episode = 0
+        self.sim_offset = 0.0  # simulated time of earlier episodes, so stamps and /clock never go back
+        self.command = (0.0, 0.0)
+        self.command_time = -math.inf
+        self.image_pub = self.create_publisher(Image, 'camera/image_raw', 10)
+        self.info_pub = self.create_publisher(CameraInfo, 'camera/camera_info', 10)
+        self.clock_pub = self.create_publisher(Clock, '/clock', 10)
+        self.odom_pub = self.create_publisher(Odometry, 'odom', 10)
+        self.crossers_pub = self.create_publisher(PoseArray, 'prom_sim/crossers', 10)
+        self.future_pub = self.create_publisher(PoseArray, 'prom_sim/crossers_future', 10)
+        self.goal_pub = self.create_publisher(PoseStamped, 'prom_sim/goal', 10)
+        self.episode_pub = self.create_publisher(String, 'prom_sim/episode', 10)
+        self.create_subscription(Twist, 'cmd_vel', self._on_cmd_vel, qos_profile_sensor_data)
+        self.camera_info = self._camera_info()
+        obs, info = self.env.reset(seed=cfg.seed)
+        self._publish(obs, info)
+        self.create_timer(1.0 / (cfg.step_rate * cfg.real_time_factor), self._on_timer)
+        self.get_logger().info(f'{cfg.environment}: {cfg.crossers} crossing robot(s), {cfg.width}x{cfg.height} '
+                               f'camera at {cfg.step_rate:g} Hz sim, real-time factor {cfg.real_time_factor:g}')
+
+    def _now(self) -> float:
+        return self.sim_offset + self.env.scene.time
+
+    def _on_cmd_vel(self, msg: Twist) -> None:
+        v, w = float(msg.linear.x), float(msg.angular.z)
+        if not (math.isfinite(v) and math.isfinite(w)):
+            self.get_logger().warning('cmd_vel with NaN/inf dropped', throttle_duration_sec=5.0)
+            return
+        self.command = (v, w)
+        self.command_time = self._now()
+
+    def _on_timer(self) -> None:
+        cfg = self.params.config
+        fresh = self._now() - self.command_time <= cfg.cmd_timeout
+        action = np.array(self.command if fresh else (0.0, 0.0))
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        self._publish(obs, info)
+        if terminated or truncated:
+            outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
+            result = {'episode': self.episode, 'seed': cfg.seed + self.episode, 'outcome': outcome,
+                      'time': round(info['time'], 3), 'distance_to_goal': round(info['distance_to_goal'], 3)}
+            self.episode_pub.publish(String(data=json.dumps(result)))
+            self.get_logger().info(f'episode {self.episode} ended: {outcome} after {info["time"]:.1f} s')
+            if cfg.auto_reset:
+                self.sim_offset += self.env.scene.time
+                self.episode += 1
+                obs, info = self.env.reset(seed=cfg.seed + self.episode)
+                self._publish(obs, info)
+
+    def _publish(self, obs: np.ndarray, info: dict) -> None:
+        cfg = self.params.config
+        stamp = _stamp(self._now())
+        if cfg.publish_clock:
+            self.clock_pub.publish(Clock(clock=stamp))
+        image = Image(height=obs.shape[0], width=obs.shape[1], encoding='rgb8', is_bigendian=0,
+                      step=obs.shape[1] * 3, data=obs.tobytes())
+        image.header.stamp, image.header.frame_id = stamp, cfg.frame_id
+        self.camera_info.header.stamp = stamp
+        self.image_pub.publish(image)
+        self.info_pub.publish(self.camera_info)
+        odom = Odometry()
+        odom.header.stamp, odom.header.frame_id, odom.child_frame_id = stamp, cfg.world_frame, 'base_link'
+        odom.pose.pose = _pose(*info['ego_pose'])
+        odom.twist.twist.linear.x, odom.twist.twist.angular.z = (float(v) for v in info['ego_velocity'])
+        self.odom_pub.publish(odom)
+        crossers = PoseArray(poses=[_pose(*p) for p in info['crosser_poses']])
+        crossers.header.stamp, crossers.header.frame_id = stamp, cfg.world_frame
+        self.crossers_pub.publish(crossers)
+        goal = PoseStamped(pose=_pose(float(info['goal'][0]), float(info['goal'][1]), 0.0))
+        goal.header.stamp, goal.header.frame_id = stamp, cfg.world_frame
+        self.goal_pub.publish(goal)
+        if cfg.oracle_steps > 0:  # crossers-major: crosser i's pose k steps ahead is poses[i * oracle_steps + k - 1]
+            future = self.env.future_poses(cfg.oracle_steps)
+            msg = PoseArray(poses=[_pose(*p) for p in future.reshape(-1, 3)])
+            msg.header.stamp, msg.header.frame_id = stamp, cfg.world_frame
+            self.future_pub.publish(msg)
+
+    def _camera_info(self) -> CameraInfo:
+        cam = self.env.camera
+        info = CameraInfo(width=cam.width, height=cam.height, distortion_model='plumb_bob')
+        info.header.frame_id = self.params.config.frame_id
+        info.k = [float(v) for v in cam.K.reshape(-1)]
+        info.d = [0.0] * 5
+        info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+        info.p = [cam.fx, 0.0, cam.cx, 0.0, 0.0, cam.fy, cam.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
+        return info
+
+    def destroy_node(self) -> None:
+        self.env.close()
+        super().destroy_node()
 
 
-def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = PlaceholderNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def main(args: list[str] | None = None) -> int:
+    return run_node(SimNode, args)
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())

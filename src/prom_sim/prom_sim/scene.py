@@ -7,6 +7,7 @@ shadows only where the environment asks for them and multisampling off (about 5 
 """
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
 
@@ -161,6 +162,32 @@ class Scene:
         vx, vy = float(self.data.qvel[r.qvel]), float(self.data.qvel[r.qvel + 1])
         yaw = self.pose(name)[2]
         return vx * math.cos(yaw) + vy * math.sin(yaw), float(self.data.qvel[r.qvel + 5])
+
+    def copy_physics(self) -> Scene:
+        """A Scene sharing this model with a copy of its current state and no renderer: for looking ahead."""
+        other = copy.copy(self)
+        other.data = mujoco.MjData(self.model)
+        mujoco.mj_copyData(other.data, self.model, self.data)
+        other._renderer = None
+        other._clutter_rng = copy.deepcopy(self._clutter_rng)
+        other._clutter_velocity = self._clutter_velocity.copy()
+        return other
+
+    def set_pose(self, name: str, pose: tuple[float, float, float]) -> None:
+        """Place a robot at (x, y, yaw) on the ground, at rest."""
+        r = self.robots[name]
+        x, y, yaw = pose
+        self.data.qpos[r.qpos:r.qpos + 7] = (x, y, 0.0, math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+        self.data.qvel[r.qvel:r.qvel + 6] = 0.0
+
+    def reset(self, poses: dict[str, tuple[float, float, float]], seed: int) -> None:
+        """Back to time 0 with the robots at `poses` (others where the spec put them), clutter re-seeded."""
+        mujoco.mj_resetData(self.model, self.data)
+        for name, pose in poses.items():
+            self.set_pose(name, pose)
+        self._clutter_rng = np.random.default_rng(seed + 104729)
+        self._clutter_velocity = self._clutter_rng.normal(0.0, 0.03, (len(self._clutter_mocap), 2))
+        mujoco.mj_forward(self.model, self.data)
 
     def drive(self, name: str, v: float, omega: float) -> None:
         """Command the wheels of a robot for the unicycle motion (v, omega); held until the next call."""
