@@ -69,6 +69,7 @@ def main() -> int:
     parser.add_argument('--max-frames', type=int, default=1000, help='frames measured at the highest rate')
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'camera_replay_bench.json')
     args = parser.parse_args()
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
         video = synthetic.write_video(Path(tmp) / 'bench.avi', synthetic.frames(60, 320, 240, 3, seed=0), 30.0)
         probe = Probe('camera_replay_bench')
@@ -83,6 +84,7 @@ def main() -> int:
     report = {'command': 'python scripts/bench/camera_replay_bench.py', 'source': 'looped FFV1 .avi, random frames',
               'transport': 'Fast DDS, reliable, node and subscriber in two processes', 'cpu_count': os.cpu_count(),
               'machine': platform.processor() or platform.machine(), 'python': platform.python_version(),
+              'load_average_1min': {'before': round(load_before, 2), 'after': round(os.getloadavg()[0], 2)},
               'runs': runs}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(report, indent=2) + '\n')

@@ -78,7 +78,6 @@ class ReplayNode(Node):
         self._thread.start()
 
     def _play(self) -> None:
-        player = None
         try:
             self._wait_for_subscribers()
             player = self.replay.player(self.get_clock().now().nanoseconds, self._stop)
