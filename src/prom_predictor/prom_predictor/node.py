@@ -165,6 +165,7 @@ class PredictorNode(Node):
     def _on_params(self, cfg: PredictorConfig, changed: set[str]) -> None:
         if changed & {'backend', 'threads'} and self._pending_backend is not None:
             self.backend, self._pending_backend = self._pending_backend, None
+            self.get_logger().info(f'inference now on {cfg.backend} with {cfg.threads} thread(s)')
         self.stream.max_gap = cfg.max_gap
         if 'stats_window' in changed:
             self._reset_stats(cfg.stats_window)

@@ -1,0 +1,235 @@
+"""prom_predictor over real Fast DDS: the installed node in its own process, fed images by this test's probe (or by
+camera_replay's node), watched on /prom/prediction, /prom/prediction_image and /diagnostics.
+
+The model is the copy-last fixture of prom_predictor.fixture_model (the shipped model's I/O contract), so every
+predicted frame must be the newest input frame as the node converted it: this checks decoding and resizing too.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from prom_predictor.fixture_model import write_fixture_model
+from prom_predictor.model_card import load_card
+from prom_predictor.stream import decode_image, to_model_input
+from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+from rcl_interfaces.srv import SetParameters
+from ros_harness import REPO, NodeProcess, executable
+from sensor_msgs.msg import Image
+
+from prom_msgs.msg import Prediction
+
+NS = 1_000_000_000
+PERIOD_NS = 100_000_000  # the fixture's frame period
+BASE_NS = 1_000 * NS
+H, W = 96, 128  # camera frames; the model's are 64×64
+
+
+@pytest.fixture(scope='module')
+def card(tmp_path_factory):
+    return load_card(write_fixture_model(tmp_path_factory.mktemp('model'), latent_shape=(4, 8, 8)))
+
+
+def scene(i: int) -> np.ndarray:
+    """Camera frame i of a generated video: a bright square sliding right over a dark ramp, uint8 (H, W)."""
+    frame = np.tile(np.linspace(10, 60, W).astype(np.uint8), (H, 1))
+    frame[30:60, 5 + 3 * i % 90:35 + 3 * i % 90] = 230
+    return frame
+
+
+def image(i: int, stamp_ns: int, encoding: str = 'mono8', data: bytes | None = None, step: int = W) -> Image:
+    msg = Image(height=H, width=W, encoding=encoding, step=step, data=scene(i).tobytes() if data is None else data)
+    msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp_ns, NS)
+    msg.header.frame_id = 'camera_optical_frame'
+    return msg
+
+
+def stamp(t) -> int:
+    return t.sec * NS + t.nanosec
+
+
+RELIABLE = {'reliability': 'reliable', 'depth': 100}  # so that exact counts can be asserted
+
+
+def start(card, probe, **params):
+    """The node with the fixture model, once the probe's publisher is matched with its subscription."""
+    node = NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json'), **params})
+    publisher = probe.publisher(Image, '/camera/image_raw')
+    matched = probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
+    assert matched and node.running(), node.output()
+    time.sleep(0.5)  # let the node's side of discovery finish too
+    return node, publisher
+
+
+def publish(publisher, messages, rate: float = 60.0) -> None:
+    for msg in messages:
+        publisher.publish(msg)
+        time.sleep(1.0 / rate)
+
+
+def last_status(diagnostics) -> dict[str, str]:
+    statuses = [s for a in diagnostics for s in a.status if s.name == 'prom_predictor: prediction']
+    assert statuses, 'no prom_predictor status on /diagnostics'
+    return {kv.key: kv.value for kv in statuses[-1].values} | {'_message': statuses[-1].message,
+                                                                '_level': str(statuses[-1].level[0])}
+
+
+def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, probe):
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    strips = probe.collect(Image, '/prom/prediction_image')
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    stamps = [BASE_NS + round(i * NS / 30) for i in range(75)]  # 2.5 s of a 30 Hz camera
+    node, publisher = start(card, probe, **RELIABLE)
+    with node:
+        publish(publisher, [image(i, s) for i, s in enumerate(stamps)])
+        assert probe.wait_until(lambda: len(predictions) >= 5 and len(diagnostics) >= 2, 10), node.output()
+        time.sleep(1.2)  # one more diagnostics period after the last prediction
+        assert node.running(), node.output()
+        assert node.interrupt() == 0, node.output()
+    for msg in predictions:
+        inputs = [stamp(t) for t in msg.input_stamps]
+        assert len(inputs) == 10 and set(inputs) <= set(stamps)
+        # every third camera frame: the grid starts at the first frame received
+        assert np.diff(inputs).tolist() == [PERIOD_NS] * 9, 'input frames must be resampled to the frame period'
+        assert stamp(msg.header.stamp) == inputs[-1] and msg.header.frame_id == 'camera_optical_frame'
+        assert stamp(msg.frame_period) == PERIOD_NS and msg.model_id == card.id
+        assert [stamp(f.header.stamp) for f in msg.frames] == [inputs[-1] + (k + 1) * PERIOD_NS for k in range(10)]
+        assert all((f.encoding, f.height, f.width, len(f.data)) == ('mono8', 64, 64, 64 * 64) for f in msg.frames)
+        assert list(msg.latent_shape) == [4, 8, 8] and len(msg.latent) == 256
+        newest = stamps.index(inputs[-1])  # copy-last: every predicted frame is the newest input as converted
+        expected = to_model_input(decode_image('mono8', H, W, W, scene(newest).tobytes()), 1, 64, 64)[0]
+        got = np.frombuffer(bytes(msg.frames[-1].data), np.uint8).reshape(64, 64)
+        assert np.abs(got.astype(int) - np.round(expected * 255)).max() <= 1
+    assert stamp(predictions[-1].header.stamp) >= stamps[-3], 'the newest window must be predicted'
+    assert strips and (strips[-1].encoding, strips[-1].height) == ('mono8', 2 * 64 + 2)
+    status = last_status(diagnostics)
+    assert status['model_id'] == card.id and int(status['predictions']) == len(predictions) + int(
+        status['skipped_windows']) and int(status['images_received']) == 75
+    assert float(status['end_to_end_p50_ms']) > 0 and status['ssim_h1'] != 'nan'
+
+
+BAD = {
+    'encoding': lambda i, s: image(i, s, encoding='yuv422'),
+    'step': lambda i, s: image(i, s, step=W - 1),
+    'size': lambda i, s: image(i, s, data=scene(i).tobytes()[:-W]),
+    'nonfinite': lambda i, s: image(i, s, encoding='32FC1', step=4 * W,
+                                    data=np.full((H, W), np.nan, np.float32).tobytes()),
+}
+
+
+def test_each_bad_input_is_dropped_and_counted_while_good_frames_still_predict(card, probe):
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    node, publisher = start(card, probe, **RELIABLE)
+    with node:
+        good = [image(i, BASE_NS + i * PERIOD_NS) for i in range(16)]
+        bad = [BAD[kind](i, BASE_NS + i * PERIOD_NS + PERIOD_NS // 2) for i, kind in enumerate(BAD, start=11)]
+        publish(publisher, good[:11] + [m for pair in zip(bad, good[11:15], strict=True) for m in pair] + good[15:])
+        done = probe.wait_until(lambda: last_status(diagnostics).get('images_received') == '20'
+                                if diagnostics else False, 10)
+        assert done and node.running(), node.output()
+        status = last_status(diagnostics)
+        assert node.interrupt() == 0
+        log = node.output()
+    assert {k: status[f'dropped_{k}'] for k in BAD} == {k: '1' for k in BAD}, status
+    assert status['images_dropped'] == '4' and status['images_accepted'] == '16' and status['buffer_resets'] == '0'
+    assert stamp(predictions[-1].header.stamp) == BASE_NS + 15 * PERIOD_NS
+    assert all(f'dropped an image ({k})' in log for k in BAD), log
+
+
+def test_missing_model_fails_at_start_up_with_a_clear_message(tmp_path):
+    with NodeProcess('prom_predictor', params={'model': str(tmp_path / 'nowhere' / 'card.json')}) as node:
+        assert node.wait(30) == 1
+        assert f'no model card at {tmp_path / "nowhere" / "card.json"}' in node.output()
+        assert 'Traceback' not in node.output()
+
+
+def _set(probe, **values) -> list:
+    client = probe.node.create_client(SetParameters, '/prom_predictor/set_parameters')
+    assert client.wait_for_service(timeout_sec=10)
+    kinds = {float: (ParameterType.PARAMETER_DOUBLE, 'double_value'), int: (ParameterType.PARAMETER_INTEGER,
+             'integer_value'), str: (ParameterType.PARAMETER_STRING, 'string_value')}
+    params = []
+    for name, value in values.items():
+        kind, attr = kinds[type(value)]
+        params.append(Parameter(name=name, value=ParameterValue(type=kind, **{attr: value})))
+    future = client.call_async(SetParameters.Request(parameters=params))
+    assert probe.wait_until(future.done, 20)
+    return future.result().results
+
+
+def test_run_time_parameters_take_effect_or_are_rejected_with_a_reason(card, probe):
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    node, publisher = start(card, probe)
+    with node:
+        assert 'read-only' in _set(probe, model='/elsewhere/card.json')[0].reason
+        rejected = _set(probe, max_gap=0.05)[0]
+        assert not rejected.successful and "shorter than the model's frame period" in rejected.reason
+        assert not _set(probe, threads=0)[0].successful
+        assert _set(probe, threads=1, backend='torch')[0].successful  # the model is reloaded on torch
+        publish(publisher, [image(i, BASE_NS + i * PERIOD_NS) for i in range(12)])
+        assert probe.wait_until(lambda: len(predictions) >= 1, 10), node.output()
+        assert node.interrupt() == 0
+        assert 'inference now on torch with 1 thread(s)' in node.output()
+
+
+def camera_replay_reason() -> str:
+    """Why the camera_replay test cannot run here ('' when it can)."""
+    try:
+        executable('camera_replay')
+        from camera_replay.config import ReplayConfig
+    except (FileNotFoundError, ImportError) as e:
+        return f'camera_replay is not built: {e}'
+    fields = ReplayConfig.__dataclass_fields__
+    if not {'source', 'fps', 'wait_for_subscribers'} <= set(fields):
+        return 'camera_replay does not take -p source:=<folder> / fps / wait_for_subscribers yet'
+    if 'placeholder' in (REPO / 'src' / 'camera_replay' / 'camera_replay' / 'node.py').read_text().lower()[:400]:
+        return 'camera_replay node is still the placeholder'
+    return ''
+
+
+@pytest.mark.skipif(bool(camera_replay_reason()), reason=camera_replay_reason() or 'runs')
+def test_a_replayed_image_folder_becomes_predictions(card, probe, tmp_path):
+    import cv2
+
+    folder = tmp_path / 'video'
+    folder.mkdir()
+    for i in range(45):
+        cv2.imwrite(str(folder / f'frame_{i:05d}.png'), cv2.cvtColor(scene(i), cv2.COLOR_GRAY2BGR))
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    with NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json')}) as node:
+        assert probe.wait_until(lambda: probe.node.count_publishers('/prom/prediction') > 0, 30), node.output()
+        replay_params = {'source': str(folder), 'fps': 30.0, 'wait_for_subscribers': 1, 'qos_depth': 50}
+        with NodeProcess('camera_replay', params=replay_params) as replay:
+            assert replay.wait(30) == 0, replay.output()
+        got_all = probe.wait_until(lambda: len(predictions) >= 1 and diagnostics and int(
+            last_status(diagnostics)['images_received']) >= 40, 10)
+        assert got_all, node.output() + str(last_status(diagnostics) if diagnostics else 'no diagnostics')
+        assert node.interrupt() == 0
+    for msg in predictions:
+        assert np.diff([stamp(t) for t in msg.input_stamps]).tolist() == [PERIOD_NS] * 9
+        assert len(msg.frames) == 10 and (msg.frames[0].height, msg.frames[0].width) == (64, 64)
+
+
+def test_the_shipped_model_is_the_default_and_serves_a_stream(probe):
+    shipped = REPO / 'models' / 'prom_net_paper' / 'card.json'
+    if not shipped.is_file():
+        pytest.skip(f'{shipped.relative_to(REPO)} is not shipped yet (issue 5)')
+    model = load_card(shipped)
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    node = NodeProcess('prom_predictor')  # model '' = the shipped one
+    publisher = probe.publisher(Image, '/camera/image_raw')
+    with node:
+        assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 60)
+        assert node.running(), node.output()
+        period = round(model.frame_period * NS)
+        publish(publisher, [image(i, BASE_NS + i * period) for i in range(model.n_in + 3)])
+        assert probe.wait_until(lambda: len(predictions) >= 1, 15), node.output()
+        assert node.interrupt() == 0
+    msg = predictions[-1]
+    assert msg.model_id == model.id and len(msg.frames) == model.n_out
+    assert (msg.frames[0].height, msg.frames[0].width) == (model.height, model.width)
+    assert list(msg.latent_shape) == model.latent_shape and len(msg.latent) == int(np.prod(model.latent_shape))
