@@ -233,3 +233,27 @@ def test_the_shipped_model_is_the_default_and_serves_a_stream(probe):
     assert msg.model_id == model.id and len(msg.frames) == model.n_out
     assert (msg.frames[0].height, msg.frames[0].width) == (model.height, model.width)
     assert list(msg.latent_shape) == model.latent_shape and len(msg.latent) == int(np.prod(model.latent_shape))
+
+
+def test_with_sim_time_rates_and_staleness_follow_the_clock_topic(card, probe):
+    from rosgraph_msgs.msg import Clock
+
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    clock = probe.publisher(Clock, '/clock')
+    node, publisher = start(card, probe, use_sim_time=True, **RELIABLE)
+    with node:
+        for i in range(40):  # 10 Hz in simulated time, played 5× faster than real time
+            t = BASE_NS + i * PERIOD_NS
+            clock.publish(Clock(clock=image(0, t).header.stamp))
+            publisher.publish(image(i, t))
+            time.sleep(0.02)
+        seen = probe.wait_until(lambda: any(stamp(a.header.stamp) >= BASE_NS for a in diagnostics), 10)
+        assert seen, node.output()
+        status = last_status([a for a in diagnostics if stamp(a.header.stamp) >= BASE_NS])
+        for i in range(40, 70):  # the clock runs on with no images: stale after input_timeout (2 s) of sim time
+            clock.publish(Clock(clock=image(0, BASE_NS + i * PERIOD_NS).header.stamp))
+            time.sleep(0.02)
+        assert probe.wait_until(lambda: 'no image for' in last_status(diagnostics)['_message'], 10), node.output()
+        assert node.interrupt() == 0
+    assert 8.0 < float(status['input_rate_hz']) < 12.0, status  # by the sim clock: 10 Hz, not the 50 Hz of real time
+    assert last_status(diagnostics)['_level'] == '1'
