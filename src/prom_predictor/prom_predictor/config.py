@@ -25,7 +25,7 @@ class PredictorConfig:
     depth: int = field(default=5, metadata=param('Image subscription queue depth', min=1, max=100, read_only=True))
     predict_rate: float = field(default=0.0, metadata=param(
         'Predictions per second; 0 = one per newly resampled frame once the buffer is full', min=0.0, max=100.0))
-    max_gap: float = field(default=0.5, metadata=param(
+    max_gap: float = field(default=0.25, metadata=param(
         'Longest stamp gap (s) bridged by holding the last frame; a longer gap resets the buffer', min=0.0, max=60.0))
     float_max: float = field(default=1.0, metadata=param(
         '32FC1 value shown as white (pixels are divided by it, then clipped to [0, 1])', min=1e-6, max=1e6))

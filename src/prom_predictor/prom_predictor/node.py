@@ -11,6 +11,7 @@ import threading
 import time
 from typing import Any
 
+import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
@@ -34,6 +35,7 @@ from prom_predictor.stream import (
     InputCounters,
     LatestWindowMailbox,
     PredictionScheduler,
+    Window,
     decode_image,
     to_model_input,
 )
@@ -117,17 +119,25 @@ class PredictorNode(Node):
                 self._warn('inference', f'prediction failed: {self.backend_error}')
                 continue
             self.inference_latency.add(time.monotonic() - start)
-            self.prediction_pub.publish(prediction_message(window, predicted, latent, self.period_ns, self.card.id,
-                                                           self._frame_id))
-            self.end_to_end_latency.add(time.monotonic() - window.received)
-            self.backend_error = ''
-            self.predictions += 1
-            self.prediction_rate.tick(self._now())
-            if cfg.publish_filmstrip:
-                strip = filmstrip(window.frames[0], predicted[0])
-                self.filmstrip_pub.publish(image_message(strip, window.stamp_ns, self._frame_id))
-            if cfg.self_evaluation:
-                self.evaluator.add_prediction(window.epoch, window.index, predicted[0])
+            try:
+                self._publish(window, predicted, latent, cfg)
+            except Exception:  # noqa: BLE001 - publishing races the shutdown of the context on Ctrl-C
+                if not self.context.ok():
+                    return
+                raise
+
+    def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, cfg: PredictorConfig) -> None:
+        self.prediction_pub.publish(prediction_message(window, predicted, latent, self.period_ns, self.card.id,
+                                                       self._frame_id))
+        self.end_to_end_latency.add(time.monotonic() - window.received)
+        self.backend_error = ''
+        self.predictions += 1
+        self.prediction_rate.tick(self._now())
+        if cfg.publish_filmstrip:
+            strip = filmstrip(window.frames[0], predicted[0])
+            self.filmstrip_pub.publish(image_message(strip, window.stamp_ns, self._frame_id))
+        if cfg.self_evaluation:
+            self.evaluator.add_prediction(window.epoch, window.index, predicted[0])
 
     # --- diagnostics -----------------------------------------------------------------------------------------------
     def _publish_diagnostics(self) -> None:
@@ -206,8 +216,13 @@ class PredictorNode(Node):
         super().destroy_node()
 
 
+def prom_predictor() -> PredictorNode:
+    """The node; named so that a start-up failure is logged as '[prom_predictor]: ...'."""
+    return PredictorNode()
+
+
 def main(args: list[str] | None = None) -> int:
-    return run_node(PredictorNode, args)
+    return run_node(prom_predictor, args)
 
 
 if __name__ == '__main__':
