@@ -17,7 +17,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-
 from prom_sim.camera import CameraModel
 from prom_sim.dataset import load_dataset
 from prom_sim.env import SimEnv, SimEnvConfig

@@ -153,7 +153,7 @@ ENVIRONMENTS: dict[str, EnvironmentStyle] = {
                 Light(pos=(2.2, -1.2, 2.6), dir=(-0.2, 0.3, -1.0), diffuse=(0.35, 0.35, 0.40), kind='spot',
                       castshadow=True, cutoff=70.0, attenuation=(0.6, 0.05, 0.0)),
                 Light(pos=(0.3, -0.2, 2.8), dir=(0.3, 0.0, -1.0), diffuse=(0.20, 0.20, 0.22), kind='spot',
-                      castshadow=True, cutoff=80.0),
+                      castshadow=False, cutoff=80.0),
                 Light(pos=(3.5, 0.5, 2.8), dir=(0.0, 0.0, -1.0), diffuse=(0.30, 0.28, 0.25), kind='spot',
                       castshadow=False, cutoff=75.0, attenuation=(0.6, 0.05, 0.0))),
         mover_rgba=_DARK_MOVER, mover_accent_rgba=(0.10, 0.12, 0.20, 1.0),

@@ -11,6 +11,12 @@ TINY = dict(fps=10.0, size=(80, 60), limit=4, max_duration=1.5)  # one video per
 
 
 @pytest.fixture(scope='session')
+def tiny() -> dict:
+    """preset_specs options of the tiny dataset."""
+    return dict(TINY)
+
+
+@pytest.fixture(scope='session')
 def tiny_paper(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp('paper')
     generate(preset_specs('paper', seed=0, **TINY), out, 'paper', 0, progress=False)

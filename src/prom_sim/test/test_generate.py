@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import TINY
 from prom_sim.dataset import read_frames
 from prom_sim.errors import OutputError, PresetError
 from prom_sim.generate import generate, main_cli, simulate
@@ -26,9 +25,9 @@ def _frames_hash(root: Path) -> str:
     return h.hexdigest()
 
 
-def test_same_seed_gives_the_same_frames_bit_for_bit(tiny_paper, tmp_path):
+def test_same_seed_gives_the_same_frames_bit_for_bit(tiny_paper, tiny, tmp_path):
     again = tmp_path / 'again'
-    generate(preset_specs('paper', seed=0, **TINY), again, 'paper', 0, workers=2, progress=False)
+    generate(preset_specs('paper', seed=0, **tiny), again, 'paper', 0, workers=2, progress=False)
     assert _frames_hash(again) == _frames_hash(tiny_paper)
 
 
@@ -59,10 +58,10 @@ def test_output_is_in_arm_layout_with_a_manifest_entry_per_video(tiny_paper):
         assert times == pytest.approx([k / 10.0 for k in range(len(times))])
 
 
-def test_the_video_is_lossless(tiny_paper):
+def test_the_video_is_lossless(tiny_paper, tiny):
     """FFV1: what the loader decodes is exactly what was rendered."""
     manifest = json.loads((tiny_paper / 'manifest.json').read_text())
-    first = preset_specs('paper', seed=0, **TINY)[0]
+    first = preset_specs('paper', seed=0, **tiny)[0]
     rendered, _, _ = simulate(first)
     entry = next(v for v in manifest['videos'] if v['path'] == first.path)
     decoded, _, _ = read_frames(tiny_paper / entry['path'], (80, 60), grey=False)
@@ -100,20 +99,20 @@ def test_unknown_preset_is_a_clear_error():
         preset_specs('gazebo', seed=0)
 
 
-def test_unwritable_output_is_a_clear_error(tmp_path):
+def test_unwritable_output_is_a_clear_error(tiny, tmp_path):
     blocked = tmp_path / 'file'
     blocked.write_text('not a folder')
     with pytest.raises(OutputError, match='cannot write to output folder'):
-        generate(preset_specs('paper', seed=0, **TINY)[:1], blocked / 'out', 'paper', 0, progress=False)
+        generate(preset_specs('paper', seed=0, **tiny)[:1], blocked / 'out', 'paper', 0, progress=False)
 
 
 @pytest.mark.skipif(os.geteuid() == 0, reason='root can write anywhere')
-def test_read_only_output_is_a_clear_error(tmp_path):
+def test_read_only_output_is_a_clear_error(tiny, tmp_path):
     ro = tmp_path / 'ro'
     ro.mkdir()
     ro.chmod(0o500)
     with pytest.raises(OutputError):
-        generate(preset_specs('paper', seed=0, **TINY)[:1], ro, 'paper', 0, progress=False)
+        generate(preset_specs('paper', seed=0, **tiny)[:1], ro, 'paper', 0, progress=False)
 
 
 def test_command_line_prints_a_summary(tmp_path, capsys):

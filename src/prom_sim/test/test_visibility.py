@@ -38,7 +38,7 @@ def test_manifest_round_trip_keeps_the_camera():
     assert np.allclose(again.project(pts), cam.project(pts))
 
 
-@pytest.mark.parametrize('style', ['sim_lab', 'atrium_night', 'airstrip'])
+@pytest.mark.parametrize('style', ['sim_lab', 'atrium_day', 'atrium_night', 'pavement', 'airstrip'])
 @pytest.mark.parametrize('pose', [(1.0, 0.8, 0.3), (1.5, -0.8, 2.0), (2.0, 0.0, -1.0), (0.6, -0.45, 1.2)])
 def test_mover_pixels_are_where_the_projected_pose_says(style, pose):
     cam = CameraModel(width=160, height=120)
