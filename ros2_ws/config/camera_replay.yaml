@@ -20,4 +20,5 @@ camera_replay:
     distortion_model: plumb_bob
     qos_depth: 10
     qos_reliability: reliable
+    decode_ahead: 0
     wait_for_subscribers: 0

@@ -59,6 +59,10 @@ class ReplayConfig:
     qos_reliability: str = field(default='reliable', metadata=param(
         'Reliability of the publishers (REP-2003: drivers publish reliable)', choices=('reliable', 'best_effort'),
         read_only=True))
+    decode_ahead: int = field(default=0, metadata=param(
+        'Frames decoded ahead in a thread of their own (0 = decode between frames: least jitter; raise it when '
+        'decoding one frame takes near a frame period, e.g. big videos at high rates)', min=0, max=64,
+        read_only=True))
     wait_for_subscribers: int = field(default=0, metadata=param(
         'Hold the first frame until this many subscribers match /camera/image_raw (so none miss the start)',
         min=0, max=1000, read_only=True))

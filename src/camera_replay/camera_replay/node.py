@@ -10,6 +10,7 @@ from __future__ import annotations
 import array
 import threading
 import time
+from collections import deque
 
 from builtin_interfaces.msg import Time
 from prom_common.errors import PromError
@@ -72,6 +73,8 @@ class ReplayNode(Node):
         self._finished = self.create_guard_condition(lambda: self.done.set_result(self._result))
         self._stop = threading.Event()
         self._late = 0
+        self._sent = 0
+        self._lateness: deque[float] = deque(maxlen=10_000)    # seconds after its due time each frame was handed out
         self.get_logger().info(f'playing {self.replay.source.description} at rate {cfg.rate:g}'
                                + (' (looped)' if cfg.loop else ''))
         self._thread = threading.Thread(target=self._play, name='camera_replay', daemon=True)
@@ -86,16 +89,15 @@ class ReplayNode(Node):
             if not self._stop.is_set():
                 for pub in (self.image_pub, self.info_pub):
                     pub.wait_for_all_acked(Duration(seconds=5.0))
-                self.get_logger().info(f'end of source: sent {player.sent} frames'
-                                       + (f' ({self._late} more than a frame period late)' if self._late else ''))
+                self.get_logger().info(f'end of source: {self._summary()}')
         except PromError as e:
             self.get_logger().error(f'{e}')
             self._result = 1
-        except Exception as e:  # noqa: BLE001 - the context shut down under the thread on Ctrl-C
-            if not self._stop.is_set():
+        except Exception as e:  # noqa: BLE001 - reported as one line; Ctrl-C shuts the context under the thread
+            if not self._stop.is_set() and self.context.ok():
                 self.get_logger().error(f'playback stopped: {type(e).__name__}: {e}')
                 self._result = 1
-        if not self._stop.is_set():
+        if not self._stop.is_set() and self.context.ok():
             self._finished.trigger()
 
     def _wait_for_subscribers(self) -> None:
@@ -114,10 +116,20 @@ class ReplayNode(Node):
             self.clock_pub.publish(Clock(clock=_time(scheduled.clock_ns)))
         self.info_pub.publish(camera_info_msg(out, stamp))
         self.image_pub.publish(image_msg(out, stamp))
+        self._sent += 1
+        self._lateness.append(scheduled.lateness)
         if scheduled.lateness > self.replay.wall_period:
             self._late += 1
             self.get_logger().warning(f'{self._late} frame(s) published more than a frame period late: the source '
                                       'decodes slower than the rate asks', throttle_duration_sec=5.0)
+
+    def _summary(self) -> str:
+        text = f'sent {self._sent} frames'
+        if self._lateness:
+            ordered = sorted(self._lateness)
+            p50, p99 = (ordered[min(len(ordered) - 1, int(q * len(ordered)))] * 1e3 for q in (0.5, 0.99))
+            text += f'; pacing lateness p50 {p50:.3f} ms, p99 {p99:.3f} ms'
+        return text + (f'; {self._late} more than a frame period late' if self._late else '')
 
     def destroy_node(self) -> None:
         self._stop.set()

@@ -135,6 +135,8 @@ class Player:
                 last_clock = clock
                 self.sent += 1
                 yield ScheduledFrame(frame, stamp, clock, play_time, loop, due, self.clock() - due)
+            if self.stop.is_set():
+                return
             if first_media is None:
                 raise SourceError(f'start_offset {timing.start_offset:g} s is past the end of the source '
                                   f'({self.source.description}): lower it')

@@ -14,7 +14,6 @@ from camera_replay.playback import Player, Timing
 from camera_replay.sources import FrameSource, SourceOptions, open_source
 
 DEFAULT_FRAME_ID = 'camera_optical_frame'
-PREFETCH = 4   # frames decoded ahead of the schedule
 
 
 @dataclass(frozen=True)
@@ -36,7 +35,7 @@ class Replay:
     def player(self, start_stamp_ns: int, stop: threading.Event | None = None) -> Player:
         c = self.config
         timing = Timing(rate=c.rate, fps=c.fps_override, loop=c.loop, start_offset=c.start_offset)
-        return Player(self.source, timing, start_stamp_ns, stop=stop, prefetch=PREFETCH)
+        return Player(self.source, timing, start_stamp_ns, stop=stop, prefetch=c.decode_ahead)
 
     @property
     def wall_period(self) -> float:

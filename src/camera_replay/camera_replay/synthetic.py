@@ -63,3 +63,22 @@ def write_arm_folder(root: Path, videos: dict[str, list[np.ndarray]], fps: float
     if camera_k is not None:
         (root / 'manifest.json').write_text(json.dumps({'format': MANIFEST_FORMAT, 'videos': entries}, indent=1))
     return root
+
+
+def scene(count: int, width: int = 320, height: int = 240, seed: int = 0) -> list[np.ndarray]:
+    """`count` BGR frames of camera-like footage: a smooth textured background panning one pixel a frame, a square
+    moving across it, and a little sensor noise. Compresses and decodes like real footage, unlike `frames`."""
+    rng = np.random.default_rng(seed)
+    yy, xx = np.mgrid[0:height, 0:width + count].astype(np.float32)
+    background = 96 + 60 * np.sin(xx / 23.0) * np.cos(yy / 17.0)          # (H, W + count)
+    out = []
+    for i in range(count):
+        grey = background[:, i:i + width].copy()
+        x = (i * 3) % max(1, width - 40)
+        grey[height // 3:height // 3 + 40, x:x + 40] = 220
+        grey += rng.normal(0, 2, grey.shape)
+        image = np.clip(grey, 0, 255).astype(np.uint8)
+        bgr = np.stack([image, (image * 0.8).astype(np.uint8), (255 - image)], axis=-1)
+        bgr.reshape(-1)[:2] = (i // 256, i % 256)
+        out.append(bgr)
+    return out

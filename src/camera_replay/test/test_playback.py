@@ -122,3 +122,13 @@ def test_prefetching_gives_the_same_frames_in_order_and_passes_errors_on(fake_ti
 
     with pytest.raises(SourceError, match='frame 3'):
         list(Player(Broken([0.0, 0.1, 0.2]), Timing(), START, clock=fake_time, stop=fake_time, prefetch=2))
+
+
+def test_stop_while_prefetching_ends_quietly(fake_time):
+    player = Player(ListSource([0.0, 0.1, 0.2]), Timing(loop=True), START, clock=fake_time, stop=fake_time, prefetch=2)
+    seen = 0
+    for _ in player:
+        seen += 1
+        if seen == 3:        # the last frame of a pass: the next pass is being decoded when stop comes
+            fake_time.set()
+    assert seen == 3
