@@ -200,8 +200,11 @@ def _main(argv: list[str]) -> int:
     parser.add_argument('--seconds', type=float, default=3.0, help='timing budget per backend case')
     parser.add_argument('--node-seconds', type=float, default=5.0, help='length of the camera stream for the node')
     parser.add_argument('--no-node', action='store_true', help='skip the node end-to-end measurement')
+    parser.add_argument('--omp-wait-policy', choices=('PASSIVE', 'ACTIVE'), default='PASSIVE',
+                        help="torch's OpenMP idle threads: PASSIVE (sleep) as the node's torch backend sets it")
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'predictor_latency.json')
     args = parser.parse_args(argv)
+    os.environ['OMP_WAIT_POLICY'] = args.omp_wait_policy  # before torch is first imported (by the stand-in or backend)
     with tempfile.TemporaryDirectory() as scratch:
         card, origin = choose_card(args, Path(scratch))
         frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
@@ -228,6 +231,8 @@ def _main(argv: list[str]) -> int:
                   'input_shape': list(window_shape(card)), 'n_out': card.n_out},
         'prediction_latency': cases,
         'gemm_fp32_peak_gflops': peak,
+        'settings': {'omp_wait_policy': args.omp_wait_policy, 'onnxruntime_spinning': False,
+                     'seconds_per_case': args.seconds},
         'node': node,
         'goal': 'p50 ≤ 10 ms for one prediction on 2 threads (issue 6)',
     }

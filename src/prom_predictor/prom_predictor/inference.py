@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib
 import math
+import os
 from collections.abc import Callable
 from typing import Any, Protocol
 
@@ -64,6 +65,9 @@ class TorchBackend:
     name = 'torch'
 
     def __init__(self, card: ModelCard, threads: int) -> None:
+        # Idle OpenMP threads sleep instead of spinning (read once, when torch loads): with spinning, 2 threads on a
+        # busy 2-core machine measured 5-10x slower than 1 (scripts/bench/predictor_latency.py).
+        os.environ.setdefault('OMP_WAIT_POLICY', 'PASSIVE')
         import torch  # only this backend pays for importing torch
 
         torch.set_num_threads(threads)

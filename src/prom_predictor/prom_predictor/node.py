@@ -138,6 +138,7 @@ class PredictorNode(Node):
             self.filmstrip_pub.publish(image_message(strip, window.stamp_ns, self._frame_id))
         if cfg.self_evaluation:
             self.evaluator.add_prediction(window.epoch, window.index, predicted[0])
+            self.evaluator.score()
 
     # --- diagnostics -----------------------------------------------------------------------------------------------
     def _publish_diagnostics(self) -> None:

@@ -20,14 +20,18 @@ OK, WARN, ERROR = 0, 1, 2
 
 
 class SelfEvaluator:
-    """Per-horizon SSIM/PSNR of predictions against the frames that later fill the ticks they predicted."""
+    """Per-horizon SSIM/PSNR of predictions against the frames that later fill the ticks they predicted.
+
+    `observe` only queues the frame (the subscription calls it and must stay fast); `score` does the work, on the
+    inference thread right after a prediction is published, so scoring never delays a prediction."""
 
     def __init__(self, n_out: int, window: int) -> None:
         self.n_out = n_out
         self._pending: dict[tuple[int, int], np.ndarray] = {}  # (epoch, base tick) -> predicted (n_out, C, H, W)
+        self._observed: deque[tuple[int, int, np.ndarray]] = deque(maxlen=4 * n_out)  # frames not yet scored
         self._ssim: list[deque[float]] = [deque(maxlen=window) for _ in range(n_out)]
         self._psnr: list[deque[float]] = [deque(maxlen=window) for _ in range(n_out)]
-        self._lock = threading.Lock()  # predictions come from the inference thread, frames from the subscription
+        self._lock = threading.Lock()
         self.scored = 0
 
     def add_prediction(self, epoch: int, base_index: int, predicted: np.ndarray) -> None:
@@ -35,19 +39,30 @@ class SelfEvaluator:
             self._pending[(epoch, base_index)] = predicted
 
     def observe(self, epoch: int, index: int, frame: np.ndarray) -> None:
-        """The real frame (C, H, W) that filled tick `index`: score every pending prediction of that tick."""
+        """The real frame (C, H, W) that filled tick `index`, to be scored against the predictions of that tick."""
         with self._lock:
-            matched = []
-            for (e, base) in list(self._pending):
-                horizon = index - base
-                if e != epoch or horizon > self.n_out:
-                    del self._pending[(e, base)]  # from before a reset, or every horizon already seen
-                elif horizon >= 1:
-                    matched.append((horizon, self._pending[(e, base)][horizon - 1]))
-                    if horizon == self.n_out:
-                        del self._pending[(e, base)]
-        if not matched:
-            return
+            self._observed.append((epoch, index, frame))
+
+    def score(self) -> None:
+        """Score every queued frame against the pending predictions of its tick."""
+        while True:
+            with self._lock:
+                if not self._observed:
+                    return
+                epoch, index, frame = self._observed.popleft()
+                matched = []
+                for (e, base) in list(self._pending):
+                    horizon = index - base
+                    if e != epoch or horizon > self.n_out:
+                        del self._pending[(e, base)]  # from before a reset, or every horizon already seen
+                    elif horizon >= 1:
+                        matched.append((horizon, self._pending[(e, base)][horizon - 1]))
+                        if horizon == self.n_out:
+                            del self._pending[(e, base)]
+            if matched:
+                self._score(matched, frame)
+
+    def _score(self, matched: list[tuple[int, np.ndarray]], frame: np.ndarray) -> None:
         predicted = np.stack([p for _, p in matched])  # (M, C, H, W)
         target = np.broadcast_to(frame, predicted.shape)
         psnrs = np.minimum(psnr(predicted, target), PSNR_CAP).mean(axis=1)  # mean over channels

@@ -22,6 +22,7 @@ def test_each_horizon_is_scored_against_the_frame_that_filled_its_tick():
     evaluator.add_prediction(epoch=1, base_index=5, predicted=predicted)
     for index in range(6, 9):
         evaluator.observe(1, index, _scene(index))
+    evaluator.score()
     ssims, psnrs = evaluator.means()
     for h in range(3):
         assert ssims[h] == pytest.approx(float(ssim(_scene(5)[0], _scene(6 + h)[0])))
@@ -35,6 +36,7 @@ def test_frames_from_another_epoch_or_before_the_prediction_score_nothing():
     evaluator.observe(1, 5, _scene(5))  # the prediction's own newest input
     evaluator.observe(2, 6, _scene(6))  # after a reset: unrelated, and the pending prediction is forgotten
     evaluator.observe(1, 6, _scene(6))
+    evaluator.score()
     assert evaluator.scored == 0 and all(math.isnan(v) for v in evaluator.means()[0])
 
 
@@ -42,6 +44,7 @@ def test_perfect_prediction_has_capped_psnr_and_ssim_one():
     evaluator = SelfEvaluator(n_out=1, window=5)
     evaluator.add_prediction(0, 0, _scene(1)[None])
     evaluator.observe(0, 1, _scene(1))
+    evaluator.score()
     ssims, psnrs = evaluator.means()
     assert ssims == [pytest.approx(1.0)] and psnrs == [99.0]
 
