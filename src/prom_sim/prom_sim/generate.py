@@ -10,6 +10,7 @@ per-video seeds derived from `--seed`, and MuJoCo and the renderer are determini
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
 import math
 import multiprocessing
@@ -189,6 +190,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--size', type=_parse_size, default=(320, 240), help='WIDTHxHEIGHT (default 320x240)')
     p.add_argument('--workers', type=int, default=1, help='processes rendering in parallel')
     p.add_argument('--limit', type=int, default=None, help='only the first N videos (they cover every cell first)')
+    p.add_argument('--only', default=None, metavar='GLOB',
+                   help="only videos whose path matches, e.g. '*/straight/straight_mid_0.avi'")
     p.add_argument('--max-seconds', type=float, default=None, help='cut every video at this length')
     p.add_argument('--quiet', action='store_true', help='no progress bar')
     return p
@@ -196,7 +199,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main_cli(argv: list[str]) -> int:
     args = build_parser().parse_args(argv)
-    specs = preset_specs(args.preset, args.seed, args.fps, args.size, args.limit, args.max_seconds)
+    specs = preset_specs(args.preset, args.seed, args.fps, args.size, None, args.max_seconds)
+    if args.only:
+        specs = [s for s in specs if fnmatch.fnmatchcase(s.path, args.only)]
+        if not specs:
+            raise PresetError(f'no video of preset {args.preset!r} matches --only {args.only!r} '
+                              '(paths look like <environment>/<trajectory_type>/<name>.avi)')
+    if args.limit is not None:
+        specs = specs[:max(args.limit, 0)]
     t0 = time.monotonic()
     manifest = generate(specs, args.out, args.preset, args.seed, max(1, args.workers), progress=not args.quiet)
     frames = sum(v['frames'] for v in manifest['videos'])

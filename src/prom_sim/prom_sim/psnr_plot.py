@@ -1,11 +1,12 @@
 """`psnr_plot`: the paper's Fig. 5 — per-frame PSNR between two equal-length videos from two environments.
 
     psnr_plot VIDEO_A VIDEO_B --out fig5.png
-    psnr_plot --dataset DIR --environments atrium_day pavement [--trajectory-type straight] --out fig5.png
+    psnr_plot --dataset DIR --environments atrium_day pavement [airstrip ...] [--trajectory-type straight] --out f.png
 
-The second form pairs the videos of the two environments that have the same <trajectory_type>/<name> (as the `arm`
-preset names them) and plots every pair (at most --max-pairs). Frames are compared at --size (default: the first
-video's own size), grey unless --rgb. A low PSNR between environments shows the dataset is diverse.
+The second form pairs the videos of the first environment with those of each other one that have the same
+<trajectory_type>/<name> (as the `arm` preset names them) and plots every pair (at most --max-pairs per
+environment). Frames are compared at --size (default: the first video's own size), grey unless --rgb. A low PSNR
+between environments shows the dataset is diverse.
 """
 from __future__ import annotations
 
@@ -77,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='psnr_plot', description="Per-frame PSNR between two videos (paper's Fig. 5).")
     p.add_argument('videos', nargs='*', type=Path, help='two videos (files or frame folders)')
     p.add_argument('--dataset', type=Path, help='an ARM-layout folder; with --environments')
-    p.add_argument('--environments', nargs=2, metavar=('ENV_A', 'ENV_B'))
+    p.add_argument('--environments', nargs='+', metavar='ENV',
+                   help='the reference environment, then one or more to compare with it')
     p.add_argument('--trajectory-type', help='only this trajectory type (dataset mode)')
     p.add_argument('--max-pairs', type=int, default=4)
     p.add_argument('--size', default=None, help='compare at WIDTHxHEIGHT (default: the first video size)')
@@ -90,11 +92,12 @@ def main_cli(argv: list[str]) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.dataset is not None:
-        if not args.environments:
-            parser.error('--dataset needs --environments ENV_A ENV_B')
-        pairs = pair_videos(args.dataset, args.environments[0], args.environments[1], args.trajectory_type)
-        pairs = pairs[:max(1, args.max_pairs)]
-        title = f'PSNR between {args.environments[0]} and {args.environments[1]}'
+        if not args.environments or len(args.environments) < 2:
+            parser.error('--dataset needs --environments ENV_A ENV_B [ENV_C ...]')
+        reference, others = args.environments[0], args.environments[1:]
+        pairs = [p for env in others
+                 for p in pair_videos(args.dataset, reference, env, args.trajectory_type)[:max(1, args.max_pairs)]]
+        title = f'PSNR between {reference} and {", ".join(others)}'
     elif len(args.videos) == 2:
         pairs = [(args.videos[0], args.videos[1])]
         title = f'PSNR between {args.videos[0].name} and {args.videos[1].name}'
@@ -115,10 +118,10 @@ def main_cli(argv: list[str]) -> int:
         fa, _, _ = read_frames(a, size, grey=not args.rgb)
         fb, _, _ = read_frames(b, size, grey=not args.rgb)
         if len(fa) != len(fb):
-            print(f'psnr_plot: note: {a.name} has {len(fa)} frames, {b.name} {len(fb)}; comparing the first '
+            print(f'psnr_plot: note: {a} has {len(fa)} frames, {b} {len(fb)}; comparing the first '
                   f'{min(len(fa), len(fb))}', file=sys.stderr)
         values = psnr_per_frame(fa, fb)
-        label = f'{a.parent.name}/{a.name} vs {b.parent.parent.name}'
+        label = f'{a.parent.parent.name} vs {b.parent.parent.name}: {a.parent.name}/{a.name}'
         curves.append((label, values))
         finite = values[np.isfinite(values)]
         mean = float(finite.mean()) if len(finite) else math.inf

@@ -119,3 +119,11 @@ def test_command_line_prints_a_summary(tmp_path, capsys):
     assert main_cli(['--preset', 'paper', '--out', str(tmp_path), '--limit', '1', '--size', '64x48',
                      '--fps', '10', '--max-seconds', '0.5', '--quiet']) == 0
     assert 'wrote 1 videos' in capsys.readouterr().out
+
+
+def test_only_selects_videos_by_path(tmp_path, capsys):
+    assert main_cli(['--preset', 'arm', '--out', str(tmp_path), '--only', 'airstrip/arc/arc_near_*', '--size',
+                     '32x24', '--fps', '5', '--max-seconds', '0.4', '--quiet']) == 0
+    assert sorted(p.name for p in tmp_path.rglob('*.avi')) == [f'arc_near_{k}.avi' for k in range(4)]
+    with pytest.raises(PresetError, match='matches --only'):
+        main_cli(['--preset', 'arm', '--out', str(tmp_path), '--only', 'moon/*'])

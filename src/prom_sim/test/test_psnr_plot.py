@@ -41,6 +41,9 @@ def test_dataset_mode_plots_every_pair_of_two_environments(tiny_arm, tmp_path, c
     (pair,) = report['pairs']
     assert pair['frames'] == 11 and 5.0 < pair['mean_psnr_db'] < 30.0  # different places look different
     assert 'mean PSNR' in capsys.readouterr().out
+    many = tmp_path / 'many.png'
+    assert main_cli(['--dataset', str(tiny_arm), '--environments', *ARM_ENVIRONMENTS, '--out', str(many)]) == 0
+    assert len(json.loads(many.with_suffix('.json').read_text())['pairs']) == 3  # the first vs each other one
 
 
 def test_two_video_mode(tiny_arm, tmp_path):
