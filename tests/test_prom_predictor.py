@@ -142,7 +142,18 @@ def test_each_bad_input_is_dropped_and_counted_while_good_frames_still_predict(c
 def test_missing_model_fails_at_start_up_with_a_clear_message(tmp_path):
     with NodeProcess('prom_predictor', params={'model': str(tmp_path / 'nowhere' / 'card.json')}) as node:
         assert node.wait(30) == 1
-        assert f'no model card at {tmp_path / "nowhere" / "card.json"}' in node.output()
+        assert f'[prom_predictor]: no model card at {tmp_path / "nowhere" / "card.json"}' in node.output()
+        assert 'Traceback' not in node.output()
+
+
+def test_a_card_whose_weights_were_swapped_fails_at_start_up(card, tmp_path):
+    for rel in card.files:
+        (tmp_path / rel).write_bytes(card.path(rel).read_bytes())
+    (tmp_path / 'card.json').write_text((card.root / 'card.json').read_text())
+    (tmp_path / 'model.onnx').write_bytes((tmp_path / 'model.onnx').read_bytes() + b'\0')
+    with NodeProcess('prom_predictor', params={'model': str(tmp_path)}) as node:
+        assert node.wait(30) == 1
+        assert 'model.onnx does not match the sha256 in its model card' in node.output()
         assert 'Traceback' not in node.output()
 
 
