@@ -83,6 +83,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--trajectory-type', help='only this trajectory type (dataset mode)')
     p.add_argument('--max-pairs', type=int, default=4)
     p.add_argument('--size', default=None, help='compare at WIDTHxHEIGHT (default: the first video size)')
+    p.add_argument('--offset', type=int, default=0, help='compare frame k of A with frame k + OFFSET of B '
+                   '(psnr_plot A A --offset 1: how much one video changes from frame to frame)')
     p.add_argument('--rgb', action='store_true', help='compare colour frames (default grey)')
     p.add_argument('--out', type=Path, required=True, help='PNG to write; the values go next to it as .json')
     return p
@@ -117,6 +119,7 @@ def main_cli(argv: list[str]) -> int:
     for a, b in pairs:
         fa, _, _ = read_frames(a, size, grey=not args.rgb)
         fb, _, _ = read_frames(b, size, grey=not args.rgb)
+        fb = fb[max(args.offset, 0):]
         if len(fa) != len(fb):
             print(f'psnr_plot: note: {a} has {len(fa)} frames, {b} {len(fb)}; comparing the first '
                   f'{min(len(fa), len(fb))}', file=sys.stderr)
