@@ -34,7 +34,8 @@ def _module(arch: dict[str, Any]) -> Any:
         def forward(self, frames: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
             last = frames[:, -1]  # (B, C, H, W)
             predicted = last.unsqueeze(1).expand(-1, self.n_out, -1, -1, -1).contiguous()
-            latent = nn.functional.adaptive_avg_pool2d(torch.relu(self.conv(last)), (self.latent_shape[1], self.latent_shape[2]))
+            size = (self.latent_shape[1], self.latent_shape[2])
+            latent = nn.functional.adaptive_avg_pool2d(torch.relu(self.conv(last)), size)
             return predicted, latent  # (B, n_out, C, H, W), (B, *latent_shape)
 
     torch.manual_seed(0)
