@@ -49,12 +49,13 @@ def stand_in_paper(folder: Path) -> Path:
     model = build_model(cfg).eval()
     save_file({k: v.contiguous() for k, v in model.state_dict().items()}, str(folder / 'weights.safetensors'))
     export_onnx(model, folder / 'model.onnx', cfg.n_in, cfg.channels, cfg.height, cfg.width)
-    shape = [1, cfg.n_in, cfg.channels, cfg.height, cfg.width]
+    shape: list[int | str] = [1, cfg.n_in, cfg.channels, cfg.height, cfg.width]
     card = ModelCard(id='', name='prom_net_paper_untrained', arch=config_to_dict(cfg), n_in=cfg.n_in, n_out=cfg.n_out,
                      height=cfg.height, width=cfg.width, channels=cfg.channels, frame_period=0.1,
                      latent_shape=cfg.latent_shape, weights='weights.safetensors', onnx='model.onnx',
                      inputs=[TensorSpec('frames', shape, 'float32', [0.0, 1.0])],
-                     params=count_params(model), flops=count_flops(model, *shape[1:]), root=folder,
+                     params=count_params(model), root=folder,
+                     flops=count_flops(model, cfg.n_in, cfg.channels, cfg.height, cfg.width),
                      training={'note': 'untrained stand-in for latency only'})
     card.record_files()
     card.save(folder / 'card.json')
