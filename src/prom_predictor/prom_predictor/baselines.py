@@ -1,0 +1,70 @@
+"""Frame predictors behind one small interface, so evaluation treats PROM-Net, FC-LSTM and copy-last alike.
+
+A predictor maps input frames (B, n_in, C, H, W) float32 in [0, 1] to predicted frames (B, n_out, C, H, W) in [0, 1].
+Baselines that need no training are in `BASELINES`, keyed by name; trained models come from a checkpoint or a model
+card through `load_predictor`.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, Protocol, cast
+
+import numpy as np
+import torch
+
+from prom_predictor.errors import ConfigError
+
+
+class Predictor(Protocol):
+    name: str
+    n_out: int
+
+    def predict(self, frames: np.ndarray) -> np.ndarray: ...  # (B, n_in, C, H, W) -> (B, n_out, C, H, W)
+
+
+class CopyLast:
+    """The floor every predictor must beat: the future looks like the last frame seen."""
+
+    def __init__(self, n_out: int = 10, name: str = 'copy_last') -> None:
+        self.name, self.n_out = name, n_out
+
+    def predict(self, frames: np.ndarray) -> np.ndarray:
+        return np.repeat(frames[:, -1:], self.n_out, axis=1)
+
+
+class TorchPredictor:
+    """A trained torch model (PROM-Net or FC-LSTM) whose forward returns (predicted, latent)."""
+
+    def __init__(self, model: torch.nn.Module, n_out: int, name: str, params: int = 0) -> None:
+        self.model = model.eval()
+        self.name, self.n_out, self.params = name, n_out, params
+
+    def predict(self, frames: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)))
+        return predicted.numpy()
+
+
+BASELINES: dict[str, Callable[[int], Predictor]] = {
+    'copy_last': lambda n_out: CopyLast(n_out),
+}
+
+
+def load_predictor(name: str, source: str) -> TorchPredictor:
+    """A trained model from a train run's checkpoint.pt, or from a model card (card.json or its folder)."""
+    from prom_predictor.model import build_model, config_from_dict, count_params, load_model
+    from prom_predictor.model_card import load_card
+    from prom_predictor.train import load_checkpoint
+
+    path = Path(source)
+    if path.is_dir() or path.suffix == '.json':
+        model = load_model(load_card(path))
+    elif path.is_file():
+        state = load_checkpoint(path)
+        model = build_model(config_from_dict(state['arch']))
+        model.load_state_dict(state['model'])
+    else:
+        raise ConfigError(f'model {name}: {source} is neither a checkpoint nor a model card')
+    n_out = int(cast(Any, model).cfg.n_out)
+    return TorchPredictor(model, n_out, name, count_params(model))

@@ -1,0 +1,271 @@
+"""`evaluate`: score predictors per horizon on a test split — MSE, PSNR, SSIM and foreground-position error.
+
+    evaluate --data /work/data/paper --split trajectory \
+             --model prom_net=/work/runs/prom_net_traj/checkpoint.pt \
+             --model fc_lstm=/work/runs/fc_lstm_traj/checkpoint.pt \
+             --out docs/results/prom_net_trajectory
+
+writes `<out>.json` (every number), `<out>.md` (the tables), `<out>_ssim.png` and `<out>_psnr.png` (against horizon,
+as the paper's Fig. 8/9), `<out>_position.png` and `<out>_filmstrip.png` (ground truth / each model, paper Fig. 6).
+Copy-last is always scored as the floor.
+
+Position error: the camera is static, so each test video's background is the per-pixel median of its frames; the
+mover's position in a frame (true or predicted) is the centroid of the pixels that differ from the background by more
+than `--fg-threshold`, weighted by the difference. The same estimator runs on the true and the predicted frame, so its
+own bias cancels; the JSON also reports how far it lies from the manifest's projected poses on true frames. A
+predicted frame in which no foreground is found counts as a miss (its rate is reported); the error is averaged over
+the windows where both positions are found.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from prom_common.cli import run_cli
+
+from prom_predictor import metrics
+from prom_predictor.baselines import BASELINES, Predictor, load_predictor
+from prom_predictor.data import DEFAULT_HELD_OUT_GOAL, SPLITS, DataSpec, load_splits, make_windows
+from prom_predictor.errors import ConfigError
+
+FG_THRESHOLD = 0.1  # of the [0, 1] grey range
+FG_MIN_PIXELS = 3
+
+
+def background(frames: np.ndarray) -> np.ndarray:
+    """Static-camera background: per-pixel median over the video. frames (T, C, H, W) uint8 → (C, H, W) in [0, 1]."""
+    return np.median(frames[::3], axis=0).astype(np.float32) / 255.0
+
+
+def foreground_position(frames: np.ndarray, bg: np.ndarray, threshold: float = FG_THRESHOLD) -> np.ndarray:
+    """Centroid (u, v) of the foreground of each frame. frames (..., C, H, W) in [0, 1], bg (C, H, W) → (..., 2),
+    NaN where fewer than FG_MIN_PIXELS pixels differ from the background by more than `threshold`."""
+    diff = np.abs(frames - bg).mean(axis=-3)  # (..., H, W)
+    weight = np.where(diff > threshold, diff, 0.0)
+    total = weight.sum(axis=(-2, -1))
+    count = (weight > 0).sum(axis=(-2, -1))
+    h, w = diff.shape[-2:]
+    v, u = np.mgrid[0:h, 0:w]
+    with np.errstate(invalid='ignore', divide='ignore'):
+        cu = (weight * u).sum(axis=(-2, -1)) / total
+        cv = (weight * v).sum(axis=(-2, -1)) / total
+    out = np.stack([cu, cv], axis=-1)
+    out[count < FG_MIN_PIXELS] = np.nan
+    return out
+
+
+def position_error(pred: np.ndarray, target: np.ndarray, bg: np.ndarray,
+                   threshold: float = FG_THRESHOLD) -> tuple[np.ndarray, np.ndarray]:
+    """Pixel distance between the foreground centroids of predicted and true frames, and whether the predicted one
+    was found. pred/target (..., C, H, W) → (...,) distance (NaN where either is missing), (...,) found."""
+    p = foreground_position(pred, bg, threshold)
+    t = foreground_position(target, bg, threshold)
+    return np.linalg.norm(p - t, axis=-1), np.isfinite(p[..., 0])
+
+
+def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch: int = 32,
+          threshold: float = FG_THRESHOLD) -> dict[str, Any]:
+    """Per-horizon means of every metric for each predictor over every test window; also the filmstrip window."""
+    source = make_windows(videos, spec, spec.test_step)
+    backgrounds = [background(v.frames) for v in videos]
+    acc: dict[str, dict[str, list[np.ndarray]]] = {p.name: {k: [] for k in ('mse', 'psnr', 'ssim', 'pos', 'found')}
+                                                   for p in predictors}
+    visible: list[np.ndarray] = []
+    estimator_vs_pose: list[np.ndarray] = []
+    motion = []
+    for start in range(0, len(source), batch):
+        idx = list(range(start, min(start + batch, len(source))))
+        windows = np.stack([source[i] for i in idx]).astype(np.float32) / 255.0  # (B, n_in + n_out, C, H, W)
+        bg = np.stack([backgrounds[source.locate(i)[0]] for i in idx])[:, None]  # (B, 1, C, H, W)
+        inputs, target = windows[:, :spec.n_in], windows[:, spec.n_in:]
+        true_pos = foreground_position(target, bg, threshold)  # (B, n_out, 2)
+        visible.append(np.isfinite(true_pos[..., 0]))
+        poses = np.stack([source.positions(i) for i in idx])[:, spec.n_in:]  # (B, n_out, 2) from the manifest
+        estimator_vs_pose.append(np.linalg.norm(true_pos - poses, axis=-1).ravel())
+        last_pos = foreground_position(inputs[:, -1], bg[:, 0], threshold)  # (B, 2)
+        motion.append(np.linalg.norm(true_pos[:, -1] - last_pos, axis=-1))
+        for p in predictors:
+            pred = np.clip(p.predict(inputs), 0.0, 1.0)
+            a = acc[p.name]
+            a['mse'].append(metrics.mse(pred, target).mean(axis=-1))  # (B, n_out), mean over channels
+            a['psnr'].append(metrics.psnr(pred, target).mean(axis=-1))
+            a['ssim'].append(metrics.ssim(pred, target).mean(axis=-1))
+            dist, found = position_error(pred, target, bg, threshold)
+            a['pos'].append(dist)
+            a['found'].append(found)
+    seen = np.concatenate(visible)  # (N, n_out): the mover is visible in the true frame
+    results: dict[str, Any] = {}
+    for name, a in acc.items():
+        cat = {k: np.concatenate(v) for k, v in a.items()}
+        results[name] = {
+            'mse': _mean(cat['mse']), 'psnr': _mean(cat['psnr']), 'ssim': _mean(cat['ssim']),
+            'position_error_px': _mean(np.where(seen, cat['pos'], np.nan)),
+            'position_miss_rate': [round(float(1 - cat['found'][seen[:, h], h].mean()), 4) if seen[:, h].any()
+                                   else None for h in range(seen.shape[1])],
+        }
+    gaps = np.concatenate(estimator_vs_pose)
+    gaps = gaps[np.isfinite(gaps)]
+    moves = np.concatenate(motion)
+    film = int(np.nanargmax(np.where(np.isfinite(moves), moves, -1.0))) if len(moves) else 0
+    return {'models': results, 'n_windows': len(source), 'filmstrip_window': film,
+            'mover_visible_rate': round(float(seen.mean()), 4),
+            'estimator_vs_manifest_px': {'median': _round(np.median(gaps)) if len(gaps) else None,
+                                         'p90': _round(np.percentile(gaps, 90)) if len(gaps) else None,
+                                         'n': int(len(gaps))}}
+
+
+def _round(x: float) -> float:
+    return round(float(x), 4)
+
+
+def _mean(per_window: np.ndarray) -> list[float | None]:
+    """(N, n_out) → per-horizon mean over the finite entries (PSNR is +inf on identical frames: kept out)."""
+    out: list[float | None] = []
+    for h in range(per_window.shape[1]):
+        col = per_window[:, h]
+        col = col[np.isfinite(col)]
+        out.append(_round(col.mean()) if len(col) else None)
+    return out
+
+
+# ---- reports ------------------------------------------------------------------------------------------------------
+
+METRICS = (('ssim', 'SSIM ↑', '{:.3f}'), ('psnr', 'PSNR dB ↑', '{:.2f}'), ('mse', 'MSE ↓', '{:.4f}'),
+           ('position_error_px', 'position error px ↓', '{:.2f}'))
+
+
+def markdown(result: dict[str, Any]) -> str:
+    n_out = len(next(iter(result['models'].values()))['ssim'])
+    period = result['data']['frame_period']
+    head = '| model | ' + ' | '.join(f'{(h + 1) * period:.1f} s' for h in range(n_out)) + ' |'
+    rule = '|---|' + '---:|' * n_out
+    lines = [f'Split **{result["split"]}**: {result["n_windows"]} test windows from {len(result["test_videos"])} '
+             f'videos; horizon k is k × {period} s ahead.', '']
+    for key, title, fmt in METRICS:
+        lines += [f'**{title}**', '', head, rule]
+        for name, m in result['models'].items():
+            cells = ['—' if v is None else fmt.format(v) for v in m[key]]
+            lines.append(f'| {name} | ' + ' | '.join(cells) + ' |')
+        lines.append('')
+    lines.append('Position-miss rate (no foreground found in the prediction where the mover is visible): ' + ', '.join(
+        f'{name} {np.mean([r for r in m["position_miss_rate"] if r is not None]):.2f}'
+        for name, m in result['models'].items()) + '.')
+    return '\n'.join(lines) + '\n'
+
+
+def plot_curves(result: dict[str, Any], key: str, ylabel: str, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 3.5), dpi=120)
+    period = result['data']['frame_period']
+    for name, m in result['models'].items():
+        ys = [np.nan if v is None else v for v in m[key]]
+        ax.plot([(h + 1) * period for h in range(len(ys))], ys, marker='o', label=name)
+    ax.set_xlabel('horizon (s)')
+    ax.set_ylabel(ylabel)
+    ax.set_title(f'{ylabel} vs horizon, {result["split"]} split')
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_filmstrip(inputs: np.ndarray, target: np.ndarray, preds: dict[str, np.ndarray], period: float,
+                   path: Path) -> None:
+    """Rows: ground truth, then each model; columns: the last input frame, then the predicted horizons."""
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    rows = [('ground truth', np.concatenate([inputs[-1:], target]))]
+    rows += [(name, np.concatenate([inputs[-1:], p])) for name, p in preds.items()]
+    n_cols = len(rows[0][1])
+    fig, axes = plt.subplots(len(rows), n_cols, figsize=(1.2 * n_cols, 1.3 * len(rows)), dpi=120, squeeze=False)
+    for r, (name, frames) in enumerate(rows):
+        for c in range(n_cols):
+            ax = axes[r][c]
+            img = frames[c].transpose(1, 2, 0)
+            ax.imshow(img[..., 0] if img.shape[-1] == 1 else img, cmap='gray', vmin=0, vmax=1)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if r == 0:
+                ax.set_title('input t' if c == 0 else f'+{c * period:.1f} s', fontsize=7)
+            if c == 0:
+                ax.set_ylabel(name, fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_cli(_main, argv)
+
+
+def _main(argv: list[str]) -> int:
+    p = argparse.ArgumentParser(prog='evaluate', description=__doc__.split('\n')[0])
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument('--data', help='dataset folder in the ARM layout')
+    src.add_argument('--synthetic', type=int, metavar='N', help='N moving-squares clips instead (smoke tests)')
+    p.add_argument('--split', choices=SPLITS, default='trajectory')
+    p.add_argument('--held-out-goal', default=','.join(map(str, DEFAULT_HELD_OUT_GOAL)), help='x,y in metres')
+    p.add_argument('--split-seed', type=int, default=0)
+    p.add_argument('--model', action='append', default=[], metavar='NAME=PATH',
+                   help='a trained model: checkpoint.pt or model card (repeat)')
+    p.add_argument('--test-step', type=int, default=DataSpec.test_step, help='source frames between test windows')
+    p.add_argument('--fg-threshold', type=float, default=FG_THRESHOLD)
+    p.add_argument('--threads', type=int, default=2)
+    p.add_argument('--out', required=True, help='output prefix: <out>.json, <out>.md, <out>_*.png')
+    args = p.parse_args(argv)
+
+    import torch
+
+    from prom_predictor.train import parse_goal
+
+    torch.set_num_threads(args.threads)
+    predictors: list[Predictor] = []
+    for item in args.model:
+        name, sep, path = item.partition('=')
+        if not sep or not name or not path:
+            raise ConfigError(f'--model takes NAME=PATH, got {item!r}')
+        predictors.append(load_predictor(name, path))
+    models = [p for p in predictors if hasattr(p, 'model')]
+    cfg = models[0].model.cfg if models else None
+    n_in, n_out = (cfg.n_in, cfg.n_out) if cfg else (10, 10)
+    size, channels = (cfg.height, cfg.channels) if cfg else (64, 1)
+    predictors.append(BASELINES['copy_last'](n_out))
+    spec = DataSpec(root=args.data or f'synthetic:{args.synthetic}', split=args.split,
+                    held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed, height=size, width=size,
+                    grey=channels == 1, n_in=n_in, n_out=n_out, test_step=args.test_step)
+    _, test_videos = load_splits(spec, args.synthetic)
+    result = score(predictors, spec, test_videos, threshold=args.fg_threshold)
+    result = {'split': args.split, 'data': spec.to_json(), 'test_videos': [v.name for v in test_videos],
+              'models_from': {item.partition('=')[0]: item.partition('=')[2] for item in args.model},
+              'command': shlex.join(['evaluate', *argv]), **result}
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.with_suffix('.json').write_text(json.dumps(result, indent=2) + '\n')
+    out.with_suffix('.md').write_text(markdown(result))
+    plot_curves(result, 'ssim', 'SSIM', out.with_name(out.name + '_ssim.png'))
+    plot_curves(result, 'psnr', 'PSNR (dB)', out.with_name(out.name + '_psnr.png'))
+    plot_curves(result, 'position_error_px', 'position error (px)', out.with_name(out.name + '_position.png'))
+    source = make_windows(test_videos, spec, spec.test_step)
+    window = source[result['filmstrip_window']].astype(np.float32)[None] / 255.0
+    preds = {p.name: p.predict(window[:, :n_in])[0] for p in predictors}
+    plot_filmstrip(window[0, :n_in], window[0, n_in:], preds, spec.frame_period,
+                   out.with_name(out.name + '_filmstrip.png'))
+    print(markdown(result))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

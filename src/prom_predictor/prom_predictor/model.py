@@ -1,0 +1,293 @@
+"""PROM-Net: the paper's ConvLSTM encoder–forecaster that predicts the next frames of a camera stream.
+
+Per input frame the encoder runs two convolutions (8 filters 3×3 + ReLU, max-pool /2, 16 filters 5×5 stride 2 + ReLU:
+64×64 → 16×16×16) and two ConvLSTM layers with 5×5 kernels: E1 at 16×16 (16 channels), a max-pool /2, E2 at 8×8 with
+32 channels. E2's state after the last input frame is the latent handed to the controller (32×8×8).
+
+The paper does not say how the decoder unrolls, so it follows the encoder–forecaster of Shi et al. (2015): three
+ConvLSTM layers whose states start from the encoder's (D1 ← E2 at 8×8, D2 ← E1 at 16×16, D3 from zero at 32×32,
+where the encoder has no recurrent layer), unrolled n_out steps with no frame fed back, so errors of one predicted
+frame are not re-read as input. Each decoder ConvLSTM is followed by batch normalisation and a transposed
+convolution (kernel 4, stride 2) that doubles the size and reduces the channels: 32×8×8 → 16×16×16 → 8×32×32 →
+C×64×64, ReLU on the first two, a sigmoid on the last (output in [0, 1]). Skip connections bring the encoder's
+features of the last input frame at matching sizes into the decoder: E1's hidden state (16×16) into D2 and the pooled
+first-convolution features (32×32) into D3, and (`skip64`, our addition where the paper is silent on the output
+layer) the full-size first-convolution features into a final 3×3 convolution after the last transposed convolution,
+so fine detail of the static scene need not pass through the 8×8 bottleneck; see docs/prom_net.md.
+
+The paper's values are the defaults of `PromNetConfig`; `width_mult` multiplies every channel count, `channels=3`
+makes it
+RGB. Everything here is plain torch, no ROS.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, fields
+from typing import TYPE_CHECKING, Any
+
+import torch
+from torch import Tensor, nn
+
+if TYPE_CHECKING:
+    from prom_predictor.model_card import ModelCard
+
+
+@dataclass
+class PromNetConfig:
+    arch: str = 'prom_net'
+    n_in: int = 10  # input frames (1 s of history at 10 Hz)
+    n_out: int = 10  # predicted frames
+    height: int = 64
+    width: int = 64
+    channels: int = 1  # 1 = grey (the paper), 3 = RGB
+    width_mult: float = 1.0  # multiplier on every channel count below
+    conv1: int = 8  # first convolution: 3×3, then max-pool /2
+    conv2: int = 16  # second convolution: 5×5 stride 2
+    enc1: int = 16  # ConvLSTM E1 at H/4 (its state seeds D2)
+    enc2: int = 32  # ConvLSTM E2 at H/8: the latent (seeds D1)
+    dec3: int = 8  # ConvLSTM D3 at H/2
+    kernel: int = 5  # ConvLSTM kernels
+    skip64: bool = True  # also skip the first convolution's full-size features into a 3×3 output convolution
+
+    def ch(self, n: int) -> int:
+        return max(1, round(n * self.width_mult))
+
+    @property
+    def latent_shape(self) -> list[int]:
+        return [self.ch(self.enc2), self.height // 8, self.width // 8]
+
+    def validate(self) -> None:
+        if self.height % 8 or self.width % 8:
+            raise ValueError(f'frame size must be a multiple of 8, got {self.height}×{self.width}')
+        if self.channels not in (1, 3):
+            raise ValueError(f'channels must be 1 (grey) or 3 (RGB), got {self.channels}')
+        if self.n_in < 1 or self.n_out < 1 or self.width_mult <= 0:
+            raise ValueError('n_in, n_out and width_mult must be positive')
+
+
+@dataclass
+class FcLstmConfig:
+    """Srivastava et al. (2015) future predictor: flattened frames → LSTM encoder → LSTM decoder → frames."""
+
+    arch: str = 'fc_lstm'
+    n_in: int = 10
+    n_out: int = 10
+    height: int = 64
+    width: int = 64
+    channels: int = 1
+    hidden: int = 1024  # one LSTM layer each side; see docs/prom_net.md for why this size
+
+    @property
+    def latent_shape(self) -> list[int]:
+        return [self.hidden]
+
+    def validate(self) -> None:
+        if self.channels not in (1, 3) or self.hidden < 1 or self.n_in < 1 or self.n_out < 1:
+            raise ValueError('fc_lstm needs channels 1 or 3 and positive hidden, n_in, n_out')
+
+
+class ConvLSTMCell(nn.Module):
+    """One ConvLSTM layer (Shi et al. 2015, without peepholes): all four gates from one convolution of [x, h]."""
+
+    def __init__(self, in_ch: int, hidden: int, kernel: int) -> None:
+        super().__init__()
+        self.hidden = hidden
+        self.gates = nn.Conv2d(in_ch + hidden, 4 * hidden, kernel, padding=kernel // 2)
+
+    def forward(self, x: Tensor | None, state: tuple[Tensor, Tensor]) -> tuple[Tensor, Tensor]:
+        h, c = state  # (B, hidden, H, W) each
+        z = self.gates(h if x is None else torch.cat([x, h], dim=1))
+        i, f, o, g = torch.chunk(z, 4, dim=1)
+        c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
+        h = torch.sigmoid(o) * torch.tanh(c)
+        return h, c
+
+
+class PromNet(nn.Module):
+    def __init__(self, cfg: PromNetConfig) -> None:
+        super().__init__()
+        cfg.validate()
+        self.cfg = cfg
+        c1, c2, e1, e2, d3 = (cfg.ch(n) for n in (cfg.conv1, cfg.conv2, cfg.enc1, cfg.enc2, cfg.dec3))
+        k = cfg.kernel
+        self.conv1 = nn.Conv2d(cfg.channels, c1, 3, padding=1)
+        self.conv2 = nn.Conv2d(c1, c2, 5, stride=2, padding=2)
+        self.enc1 = ConvLSTMCell(c2, e1, k)
+        self.enc2 = ConvLSTMCell(e1, e2, k)
+        # Forecaster: D1 has no input (Shi et al.), D2/D3 read the upsampled layer below plus the encoder skip.
+        self.dec1 = ConvLSTMCell(0, e2, k)
+        self.bn1 = nn.BatchNorm2d(e2)
+        self.up1 = nn.ConvTranspose2d(e2, e1, 4, stride=2, padding=1)
+        self.dec2 = ConvLSTMCell(e1 + e1, e1, k)
+        self.bn2 = nn.BatchNorm2d(e1)
+        self.up2 = nn.ConvTranspose2d(e1, d3, 4, stride=2, padding=1)
+        self.dec3 = ConvLSTMCell(d3 + c1, d3, k)
+        self.bn3 = nn.BatchNorm2d(d3)
+        if cfg.skip64:
+            self.up3 = nn.ConvTranspose2d(d3, c1, 4, stride=2, padding=1)
+            self.head: nn.Module = nn.Conv2d(c1 + c1, cfg.channels, 3, padding=1)
+        else:
+            self.up3 = nn.ConvTranspose2d(d3, cfg.channels, 4, stride=2, padding=1)
+            self.head = nn.Identity()
+
+    def forward(self, frames: Tensor) -> tuple[Tensor, Tensor]:
+        """frames (B, n_in, C, H, W) in [0, 1] → predicted (B, n_out, C, H, W) in [0, 1], latent (B, 32, H/8, W/8)."""
+        B, T, C, H, W = frames.shape
+        # The two convolutions do not depend on time: run them on all frames at once.
+        x = frames.reshape(B * T, C, H, W)
+        full = torch.relu(self.conv1(x))  # (B*T, c1, H, W)
+        pooled = nn.functional.max_pool2d(full, 2)  # (B*T, c1, H/2, W/2)
+        feats = torch.relu(self.conv2(pooled))  # (B*T, c2, H/4, W/4)
+        feats = feats.reshape(B, T, *feats.shape[1:])
+        s1 = self._zeros(frames, self.enc1.hidden, H // 4, W // 4)
+        s2 = self._zeros(frames, self.enc2.hidden, H // 8, W // 8)
+        for t in range(T):
+            s1 = self.enc1(feats[:, t], s1)
+            s2 = self.enc2(nn.functional.max_pool2d(s1[0], 2), s2)
+        latent = s2[0]  # (B, e2, H/8, W/8): the encoder state after the last input frame
+        skip16 = s1[0]  # (B, e1, H/4, W/4)
+        skip32 = pooled.reshape(B, T, *pooled.shape[1:])[:, -1]  # (B, c1, H/2, W/2)
+        skip64 = full.reshape(B, T, *full.shape[1:])[:, -1]  # (B, c1, H, W)
+        d1, d2 = s2, s1  # forecaster states start from the encoder's
+        d3 = self._zeros(frames, self.dec3.hidden, H // 2, W // 2)
+        out = []
+        for _ in range(self.cfg.n_out):
+            d1 = self.dec1(None, d1)
+            y = torch.relu(self.up1(self.bn1(d1[0])))  # (B, e1, H/4, W/4)
+            d2 = self.dec2(torch.cat([y, skip16], dim=1), d2)
+            y = torch.relu(self.up2(self.bn2(d2[0])))  # (B, d3, H/2, W/2)
+            d3 = self.dec3(torch.cat([y, skip32], dim=1), d3)
+            y = self.up3(self.bn3(d3[0]))
+            if self.cfg.skip64:  # (B, c1, H, W) + the last frame's features → (B, C, H, W)
+                y = self.head(torch.cat([torch.relu(y), skip64], dim=1))
+            out.append(torch.sigmoid(y))  # (B, C, H, W)
+        return torch.stack(out, dim=1), latent
+
+    @staticmethod
+    def _zeros(like: Tensor, ch: int, h: int, w: int) -> tuple[Tensor, Tensor]:
+        z = like.new_zeros(like.shape[0], ch, h, w)
+        return z, z
+
+
+class FcLstm(nn.Module):
+    """The paper's comparison: an LSTM over flattened frames, the decoder seeded with the encoder's state and unrolled
+    without input (Srivastava's unconditioned future predictor), a linear read-out with a sigmoid per frame."""
+
+    def __init__(self, cfg: FcLstmConfig) -> None:
+        super().__init__()
+        cfg.validate()
+        self.cfg = cfg
+        d = cfg.channels * cfg.height * cfg.width
+        self.encoder = nn.LSTMCell(d, cfg.hidden)
+        self.decoder = nn.LSTMCell(1, cfg.hidden)  # a constant zero input: unconditioned
+        self.readout = nn.Linear(cfg.hidden, d)
+
+    def forward(self, frames: Tensor) -> tuple[Tensor, Tensor]:
+        B, T, C, H, W = frames.shape
+        x = frames.reshape(B, T, C * H * W)
+        h = c = x.new_zeros(B, self.cfg.hidden)
+        for t in range(T):
+            h, c = self.encoder(x[:, t], (h, c))
+        latent = h  # (B, hidden)
+        zero = x.new_zeros(B, 1)
+        out = []
+        for _ in range(self.cfg.n_out):
+            h, c = self.decoder(zero, (h, c))
+            out.append(torch.sigmoid(self.readout(h)).reshape(B, C, H, W))
+        return torch.stack(out, dim=1), latent
+
+
+ARCHS: dict[str, tuple[type, type[nn.Module]]] = {
+    'prom_net': (PromNetConfig, PromNet),
+    'fc_lstm': (FcLstmConfig, FcLstm),
+}
+
+
+def config_from_dict(arch: dict[str, Any]) -> PromNetConfig | FcLstmConfig:
+    """Rebuild a config from its dict form (a model card's or checkpoint's `arch`); unknown keys are an error."""
+    name = arch.get('arch', 'prom_net')
+    if name not in ARCHS:
+        raise ValueError(f'unknown architecture {name!r}; known: {", ".join(ARCHS)}')
+    cls = ARCHS[name][0]
+    known = {f.name for f in fields(cls)}
+    extra = set(arch) - known
+    if extra:
+        raise ValueError(f'{name} config has unknown fields {sorted(extra)}')
+    cfg: PromNetConfig | FcLstmConfig = cls(**arch)
+    return cfg
+
+
+def build_model(cfg: PromNetConfig | FcLstmConfig) -> nn.Module:
+    return ARCHS[cfg.arch][1](cfg)
+
+
+def config_to_dict(cfg: PromNetConfig | FcLstmConfig) -> dict[str, Any]:
+    return json.loads(json.dumps(asdict(cfg)))
+
+
+def count_params(model: nn.Module) -> int:
+    return sum(p.numel() for p in model.parameters())
+
+
+def count_flops(model: nn.Module, n_in: int, channels: int, height: int, width: int) -> int:
+    """FLOPs of one full prediction at batch 1 (a multiply-add counts 2), counted from the layers actually run:
+    convolutions, transposed convolutions, linear and LSTM-cell matrix products (element-wise gate maths excluded)."""
+    total = 0
+
+    def conv_hook(m: nn.Module, inp: tuple[Tensor, ...], out: Tensor) -> None:
+        nonlocal total
+        assert isinstance(m, nn.Conv2d | nn.ConvTranspose2d)
+        k = m.kernel_size[0] * m.kernel_size[1]
+        if isinstance(m, nn.Conv2d):
+            total += 2 * out.numel() * (m.in_channels // m.groups) * k
+        else:  # every input pixel scatters into k output taps per output channel
+            total += 2 * inp[0].numel() * m.out_channels * k
+
+    def linear_hook(m: nn.Module, inp: tuple[Tensor, ...], out: Tensor) -> None:
+        nonlocal total
+        assert isinstance(m, nn.Linear)
+        total += 2 * out.numel() * m.in_features
+
+    def lstm_hook(m: nn.Module, inp: tuple[Tensor, ...], out: Any) -> None:
+        nonlocal total
+        assert isinstance(m, nn.LSTMCell)
+        total += 2 * 4 * m.hidden_size * (m.input_size + m.hidden_size) * inp[0].shape[0]
+
+    hooks = []
+    for m in model.modules():
+        if isinstance(m, nn.Conv2d | nn.ConvTranspose2d):
+            hooks.append(m.register_forward_hook(conv_hook))
+        elif isinstance(m, nn.Linear):
+            hooks.append(m.register_forward_hook(linear_hook))
+        elif isinstance(m, nn.LSTMCell):
+            hooks.append(m.register_forward_hook(lstm_hook))
+    was_training = model.training
+    model.eval()
+    try:
+        with torch.no_grad():
+            model(torch.zeros(1, n_in, channels, height, width))
+    finally:
+        for h in hooks:
+            h.remove()
+        model.train(was_training)
+    return total
+
+
+def load_model(card: ModelCard) -> nn.Module:
+    """The model a card describes, built from `card.arch`, weights from its safetensors file (no pickle), eval mode.
+    `forward(frames)` takes (B, n_in, C, H, W) in [0, 1] and returns (predicted (B, n_out, C, H, W), latent)."""
+    from safetensors.torch import load_file
+
+    from prom_predictor.errors import ModelCardError
+
+    try:
+        cfg = config_from_dict(card.arch)
+    except (TypeError, ValueError) as e:
+        raise ModelCardError(f'model card {card.root / "card.json"}: bad "arch": {e}') from None
+    model = build_model(cfg)
+    try:
+        state = load_file(str(card.weights_path))
+        model.load_state_dict(state)
+    except (OSError, RuntimeError) as e:
+        raise ModelCardError(f'cannot load weights {card.weights_path} for {cfg.arch}: {e}') from None
+    return model.eval()

@@ -1,0 +1,309 @@
+"""`train`: fit PROM-Net (or the FC-LSTM baseline) to raw video, no labels: the next n_out frames are the target.
+
+    train --data /work/data/paper --split trajectory --arch prom_net --epochs 4 --out /work/runs/prom_net_traj
+
+Reads top to bottom as one loop: data → model → RMSProp (lr 1e-3, batch 64, MSE, as the paper) → for each epoch, for
+each batch: forward, loss, step. The checkpoint (`<out>/checkpoint.pt`, a plain dict of tensors and numbers loaded with
+`weights_only=True`) carries the architecture config, so evaluation and export rebuild the model from it. It is written
+atomically at the end of every epoch and when SIGINT/SIGTERM arrives (at the next batch boundary); `--resume` continues
+from it at the exact batch, with the same data order, so a killed run loses at most the batch in flight.
+
+Multi-GPU / multi-node: launch with `torchrun --nproc_per_node N -m prom_predictor.train ...`; each process takes
+`batch / N` windows of a DistributedSampler's share (the global batch stays `--batch`), DDP averages the gradients,
+rank 0 writes the checkpoint and logs. Backend nccl on CUDA, gloo on CPU.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import shlex
+import signal
+import sys
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import torch
+import torch.distributed as dist
+from prom_common.cli import run_cli
+from torch import nn
+from torch.utils.data.distributed import DistributedSampler
+
+from prom_predictor.data import (
+    DEFAULT_HELD_OUT_GOAL,
+    SPLITS,
+    DataSpec,
+    WindowSource,
+    batch_of,
+    load_splits,
+    make_windows,
+    to_unit,
+)
+from prom_predictor.errors import ConfigError
+from prom_predictor.model import ARCHS, FcLstmConfig, PromNetConfig, build_model, config_from_dict, count_params
+
+CHECKPOINT = 'checkpoint.pt'
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog='train', description=__doc__.split('\n')[0],
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument('--data', help='dataset folder in the ARM layout (prom_sim generate output or real video)')
+    src.add_argument('--synthetic', type=int, metavar='N', help='N moving-squares clips instead (smoke tests)')
+    p.add_argument('--split', choices=SPLITS, default='trajectory',
+                   help='trajectory: 3:1 by video; goal: train on three goals, test on --held-out-goal')
+    p.add_argument('--held-out-goal', default=','.join(map(str, DEFAULT_HELD_OUT_GOAL)), help='x,y in metres')
+    p.add_argument('--split-seed', type=int, default=0, help='seed of the by-video split')
+    p.add_argument('--arch', choices=sorted(ARCHS), default='prom_net')
+    p.add_argument('--width-mult', type=float, default=1.0, help='PROM-Net channel multiplier')
+    p.add_argument('--hidden', type=int, default=FcLstmConfig.hidden, help='FC-LSTM hidden units')
+    p.add_argument('--rgb', action='store_true', help='colour frames (3 channels) instead of grey')
+    p.add_argument('--size', type=int, default=64, help='frame height = width in pixels')
+    p.add_argument('--n-in', type=int, default=10)
+    p.add_argument('--n-out', type=int, default=10)
+    p.add_argument('--frame-period', type=float, default=0.1, help='seconds between model frames')
+    p.add_argument('--train-step', type=int, default=1, help='source frames between training-window starts')
+    p.add_argument('--epochs', type=int, default=1, help='passes over the training windows')
+    p.add_argument('--steps', type=int, default=0, help='stop after this many optimiser steps in all (0: no limit)')
+    p.add_argument('--batch', type=int, default=64, help='global batch (split over DDP processes)')
+    p.add_argument('--lr', type=float, default=1e-3)
+    p.add_argument('--rmsprop-alpha', type=float, default=0.9,
+                   help='RMSProp decay (0.9 as Keras, which the paper most likely used)')
+    p.add_argument('--clip-grad-norm', type=float, default=1.0, help='0 disables')
+    p.add_argument('--seed', type=int, default=0, help='weights and data order')
+    p.add_argument('--out', required=True, help='run folder: checkpoint, metrics.csv, TensorBoard events')
+    p.add_argument('--resume', action='store_true', help='continue from <out>/checkpoint.pt')
+    p.add_argument('--device', default='auto', help='auto (CUDA when present), cpu, cuda, cuda:1 ...')
+    p.add_argument('--threads', type=int, default=2, help='CPU threads for torch')
+    p.add_argument('--cache-dir', default='', help='where prom_sim caches decoded, resized frames')
+    p.add_argument('--log-every', type=int, default=10, help='steps between log lines')
+    return p
+
+
+def parse_goal(text: str) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in text.split(','))
+    except ValueError:
+        raise ConfigError(f'--held-out-goal must be "x,y" in metres, got {text!r}') from None
+    return x, y
+
+
+def data_spec(args: argparse.Namespace) -> DataSpec:
+    return DataSpec(root=args.data or f'synthetic:{args.synthetic}', split=args.split,
+                    held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed, height=args.size,
+                    width=args.size, grey=not args.rgb, n_in=args.n_in, n_out=args.n_out,
+                    frame_period=args.frame_period, train_step=args.train_step, cache_dir=args.cache_dir)
+
+
+def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
+    common: dict[str, Any] = dict(n_in=args.n_in, n_out=args.n_out, height=args.size, width=args.size,
+                                  channels=3 if args.rgb else 1)
+    if args.arch == 'fc_lstm':
+        return FcLstmConfig(hidden=args.hidden, **common)
+    return PromNetConfig(width_mult=args.width_mult, **common)
+
+
+def open_sources(spec: DataSpec, synthetic: int | None) -> tuple[WindowSource, WindowSource]:
+    """(train windows, test windows). Training only uses the first; evaluation uses the same function."""
+    train_videos, test_videos = load_splits(spec, synthetic)
+    return make_windows(train_videos, spec, spec.train_step), make_windows(test_videos, spec, spec.test_step)
+
+
+def pick_device(name: str) -> torch.device:
+    if name == 'auto':
+        return torch.device('cuda' if torch.cuda.is_available() else 'cpu')
+    try:
+        return torch.device(name)
+    except RuntimeError:
+        raise ConfigError(f'unknown --device {name!r}; use auto, cpu or cuda[:N]') from None
+
+
+def save_checkpoint(path: Path, state: dict[str, Any]) -> None:
+    """Atomic: a crash while writing leaves the previous checkpoint intact."""
+    tmp = path.with_suffix('.tmp')
+    torch.save(state, tmp)
+    os.replace(tmp, path)
+
+
+def load_checkpoint(path: Path) -> dict[str, Any]:
+    try:
+        state: dict[str, Any] = torch.load(path, map_location='cpu', weights_only=True)
+    except FileNotFoundError:
+        raise ConfigError(f'no checkpoint at {path} to resume from; drop --resume to start afresh') from None
+    except Exception as e:  # a truncated or foreign file: say which, never unpickle arbitrary objects
+        raise ConfigError(f'cannot read checkpoint {path}: {e}') from None
+    return state
+
+
+class StopFlag:
+    """Set by SIGINT/SIGTERM; the loop checkpoints and exits at the next batch boundary."""
+
+    def __init__(self) -> None:
+        self.requested = False
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, self._handle)
+
+    def _handle(self, signum: int, frame: Any) -> None:
+        self.requested = True
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_cli(_main, argv)
+
+
+def _main(argv: list[str]) -> int:
+    args = build_parser().parse_args(argv)
+    distributed = int(os.environ.get('WORLD_SIZE', '1')) > 1
+    device = pick_device(args.device)
+    if distributed:
+        rank, world = int(os.environ['RANK']), int(os.environ['WORLD_SIZE'])
+        if device.type == 'cuda':
+            device = torch.device('cuda', int(os.environ.get('LOCAL_RANK', '0')))
+            torch.cuda.set_device(device)
+        dist.init_process_group('nccl' if device.type == 'cuda' else 'gloo')
+    else:
+        rank, world = 0, 1
+    try:
+        return train(args, device, rank, world, argv)
+    finally:
+        if distributed:
+            dist.destroy_process_group()
+
+
+def train(args: argparse.Namespace, device: torch.device, rank: int, world: int, argv: list[str]) -> int:
+    if args.batch % world:
+        raise ConfigError(f'--batch {args.batch} does not split evenly over {world} processes')
+    if device.type == 'cpu':
+        torch.set_num_threads(args.threads)
+        torch.set_flush_denormal(True)  # tiny gradients of saturated gates as denormals slow CPUs many times over
+    out = Path(args.out)
+    ckpt_path = out / CHECKPOINT
+    spec = data_spec(args)
+    cfg = model_config(args)
+    state: dict[str, Any] | None = None
+    if args.resume:
+        state = load_checkpoint(ckpt_path)
+        cfg = config_from_dict(state['arch'])  # the checkpoint's architecture wins over the command line's
+    elif ckpt_path.exists():
+        raise ConfigError(f'{ckpt_path} exists: pass --resume to continue it, or choose another --out')
+    is_main = rank == 0
+    log = print if is_main else (lambda *a, **k: None)
+
+    # ---- data: windows of n_in + n_out frames, uint8 in memory ------------------------------------------------
+    source, _ = open_sources(spec, args.synthetic)
+    per_rank = args.batch // world
+    # The sampler only needs len(); it yields window indices, shuffled by (seed, epoch), this process's share.
+    sampler: DistributedSampler[int] = DistributedSampler(range(len(source)), num_replicas=world, rank=rank,  # type: ignore[arg-type]
+                                                          shuffle=True, seed=args.seed)
+    batches_per_epoch = len(sampler) // per_rank
+    if batches_per_epoch == 0:
+        raise ConfigError(f'{len(source)} training windows cannot fill one batch of {args.batch}; '
+                          'lower --batch or --train-step, or add video')
+    total_steps = args.epochs * batches_per_epoch
+    if args.steps:
+        total_steps = min(total_steps, args.steps)
+
+    # ---- model and optimiser -----------------------------------------------------------------------------------
+    torch.manual_seed(args.seed)
+    model = build_model(cfg).to(device)
+    opt = torch.optim.RMSprop(model.parameters(), lr=args.lr, alpha=args.rmsprop_alpha)
+    step, epoch, batch_in_epoch, wall_s = 0, 0, 0, 0.0
+    commands = []
+    if state is not None:
+        model.load_state_dict(state['model'])
+        opt.load_state_dict(state['optimizer'])
+        step, epoch, batch_in_epoch, wall_s = state['step'], state['epoch'], state['batch_in_epoch'], state['wall_s']
+        commands = list(state.get('commands', []))
+        log(f'resumed {ckpt_path} at step {step} (epoch {epoch}, batch {batch_in_epoch})')
+    commands.append(shlex.join(['train', *argv]))
+    net: nn.Module = model
+    if world > 1:
+        net = nn.parallel.DistributedDataParallel(model, device_ids=[device.index] if device.type == 'cuda' else None)
+
+    def checkpoint() -> None:
+        if is_main:
+            out.mkdir(parents=True, exist_ok=True)
+            save_checkpoint(ckpt_path, {
+                'model': model.state_dict(), 'optimizer': opt.state_dict(), 'arch': asdict(cfg),
+                'data': spec.to_json(), 'step': step, 'epoch': epoch, 'batch_in_epoch': batch_in_epoch,
+                'total_steps': total_steps, 'wall_s': wall_s, 'seed': args.seed, 'batch': args.batch,
+                'lr': args.lr, 'world_size': world, 'commands': commands, 'train_windows': len(source),
+            })
+
+    writer = csv_file = None
+    if is_main:
+        out.mkdir(parents=True, exist_ok=True)
+        from torch.utils.tensorboard import SummaryWriter
+
+        writer = SummaryWriter(str(out / 'tb'), purge_step=step or None)
+        new_csv = not (out / 'metrics.csv').exists()
+        csv_file = open(out / 'metrics.csv', 'a', newline='')
+        if new_csv:
+            csv_file.write('step,epoch,loss,lr,wall_s\n')
+    log(f'{cfg.arch}: {count_params(model):,} parameters; {len(source)} training windows, '
+        f'{batches_per_epoch} batches of {args.batch} per epoch, {total_steps} steps, device {device}, world {world}')
+
+    stop = StopFlag()
+    from tqdm import tqdm
+
+    bar = tqdm(total=total_steps, initial=step, disable=not is_main, mininterval=30, file=sys.stderr, desc=cfg.arch)
+    running, n_running = 0.0, 0
+    net.train()
+    interrupted = False
+    while step < total_steps and not interrupted:
+        sampler.set_epoch(epoch)  # same order for every process and on resume
+        order = list(sampler)
+        while batch_in_epoch < batches_per_epoch and step < total_steps:
+            t0 = time.monotonic()
+            idx = order[batch_in_epoch * per_rank:(batch_in_epoch + 1) * per_rank]
+            x = to_unit(batch_of(source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
+            pred, _ = net(x[:, :cfg.n_in])
+            loss = nn.functional.mse_loss(pred, x[:, cfg.n_in:])
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            if args.clip_grad_norm > 0:
+                nn.utils.clip_grad_norm_(model.parameters(), args.clip_grad_norm)
+            opt.step()
+            if not math.isfinite(loss.item()):
+                raise ConfigError(f'loss became {loss.item()} at step {step}; lower --lr or keep --clip-grad-norm')
+            step += 1
+            batch_in_epoch += 1
+            wall_s += time.monotonic() - t0
+            running += loss.item()
+            n_running += 1
+            bar.update(1)
+            if is_main and (step % args.log_every == 0 or step == total_steps):
+                mean = running / n_running
+                running, n_running = 0.0, 0
+                assert writer is not None and csv_file is not None
+                writer.add_scalar('train/mse', mean, step)
+                csv_file.write(f'{step},{epoch},{mean:.6g},{args.lr},{wall_s:.1f}\n')
+                csv_file.flush()
+                log(f'step {step}/{total_steps} epoch {epoch} mse {mean:.5f} '
+                    f'{wall_s / max(step, 1):.2f} s/step', flush=True)
+            stop_now = torch.tensor(float(stop.requested))
+            if world > 1:
+                dist.all_reduce(stop_now)  # every process stops at the same batch
+            if stop_now.item() > 0:
+                interrupted = True
+                break
+        if not interrupted and batch_in_epoch >= batches_per_epoch:
+            epoch, batch_in_epoch = epoch + 1, 0
+        checkpoint()
+        if is_main:
+            log(f'checkpoint {ckpt_path}: step {step}, epoch {epoch}', flush=True)
+    bar.close()
+    if writer is not None and csv_file is not None:
+        writer.close()
+        csv_file.close()
+    if interrupted:
+        log(f'interrupted: checkpoint written at step {step}; continue with --resume')
+        return 130
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
