@@ -77,11 +77,13 @@ class CameraModel:
 
     # ---- projection -------------------------------------------------------------------------------------------
     def project(self, points_base: np.ndarray, base_pose: tuple[float, float, float] = (0.0, 0.0, 0.0),
-                ) -> np.ndarray:
-        """Pixel (u, v) of each point given in the world; `base_pose` = (x, y, yaw) of the robot carrying the camera.
+                K: np.ndarray | None = None) -> np.ndarray:
+        """Pixel (u, v) of each point given in the world; `base_pose` = (x, y, yaw) of the robot carrying the camera;
+        `K` overrides the intrinsics (e.g. a manifest's, when they are not this model's centred pinhole).
 
         points_base: (N, 3) -> (N, 2) float; NaN where the point is behind the camera or outside the image.
         """
+        fx, fy, cx, cy = (self.fx, self.fy, self.cx, self.cy) if K is None else (K[0, 0], K[1, 1], K[0, 2], K[1, 2])
         pts = np.asarray(points_base, dtype=float).reshape(-1, 3)
         bx, by, byaw = base_pose
         c, s = math.cos(byaw), math.sin(byaw)
@@ -90,8 +92,8 @@ class CameraModel:
         optical = (local - np.asarray(self.position)) @ self.rotation_base_optical()  # (N, 3)
         z = optical[:, 2]
         with np.errstate(divide='ignore', invalid='ignore'):
-            u = self.fx * optical[:, 0] / z + self.cx
-            v = self.fy * optical[:, 1] / z + self.cy
+            u = fx * optical[:, 0] / z + cx
+            v = fy * optical[:, 1] / z + cy
         out = np.stack([u, v], axis=1)
         bad = (z <= 1e-6) | (u < -0.5) | (u > self.width - 0.5) | (v < -0.5) | (v > self.height - 0.5)
         out[bad] = np.nan

@@ -149,7 +149,7 @@ def mover_pixels(meta: dict[str, Any], n_frames: int, size: tuple[int, int]) -> 
     height = float(meta.get('mover', {}).get('height', 0.32))
     xy = np.asarray(poses, dtype=float)[:n_frames, 1:3]
     points = np.concatenate([xy, np.full((len(xy), 1), height / 2)], axis=1)
-    px = model.project(points)
+    px = model.project(points, K=np.asarray(camera['K'], dtype=float).reshape(3, 3))
     out[:len(px)] = rescale_pixels(px, (model.width, model.height), size)
     return out
 

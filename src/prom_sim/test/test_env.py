@@ -8,7 +8,7 @@ import pytest
 from prom_sim.env import SimEnv, SimEnvConfig
 
 
-@pytest.fixture
+@pytest.fixture(scope='module')
 def env():
     e = SimEnv(SimEnvConfig(width=64, height=48, crossers=2))
     yield e

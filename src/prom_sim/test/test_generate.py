@@ -15,20 +15,25 @@ from prom_sim.generate import generate, main_cli, simulate
 from prom_sim.presets import PAPER_GOALS, preset_specs
 
 
-def _frames_hash(root: Path) -> str:
+def _frames_hash(root: Path, names: list[str] | None = None) -> str:
     h = hashlib.sha256()
     for path in sorted(root.rglob('*.avi')):
+        if names is not None and path.relative_to(root).as_posix() not in names:
+            continue
         frames, _, _ = read_frames(path, (80, 60), grey=False)
         h.update(path.relative_to(root).as_posix().encode())
         h.update(frames.tobytes())
-    h.update((root / 'manifest.json').read_bytes())
+    videos = json.loads((root / 'manifest.json').read_text())['videos']
+    h.update(json.dumps([v for v in videos if names is None or v['path'] in names]).encode())
     return h.hexdigest()
 
 
 def test_same_seed_gives_the_same_frames_bit_for_bit(tiny_paper, tiny, tmp_path):
     again = tmp_path / 'again'
-    generate(preset_specs('paper', seed=0, **tiny), again, 'paper', 0, workers=2, progress=False)
-    assert _frames_hash(again) == _frames_hash(tiny_paper)
+    specs = preset_specs('paper', seed=0, **tiny)[1:3]  # a different subset, order and worker count
+    generate(specs, again, 'paper', 0, workers=2, progress=False)
+    names = [s.path for s in specs]
+    assert _frames_hash(again) == _frames_hash(tiny_paper, names)
 
 
 def test_another_seed_gives_other_trajectories():
@@ -122,8 +127,19 @@ def test_command_line_prints_a_summary(tmp_path, capsys):
 
 
 def test_only_selects_videos_by_path(tmp_path, capsys):
-    assert main_cli(['--preset', 'arm', '--out', str(tmp_path), '--only', 'airstrip/arc/arc_near_*', '--size',
+    assert main_cli(['--preset', 'arm', '--out', str(tmp_path), '--only', 'airstrip/arc/arc_near_[02]*', '--size',
                      '32x24', '--fps', '5', '--max-seconds', '0.4', '--quiet']) == 0
-    assert sorted(p.name for p in tmp_path.rglob('*.avi')) == [f'arc_near_{k}.avi' for k in range(4)]
+    assert sorted(p.name for p in tmp_path.rglob('*.avi')) == ['arc_near_0.avi', 'arc_near_2.avi']
     with pytest.raises(PresetError, match='matches --only'):
         main_cli(['--preset', 'arm', '--out', str(tmp_path), '--only', 'moon/*'])
+
+
+def test_command_line_errors_are_one_line_and_exit_1(tmp_path, capsys):
+    from prom_common.cli import run_cli
+    assert run_cli(main_cli, ['--preset', 'gazebo', '--out', str(tmp_path)]) == 1
+    err = capsys.readouterr().err
+    assert err.count('\n') == 1 and "unknown preset 'gazebo'" in err
+    blocked = tmp_path / 'file'
+    blocked.write_text('')
+    assert run_cli(main_cli, ['--preset', 'paper', '--out', str(blocked / 'x'), '--limit', '1']) == 1
+    assert 'cannot write to output folder' in capsys.readouterr().err

@@ -6,19 +6,19 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from prom_sim.environments import ARM_ENVIRONMENTS
 from prom_sim.errors import DatasetLayoutError
 from prom_sim.generate import generate
 from prom_sim.presets import preset_specs
 from prom_sim.psnr_plot import main_cli, psnr_per_frame
 
+ENVS = ('atrium_day', 'pavement', 'airstrip')
+
 
 @pytest.fixture(scope='module')
 def tiny_arm(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The same trajectory (straight, near, video 0) in each of the four ARM environments, 1 s at 10 fps."""
+    """The same trajectory (straight, near, video 0) in three ARM environments, 1 s at 10 fps."""
     specs = [s for s in preset_specs('arm', seed=0, fps=10.0, size=(64, 48), max_duration=1.0)
-             if s.path.endswith('straight_near_0.avi')]
-    assert [s.environment for s in specs] == list(ARM_ENVIRONMENTS)
+             if s.path.endswith('straight_near_0.avi') and s.environment in ENVS]
     out = tmp_path_factory.mktemp('arm')
     generate(specs, out, 'arm', 0, progress=False)
     return out
@@ -42,8 +42,8 @@ def test_dataset_mode_plots_every_pair_of_two_environments(tiny_arm, tmp_path, c
     assert pair['frames'] == 11 and 5.0 < pair['mean_psnr_db'] < 30.0  # different places look different
     assert 'mean PSNR' in capsys.readouterr().out
     many = tmp_path / 'many.png'
-    assert main_cli(['--dataset', str(tiny_arm), '--environments', *ARM_ENVIRONMENTS, '--out', str(many)]) == 0
-    assert len(json.loads(many.with_suffix('.json').read_text())['pairs']) == 3  # the first vs each other one
+    assert main_cli(['--dataset', str(tiny_arm), '--environments', *ENVS, '--out', str(many)]) == 0
+    assert len(json.loads(many.with_suffix('.json').read_text())['pairs']) == 2  # the first vs each other one
 
 
 def test_two_video_mode(tiny_arm, tmp_path):

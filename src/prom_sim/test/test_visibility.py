@@ -38,20 +38,25 @@ def test_manifest_round_trip_keeps_the_camera():
     assert np.allclose(again.project(pts), cam.project(pts))
 
 
+POSES = [(1.0, 0.8, 0.3), (1.5, -0.8, 2.0), (2.0, 0.0, -1.0), (0.6, -0.45, 1.2)]
+
+
 @pytest.mark.parametrize('style', ['sim_lab', 'atrium_day', 'atrium_night', 'pavement', 'airstrip'])
-@pytest.mark.parametrize('pose', [(1.0, 0.8, 0.3), (1.5, -0.8, 2.0), (2.0, 0.0, -1.0), (0.6, -0.45, 1.2)])
-def test_mover_pixels_are_where_the_projected_pose_says(style, pose):
+def test_mover_pixels_are_where_the_projected_pose_says(style):
     cam = CameraModel(width=160, height=120)
-    background = _grey(_render(style, cam, (-20.0, 0.0, 0.0)))  # mover far behind the camera
-    frame = _grey(_render(style, cam, pose))
-    foreground = np.abs(frame - background) > 25
-    u, v = cam.project(np.array([[pose[0], pose[1], BODY_HEIGHT / 2]]))[0]
-    ui, vi = int(round(u)), int(round(v))
-    assert foreground[vi - 1:vi + 2, max(ui - 1, 0):ui + 2].all(), 'no mover at its projected centre'
-    # The robot's apparent body is around that point: a box of half its apparent radius is nearly all foreground.
-    r = max(1, int(0.5 * cam.fx * 0.17 / math.hypot(pose[0], pose[1])))
-    box = foreground[max(vi - r, 0):vi + r + 1, max(ui - r, 0):ui + r + 1]
-    assert box.mean() > 0.8
+    with Scene(SceneSpec(style=ENVIRONMENTS[style], robots=(RobotSpec('mover', POSES[0]),), camera=cam)) as scene:
+        scene.set_pose('mover', (-20.0, 0.0, 0.0))  # far behind the camera
+        background = _grey(scene.render())
+        for pose in POSES:
+            scene.set_pose('mover', pose)
+            foreground = np.abs(_grey(scene.render()) - background) > 25
+            u, v = cam.project(np.array([[pose[0], pose[1], BODY_HEIGHT / 2]]))[0]
+            ui, vi = int(round(u)), int(round(v))
+            assert foreground[vi - 1:vi + 2, max(ui - 1, 0):ui + 2].all(), f'no mover at its projection {pose}'
+            # The robot's apparent body is around that point: a box of half its apparent radius is all but full.
+            r = max(1, int(0.5 * cam.fx * 0.17 / math.hypot(pose[0], pose[1])))
+            box = foreground[max(vi - r, 0):vi + r + 1, max(ui - r, 0):ui + r + 1]
+            assert box.mean() > 0.8, pose
 
 
 def test_loaded_dataset_positions_point_at_the_mover(tiny_paper, tmp_path):
