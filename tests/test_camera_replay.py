@@ -52,6 +52,14 @@ def run_to_end(params, timeout=60.0):
         return code, node.output()
 
 
+def run_until_received(probe, received, count, params, timeout=60.0):
+    """Run the node until `count` frames arrived, then Ctrl-C it unless it has ended by itself; its exit code, log."""
+    with NodeProcess('camera_replay', params={'wait_for_subscribers': 1, 'qos_depth': 200, **params}) as node:
+        probe.wait_until(lambda: len(received) >= count or not node.running(), timeout)
+        settle(probe, received, count, timeout=5.0)
+        return node.interrupt(), node.output()
+
+
 def settle(probe, received, count, timeout=10.0):
     probe.wait_until(lambda: len(received) >= count, timeout)
 
@@ -94,8 +102,7 @@ def test_bag_round_trip_convert_then_replay_gives_the_original_frames_and_record
     assert done.returncode == 0, done.stderr
     assert 'wrote 30 frames' in done.stdout
     images = listen(probe, Image, '/camera/image_raw')
-    code, log = run_to_end({'source': bag, 'rate': 5.0})
-    settle(probe, images, len(frames))
+    code, log = run_until_received(probe, images, len(frames), {'source': bag, 'rate': 5.0})
     assert code == 0, log
     got = images.messages()
     assert len(got) == len(frames)
@@ -126,8 +133,8 @@ def test_arm_folder_with_manifest_gives_intrinsics_grayscale_and_resize(probe, t
                                       fps=50.0, camera_k=K)
     images = listen(probe, Image, '/camera/image_raw')
     infos = listen(probe, CameraInfo, '/camera/camera_info')
-    code, log = run_to_end({'source': root, 'select': 'lab/random/*', 'encoding': 'mono8', 'width': 16})
-    settle(probe, images, 4)
+    code, log = run_until_received(probe, images, 4, {'source': root, 'select': 'lab/random/*', 'encoding': 'mono8',
+                                                      'width': 16})
     assert code == 0, log
     got = images.messages()
     assert [(m.encoding, m.width, m.height) for m in got] == [('mono8', 16, 12)] * 4

@@ -86,9 +86,8 @@ class ReplayNode(Node):
             player = self.replay.player(self.get_clock().now().nanoseconds, self._stop)
             for scheduled in player:
                 self._publish(scheduled)
+            self._wait_for_acks(timeout=5.0)
             if not self._stop.is_set():
-                for pub in (self.image_pub, self.info_pub):
-                    pub.wait_for_all_acked(Duration(seconds=5.0))
                 self.get_logger().info(f'end of source: {self._summary()}')
         except PromError as e:
             self.get_logger().error(f'{e}')
@@ -108,6 +107,15 @@ class ReplayNode(Node):
             pass
         if wanted:
             time.sleep(0.1)   # matched on our side; give the subscriber's side a moment to match us too
+
+    def _wait_for_acks(self, timeout: float) -> None:
+        """Reliable subscribers get the last frames before the process exits (Fast DDS acknowledges on its
+        heartbeat, up to ~3 s); Ctrl-C ends the wait at once."""
+        deadline = time.monotonic() + timeout
+        for pub in (self.image_pub, self.info_pub):
+            while not self._stop.is_set() and time.monotonic() < deadline:
+                if pub.wait_for_all_acked(Duration(seconds=0.05)):
+                    break
 
     def _publish(self, scheduled: ScheduledFrame) -> None:
         out = self.replay.output(scheduled.frame)
