@@ -34,14 +34,18 @@ def run_node(node_cls: Callable[[], Node], args: list[str] | None = None,
             if done.done():
                 code = int(done.result() or 0)
     except PromError as e:
-        name = getattr(node_cls, '__name__', 'node')
-        logger = node.get_logger() if node is not None else rclpy.logging.get_logger(name)
+        # before the node exists, log under its package's name (what `ros2 run <package> node` shows)
+        package = getattr(node_cls, '__module__', 'node').split('.')[0]
+        logger = node.get_logger() if node is not None else rclpy.logging.get_logger(package)
         logger.fatal(str(e))
         code = 1
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+        try:
+            if node is not None:
+                node.destroy_node()
+            rclpy.try_shutdown()
+        except KeyboardInterrupt:  # a second Ctrl-C while shutting down: we are already on the way out
+            pass
     return code
