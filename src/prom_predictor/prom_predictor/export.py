@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -34,10 +35,13 @@ def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, he
     model.eval()
     example = torch.rand(1, n_in, channels, height, width)
     # The TorchScript-based exporter: the recurrences unroll into a static graph (n_in + n_out steps), which ONNX
-    # Runtime runs without loops; only the batch axis stays symbolic.
-    torch.onnx.export(model, (example,), str(path), input_names=['frames'], output_names=['predicted', 'latent'],
-                      dynamic_axes={'frames': {0: 'batch'}, 'predicted': {0: 'batch'}, 'latent': {0: 'batch'}},
-                      opset_version=OPSET, dynamo=False)
+    # Runtime runs without loops; only the batch axis stays symbolic. torch calls this exporter legacy; it is used
+    # because its graph is checked against torch here (test_export, and the shipped model's test), not for speed.
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore', DeprecationWarning)
+        torch.onnx.export(model, (example,), str(path), input_names=['frames'], output_names=['predicted', 'latent'],
+                          dynamic_axes={'frames': {0: 'batch'}, 'predicted': {0: 'batch'}, 'latent': {0: 'batch'}},
+                          opset_version=OPSET, dynamo=False)
 
 
 def build_card(name: str, state: dict[str, Any], model: torch.nn.Module, evaluation: dict[str, Any]) -> ModelCard:

@@ -139,15 +139,19 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
 
 
 class StopFlag:
-    """Set by SIGINT/SIGTERM; the loop checkpoints and exits at the next batch boundary."""
+    """Set by SIGINT/SIGTERM while training; the loop checkpoints and exits at the next batch boundary. The previous
+    handlers come back on `restore()`."""
 
     def __init__(self) -> None:
         self.requested = False
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, self._handle)
+        self._previous = {sig: signal.signal(sig, self._handle) for sig in (signal.SIGINT, signal.SIGTERM)}
 
     def _handle(self, signum: int, frame: Any) -> None:
         self.requested = True
+
+    def restore(self) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -253,49 +257,52 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     running, n_running = 0.0, 0
     net.train()
     interrupted = False
-    while step < total_steps and not interrupted:
-        sampler.set_epoch(epoch)  # same order for every process and on resume
-        order = list(sampler)
-        while batch_in_epoch < batches_per_epoch and step < total_steps:
-            t0 = time.monotonic()
-            idx = order[batch_in_epoch * per_rank:(batch_in_epoch + 1) * per_rank]
-            x = to_unit(batch_of(source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
-            pred, _ = net(x[:, :cfg.n_in])
-            loss = nn.functional.mse_loss(pred, x[:, cfg.n_in:])
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            if args.clip_grad_norm > 0:
-                nn.utils.clip_grad_norm_(model.parameters(), args.clip_grad_norm)
-            opt.step()
-            if not math.isfinite(loss.item()):
-                raise ConfigError(f'loss became {loss.item()} at step {step}; lower --lr or keep --clip-grad-norm')
-            step += 1
-            batch_in_epoch += 1
-            wall_s += time.monotonic() - t0
-            running += loss.item()
-            n_running += 1
-            bar.update(1)
-            if is_main and (step % args.log_every == 0 or step == total_steps):
-                mean = running / n_running
-                running, n_running = 0.0, 0
-                assert writer is not None and csv_file is not None
-                writer.add_scalar('train/mse', mean, step)
-                csv_file.write(f'{step},{epoch},{mean:.6g},{args.lr},{wall_s:.1f}\n')
-                csv_file.flush()
-                log(f'step {step}/{total_steps} epoch {epoch} mse {mean:.5f} '
-                    f'{wall_s / max(step, 1):.2f} s/step', flush=True)
-            stop_now = torch.tensor(float(stop.requested))
-            if world > 1:
-                dist.all_reduce(stop_now)  # every process stops at the same batch
-            if stop_now.item() > 0:
-                interrupted = True
-                break
-        if not interrupted and batch_in_epoch >= batches_per_epoch:
-            epoch, batch_in_epoch = epoch + 1, 0
-        checkpoint()
-        if is_main:
-            log(f'checkpoint {ckpt_path}: step {step}, epoch {epoch}', flush=True)
-    bar.close()
+    try:
+        while step < total_steps and not interrupted:
+            sampler.set_epoch(epoch)  # same order for every process and on resume
+            order = list(sampler)
+            while batch_in_epoch < batches_per_epoch and step < total_steps:
+                t0 = time.monotonic()
+                idx = order[batch_in_epoch * per_rank:(batch_in_epoch + 1) * per_rank]
+                x = to_unit(batch_of(source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
+                pred, _ = net(x[:, :cfg.n_in])
+                loss = nn.functional.mse_loss(pred, x[:, cfg.n_in:])
+                opt.zero_grad(set_to_none=True)
+                loss.backward()
+                if args.clip_grad_norm > 0:
+                    nn.utils.clip_grad_norm_(model.parameters(), args.clip_grad_norm)
+                opt.step()
+                if not math.isfinite(loss.item()):
+                    raise ConfigError(f'loss became {loss.item()} at step {step}; lower --lr or keep --clip-grad-norm')
+                step += 1
+                batch_in_epoch += 1
+                wall_s += time.monotonic() - t0
+                running += loss.item()
+                n_running += 1
+                bar.update(1)
+                if is_main and (step % args.log_every == 0 or step == total_steps):
+                    mean = running / n_running
+                    running, n_running = 0.0, 0
+                    assert writer is not None and csv_file is not None
+                    writer.add_scalar('train/mse', mean, step)
+                    csv_file.write(f'{step},{epoch},{mean:.6g},{args.lr},{wall_s:.1f}\n')
+                    csv_file.flush()
+                    log(f'step {step}/{total_steps} epoch {epoch} mse {mean:.5f} '
+                        f'{wall_s / max(step, 1):.2f} s/step', flush=True)
+                stop_now = torch.tensor(float(stop.requested))
+                if world > 1:
+                    dist.all_reduce(stop_now)  # every process stops at the same batch
+                if stop_now.item() > 0:
+                    interrupted = True
+                    break
+            if not interrupted and batch_in_epoch >= batches_per_epoch:
+                epoch, batch_in_epoch = epoch + 1, 0
+            checkpoint()
+            if is_main:
+                log(f'checkpoint {ckpt_path}: step {step}, epoch {epoch}', flush=True)
+    finally:
+        bar.close()
+        stop.restore()
     if writer is not None and csv_file is not None:
         writer.close()
         csv_file.close()

@@ -1,0 +1,55 @@
+"""An exported model folder runs with ONNX Runtime alone and gives what torch gives."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import onnxruntime as ort
+import pytest
+import torch
+from prom_predictor.errors import ModelCardError
+from prom_predictor.export import main as export_main
+from prom_predictor.model import load_model
+from prom_predictor.model_card import load_card
+from prom_predictor.train import main as train_main
+
+
+@pytest.fixture(scope='module')
+def exported(tmp_path_factory):
+    root = tmp_path_factory.mktemp('export')
+    assert train_main(['--synthetic', '8', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25', '--batch', '4',
+                       '--steps', '2', '--threads', '1', '--out', str(root / 'run')]) == 0
+    (root / 'eval.json').write_text(json.dumps({'split': 'trajectory', 'models': {'prom_net': {'ssim': [0.9]}}}))
+    assert export_main(['--checkpoint', str(root / 'run' / 'checkpoint.pt'), '--out', str(root / 'model'),
+                        '--evaluation', str(root / 'eval.json')]) == 0
+    return root / 'model'
+
+
+def test_card_describes_the_files(exported):
+    card = load_card(exported)  # checks every sha256
+    assert card.id.startswith('model-') and card.n_in == 3 and card.n_out == 2 and card.frame_period == 0.1
+    assert [t.name for t in card.inputs] == ['frames'] and [t.name for t in card.outputs] == ['predicted', 'latent']
+    assert card.outputs[1].shape == ['batch', *card.latent_shape] and card.latent_shape == [8, 8, 8]
+    assert card.params > 0 and card.flops > 0 and card.training['steps'] == 2
+    assert card.evaluation['trajectory']['models']['prom_net']['ssim'] == [0.9]
+
+
+@pytest.mark.parametrize('batch', [1, 3])
+def test_onnx_runtime_matches_torch(exported, batch):
+    card = load_card(exported)
+    session = ort.InferenceSession(str(card.onnx_path), providers=['CPUExecutionProvider'])
+    frames = np.random.default_rng(batch).random((batch, card.n_in, card.channels, card.height, card.width),
+                                                 dtype=np.float32)
+    predicted, latent = session.run(['predicted', 'latent'], {'frames': frames})
+    with torch.no_grad():
+        t_predicted, t_latent = load_model(card)(torch.from_numpy(frames))
+    assert predicted.shape == (batch, card.n_out, card.channels, card.height, card.width)
+    assert np.abs(predicted - t_predicted.numpy()).max() < 1e-4
+    assert np.abs(latent - t_latent.numpy()).max() < 1e-4
+
+
+def test_weights_of_another_architecture_are_refused(exported, tmp_path):
+    card = load_card(exported)
+    card.arch = dict(card.arch, width_mult=0.5)
+    with pytest.raises(ModelCardError, match='cannot load weights'):
+        load_model(card)

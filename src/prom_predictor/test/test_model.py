@@ -1,0 +1,79 @@
+"""PROM-Net keeps the contract the node relies on, has the size the paper's description implies, and rebuilds from
+its config."""
+from __future__ import annotations
+
+import pytest
+import torch
+from prom_predictor.model import (
+    FcLstmConfig,
+    PromNetConfig,
+    build_model,
+    config_from_dict,
+    config_to_dict,
+    count_flops,
+    count_params,
+)
+
+
+def _convlstm(cin: int, hidden: int, k: int = 5) -> int:
+    return 4 * hidden * (cin + hidden) * k * k + 4 * hidden  # one convolution over [x, h] → four gates
+
+
+def test_paper_config_parameter_count_is_the_described_architecture():
+    # Written out layer by layer from the description (docs/prom_net.md), independently of the module code.
+    expected = (
+        (1 * 8 * 9 + 8) + (8 * 16 * 25 + 16)  # conv 8 3×3, conv 16 5×5 stride 2
+        + _convlstm(16, 16) + _convlstm(16, 32)  # encoder E1 16×16, E2 8×8 (the latent)
+        + _convlstm(0, 32) + 2 * 32 + (32 * 16 * 16 + 16)  # D1 (no input) + BN + deconv 32→16
+        + _convlstm(32, 16) + 2 * 16 + (16 * 8 * 16 + 8)  # D2 [up, E1 skip] + BN + deconv 16→8
+        + _convlstm(16, 8) + 2 * 8 + (8 * 8 * 16 + 8)  # D3 [up, conv1 skip] + BN + deconv 8→8
+        + (16 * 1 * 9 + 1)  # output conv over [up, full-size conv1 skip]
+    )
+    model = build_model(PromNetConfig())
+    assert count_params(model) == expected == 418_465
+    # ~1.45 GFLOP per 10-in/10-out prediction: far below what a CPU does in the 100 ms frame period.
+    assert 1.3e9 < count_flops(model, 10, 1, 64, 64) < 1.6e9
+
+
+@pytest.mark.parametrize('channels', [1, 3])
+def test_forward_contract(channels):
+    cfg = PromNetConfig(width_mult=0.25, channels=channels, n_in=4, n_out=3)
+    model = build_model(cfg).eval()
+    frames = torch.rand(2, 4, channels, 64, 64)
+    with torch.no_grad():
+        predicted, latent = model(frames)
+    assert predicted.shape == (2, 3, channels, 64, 64)
+    assert latent.shape == (2, *cfg.latent_shape) == (2, 8, 8, 8)
+    assert predicted.min() >= 0 and predicted.max() <= 1
+
+
+def test_paper_latent_is_32x8x8():
+    assert PromNetConfig().latent_shape == [32, 8, 8]
+
+
+def test_prediction_depends_on_the_input_history():
+    torch.manual_seed(0)
+    model = build_model(PromNetConfig(n_in=3, n_out=2)).eval()  # full width: a 2-channel ReLU can stay silent
+    a = torch.rand(1, 3, 1, 64, 64)
+    b = a.clone()
+    b[:, 0] = torch.rand(1, 64, 64)  # only the oldest frame differs
+    with torch.no_grad():
+        (pa, la), (pb, lb) = model(a), model(b)
+    assert not torch.equal(la, lb) and not torch.equal(pa, pb)  # at init the influence is small, but there
+
+
+def test_fc_lstm_contract():
+    cfg = FcLstmConfig(hidden=16, n_in=3, n_out=2, height=16, width=16)
+    predicted, latent = build_model(cfg)(torch.rand(2, 3, 1, 16, 16))
+    assert predicted.shape == (2, 2, 1, 16, 16) and latent.shape == (2, 16)
+
+
+def test_config_round_trip_and_bad_configs():
+    cfg = PromNetConfig(width_mult=0.5, channels=3)
+    assert config_from_dict(config_to_dict(cfg)) == cfg
+    with pytest.raises(ValueError, match='unknown fields'):
+        config_from_dict({'arch': 'prom_net', 'filters': 3})
+    with pytest.raises(ValueError, match='unknown architecture'):
+        config_from_dict({'arch': 'transformer'})
+    with pytest.raises(ValueError, match='multiple of 8'):
+        build_model(PromNetConfig(height=60))

@@ -1,0 +1,77 @@
+"""Training checkpoints atomically, resumes exactly where it stopped, stops cleanly on SIGTERM, and runs under DDP."""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import torch
+from prom_predictor.train import main
+
+TINY = ['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25', '--batch', '4',
+        '--threads', '1', '--log-every', '1']
+
+
+def _state(run):
+    return torch.load(run / 'checkpoint.pt', weights_only=True)
+
+
+def test_resume_gives_the_same_weights_as_an_uninterrupted_run(tmp_path):
+    straight, split = tmp_path / 'straight', tmp_path / 'split'
+    assert main([*TINY, '--epochs', '9', '--steps', '6', '--out', str(straight)]) == 0
+    assert main([*TINY, '--epochs', '9', '--steps', '3', '--out', str(split)]) == 0
+    assert _state(split)['step'] == 3
+    assert main([*TINY, '--epochs', '9', '--steps', '6', '--out', str(split), '--resume']) == 0
+    a, b = _state(straight), _state(split)
+    assert a['step'] == b['step'] == 6 and a['epoch'] == b['epoch']
+    for name, tensor in a['model'].items():
+        torch.testing.assert_close(tensor, b['model'][name], rtol=0, atol=0, msg=name)
+    assert len(b['commands']) == 2 and (split / 'metrics.csv').read_text().count('\n') == 7  # header + 6 steps
+
+
+def test_refuses_to_overwrite_or_to_resume_nothing(tmp_path, capsys):
+    assert main([*TINY, '--steps', '1', '--out', str(tmp_path / 'run')]) == 0
+    assert main([*TINY, '--steps', '1', '--out', str(tmp_path / 'run')]) == 1
+    assert 'pass --resume' in capsys.readouterr().err
+    assert main([*TINY, '--steps', '1', '--out', str(tmp_path / 'other'), '--resume']) == 1
+    assert 'no checkpoint' in capsys.readouterr().err
+
+
+def test_sigterm_checkpoints_and_exits(tmp_path):
+    run = tmp_path / 'run'
+    proc = subprocess.Popen([sys.executable, '-m', 'prom_predictor.train', *TINY, '--epochs', '1000',
+                             '--out', str(run)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:
+        deadline = time.monotonic() + 120
+        while not (run / 'metrics.csv').exists() or (run / 'metrics.csv').read_text().count('\n') < 3:
+            assert proc.poll() is None and time.monotonic() < deadline, proc.stdout.read().decode()
+            time.sleep(0.2)
+        proc.send_signal(signal.SIGTERM)
+        out = proc.communicate(timeout=60)[0].decode()
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, out
+    assert 'continue with --resume' in out
+    assert _state(run)['step'] >= 2
+
+
+def test_ddp_two_processes_on_cpu(tmp_path):
+    run = tmp_path / 'ddp'
+    env = dict(os.environ, OMP_NUM_THREADS='1')
+    result = subprocess.run([sys.executable, '-m', 'torch.distributed.run', '--standalone', '--nproc_per_node', '2',
+                             '-m', 'prom_predictor.train', *TINY, '--steps', '2', '--out', str(run)],
+                            capture_output=True, text=True, env=env, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    state = _state(run)
+    assert state['world_size'] == 2 and state['step'] == 2 and state['batch'] == 4  # 2 per process
+    assert all(torch.isfinite(t).all() for t in state['model'].values())
+
+
+@pytest.fixture(autouse=True)
+def _keep_torch_threads():
+    n = torch.get_num_threads()
+    yield
+    torch.set_num_threads(n)
