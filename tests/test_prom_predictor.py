@@ -105,8 +105,8 @@ def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, prob
     assert stamp(predictions[-1].header.stamp) >= stamps[-3], 'the newest window must be predicted'
     assert strips and (strips[-1].encoding, strips[-1].height) == ('mono8', 2 * 64 + 2)
     status = last_status(diagnostics)
-    assert status['model_id'] == card.id and int(status['predictions']) == len(predictions) + int(
-        status['skipped_windows']) and int(status['images_received']) == 75
+    assert status['model_id'] == card.id and int(status['predictions']) == len(predictions)
+    assert int(status['images_received']) == 75 and status['images_dropped'] == '0'
     assert float(status['end_to_end_p50_ms']) > 0 and status['ssim_h1'] != 'nan'
 
 

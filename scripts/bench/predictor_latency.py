@@ -78,15 +78,27 @@ def choose_card(args: argparse.Namespace, scratch: Path) -> tuple[ModelCard, str
     return load_card(write_fixture_model(scratch)), 'copy-last fixture (no shipped model yet)'
 
 
-def time_backend(backend: Any, frames: np.ndarray, seconds: float, max_runs: int = 2000) -> list[float]:
-    for _ in range(5):
-        backend.predict(frames)
-    times: list[float] = []
-    end = time.perf_counter() + seconds
-    while time.perf_counter() < end and len(times) < max_runs:
-        start = time.perf_counter()
-        backend.predict(frames)
-        times.append(time.perf_counter() - start)
+def time_backends(backends: dict[str, tuple[Any, int]], frames: np.ndarray, seconds: float,
+                  block: int = 5) -> dict[str, list[float]]:
+    """Seconds per prediction of each backend, measured in interleaved blocks of `block` runs for about `seconds`
+    per backend, so that the load of a shared machine falls on every case alike."""
+    import torch
+
+    times: dict[str, list[float]] = {name: [] for name in backends}
+    spent = dict.fromkeys(backends, 0.0)
+    for backend, threads in backends.values():
+        torch.set_num_threads(threads)
+        for _ in range(3):
+            backend.predict(frames)  # warm-up: first runs allocate and pick kernels
+    while min(spent.values()) < seconds:
+        for name, (backend, threads) in backends.items():
+            torch.set_num_threads(threads)  # torch's pool is global; ONNX Runtime sessions have their own
+            start_block = time.perf_counter()
+            for _ in range(block):
+                start = time.perf_counter()
+                backend.predict(frames)
+                times[name].append(time.perf_counter() - start)
+            spent[name] += time.perf_counter() - start_block
     return times
 
 
@@ -210,13 +222,13 @@ def _main(argv: list[str]) -> int:
         card, origin = choose_card(args, Path(scratch))
         frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
         print(f'model {card.id} ({origin}): {card.params} parameters, {card.flops / 1e6:.1f} MFLOP per prediction')
-        cases: dict[str, Any] = {}
-        for name in ('onnxruntime', 'torch'):  # ONNX Runtime first: its figures never run beside torch's threads
-            for threads in (1, 2):
-                result = summary(time_backend(load_backend(name, card, threads), frames, args.seconds), card.flops)
-                cases[f'{name}_{threads}_threads'] = result
-                print(f'{name:12s} {threads} thread(s): p50 {result["p50_ms"]:7.2f} ms  p99 {result["p99_ms"]:7.2f} ms'
-                      f'  {result["gflops_at_p50"]} GFLOP/s  ({result["runs"]} runs)')
+        backends = {f'{name}_{threads}_threads': (load_backend(name, card, threads), threads)
+                    for name in ('onnxruntime', 'torch') for threads in (1, 2)}
+        cases = {name: summary(t, card.flops) for name, t in time_backends(backends, frames, args.seconds).items()}
+        for name, result in cases.items():
+            print(f'{name:22s}: p50 {result["p50_ms"]:7.2f} ms  p99 {result["p99_ms"]:7.2f} ms  '
+                  f'{result["gflops_at_p50"]} GFLOP/s  ({result["runs"]} runs)')
+        del backends
         peak = {f'{t}_threads': round(gemm_peak(t), 1) for t in (1, 2)}
         print(f'fp32 GEMM 1024³ peak: {peak["1_threads"]} GFLOP/s (1 thread), {peak["2_threads"]} (2 threads)')
         node = None if args.no_node else node_end_to_end(card, args.node_seconds, threads=2)
@@ -233,14 +245,36 @@ def _main(argv: list[str]) -> int:
         'prediction_latency': cases,
         'gemm_fp32_peak_gflops': peak,
         'settings': {'omp_wait_policy': args.omp_wait_policy, 'onnxruntime_spinning': False,
-                     'seconds_per_case': args.seconds},
+                     'seconds_per_case': args.seconds, 'timing': 'cases interleaved in blocks of 5 runs'},
         'node': node,
         'goal': 'p50 ≤ 10 ms for one prediction on 2 threads (issue 6)',
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + '\n')
-    print(f'wrote {args.out}')
+    print(f'wrote {args.out}\n\n{markdown(result)}')
     return 0
+
+
+def markdown(result: dict[str, Any]) -> str:
+    """The figures as the Markdown table docs/prom_predictor.md shows."""
+    model, peak = result['model'], result['gemm_fp32_peak_gflops']
+    rows = [f"Model `{model['id']}` ({model['origin']}), {model['params']:,} parameters, "
+            f"{model['flops_per_prediction'] / 1e9:.2f} GFLOP per prediction, input {tuple(model['input_shape'])}; "
+            f"fp32 GEMM peak {peak['1_threads']} GFLOP/s (1 thread), {peak['2_threads']} (2 threads); load average "
+            f"{result['machine']['load_average_at_start'][0]:.1f} on {result['machine']['cores']} cores.", '',
+            '| one prediction | p50 ms | p99 ms | GFLOP/s at p50 |', '|---|---|---|---|']
+    for name, case in result['prediction_latency'].items():
+        rows.append(f"| {name.replace('_', ' ').replace('1 threads', '1 thread')} | {case['p50_ms']:.1f} | "
+                    f"{case['p99_ms']:.1f} | {case['gflops_at_p50']} |")
+    node = result['node']
+    if node:
+        e2e, dds = node['end_to_end_ms_in_node'], node['publish_to_receive_ms_over_dds']
+        rows.append(f"| node: image received → Prediction published ({node['camera']}) | {e2e['p50']:.1f} | "
+                    f"{e2e['p99']:.1f} | |")
+        if dds['p50'] is not None:
+            rows.append(f"| node over DDS: image published → Prediction received | {dds['p50']:.1f} | "
+                        f"{dds['p99']:.1f} | |")
+    return '\n'.join(rows)
 
 
 def _cpu() -> str:
