@@ -39,7 +39,7 @@ mpc_planner:
     costmap_resolution: 0.05
     # camera mounting (intrinsics come from /camera/camera_info)
     camera_height: 0.3
-    camera_pitch: 0.0
+    camera_pitch: 0.1396         # 8° down, as prom_sim's camera
     camera_x_offset: 0.0
     # foreground model
     foreground_threshold: 30

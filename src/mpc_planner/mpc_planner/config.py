@@ -78,10 +78,11 @@ class PlannerConfig:
                                                             min=0.5, max=50.0))
     costmap_resolution: float = field(default=0.05, metadata=param('Cost map cell size (m)', min=0.005, max=1.0))
 
-    # --- camera mounting on the robot (intrinsics come from /camera/camera_info)
+    # --- camera mounting on the robot (intrinsics come from /camera/camera_info); the defaults are prom_sim's
+    # camera (0.3 m high, pitched 8° down), which the shipped model was trained on
     camera_height: float = field(default=0.3, metadata=param('Camera optical centre above the floor (m)',
                                                              min=0.01, max=10.0))
-    camera_pitch: float = field(default=0.0, metadata=param('Camera pitch, positive looking down (rad)',
+    camera_pitch: float = field(default=0.1396, metadata=param('Camera pitch, positive looking down (rad)',
                                                             min=-1.5, max=1.5))
     camera_x_offset: float = field(default=0.0, metadata=param('Camera ahead of the robot centre (m)',
                                                                min=-5.0, max=5.0))
