@@ -7,7 +7,8 @@ A table lives between a marker and its end marker:
     (generated table)
     <!-- /params -->
 
-`--write` regenerates every table; `--check` (the default, run by the tests) exits 1 naming each stale table.
+A start marker alone is enough for a new table: `--write` adds the end marker. `--write` regenerates every table;
+`--check` (the default, run by the tests) exits 1 naming each stale table.
 """
 from __future__ import annotations
 
@@ -31,7 +32,26 @@ def markers(text: str) -> list[re.Match[str]]:
     return list(MARKER.finditer(text))
 
 
+START = re.compile(r'<!-- params node=\S+ config=\S+ -->\n')
+
+
+def close_markers(text: str) -> str:
+    """A start marker with no end marker before the next table (or the end) gets one, so a new table is just its
+    start marker line."""
+    out, pos = [], 0
+    starts = list(START.finditer(text))
+    for i, m in enumerate(starts):
+        nxt = starts[i + 1].start() if i + 1 < len(starts) else len(text)
+        out.append(text[pos:m.end()])
+        if '<!-- /params -->' not in text[m.end():nxt]:
+            out.append('<!-- /params -->\n')
+        pos = m.end()
+    out.append(text[pos:])
+    return ''.join(out)
+
+
 def render(text: str) -> str:
+    text = close_markers(text)
     return MARKER.sub(lambda m: m[1] + markdown_table(config_class(m[3], m[4])) + '\n' + m[6], text)
 
 
