@@ -23,7 +23,7 @@ from safetensors.torch import save_file
 
 from prom_predictor.errors import ConfigError
 from prom_predictor.model import build_model, config_from_dict, count_flops, count_params
-from prom_predictor.model_card import ModelCard, TensorSpec, load_card
+from prom_predictor.model_card import ModelCard, TensorSpec, load_card, sha256_file
 from prom_predictor.train import load_checkpoint
 
 WEIGHTS = 'weights.safetensors'
@@ -46,7 +46,10 @@ def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, he
 
 def build_card(name: str, state: dict[str, Any], model: torch.nn.Module, evaluation: dict[str, Any]) -> ModelCard:
     arch = state['arch']
-    data = state['data']
+    data = dict(state['data'])
+    manifest = Path(data['root']) / 'manifest.json'
+    if manifest.is_file():  # pins the exact dataset the weights came from
+        data['manifest_sha256'] = sha256_file(manifest)
     latent_shape = _latent_shape(model, arch)
     n_in, n_out, c, h, w = arch['n_in'], arch['n_out'], arch['channels'], arch['height'], arch['width']
     return ModelCard(
