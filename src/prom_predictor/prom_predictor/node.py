@@ -61,7 +61,7 @@ class PredictorNode(Node):
         self.scheduler = PredictionScheduler(self.mailbox, cfg.predict_rate)
         self._reset_stats(cfg.stats_window)
         self.input_rate, self.prediction_rate = RateMeter(), RateMeter()
-        self.predictions, self.backend_error, self._dropped_before = 0, '', 0
+        self.predictions, self.backend_error, self._dropped_before, self._held_before = 0, '', 0, 0
         self._last_image, self._frame_id, self._warned = float('-inf'), '', dict[str, float]()
         reliability = ReliabilityPolicy.BEST_EFFORT if cfg.reliability == 'best_effort' else ReliabilityPolicy.RELIABLE
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=cfg.depth, reliability=reliability)
@@ -154,8 +154,9 @@ class PredictorNode(Node):
             skipped=self.mailbox.skipped, predictions=self.predictions,
             inference_p50=inf.percentile(50), inference_p99=inf.percentile(99),
             end_to_end_p50=e2e.percentile(50), end_to_end_p99=e2e.percentile(99), ssim=ssim, psnr=psnr,
-            backend_error=self.backend_error, dropped_recently=dropped - self._dropped_before))
-        self._dropped_before = dropped
+            backend_error=self.backend_error, dropped_recently=dropped - self._dropped_before,
+            held_recently=c.held - self._held_before))
+        self._dropped_before, self._held_before = dropped, c.held
         status = diagnostic_status(f'{self.get_name()}: prediction', self.card.id, level, message, values)
         self.diagnostics_pub.publish(DiagnosticArray(header=Header(stamp=ros_time(int(now * 1e9))), status=[status]))
 

@@ -147,6 +147,7 @@ class HealthInputs:
     psnr: list[float] = field(default_factory=list)
     backend_error: str = ''
     dropped_recently: int = 0  # dropped since the previous status
+    held_recently: int = 0  # ticks filled by repeating a frame since the previous status
 
 
 def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
@@ -159,6 +160,10 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
                    else f'no image for {h.since_last_image:.1f} s')
     elif h.dropped_recently:
         level, message = WARN, f'{h.dropped_recently} bad image(s) dropped in the last period'
+    elif h.held_recently:
+        level = WARN
+        message = (f'{h.held_recently} tick(s) had no new frame and repeated the last one (images lost, or the camera '
+                   "is slower than the model's frame rate)")
     elif h.buffered < h.n_in:
         level, message = OK, f'filling the buffer ({h.buffered}/{h.n_in} frames)'
     else:

@@ -80,6 +80,7 @@ def _inputs(**changes) -> HealthInputs:
     ({'since_last_image': 3.5}, WARN, 'no image for 3.5 s'),
     ({'since_last_image': float('inf')}, WARN, 'no image received yet'),
     ({'dropped_recently': 2}, WARN, '2 bad image(s) dropped'),
+    ({'held_recently': 3}, WARN, '3 tick(s) had no new frame'),
     ({'backend_error': 'RuntimeError: boom'}, ERROR, 'inference failing: RuntimeError: boom'),
 ])
 def test_health_level_and_message(changes, level, message):
