@@ -93,6 +93,10 @@ class PredictorNode(Node):
             self.counters.dropped[e.kind] += 1
             self._warn(e.kind, f'dropped an image ({e.kind}): {e}')
             return
+        except Exception as e:  # noqa: BLE001 - whatever else an odd image trips, the node must not stop on input
+            self.counters.dropped['other'] += 1
+            self._warn('other', f'dropped an image (other): {type(e).__name__}: {e}')
+            return
         self.counters.accepted += 1
         self._frame_id = msg.header.frame_id
         if result.reset:
@@ -112,8 +116,8 @@ class PredictorNode(Node):
             start = time.monotonic()
             try:
                 predicted, latent = backend.predict(window.frames)
-                if not (predicted.size and (predicted == predicted).all() and (latent == latent).all()):
-                    raise ValueError('the model returned NaN')
+                if not (np.isfinite(predicted).all() and np.isfinite(latent).all()):
+                    raise ValueError('the model returned NaN or inf')
             except Exception as e:  # noqa: BLE001 - a failing model is reported in diagnostics, the node goes on
                 self.backend_error = f'{type(e).__name__}: {e}'
                 self._warn('inference', f'prediction failed: {self.backend_error}')
