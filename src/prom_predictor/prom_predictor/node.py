@@ -222,13 +222,8 @@ class PredictorNode(Node):
         super().destroy_node()
 
 
-def prom_predictor() -> PredictorNode:
-    """The node; named so that a start-up failure is logged as '[prom_predictor]: ...'."""
-    return PredictorNode()
-
-
 def main(args: list[str] | None = None) -> int:
-    return run_node(prom_predictor, args)
+    return run_node(PredictorNode, args)
 
 
 if __name__ == '__main__':
