@@ -1,31 +1,45 @@
 #!/usr/bin/env bash
-# `make demo`: run the stack end to end on the embedded default. Run with scripts/env.sh sourced (make does it).
-# Each capability extends this as it lands; today: every node starts, joins the graph and stops on Ctrl-C.
+# `make demo`: the stack end to end on the embedded default (run with scripts/env.sh sourced; make does it).
+#   1. prom_sim renders a few trajectories the shipped model never saw (seed 7; it was trained on seed 0);
+#   2. camera_replay plays them as a camera would, into prom_predictor (the shipped model) and mpc_planner;
+#   3. scripts/demo_monitor.py watches the topics and prints what came out.
+# PROM_DEMO_MODEL=<card.json> runs another model; PROM_DEMO_VIDEOS sets how many trajectories are played.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-install=ros2_ws/install
-logdir=$(mktemp -d /tmp/prom-demo.XXXX)
+out=${PROM_DEMO_OUT:-.demo}
+I=ros2_ws/install
+mkdir -p "$out"
+export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$(shuf -i 1-100 -n 1)} ROS_AUTOMATIC_DISCOVERY_RANGE=${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}
+
+echo "demo: rendering ${PROM_DEMO_VIDEOS:-2} unseen trajectories with prom_sim (MuJoCo) into $out/unseen"
+rm -rf "$out/unseen"
+"$I/prom_sim/lib/prom_sim/generate" --preset paper --out "$out/unseen" --seed 7 --limit "${PROM_DEMO_VIDEOS:-2}" \
+  --max-seconds 8 --quiet
+
 pids=()
-for pkg in camera_replay prom_predictor mpc_planner prom_sim; do
-  "$install/$pkg/lib/$pkg/node" >"$logdir/$pkg.log" 2>&1 &
-  pids+=($!)
-done
-sleep 3
-python - <<'PY'
-import rclpy
-rclpy.init()
-node = rclpy.create_node('demo_probe')
-import time
-deadline = time.monotonic() + 5
-while time.monotonic() < deadline:
-    rclpy.spin_once(node, timeout_sec=0.1)
-names = sorted(n for n in node.get_node_names() if n != 'demo_probe')
-print('nodes in the graph:', ', '.join(names))
-node.destroy_node()
-rclpy.shutdown()
-PY
+cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+trap cleanup EXIT
+model_args=()
+[ -n "${PROM_DEMO_MODEL:-}" ] && model_args=(-p "model:=$PROM_DEMO_MODEL")
+"$I/prom_predictor/lib/prom_predictor/node" --ros-args --params-file ros2_ws/config/prom_predictor.yaml \
+  "${model_args[@]}" >"$out/prom_predictor.log" 2>&1 &
+pids+=($!)
+"$I/mpc_planner/lib/mpc_planner/node" --ros-args --params-file ros2_ws/config/mpc_planner.yaml \
+  >"$out/mpc_planner.log" 2>&1 &
+pids+=($!)
+python scripts/demo_monitor.py --out "$out" &
+monitor=$!
+sleep 4   # let the nodes load the model and discover each other
+
+echo "demo: replaying $out/unseen through camera_replay → prom_predictor → mpc_planner"
+"$I/camera_replay/lib/camera_replay/node" --ros-args --params-file ros2_ws/config/camera_replay.yaml \
+  -p "source:=$out/unseen" -p wait_for_subscribers:=2 2>&1 | tee "$out/camera_replay.log"
+sleep 2   # the last predictions and one more /diagnostics report
+kill -INT "$monitor"
 status=0
-for pid in "${pids[@]}"; do kill -INT "$pid"; done
-for pid in "${pids[@]}"; do wait "$pid" || status=1; done
-echo "demo: logs in $logdir"; cat "$logdir"/*.log
+wait "$monitor" || status=$?
+for name in prom_predictor mpc_planner; do
+  if grep -q 'FATAL' "$out/$name.log"; then echo "demo: $name failed:"; cat "$out/$name.log"; status=1; fi
+done
+echo "demo: node logs in $out/"
 exit $status
