@@ -39,7 +39,7 @@ if [ ! -x "$venv/bin/python" ] || [ "$(cat "$venv/.bootstrap-stamp" 2>/dev/null)
   #    (/opt/python/cp311-cp311/include/python3.11 and numpy's include dir under that prefix). Point them at ours.
   py_inc=$("$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
   np_inc=$("$venv/bin/python" -c 'import numpy; print(numpy.get_include())')
-  grep -rlE '/opt/python/cp311-cp311' "$venv/share" --include='*.cmake' 2>/dev/null | while read -r f; do
+  { grep -rlE '/opt/python/cp311-cp311' "$venv/share" --include='*.cmake' 2>/dev/null || true; } | while read -r f; do
     sed -i -E \
       -e "s#/opt/python/cp311-cp311/lib/python3\.11/site-packages/numpy/(_core|core)/include#${np_inc}#g" \
       -e "s#/opt/python/cp311-cp311/include/python3\.11#${py_inc}#g" "$f"
