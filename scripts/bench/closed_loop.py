@@ -1,0 +1,342 @@
+#!/usr/bin/env python3
+"""Closed-loop benchmark: do PROM-Net's predicted frames help an MPC avoid a moving robot, compared with simpler
+obstacle predictors? Same seeded SimEnv episodes for every policy; no ROS (the same cores the nodes run).
+
+Each episode: the ego robot (prom_sim's camera on it: 0.3 m high, pitched 8° down, moving with the robot) starts at
+the origin facing +x, a goal ~3.5 m ahead, one or more robots crossing its path under PID, timed to meet it. Each
+0.1 s control step a policy turns the newest camera frame into (v, omega):
+
+- `mpc_prom_net`: the camera stream converted and resampled to the model's frame period exactly as the
+  prom_predictor node does (`stream.decode_image`, `to_model_input`, `FrameStream`), the window of the last n_in
+  frames run through the node's ONNX Runtime backend (`inference.load_backend`), the predicted frames turned into
+  mono8 as the node publishes them (`filmstrip.to_mono8`) and handed to `MpcPlanner` with its `prom_net` obstacle
+  predictor (foreground in the predicted frames → floor points → cost maps).
+- `mpc_constant_velocity`: the same planner with the `constant_velocity` predictor on the same model-size frames.
+- `mpc_oracle`: the same planner with the crossers' ground-truth future (SimEnv.future_poses) at the prediction's
+  future times: an upper bound for any predictor.
+- `mpc_blind`: the same planner with no obstacle critics (goal, smoothness, prefer_forward only).
+- `straight`: 0.25 m/s, steering to the goal, ignoring everything.
+
+All MPC policies get a prediction on the same cadence (one per new model tick, once n_in frames are buffered), so
+they start and replan at the same times; only where the obstacles come from differs. The world waits while the
+network runs (no latency is modelled), and the planner dead-reckons its own commands as the node does (no odometry).
+
+    source scripts/env.sh && python scripts/bench/closed_loop.py            # ~3 min on 2 busy cores
+    python scripts/bench/closed_loop.py --episodes 20 --model models/prom_net_paper/card.json
+
+Writes docs/results/closed_loop.json and docs/results/closed_loop.md.
+"""
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import math
+import shlex
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+from mpc_planner.config import PlannerConfig
+from mpc_planner.data import CameraFrame, PredictedFrames
+from mpc_planner.obstacles import ObstaclePredictor, OraclePredictor, make_predictor
+from mpc_planner.optimizer import relative_pose
+from mpc_planner.planner import MpcPlanner
+from prom_common.cli import run_cli
+from prom_common.errors import ConfigError
+from prom_predictor.config import PredictorConfig
+from prom_predictor.filmstrip import to_mono8
+from prom_predictor.inference import Backend, load_backend
+from prom_predictor.model_card import ModelCard, load_card
+from prom_predictor.stream import FrameStream, decode_image, to_model_input
+from prom_sim.env import SimEnv, SimEnvConfig
+from prom_sim.scene import BASE_RADIUS
+
+REPO = Path(__file__).resolve().parents[2]
+SHIPPED_MODEL = REPO / 'models' / 'prom_net_paper' / 'card.json'
+STRAIGHT_SPEED = 0.25  # m/s, the speed the crossers are timed against
+# The node's planner settings (PlannerConfig defaults: 2000 samples, all critics, prom_sim's camera mounting), with
+# the speed limits of the simulated robot.
+BLIND_CRITICS = ['goal', 'smoothness', 'prefer_forward']
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    episodes: int = 4
+    seed: int = 0
+    crossers: int = 1
+    environment: str = 'sim_lab'
+    width: int = 320          # the node's camera (prom_sim default), resized to the model's size as in the node
+    height: int = 240
+    max_steps: int = 250      # 25 s: straight needs 14 s, a planner that yields needs more
+    threads: int = 1          # ONNX Runtime intra-op threads
+
+
+# ---- policies ---------------------------------------------------------------------------------------------------
+class Policy(Protocol):
+    name: str
+
+    def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
+        """A new episode has started (info from env.reset)."""
+
+    def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
+        """(v m/s, omega rad/s) for the next control period, from the newest frame (and, for the oracle, env)."""
+
+
+def steer_to_goal(info: dict[str, Any]) -> float:
+    x, y, yaw = info['ego_pose']
+    gx, gy = info['goal']
+    error = math.atan2(gy - y, gx - x) - yaw
+    return float(np.clip(2.0 * math.atan2(math.sin(error), math.cos(error)), -1.5, 1.5))
+
+
+class StraightPolicy:
+    name = 'straight'
+
+    def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
+        pass
+
+    def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
+        return STRAIGHT_SPEED, steer_to_goal(info)
+
+
+class MpcPolicy:
+    """MpcPlanner in the loop, fed one prediction per model tick. `obstacles`: prom_net | constant_velocity |
+    oracle | blind."""
+
+    def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig) -> None:
+        self.name = f'mpc_{obstacles}'
+        self.obstacles = obstacles
+        self.card = card
+        self.backend = backend
+        self.settings = PlannerConfig(horizon=card.n_out, latent_shape=list(card.latent_shape),
+                                      frame_encoding='mono8' if card.channels == 1 else 'rgb8',
+                                      vx_max=env_config.v_max, wz_max=min(PlannerConfig().wz_max,
+                                                                          env_config.omega_max))
+        if obstacles == 'blind':
+            self.settings = replace(self.settings, critics=BLIND_CRITICS)
+        if obstacles == 'prom_net' and backend is None:
+            raise ConfigError('mpc_prom_net needs an inference backend')
+        self.planner = MpcPlanner(self.settings)
+        self.stream = FrameStream(card.n_in, card.frame_period, PredictorConfig().max_gap)
+        self.blank = np.zeros((card.n_out, card.height, card.width), np.uint8)   # (K, H, W) for timing-only
+        self.latent = np.zeros(card.latent_shape, np.float32)
+
+    def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
+        gx, gy = info['goal']   # world frame = the ego's start frame (it starts at the origin facing +x)
+        config = replace(self.settings, goal_x=float(gx), goal_y=float(gy))
+        predictor: ObstaclePredictor = (OraclePredictor(config) if self.obstacles in ('oracle', 'blind')
+                                        else make_predictor(self.obstacles, config))
+        self.planner = MpcPlanner(config, predictor)
+        cam = env.camera
+        self.planner.set_camera(cam.K.ravel(), cam.width, cam.height)
+        self.stream.reset()
+
+    def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
+        card, now = self.card, float(info['time'])
+        h, w = obs.shape[:2]
+        image = decode_image('rgb8', h, w, w * 3, obs.tobytes())                          # (H, W, 3) in [0, 1]
+        frame = to_model_input(image, card.channels, card.height, card.width)             # (C, h, w)
+        window = self.stream.push(round(now * 1e9), frame).window
+        if self.obstacles == 'constant_velocity':   # the frames the network sees, as mono8
+            self.planner.observe(CameraFrame(now, to_mono8(frame[None])[0]))
+        if window is not None:
+            stamp = window.stamp_ns / 1e9
+            if self.obstacles == 'prom_net':
+                assert self.backend is not None
+                predicted, latent = self.backend.predict(window.frames)                 # (1, K, C, h, w), (1, ...)
+                frames, latent_state = to_mono8(predicted[0]), latent[0]
+            else:
+                frames, latent_state = self.blank, self.latent
+                if self.obstacles == 'oracle':
+                    self._set_oracle_future(env, info)
+            self.planner.on_prediction(PredictedFrames(stamp, card.frame_period, frames, latent_state, card.id), now)
+        return self.planner.step(now).command
+
+    def _set_oracle_future(self, env: SimEnv, info: dict[str, Any]) -> None:
+        """Crossers' true poses at stamp + k·frame_period, k = 1..K, in the ego frame now (what a perfect
+        predictor would report)."""
+        future = env.future_poses(self.card.n_out, period=self.card.frame_period)       # (M, K, 3) world
+        ego = np.asarray(info['ego_pose'], dtype=np.float64)
+        centres = np.stack([[relative_pose(p, ego)[:2] for p in crosser] for crosser in future], axis=1)  # (K, M, 2)
+        assert isinstance(self.planner.predictor, OraclePredictor)
+        self.planner.predictor.set_future(centres, np.full(future.shape[0], BASE_RADIUS))
+
+
+POLICIES = ('mpc_prom_net', 'mpc_constant_velocity', 'mpc_oracle', 'mpc_blind', 'straight')
+
+
+def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig) -> Policy:
+    if name == 'straight':
+        return StraightPolicy()
+    if name.startswith('mpc_') and name in POLICIES:
+        return MpcPolicy(name[4:], card, backend, env_config)
+    raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")
+
+
+# ---- episodes ---------------------------------------------------------------------------------------------------
+@dataclass
+class Episode:
+    policy: str
+    seed: int
+    outcome: str                    # goal | collision | timeout
+    time_s: float                   # simulated time at the end
+    min_clearance_m: float          # closest footprint gap to any crosser (0 or less: touching)
+    path_length_m: float
+    final_distance_to_goal_m: float
+    wall_s: float
+
+    @property
+    def success(self) -> bool:
+        return self.outcome == 'goal'
+
+
+def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] | None = None) -> Episode:
+    """One episode of `policy` on `env.reset(seed=seed, options=options)` until the goal, a contact or max_steps."""
+    start = time.perf_counter()
+    obs, info = env.reset(seed=seed, options=options)
+    policy.reset(env, info)
+    clearance, path, where = float(info['min_clearance']), 0.0, np.asarray(info['ego_pose'][:2])
+    while True:
+        v, w = policy.act(env, obs, info)
+        obs, _, terminated, truncated, info = env.step(np.array([v, w]))
+        clearance = min(clearance, float(info['min_clearance']))
+        path += float(np.hypot(*(info['ego_pose'][:2] - where)))
+        where = np.asarray(info['ego_pose'][:2])
+        if terminated or truncated:
+            break
+    outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
+    return Episode(policy.name, seed, outcome, round(float(info['time']), 2), round(clearance, 3), round(path, 3),
+                   round(float(info['distance_to_goal']), 3), round(time.perf_counter() - start, 2))
+
+
+def summarise(episodes: list[Episode]) -> dict[str, Any]:
+    n = len(episodes)
+    times = [e.time_s for e in episodes if e.success]
+    mean = (lambda xs: round(float(np.mean(xs)), 3) if xs else None)   # noqa: E731
+    return {'episodes': n, 'success_rate': round(sum(e.success for e in episodes) / n, 3),
+            'collision_rate': round(sum(e.outcome == 'collision' for e in episodes) / n, 3),
+            'timeout_rate': round(sum(e.outcome == 'timeout' for e in episodes) / n, 3),
+            'mean_time_to_goal_s': mean(times), 'mean_min_clearance_m': mean([e.min_clearance_m for e in episodes]),
+            'mean_path_length_m': mean([e.path_length_m for e in episodes]),
+            'wall_s': round(sum(e.wall_s for e in episodes), 1)}
+
+
+# ---- model ------------------------------------------------------------------------------------------------------
+def resolve_model(model: str | None, scratch: Path) -> tuple[ModelCard, str]:
+    """The model card to run and a note on where it came from. No --model and no shipped model yet → the copy-last
+    fixture (prom_predictor.fixture_model) with the shipped model's contract, exported into `scratch`."""
+    if model:
+        return load_card(model), 'given with --model'
+    if SHIPPED_MODEL.is_file():
+        return load_card(SHIPPED_MODEL), 'the shipped model'
+    from prom_predictor.fixture_model import write_fixture_model
+
+    card = load_card(write_fixture_model(scratch / 'fixture', latent_shape=(32, 8, 8)))
+    return card, ('FIXTURE: models/prom_net_paper is not shipped yet, so mpc_prom_net ran the copy-last fixture '
+                  '(every predicted frame = the newest input frame), not PROM-Net')
+
+
+def run(config: BenchConfig, card: ModelCard, policies: list[str],
+        progress: Callable[[str], None] = lambda line: None) -> dict[str, list[Episode]]:
+    env_config = SimEnvConfig(environment=config.environment, width=config.width, height=config.height,
+                              crossers=config.crossers, max_steps=config.max_steps)
+    backend = load_backend('onnxruntime', card, config.threads) if 'mpc_prom_net' in policies else None
+    env = SimEnv(env_config)
+    results: dict[str, list[Episode]] = {}
+    try:
+        for name in policies:
+            policy = make_policy(name, card, backend, env_config)
+            results[name] = []
+            for seed in range(config.seed, config.seed + config.episodes):
+                episode = run_episode(env, policy, seed)
+                results[name].append(episode)
+                progress(f'{name:22s} seed {seed:3d}: {episode.outcome:9s} t={episode.time_s:5.1f} s '
+                         f'clearance {episode.min_clearance_m:+.2f} m ({episode.wall_s:.1f} s wall)')
+    finally:
+        env.close()
+    return results
+
+
+# ---- report -----------------------------------------------------------------------------------------------------
+def markdown(result: dict[str, Any]) -> str:
+    c = result['config']
+    lines = [f"Closed loop, {c['episodes']} episodes (seeds {c['seeds']}), {c['environment']}, {c['crossers']} "
+             f"crossing robot(s), ego camera {c['camera']}; model `{result['model']['id']}` "
+             f"({result['model']['note']}).", '',
+             '| policy | success | collision | timeout | mean time to goal (s) | mean min clearance (m) '
+             '| mean path (m) |', '|---|---|---|---|---|---|---|']
+    fmt = (lambda v: '–' if v is None else f'{v:.2f}')   # noqa: E731
+    for name, p in result['policies'].items():
+        s = p['summary']
+        lines.append(f"| `{name}` | {s['success_rate']:.0%} | {s['collision_rate']:.0%} | {s['timeout_rate']:.0%} "
+                     f"| {fmt(s['mean_time_to_goal_s'])} | {fmt(s['mean_min_clearance_m'])} "
+                     f"| {fmt(s['mean_path_length_m'])} |")
+    seeds = [e['seed'] for e in next(iter(result['policies'].values()))['episodes']]
+    lines += ['', 'Per episode (G goal, C collision, T timeout; min clearance in m):', '',
+              '| policy | ' + ' | '.join(f'seed {s}' for s in seeds) + ' |', '|---|' + '---|' * len(seeds)]
+    for name, p in result['policies'].items():
+        cells = [f"{e['outcome'][0].upper()} {e['min_clearance_m']:+.2f}" for e in p['episodes']]
+        lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
+    lines += ['', f"Command: `{result['command']}` ({result['date']}, {result['wall_s']} s wall). "
+              f"Few episodes: each is {100 / c['episodes']:.0f} percentage points of a rate."]
+    return '\n'.join(lines) + '\n'
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('--model', default=None, help='model card (default: the shipped models/prom_net_paper, '
+                        'or the copy-last fixture while none is shipped)')
+    parser.add_argument('--episodes', type=int, default=BenchConfig.episodes)
+    parser.add_argument('--seed', type=int, default=BenchConfig.seed, help='first seed; episodes use seed, seed+1..')
+    parser.add_argument('--crossers', type=int, default=BenchConfig.crossers)
+    parser.add_argument('--max-steps', type=int, default=BenchConfig.max_steps, help='0.1 s steps per episode')
+    parser.add_argument('--policies', default=','.join(POLICIES),
+                        help='comma-separated subset of ' + ', '.join(POLICIES))
+    parser.add_argument('--threads', type=int, default=BenchConfig.threads)
+    parser.add_argument('--out', default=str(REPO / 'docs' / 'results' / 'closed_loop.json'),
+                        help='JSON result; the Markdown table goes beside it (.md)')
+    args = parser.parse_args(argv)
+    if args.episodes < 1 or args.max_steps < 1:
+        raise ConfigError('--episodes and --max-steps must be at least 1')
+    policies = [p.strip() for p in args.policies.split(',') if p.strip()]
+    unknown = [p for p in policies if p not in POLICIES]
+    if unknown:
+        raise ConfigError(f"unknown policy {', '.join(unknown)}: choose from {', '.join(POLICIES)}")
+    config = BenchConfig(episodes=args.episodes, seed=args.seed, crossers=args.crossers, max_steps=args.max_steps,
+                         threads=args.threads)
+    started = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix='closed_loop-') as scratch:
+        card, note = resolve_model(args.model, Path(scratch))
+        print(f'model {card.id}: {note}', flush=True)
+        episodes = run(config, card, policies, progress=lambda line: print(line, flush=True))
+    result = {
+        'benchmark': 'closed_loop',
+        'date': datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
+        'command': shlex.join(['python', 'scripts/bench/closed_loop.py', *argv]),
+        'model': {'id': card.id, 'name': card.name, 'fixture': card.name.startswith('fixture'), 'note': note,
+                  'frame_period_s': card.frame_period, 'n_in': card.n_in, 'n_out': card.n_out},
+        'config': {'environment': config.environment, 'crossers': config.crossers, 'episodes': config.episodes,
+                   'seeds': f'{config.seed}..{config.seed + config.episodes - 1}',
+                   'camera': f'{config.width}x{config.height} rgb8 on the moving ego, 0.3 m high, pitched 8° down',
+                   'control_period_s': 0.1, 'max_steps': config.max_steps, 'straight_speed_mps': STRAIGHT_SPEED,
+                   'onnxruntime_threads': config.threads},
+        'policies': {name: {'summary': summarise(rows), 'episodes': [{**vars(e), 'success': e.success} for e in rows]}
+                     for name, rows in episodes.items()},
+        'wall_s': round(time.perf_counter() - started, 1),
+    }
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=1) + '\n')
+    out.with_suffix('.md').write_text(markdown(result))
+    print(markdown(result))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(run_cli(main))
