@@ -35,4 +35,6 @@ def test_config_yaml_sets_known_parameters_to_valid_values(yaml_file):
         assert node_name.lstrip('/') in configs, f'{yaml_file.name}: no documented config for node {node_name}'
         values = dict(section['ros__parameters'])
         values.pop('use_sim_time', None)
-        from_values(configs[node_name.lstrip('/')], values)
+        # each value of the right type and in range; cross-field rules are left out because a file may leave a
+        # required value to the command line (camera_replay's `source`)
+        from_values(configs[node_name.lstrip('/')], values, cross_field=False)

@@ -93,8 +93,9 @@ def _coerce(field: ParamField, value: Any) -> Any:
     raise ConfigError(f"parameter '{field.name}': {value!r} is not a {kind}")
 
 
-def check(config: Any) -> None:
-    """Ranges, choices, then the dataclass's own `validate()` for cross-field rules. Raises ConfigError."""
+def check(config: Any, cross_field: bool = True) -> None:
+    """Ranges, choices, then (unless `cross_field` is False) the dataclass's own `validate()` for cross-field
+    rules such as a required value. Raises ConfigError."""
     for f in param_fields(type(config)):
         value = getattr(config, f.name)
         for v in value if f.kind.startswith('list[') else [value]:
@@ -107,7 +108,7 @@ def check(config: Any) -> None:
             if f.spec.choices is not None and v not in f.spec.choices:
                 allowed = ', '.join(repr(c) for c in f.spec.choices)
                 raise ConfigError(f"parameter '{f.name}': {v!r} is not one of {allowed}")
-    validate = getattr(config, 'validate', None)
+    validate = getattr(config, 'validate', None) if cross_field else None
     if validate is not None:
         try:
             validate()
@@ -115,7 +116,7 @@ def check(config: Any) -> None:
             raise ConfigError(str(e)) from None
 
 
-def with_values(config: C, values: dict[str, Any]) -> C:
+def with_values(config: C, values: dict[str, Any], cross_field: bool = True) -> C:
     """A checked copy of `config` with some fields replaced (values as ROS/YAML give them)."""
     fields = {f.name: f for f in param_fields(type(config))}
     unknown = sorted(set(values) - set(fields))
@@ -123,13 +124,13 @@ def with_values(config: C, values: dict[str, Any]) -> C:
         raise ConfigError(f"unknown parameter(s) {', '.join(unknown)} for {type(config).__name__}; "
                           f"known: {', '.join(fields)}")
     new = dataclasses.replace(config, **{k: _coerce(fields[k], v) for k, v in values.items()})  # type: ignore[type-var]
-    check(new)
+    check(new, cross_field)
     return new
 
 
-def from_values(cls: type[C], values: dict[str, Any] | None = None) -> C:
+def from_values(cls: type[C], values: dict[str, Any] | None = None, cross_field: bool = True) -> C:
     """The defaults of `cls` with `values` applied, checked: how YAML files and tests build a config."""
-    return with_values(cls(), values or {})
+    return with_values(cls(), values or {}, cross_field)
 
 
 class ParameterBinding(Generic[C]):
