@@ -52,8 +52,16 @@ def test_a_crossing_hits_straight_but_not_the_mpc_with_the_true_future(env, card
 
 
 def test_summary_rates_count_outcomes():
-    rows = [closed_loop.Episode('p', s, outcome, 10.0 + s, 0.1 * s, 3.0, 0.0, 1.0)
+    rows = [closed_loop.Episode('p', s, outcome, 10.0 + s, 0.1 * s, 0.0, 3.0, 0.0, 1.0)
             for s, outcome in enumerate(['goal', 'collision', 'goal', 'timeout'])]
     summary = closed_loop.summarise(rows)
     assert (summary['success_rate'], summary['collision_rate'], summary['timeout_rate']) == (0.5, 0.25, 0.25)
     assert summary['mean_time_to_goal_s'] == pytest.approx(11.0)   # over the successful episodes only
+
+
+def test_in_view_means_some_part_of_the_robot_is_within_the_cameras_field_of_view():
+    half_fov = math.radians(50.0)
+    assert closed_loop.in_view((1.0, 0.0), half_fov)
+    assert closed_loop.in_view((0.3, -0.6), half_fov)        # centre at -63°, its near edge at -49°
+    assert not closed_loop.in_view((0.0, -1.0), half_fov)    # beside the robot
+    assert not closed_loop.in_view((-1.0, 0.0), half_fov)    # behind it

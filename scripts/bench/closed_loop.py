@@ -14,6 +14,8 @@ the origin facing +x, a goal ~3.5 m ahead, one or more robots crossing its path 
 - `mpc_constant_velocity`: the same planner with the `constant_velocity` predictor on the same model-size frames.
 - `mpc_oracle`: the same planner with the crossers' ground-truth future (SimEnv.future_poses) at the prediction's
   future times: an upper bound for any predictor.
+- `mpc_oracle_in_view`: the same, but only for crossers the camera sees now (any part within its horizontal field
+  of view): what a perfect predictor working from the camera could know.
 - `mpc_blind`: the same planner with no obstacle critics (goal, smoothness, prefer_forward only).
 - `straight`: 0.25 m/s, steering to the goal, ignoring everything.
 
@@ -32,15 +34,18 @@ import argparse
 import datetime
 import json
 import math
+import multiprocessing
 import shlex
 import sys
 import tempfile
 import time
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Protocol
 
+import cv2
 import numpy as np
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame, PredictedFrames
@@ -57,8 +62,16 @@ from prom_predictor.stream import FrameStream, decode_image, to_model_input
 from prom_sim.env import SimEnv, SimEnvConfig
 from prom_sim.scene import BASE_RADIUS
 
+# Intel IPP's distance transform (behind mpc_planner's cost maps) rounds differently from call to call (~1e-6 on
+# the same input, depending on buffer alignment), and MPPI in the loop amplifies that into different episodes;
+# OpenCV's own implementation is repeatable. Set on import, so spawned workers get it too.
+cv2.ipp.setUseIPP(False)
+
 REPO = Path(__file__).resolve().parents[2]
 SHIPPED_MODEL = REPO / 'models' / 'prom_net_paper' / 'card.json'
+DEFAULT_OUT = REPO / 'docs' / 'results' / 'closed_loop.json'
+DOC = REPO / 'docs' / 'closed_loop.md'
+RESULTS_BEGIN, RESULTS_END = '<!-- closed_loop results -->', '<!-- /closed_loop results -->'
 STRAIGHT_SPEED = 0.25  # m/s, the speed the crossers are timed against
 # The node's planner settings (PlannerConfig defaults: 2000 samples, all critics, prom_sim's camera mounting), with
 # the speed limits of the simulated robot.
@@ -67,7 +80,7 @@ BLIND_CRITICS = ['goal', 'smoothness', 'prefer_forward']
 
 @dataclass(frozen=True)
 class BenchConfig:
-    episodes: int = 4
+    episodes: int = 6
     seed: int = 0
     crossers: int = 1
     environment: str = 'sim_lab'
@@ -107,7 +120,7 @@ class StraightPolicy:
 
 class MpcPolicy:
     """MpcPlanner in the loop, fed one prediction per model tick. `obstacles`: prom_net | constant_velocity |
-    oracle | blind."""
+    oracle | oracle_in_view | blind."""
 
     def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig) -> None:
         self.name = f'mpc_{obstacles}'
@@ -129,11 +142,12 @@ class MpcPolicy:
 
     def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
         gx, gy = info['goal']   # world frame = the ego's start frame (it starts at the origin facing +x)
-        config = replace(self.settings, goal_x=float(gx), goal_y=float(gy))
-        predictor: ObstaclePredictor = (OraclePredictor(config) if self.obstacles in ('oracle', 'blind')
+        cam = env.camera        # the planner's camera mounting is the simulated one (0.3 m high, 8° down)
+        config = replace(self.settings, goal_x=float(gx), goal_y=float(gy), camera_height=cam.position[2],
+                         camera_pitch=math.radians(cam.pitch_deg), camera_x_offset=cam.position[0])
+        predictor: ObstaclePredictor = (OraclePredictor(config) if self.obstacles in ORACLES + ('blind',)
                                         else make_predictor(self.obstacles, config))
         self.planner = MpcPlanner(config, predictor)
-        cam = env.camera
         self.planner.set_camera(cam.K.ravel(), cam.width, cam.height)
         self.stream.reset()
 
@@ -153,22 +167,36 @@ class MpcPolicy:
                 frames, latent_state = to_mono8(predicted[0]), latent[0]
             else:
                 frames, latent_state = self.blank, self.latent
-                if self.obstacles == 'oracle':
-                    self._set_oracle_future(env, info)
+                if self.obstacles in ORACLES:
+                    self._set_oracle_future(env, info, in_view_only=self.obstacles == 'oracle_in_view')
             self.planner.on_prediction(PredictedFrames(stamp, card.frame_period, frames, latent_state, card.id), now)
         return self.planner.step(now).command
 
-    def _set_oracle_future(self, env: SimEnv, info: dict[str, Any]) -> None:
+    def _set_oracle_future(self, env: SimEnv, info: dict[str, Any], in_view_only: bool) -> None:
         """Crossers' true poses at stamp + k·frame_period, k = 1..K, in the ego frame now (what a perfect
-        predictor would report)."""
+        predictor would report); with `in_view_only`, only those the camera sees now."""
         future = env.future_poses(self.card.n_out, period=self.card.frame_period)       # (M, K, 3) world
         ego = np.asarray(info['ego_pose'], dtype=np.float64)
-        centres = np.stack([[relative_pose(p, ego)[:2] for p in crosser] for crosser in future], axis=1)  # (K, M, 2)
+        if in_view_only:
+            half_fov = math.radians(env.camera.hfov_deg) / 2
+            future = future[[in_view(relative_pose(p, ego)[:2], half_fov) for p in info['crosser_poses']]]
+        centres = np.stack([[relative_pose(p, ego)[:2] for p in crosser] for crosser in future], axis=1) \
+            if len(future) else np.zeros((self.card.n_out, 0, 2))                        # (K, M, 2)
         assert isinstance(self.planner.predictor, OraclePredictor)
-        self.planner.predictor.set_future(centres, np.full(future.shape[0], BASE_RADIUS))
+        self.planner.predictor.set_future(centres, np.full(len(future), BASE_RADIUS))
 
 
-POLICIES = ('mpc_prom_net', 'mpc_constant_velocity', 'mpc_oracle', 'mpc_blind', 'straight')
+def in_view(xy: np.ndarray, half_fov: float) -> bool:
+    """Whether any part of a robot (a BASE_RADIUS circle) centred at xy in the ego frame is within ±half_fov of
+    straight ahead."""
+    distance = float(np.hypot(*xy))
+    if distance <= BASE_RADIUS:
+        return True
+    return abs(math.atan2(xy[1], xy[0])) - math.asin(BASE_RADIUS / distance) <= half_fov
+
+
+ORACLES = ('oracle', 'oracle_in_view')
+POLICIES = ('mpc_prom_net', 'mpc_constant_velocity', 'mpc_oracle_in_view', 'mpc_oracle', 'mpc_blind', 'straight')
 
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig) -> Policy:
@@ -187,6 +215,8 @@ class Episode:
     outcome: str                    # goal | collision | timeout
     time_s: float                   # simulated time at the end
     min_clearance_m: float          # closest footprint gap to any crosser (0 or less: touching)
+    bearing_at_closest_deg: float   # where that crosser was then, seen from the ego (0 ahead, + left; the camera
+                                    # sees ±50°): a collision beyond that came from outside the camera's view
     path_length_m: float
     final_distance_to_goal_m: float
     wall_s: float
@@ -196,22 +226,36 @@ class Episode:
         return self.outcome == 'goal'
 
 
+def closest_bearing(info: dict[str, Any]) -> float:
+    """Bearing (degrees, left positive) of the nearest crosser from the ego; NaN without crossers."""
+    crossers = np.asarray(info['crosser_poses'])
+    if len(crossers) == 0:
+        return math.nan
+    ego = np.asarray(info['ego_pose'], dtype=np.float64)
+    seen = np.array([relative_pose(c, ego)[:2] for c in crossers])          # (M, 2) in the ego frame
+    x, y = seen[int(np.argmin(np.hypot(seen[:, 0], seen[:, 1])))]
+    return math.degrees(math.atan2(y, x))
+
+
 def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] | None = None) -> Episode:
     """One episode of `policy` on `env.reset(seed=seed, options=options)` until the goal, a contact or max_steps."""
     start = time.perf_counter()
     obs, info = env.reset(seed=seed, options=options)
     policy.reset(env, info)
-    clearance, path, where = float(info['min_clearance']), 0.0, np.asarray(info['ego_pose'][:2])
+    clearance, bearing = math.inf, math.nan
+    path, where = 0.0, np.asarray(info['ego_pose'][:2])
     while True:
         v, w = policy.act(env, obs, info)
         obs, _, terminated, truncated, info = env.step(np.array([v, w]))
-        clearance = min(clearance, float(info['min_clearance']))
+        if float(info['min_clearance']) < clearance:
+            clearance, bearing = float(info['min_clearance']), closest_bearing(info)
         path += float(np.hypot(*(info['ego_pose'][:2] - where)))
         where = np.asarray(info['ego_pose'][:2])
         if terminated or truncated:
             break
     outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
-    return Episode(policy.name, seed, outcome, round(float(info['time']), 2), round(clearance, 3), round(path, 3),
+    return Episode(policy.name, seed, outcome, round(float(info['time']), 2), round(clearance, 3),
+                   round(bearing, 1), round(path, 3),
                    round(float(info['distance_to_goal']), 3), round(time.perf_counter() - start, 2))
 
 
@@ -242,25 +286,63 @@ def resolve_model(model: str | None, scratch: Path) -> tuple[ModelCard, str]:
                   '(every predicted frame = the newest input frame), not PROM-Net')
 
 
-def run(config: BenchConfig, card: ModelCard, policies: list[str],
+class Runner:
+    """One simulator, one inference backend and the policies, for running (policy, seed) episodes in one process."""
+
+    def __init__(self, config: BenchConfig, card: ModelCard, policies: list[str]) -> None:
+        self.env_config = SimEnvConfig(environment=config.environment, width=config.width, height=config.height,
+                                       crossers=config.crossers, max_steps=config.max_steps)
+        self.card = card
+        self.backend = load_backend('onnxruntime', card, config.threads) if 'mpc_prom_net' in policies else None
+        self.env = SimEnv(self.env_config)
+        self.policies: dict[str, Policy] = {}
+
+    def episode(self, name: str, seed: int) -> Episode:
+        if name not in self.policies:
+            self.policies[name] = make_policy(name, self.card, self.backend, self.env_config)
+        return run_episode(self.env, self.policies[name], seed)
+
+    def close(self) -> None:
+        self.env.close()
+
+
+_worker: Runner | None = None   # the Runner of a worker process
+
+
+def _start_worker(config: BenchConfig, card_path: str, policies: list[str]) -> None:
+    global _worker
+    _worker = Runner(config, load_card(card_path), policies)
+
+
+def _worker_episode(name: str, seed: int) -> Episode:
+    assert _worker is not None
+    return _worker.episode(name, seed)
+
+
+def run(config: BenchConfig, card: ModelCard, policies: list[str], workers: int = 1,
         progress: Callable[[str], None] = lambda line: None) -> dict[str, list[Episode]]:
-    env_config = SimEnvConfig(environment=config.environment, width=config.width, height=config.height,
-                              crossers=config.crossers, max_steps=config.max_steps)
-    backend = load_backend('onnxruntime', card, config.threads) if 'mpc_prom_net' in policies else None
-    env = SimEnv(env_config)
-    results: dict[str, list[Episode]] = {}
-    try:
-        for name in policies:
-            policy = make_policy(name, card, backend, env_config)
-            results[name] = []
-            for seed in range(config.seed, config.seed + config.episodes):
-                episode = run_episode(env, policy, seed)
-                results[name].append(episode)
-                progress(f'{name:22s} seed {seed:3d}: {episode.outcome:9s} t={episode.time_s:5.1f} s '
-                         f'clearance {episode.min_clearance_m:+.2f} m ({episode.wall_s:.1f} s wall)')
-    finally:
-        env.close()
-    return results
+    """Every policy on seeds seed .. seed + episodes - 1. Each episode depends only on its policy and seed, so
+    `workers` > 1 processes (one simulator each) give the same episodes as one."""
+    jobs = [(name, seed) for name in policies for seed in range(config.seed, config.seed + config.episodes)]
+
+    def report(episode: Episode) -> Episode:
+        progress(f'{episode.policy:22s} seed {episode.seed:3d}: {episode.outcome:9s} t={episode.time_s:5.1f} s '
+                 f'clearance {episode.min_clearance_m:+.2f} m ({episode.wall_s:.1f} s wall)')
+        return episode
+
+    if workers <= 1:
+        runner = Runner(config, card, policies)
+        try:
+            done = [report(runner.episode(name, seed)) for name, seed in jobs]
+        finally:
+            runner.close()
+    else:
+        context = multiprocessing.get_context('spawn')   # a fresh GL context per process
+        with ProcessPoolExecutor(workers, mp_context=context, initializer=_start_worker,
+                                 initargs=(config, str(card.root / 'card.json'), policies)) as pool:
+            futures = [pool.submit(_worker_episode, name, seed) for name, seed in jobs]
+            done = [report(f.result()) for f in futures]
+    return {name: [e for e in done if e.policy == name] for name in policies}
 
 
 # ---- report -----------------------------------------------------------------------------------------------------
@@ -278,14 +360,27 @@ def markdown(result: dict[str, Any]) -> str:
                      f"| {fmt(s['mean_time_to_goal_s'])} | {fmt(s['mean_min_clearance_m'])} "
                      f"| {fmt(s['mean_path_length_m'])} |")
     seeds = [e['seed'] for e in next(iter(result['policies'].values()))['episodes']]
-    lines += ['', 'Per episode (G goal, C collision, T timeout; min clearance in m):', '',
+    lines += ['', 'Per episode: G goal, C collision, T timeout; the closest footprint gap to a crosser (m); for a '
+              "collision, the crosser's bearing then (the camera sees ±50°).", '',
               '| policy | ' + ' | '.join(f'seed {s}' for s in seeds) + ' |', '|---|' + '---|' * len(seeds)]
     for name, p in result['policies'].items():
-        cells = [f"{e['outcome'][0].upper()} {e['min_clearance_m']:+.2f}" for e in p['episodes']]
+        cells = [f"{e['outcome'][0].upper()} {e['min_clearance_m']:+.2f}"
+                 + (f" @{e['bearing_at_closest_deg']:+.0f}°" if e['outcome'] == 'collision' else '')
+                 for e in p['episodes']]
         lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
     lines += ['', f"Command: `{result['command']}` ({result['date']}, {result['wall_s']} s wall). "
               f"Few episodes: each is {100 / c['episodes']:.0f} percentage points of a rate."]
     return '\n'.join(lines) + '\n'
+
+
+def update_doc(doc: Path, table: str) -> None:
+    """Put the results table between the markers of `doc` (so the doc always shows the committed JSON)."""
+    if not doc.is_file():
+        return
+    text = doc.read_text()
+    if RESULTS_BEGIN in text and RESULTS_END in text:
+        head, rest = text.split(RESULTS_BEGIN, 1)
+        doc.write_text(f'{head}{RESULTS_BEGIN}\n{table}{RESULTS_END}{rest.split(RESULTS_END, 1)[1]}')
 
 
 def main(argv: list[str]) -> int:
@@ -298,9 +393,12 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--max-steps', type=int, default=BenchConfig.max_steps, help='0.1 s steps per episode')
     parser.add_argument('--policies', default=','.join(POLICIES),
                         help='comma-separated subset of ' + ', '.join(POLICIES))
-    parser.add_argument('--threads', type=int, default=BenchConfig.threads)
-    parser.add_argument('--out', default=str(REPO / 'docs' / 'results' / 'closed_loop.json'),
-                        help='JSON result; the Markdown table goes beside it (.md)')
+    parser.add_argument('--threads', type=int, default=BenchConfig.threads, help='ONNX Runtime threads per worker')
+    parser.add_argument('--workers', type=int, default=1,
+                        help='processes running episodes in parallel (same results; use 2 on an idle 2-core machine)')
+    parser.add_argument('--out', default=str(DEFAULT_OUT),
+                        help='JSON result; the Markdown table goes beside it (.md), and into docs/closed_loop.md '
+                        'when this is the default')
     args = parser.parse_args(argv)
     if args.episodes < 1 or args.max_steps < 1:
         raise ConfigError('--episodes and --max-steps must be at least 1')
@@ -314,7 +412,7 @@ def main(argv: list[str]) -> int:
     with tempfile.TemporaryDirectory(prefix='closed_loop-') as scratch:
         card, note = resolve_model(args.model, Path(scratch))
         print(f'model {card.id}: {note}', flush=True)
-        episodes = run(config, card, policies, progress=lambda line: print(line, flush=True))
+        episodes = run(config, card, policies, args.workers, progress=lambda line: print(line, flush=True))
     result = {
         'benchmark': 'closed_loop',
         'date': datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
@@ -325,7 +423,7 @@ def main(argv: list[str]) -> int:
                    'seeds': f'{config.seed}..{config.seed + config.episodes - 1}',
                    'camera': f'{config.width}x{config.height} rgb8 on the moving ego, 0.3 m high, pitched 8° down',
                    'control_period_s': 0.1, 'max_steps': config.max_steps, 'straight_speed_mps': STRAIGHT_SPEED,
-                   'onnxruntime_threads': config.threads},
+                   'onnxruntime_threads': config.threads, 'workers': args.workers},
         'policies': {name: {'summary': summarise(rows), 'episodes': [{**vars(e), 'success': e.success} for e in rows]}
                      for name, rows in episodes.items()},
         'wall_s': round(time.perf_counter() - started, 1),
@@ -334,6 +432,8 @@ def main(argv: list[str]) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1) + '\n')
     out.with_suffix('.md').write_text(markdown(result))
+    if out.resolve() == DEFAULT_OUT.resolve():
+        update_doc(DOC, markdown(result))
     print(markdown(result))
     return 0
 
