@@ -11,6 +11,9 @@ the origin facing +x, a goal ~3.5 m ahead, one or more robots crossing its path 
   frames run through the node's ONNX Runtime backend (`inference.load_backend`), the predicted frames turned into
   mono8 as the node publishes them (`filmstrip.to_mono8`) and handed to `MpcPlanner` with its `prom_net` obstacle
   predictor (foreground in the predicted frames → floor points → cost maps).
+- `mpc_prom_net_step_bg` (diagnostic): the same predictions, with one foreground background per predicted step
+  instead of mpc_planner's single one from step 0 (`StepBackgroundPredictor` below), to tell a network whose frames
+  drift in brightness along the horizon from one whose frames say nothing useful.
 - `mpc_constant_velocity`: the same planner with the `constant_velocity` predictor on the same model-size frames.
 - `mpc_oracle`: the same planner with the crossers' ground-truth future (SimEnv.future_poses) at the prediction's
   future times: an upper bound for any predictor.
@@ -47,9 +50,11 @@ from typing import Any, Protocol
 
 import cv2
 import numpy as np
+from mpc_planner.camera import CameraModel
 from mpc_planner.config import PlannerConfig
-from mpc_planner.data import CameraFrame, PredictedFrames
-from mpc_planner.obstacles import ObstaclePredictor, OraclePredictor, make_predictor
+from mpc_planner.data import CameraFrame, ObstacleForecast, PredictedFrames
+from mpc_planner.foreground import BackgroundModel, foreground_mask, ground_contacts
+from mpc_planner.obstacles import MIN_BACKGROUND_FRAMES, ObstaclePredictor, OraclePredictor, make_predictor
 from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner
 from prom_common.cli import run_cli
@@ -133,7 +138,7 @@ class MpcPolicy:
                                                                           env_config.omega_max))
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
-        if obstacles == 'prom_net' and backend is None:
+        if obstacles.startswith('prom_net') and backend is None:
             raise ConfigError('mpc_prom_net needs an inference backend')
         self.planner = MpcPlanner(self.settings)
         self.stream = FrameStream(card.n_in, card.frame_period, PredictorConfig().max_gap)
@@ -145,8 +150,13 @@ class MpcPolicy:
         cam = env.camera        # the planner's camera mounting is the simulated one (0.3 m high, 8° down)
         config = replace(self.settings, goal_x=float(gx), goal_y=float(gy), camera_height=cam.position[2],
                          camera_pitch=math.radians(cam.pitch_deg), camera_x_offset=cam.position[0])
-        predictor: ObstaclePredictor = (OraclePredictor(config) if self.obstacles in ORACLES + ('blind',)
-                                        else make_predictor(self.obstacles, config))
+        predictor: ObstaclePredictor
+        if self.obstacles in ORACLES + ('blind',):
+            predictor = OraclePredictor(config)
+        elif self.obstacles == 'prom_net_step_bg':
+            predictor = StepBackgroundPredictor(config)
+        else:
+            predictor = make_predictor(self.obstacles, config)
         self.planner = MpcPlanner(config, predictor)
         self.planner.set_camera(cam.K.ravel(), cam.width, cam.height)
         self.stream.reset()
@@ -161,7 +171,7 @@ class MpcPolicy:
             self.planner.observe(CameraFrame(now, to_mono8(frame[None])[0]))
         if window is not None:
             stamp = window.stamp_ns / 1e9
-            if self.obstacles == 'prom_net':
+            if self.obstacles.startswith('prom_net'):
                 assert self.backend is not None
                 predicted, latent = self.backend.predict(window.frames)                 # (1, K, C, h, w), (1, ...)
                 frames, latent_state = to_mono8(predicted[0]), latent[0]
@@ -195,8 +205,47 @@ def in_view(xy: np.ndarray, half_fov: float) -> bool:
     return abs(math.atan2(xy[1], xy[0])) - math.asin(BASE_RADIUS / distance) <= half_fov
 
 
+class StepBackgroundPredictor:
+    """Diagnostic variant of mpc_planner's `prom_net` predictor (not in the planner): one background per predicted
+    step k (median of frame k over the recent predictions) instead of one from frame 0 for all k, so a brightness
+    drift of the network's frames along the horizon is not taken for obstacles. Otherwise the same steps: foreground
+    mask → ground contacts → floor points, area growth relative to step 0."""
+
+    name = 'prom_net_step_bg'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.config = config
+        self.backgrounds = [BackgroundModel(config.background_frames) for _ in range(config.horizon)]
+
+    def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
+        pass
+
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+        frames = prediction.frames                                   # (K, H, W)
+        K, H, W = frames.shape
+        for k in range(K):
+            self.backgrounds[k].update(frames[k])
+        if len(self.backgrounds[0]) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
+            return None
+        cam = camera.scaled_to(W, H)
+        points, areas, bearings = [], np.zeros(K), np.zeros(K)
+        for k in range(K):
+            background = self.backgrounds[k].estimate()
+            assert background is not None
+            mask = foreground_mask(frames[k], background, self.config.foreground_threshold,
+                                   self.config.min_blob_pixels)
+            areas[k] = mask.sum()
+            if areas[k]:
+                bearings[k] = float(cam.bearing_of_column(np.array([np.nonzero(mask)[1].mean()]))[0])
+            floor = cam.pixel_to_floor(ground_contacts(mask))
+            points.append(floor[np.isfinite(floor).all(axis=1)])
+        growth = np.clip((areas - areas[0]) / max(areas[0], 0.01 * H * W), 0.0, None)
+        return ObstacleForecast(prediction.stamp, prediction.frame_period, points, growth, bearings)
+
+
 ORACLES = ('oracle', 'oracle_in_view')
-POLICIES = ('mpc_prom_net', 'mpc_constant_velocity', 'mpc_oracle_in_view', 'mpc_oracle', 'mpc_blind', 'straight')
+POLICIES = ('mpc_prom_net', 'mpc_prom_net_step_bg', 'mpc_constant_velocity', 'mpc_oracle_in_view', 'mpc_oracle',
+            'mpc_blind', 'straight')
 
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig) -> Policy:
@@ -293,7 +342,8 @@ class Runner:
         self.env_config = SimEnvConfig(environment=config.environment, width=config.width, height=config.height,
                                        crossers=config.crossers, max_steps=config.max_steps)
         self.card = card
-        self.backend = load_backend('onnxruntime', card, config.threads) if 'mpc_prom_net' in policies else None
+        uses_network = any(p.startswith('mpc_prom_net') for p in policies)
+        self.backend = load_backend('onnxruntime', card, config.threads) if uses_network else None
         self.env = SimEnv(self.env_config)
         self.policies: dict[str, Policy] = {}
 
