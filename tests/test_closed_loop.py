@@ -7,6 +7,7 @@ import math
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from prom_predictor.model_card import ModelCard
 from prom_sim.env import SimEnv, SimEnvConfig
@@ -65,3 +66,20 @@ def test_in_view_means_some_part_of_the_robot_is_within_the_cameras_field_of_vie
     assert closed_loop.in_view((0.3, -0.6), half_fov)        # centre at -63°, its near edge at -49°
     assert not closed_loop.in_view((0.0, -1.0), half_fov)    # beside the robot
     assert not closed_loop.in_view((-1.0, 0.0), half_fov)    # behind it
+
+
+def test_step_background_ignores_a_brightness_drift_along_the_horizon_that_prom_net_takes_for_obstacles():
+    from mpc_planner.config import PlannerConfig
+    from mpc_planner.obstacles import PromNetPredictor
+    from mpc_planner.synthetic import Box, camera_64, prediction
+
+    camera = camera_64(pitch=math.radians(8.0))
+    config = PlannerConfig(camera_pitch=math.radians(8.0))
+    plain, per_step = PromNetPredictor(config), closed_loop.StepBackgroundPredictor(config)
+    for i in range(6):   # a box standing 1.5 m ahead; every predicted frame k is 4·k grey levels brighter
+        p = prediction(camera, [[Box(1.5, 0.0)]] * 10, stamp=0.1 * i)
+        p.frames = np.clip(p.frames.astype(int) + 4 * np.arange(10)[:, None, None], 0, 255).astype(np.uint8)
+        drifting, steady = plain.forecast(p, camera), per_step.forecast(p, camera)
+    assert drifting is not None and steady is not None
+    assert len(drifting.points[0]) == 0 and len(drifting.points[-1]) > 20, 'the drift lights up the whole floor'
+    assert len(steady.points[-1]) == len(steady.points[0]) == 0, 'a box that never moves is background'
