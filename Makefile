@@ -14,10 +14,10 @@ setup:  ## venv + Debian packages + wheel fix, then the colcon build
 	scripts/bootstrap.sh
 	$(MAKE) --no-print-directory build
 
-build:
-	$(ENV); cd ros2_ws && colcon build $(COLCON_FLAGS) 2>&1 | grep -v "doesn't contain any 'local_setup" || true
-	@test -f ros2_ws/install/setup.bash || { echo "colcon build failed: see ros2_ws/log/latest_build" >&2; exit 1; }
-	@$(ENV); cd ros2_ws && colcon list --base-paths src -t >/dev/null
+build:  ## (colcon warns that the venv prefix has no local_setup files: it is a pip prefix, that is expected)
+	$(ENV); cd ros2_ws && mkdir -p log && { colcon build $(COLCON_FLAGS) 2>&1; echo $$? > log/.build-status; } \
+	  | { grep -v "doesn't contain any 'local_setup" || true; }
+	@test "$$(cat ros2_ws/log/.build-status)" = 0 || { echo "colcon build failed: see ros2_ws/log/latest_build" >&2; exit 1; }
 
 demo: setup
 	$(ENV); scripts/demo.sh

@@ -23,16 +23,20 @@ model_args=()
 [ -n "${PROM_DEMO_MODEL:-}" ] && model_args=(-p "model:=$PROM_DEMO_MODEL")
 "$I/prom_predictor/lib/prom_predictor/node" --ros-args --params-file ros2_ws/config/prom_predictor.yaml \
   "${model_args[@]}" >"$out/prom_predictor.log" 2>&1 &
-pids+=($!)
+predictor=$!
+pids+=($predictor)
 "$I/mpc_planner/lib/mpc_planner/node" --ros-args --params-file ros2_ws/config/mpc_planner.yaml \
   >"$out/mpc_planner.log" 2>&1 &
 pids+=($!)
 python scripts/demo_monitor.py --out "$out" &
 monitor=$!
 sleep 4   # let the nodes load the model and discover each other
+if ! kill -0 "$predictor" 2>/dev/null; then
+  echo "demo: prom_predictor did not start:" >&2; cat "$out/prom_predictor.log" >&2; exit 1
+fi
 
 echo "demo: replaying $out/unseen through camera_replay → prom_predictor → mpc_planner"
-"$I/camera_replay/lib/camera_replay/node" --ros-args --params-file ros2_ws/config/camera_replay.yaml \
+timeout 300 "$I/camera_replay/lib/camera_replay/node" --ros-args --params-file ros2_ws/config/camera_replay.yaml \
   -p "source:=$out/unseen" -p wait_for_subscribers:=2 2>&1 | tee "$out/camera_replay.log"
 sleep 2   # the last predictions and one more /diagnostics report
 kill -INT "$monitor"

@@ -95,6 +95,7 @@ class ModelCard:
         with os.fdopen(fd, 'w') as f:
             json.dump(self.to_json(), f, indent=2)
             f.write('\n')
+        os.chmod(tmp, 0o644)  # mkstemp makes it owner-only; a shipped card is read by every user
         os.replace(tmp, path)
 
 
