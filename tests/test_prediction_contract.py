@@ -1,4 +1,5 @@
-"""The message contract between the nodes: prom_msgs/Prediction crosses two processes over Fast DDS intact."""
+"""The message contract between the nodes: a prom_msgs/Prediction made by the predictor's message code crosses two
+processes over Fast DDS intact, and the planner's decoder reads back exactly what the model produced."""
 from __future__ import annotations
 
 import os
@@ -7,14 +8,20 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from mpc_planner.config import PlannerConfig
+from mpc_planner.inputs import decode_prediction
 
 from prom_msgs.msg import Prediction
 
 sys.path.insert(0, str(Path(__file__).parent / 'tools'))
-from sample_prediction import HORIZON, LATENT_SHAPE, SIZE, sample  # noqa: E402
+from sample_prediction import FRAME_PERIOD_NS, HORIZON, LATENT_SHAPE, N_IN, SIZE, newest_stamp_ns, sample, sample_arrays  # noqa: E402
 
 
-def test_prediction_crosses_processes_byte_for_byte(probe):
+def _ns(t) -> int:
+    return t.sec * 10**9 + t.nanosec
+
+
+def test_prediction_crosses_processes_intact_and_decodes_to_the_model_output(probe):
     received = probe.collect(Prediction, '/prom/prediction')
     publisher = subprocess.Popen([sys.executable, str(Path(__file__).parent / 'tools' / 'sample_prediction.py')],
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=os.environ.copy())
@@ -27,19 +34,20 @@ def test_prediction_crosses_processes_byte_for_byte(probe):
 
     for msg in received[:5]:
         i = msg.header.stamp.sec - 1000
-        want = sample(i)
-        assert len(msg.frames) == HORIZON
-        for got_frame, want_frame in zip(msg.frames, want.frames, strict=True):
-            assert (got_frame.height, got_frame.width, got_frame.encoding) == (SIZE, SIZE, 'mono8')
-            assert got_frame.header.stamp == want_frame.header.stamp
-            assert bytes(got_frame.data) == bytes(want_frame.data)
-        assert tuple(msg.latent_shape) == LATENT_SHAPE
-        assert np.array_equal(np.asarray(msg.latent, np.float32), np.asarray(want.latent, np.float32))
-        assert msg.frame_period == want.frame_period
-        assert msg.model_id == want.model_id
-        assert list(msg.input_stamps) == list(want.input_stamps)
-        # and the whole message, every field (the generated __eq__ compares each one; serialised bytes cannot be
-        # compared as a whole because CDR alignment padding is not initialised)
-        assert msg == want
+        # every field as sent (the generated __eq__ compares each one; the serialised bytes as a whole cannot be
+        # compared because CDR alignment padding is not initialised)
+        assert msg == sample(i)
+        assert _ns(msg.header.stamp) == newest_stamp_ns(i) and msg.header.frame_id == 'camera_optical_frame'
+        assert [_ns(f.header.stamp) - _ns(msg.header.stamp) for f in msg.frames] == \
+            [(k + 1) * FRAME_PERIOD_NS for k in range(HORIZON)]
+        assert len(msg.input_stamps) == N_IN and _ns(msg.input_stamps[-1]) == _ns(msg.header.stamp)
+        assert all((f.height, f.width, f.encoding) == (SIZE, SIZE, 'mono8') for f in msg.frames)
+
+        # what the planner gets out of it is exactly what the model produced
+        decoded = decode_prediction(msg, PlannerConfig())
+        predicted, latent = sample_arrays(i)
+        assert decoded.frame_period == FRAME_PERIOD_NS / 1e9 and decoded.model_id == f'prom_net-test-{i:04d}'
+        assert np.array_equal(decoded.frames, np.rint(predicted[0, :, 0] * 255).astype(np.uint8))
+        assert decoded.latent.shape == LATENT_SHAPE and np.array_equal(decoded.latent, latent[0])
     stamps = [m.header.stamp.sec for m in received]
     assert stamps == sorted(stamps), 'reliable KEEP_LAST delivery must keep publication order'
