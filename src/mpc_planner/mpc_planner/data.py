@@ -30,16 +30,19 @@ class PredictedFrames:
 class CameraFrame:
     stamp: float
     image: np.ndarray             # (H, W) uint8 grey
+    pose: np.ndarray | None = None   # (3,) the robot at stamp in the planner's start frame; None: at its origin
 
 
 @dataclass
 class ObstacleForecast:
-    """Where obstacles will be, in the robot frame at `stamp`: points[k] at stamp + (k + 1) · frame_period."""
+    """Where obstacles will be, in the robot frame at `stamp` (or, where `pose` is given, in the robot frame where
+    the robot was at `pose`): points[k] at stamp + (k + 1) · frame_period."""
     stamp: float
     frame_period: float
     points: list[np.ndarray]      # K arrays (M_k, 2): obstacle ground-contact points (x, y), m
     area_growth: np.ndarray       # (K,) ≥ 0: growth of the obstacles' apparent area relative to now
     bearing: np.ndarray           # (K,) rad: direction of the obstacles' centroid (left positive); 0 where none
+    pose: np.ndarray | None = None   # (3,) the frame of the points in the planner's start frame; None: at stamp
 
     @property
     def horizon(self) -> int:

@@ -6,7 +6,8 @@
   at constant velocity to the same future times.
 - `oracle`: future obstacle positions handed over by a simulator (ground truth), for an upper bound.
 
-Each returns an `ObstacleForecast` in the robot frame at the prediction's stamp; `build_cost_map` turns it into the
+Each returns an `ObstacleForecast` in the robot frame at the prediction's stamp (`constant_velocity`: at its newest
+camera frame, given as the forecast's `pose`); `build_cost_map` turns it into the
 inflated per-step cost map the obstacles critic reads.
 """
 from __future__ import annotations
@@ -100,37 +101,52 @@ class PromNetPredictor:
 
 class ConstantVelocityPredictor:
     """The baseline: the largest foreground blob in the camera frames, its floor contact tracked over the last
-    `track_frames` frames, a least-squares velocity, and its contact points moved along it."""
+    `track_frames` frames, a least-squares velocity, and its contact points moved along it.
+
+    The camera moves with the robot, so the track is kept in one fixed frame (the planner's start frame, through
+    each frame's `pose`): the velocity is the obstacle's own, not minus the robot's. The forecast is given in the
+    robot frame of the newest observed frame (its `pose` says where that was)."""
 
     name = 'constant_velocity'
 
     def __init__(self, config: PlannerConfig) -> None:
         self.config = config
         self.background = BackgroundModel(config.background_frames)
-        self.track: deque[tuple[float, np.ndarray]] = deque(maxlen=config.track_frames)  # (stamp, (2,) floor)
+        self.track: deque[tuple[float, np.ndarray]] = deque(maxlen=config.track_frames)  # (stamp, (2,) fixed frame)
+        self.latest_points = np.zeros((0, 2))   # (M, 2) in the robot frame at latest_pose
+        self.latest_pose = np.zeros(3)
+        self.latest_stamp = -np.inf
+
+    def reset(self) -> None:
+        """Forget the track (a new stream, or a new start frame); the background is kept."""
+        self.track.clear()
         self.latest_points = np.zeros((0, 2))
+        self.latest_pose = np.zeros(3)
         self.latest_stamp = -np.inf
 
     def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
         self.background.update(frame.image)
         if camera is None or len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
             return
+        if self.track and frame.stamp <= self.track[-1][0]:
+            self.track.clear()   # time went back (a replay restarted): a velocity across it would be made up
         H, W = frame.image.shape
         cam = camera.scaled_to(W, H)
         background = self.background.estimate()
         assert background is not None
         mask = foreground_mask(frame.image, background, self.config.foreground_threshold, self.config.min_blob_pixels)
-        self.latest_stamp = frame.stamp
+        pose = np.zeros(3) if frame.pose is None else np.asarray(frame.pose, dtype=np.float64)
+        self.latest_stamp, self.latest_pose = frame.stamp, pose
         self.latest_points = _on_floor(cam.pixel_to_floor(ground_contacts(mask)))
         bottom = blob_bottom_centre(mask)
         where = None if bottom is None else cam.pixel_to_floor(bottom)[0]
         if where is None or not np.isfinite(where).all():
             self.track.clear()   # lost it: a velocity across the gap would be made up
             return
-        self.track.append((frame.stamp, where))
+        self.track.append((frame.stamp, _rotate(where, pose[2]) + pose[:2]))
 
     def velocity(self) -> np.ndarray:
-        """(2,) m/s of the tracked blob's floor contact; zero until two frames are tracked."""
+        """(2,) m/s of the tracked blob's floor contact in the fixed frame; zero until two frames are tracked."""
         if len(self.track) < 2:
             return np.zeros(2)
         t = np.array([s for s, _ in self.track])
@@ -143,12 +159,18 @@ class ConstantVelocityPredictor:
         if not np.isfinite(self.latest_stamp):
             return None
         K = prediction.frames.shape[0]
-        v = self.velocity()
+        v = _rotate(self.velocity(), -self.latest_pose[2])          # in the robot frame at latest_pose
         times = prediction.stamp + prediction.frame_period * np.arange(1, K + 1) - self.latest_stamp
         points = [self.latest_points + v * t for t in times]
         growth = area_growth_from_distance(points, self.latest_points)
         return ObstacleForecast(prediction.stamp, prediction.frame_period, points, growth,
-                                np.array([_bearing(p) for p in points]))
+                                np.array([_bearing(p) for p in points]), pose=self.latest_pose.copy())
+
+
+def _rotate(xy: np.ndarray, angle: float) -> np.ndarray:
+    """(2,) or (M, 2) vectors rotated by angle (rad, counter-clockwise)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return xy @ np.array([[c, s], [-s, c]])
 
 
 class OraclePredictor:

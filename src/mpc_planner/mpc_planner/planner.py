@@ -2,12 +2,15 @@
 
 Keeps, besides the optimiser, the three things a cycle needs that no single message carries:
 - where the robot has gone since the goal and the forecast were given (dead reckoning of the commands it issued;
-  the stack has no odometry input yet), so both stay put in the world while the robot moves;
+  the stack has no odometry input yet), so both stay put in the world while the robot moves; a short trail of it
+  says where the robot was at a camera frame's or a prediction's stamp;
 - the watchdog: no accepted prediction stamped within `prediction_timeout` of now → stop;
 - the camera model (intrinsics from CameraInfo, mounting from the config).
 """
 from __future__ import annotations
 
+from collections import deque
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -20,6 +23,9 @@ from mpc_planner.errors import PredictionRejected
 from mpc_planner.inputs import decode_prediction
 from mpc_planner.obstacles import ObstaclePredictor, build_cost_map, make_predictor
 from mpc_planner.optimizer import Optimizer, relative_pose
+
+# Seconds of dead reckoning kept, so that a camera frame or a prediction can be put where the robot was at its stamp.
+TRAIL_SECONDS = 2.0
 
 
 def compose(pose: np.ndarray, v: float, w: float, dt: float) -> np.ndarray:
@@ -41,12 +47,15 @@ class MpcPlanner:
         self.optimizer: Optimizer | None = None
         self.state = RobotState()
         self.pose = np.zeros(3)               # dead-reckoned pose in the frame the robot started in
+        # (time, pose, v, w) after each step: where the robot was and what it drove from then on
+        self.trail: deque[tuple[float, np.ndarray, float, float]] = deque(
+            maxlen=max(2, int(TRAIL_SECONDS * config.control_rate)))
         self.goal = self._world(np.array([config.goal_x, config.goal_y]))
         self.last_step: float | None = None
         self.prediction_stamp = -np.inf       # stamp of the newest accepted prediction
         self.forecast: ObstacleForecast | None = None
         self.cost_map: ObstacleCostMap | None = None
-        self.forecast_pose = np.zeros(3)      # dead-reckoned pose when the forecast arrived
+        self.forecast_pose = np.zeros(3)      # dead-reckoned pose of the frame the forecast is in
         self.accepted = 0
         self.rejected: dict[str, int] = {}     # per kind of check that failed
 
@@ -76,7 +85,8 @@ class MpcPlanner:
             self.optimizer.reset()
 
     def observe(self, frame: CameraFrame) -> None:
-        self.predictor.observe(frame, self.camera)
+        """A camera frame, handed to the predictor with where the robot was at its stamp."""
+        self.predictor.observe(replace(frame, pose=self.pose_at(frame.stamp)), self.camera)
 
     def on_prediction_message(self, msg: Any, now: float) -> None:
         """A prom_msgs/Prediction as it arrives: decoded, checked, counted (PredictionRejected says why not)."""
@@ -101,7 +111,8 @@ class MpcPlanner:
             self.optimizer = Optimizer(self.config, self.critics, self.config.horizon, prediction.frame_period)
         self.forecast = self.predictor.forecast(prediction, self.camera)
         self.cost_map = None if self.forecast is None else build_cost_map(self.forecast, self.config)
-        self.forecast_pose = self.pose.copy()
+        self.forecast_pose = self.pose_at(prediction.stamp) if self.forecast is None or self.forecast.pose is None \
+            else self.forecast.pose.copy()
 
     # --- one control cycle
     def step(self, now: float) -> Plan:
@@ -112,6 +123,7 @@ class MpcPlanner:
         self.pose = compose(self.pose, self.state.v, self.state.w, elapsed)
         plan = self._plan(now, elapsed)
         self.state = RobotState(*plan.command)
+        self.trail.append((now, self.pose.copy(), self.state.v, self.state.w))
         if plan.status != 'ok' and self.optimizer is not None:
             self.optimizer.reset()
         return plan
@@ -133,6 +145,14 @@ class MpcPlanner:
         times = now + dt * np.arange(1, c.horizon + 1) - self.forecast.stamp
         steps = np.clip(np.rint(times / self.forecast.frame_period).astype(np.intp) - 1, 0, self.forecast.horizon - 1)
         return self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps)
+
+    def pose_at(self, stamp: float) -> np.ndarray:
+        """(3,) dead-reckoned pose at `stamp` (node clock): the last step at or before it, driven on with that
+        step's command (at most `prediction_timeout` on); before the trail, its oldest pose."""
+        for t, pose, v, w in reversed(self.trail):
+            if t <= stamp:
+                return compose(pose, v, w, min(stamp - t, self.config.prediction_timeout))
+        return self.trail[0][1].copy() if self.trail else self.pose.copy()
 
     def goal_in_robot_frame(self) -> np.ndarray:
         return relative_pose(np.array([*self.goal, 0.0]), self.pose)[:2]

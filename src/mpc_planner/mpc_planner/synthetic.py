@@ -78,11 +78,12 @@ def drive(planner: Any, camera: CameraModel, boxes_at: Callable[[float], Sequenc
     times, poses, commands, clearance, statuses = [], [], [], [], []
     for i in range(cycles):
         t = i * frame_period
+        here = planner.pose_at(t)   # where the robot is at the stamp: the last cycle's pose, driven on to t
 
-        def seen(boxes: Sequence[Box]) -> list[Box]:
+        def seen(boxes: Sequence[Box], here: np.ndarray = here) -> list[Box]:
             out = []
             for b in boxes:
-                x, y, _ = relative_pose(np.array([b.x, b.y, 0.0]), planner.pose)
+                x, y, _ = relative_pose(np.array([b.x, b.y, 0.0]), here)
                 out.append(Box(float(x), float(y), b.width, b.height))
             return out
 

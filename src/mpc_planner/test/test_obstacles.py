@@ -51,6 +51,27 @@ def test_constant_velocity_extrapolates_the_tracked_blob_from_the_camera_frames(
         assert abs(centre[1] - (last_seen_y + 0.5 * 0.1 * (k + 1))) < 0.1
 
 
+def test_constant_velocity_keeps_a_static_obstacle_still_in_the_world_while_the_camera_moves():
+    predictor = make_predictor('constant_velocity', CONFIG)
+    camera_320 = CAMERA.scaled_to(320, 240)
+    for i in range(-20, 0):   # the empty floor first (the same wherever the robot is): the background
+        predictor.observe(CameraFrame(0.1 * i, render(camera_320, [])), CAMERA)
+    box = np.array([2.0, 0.3])                                      # still, in the start frame
+    for i in range(8):        # the robot drives forward at 0.3 m/s, turning slightly left, toward the box
+        pose = np.array([0.03 * i, 0.002 * i, 0.01 * i])
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        x, y = np.array([[c, s], [-s, c]]) @ (box - pose[:2])       # the box as the moving camera sees it
+        predictor.observe(CameraFrame(0.1 * i, render(camera_320, [Box(x, y)]), pose), CAMERA)
+    forecast = predictor.forecast(prediction(CAMERA, EMPTY, stamp=0.75), CAMERA)
+    assert forecast is not None and forecast.pose is not None
+    np.testing.assert_allclose(forecast.pose, pose)                 # in the robot frame of the newest camera frame
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    for k in (0, 9):
+        centre = np.median(forecast.points[k], axis=0)
+        world = pose[:2] + np.array([[c, -s], [s, c]]) @ centre
+        assert np.hypot(*(world - box)) < 0.05, f'step {k}: predicted at {world}, the box stands at {box}'
+
+
 def test_oracle_puts_given_future_positions_into_the_forecast():
     predictor = make_predictor('oracle', CONFIG)
     centres = np.array([[[1.0 + 0.1 * k, 0.0]] for k in range(10)])         # (K, M=1, 2)

@@ -3,8 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 from mpc_planner.config import PlannerConfig
+from mpc_planner.data import CameraFrame
+from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner
-from mpc_planner.synthetic import Box, camera_64, drive, prediction
+from mpc_planner.synthetic import Box, camera_64, drive, prediction, render
 
 CAMERA = camera_64()
 
@@ -55,6 +57,27 @@ def test_a_new_goal_is_kept_in_the_world_as_the_robot_moves():
     p.set_goal(1.0, 0.0)
     np.testing.assert_allclose(p.goal_in_robot_frame(), [1.0, 0.0], atol=1e-9)
     assert travelled > 0.3 and abs(p.goal[0] - (travelled + 1.0)) < 0.05
+
+
+def test_constant_velocity_forecast_of_a_static_box_stays_put_in_the_world_while_the_robot_drives():
+    p = planner(obstacle_predictor='constant_velocity', camera_pitch=0.0)   # pitch as the synthetic camera's
+    camera_320, empty = CAMERA.scaled_to(320, 240), [[] for _ in range(10)]
+    box = np.array([2.5, 0.6])                 # start frame, beside the path
+    for i in range(28):                        # the empty floor for 2 s (the background), then the box
+        t = 0.1 * i
+        x, y, _ = relative_pose(np.array([*box, 0.0]), p.pose_at(t))
+        p.observe(CameraFrame(t, render(camera_320, [Box(x, y)] if i >= 20 else [])))
+        p.on_prediction(prediction(CAMERA, empty, stamp=t), t)
+        p.step(t)
+        if i == 20:
+            seen_from = p.pose.copy()
+    assert p.pose[0] - seen_from[0] > 0.2      # the robot drove while it watched the box
+    assert p.forecast is not None
+    for k in (0, 9):                           # where the planner puts the forecast: the box, not nearer
+        x, y = np.median(p.forecast.points[k], axis=0)
+        c, s = np.cos(p.forecast_pose[2]), np.sin(p.forecast_pose[2])
+        world = p.forecast_pose[:2] + [c * x - s * y, s * x + c * y]
+        assert np.hypot(*(world - box)) < 0.1, f'step {k}: predicted at {world}, the box stands at {box}'
 
 
 def test_no_fresh_prediction_stops_the_robot_and_fresh_ones_resume():
