@@ -10,16 +10,18 @@ import time
 
 import numpy as np
 import pytest
+import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from prom_predictor.fixture_model import write_fixture_model
 from prom_predictor.model_card import load_card
-from prom_predictor.stream import decode_image, to_model_input
+from prom_predictor.stream import Window, decode_image, to_model_input
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import SetParameters
-from ros_harness import REPO, NodeProcess, executable
+from ros_harness import REPO, NodeProcess, Probe, executable
 from sensor_msgs.msg import Image
 
 from prom_msgs.msg import Prediction
+from prom_predictor import node as node_module
 
 NS = 1_000_000_000
 PERIOD_NS = 100_000_000  # the fixture's frame period
@@ -268,3 +270,29 @@ def test_with_sim_time_rates_and_staleness_follow_the_clock_topic(card, probe):
         assert node.interrupt() == 0
     assert 8.0 < float(status['input_rate_hz']) < 12.0, status  # by the sim clock: 10 Hz, not the 50 Hz of real time
     assert last_status(diagnostics)['_level'] == '1'
+
+
+def test_a_failure_after_inference_is_reported_in_diagnostics_and_the_worker_goes_on(card, monkeypatch):
+    """In process (the failure is injected): a filmstrip that raises must not end the inference thread."""
+    def broken_filmstrip(*_):
+        raise ValueError('no strip today')
+
+    monkeypatch.setattr(node_module, 'filmstrip', broken_filmstrip)
+    rclpy.init(args=['--ros-args', '-p', f'model:={card.root / "card.json"}'])  # the default context: ours alone
+    try:
+        node = node_module.PredictorNode()
+        statuses: list[DiagnosticArray] = []
+        node.diagnostics_pub = type('Sink', (), {'publish': staticmethod(statuses.append)})()
+        frames = np.zeros((1, card.n_in, card.channels, card.height, card.width), np.float32)
+        for k in range(2):
+            node.mailbox.put(Window(frames, [BASE_NS + i * PERIOD_NS for i in range(card.n_in)], 0, card.n_in + k,
+                                    time.monotonic()))
+            assert Probe.wait_until(lambda n=k + 1: node.publish_errors == n, 10)
+        assert node._worker.is_alive() and node.predictions == 2
+        node._publish_diagnostics()
+        status = statuses[-1].status[0]
+        assert status.level[0] == 2 and 'publishing failing: ValueError: no strip today' in status.message
+        assert {kv.key: kv.value for kv in status.values}['publish_errors'] == '2'
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown()

@@ -62,6 +62,7 @@ class PredictorNode(Node):
         self._reset_stats(cfg.stats_window)
         self.input_rate, self.prediction_rate = RateMeter(), RateMeter()
         self.predictions, self.backend_error, self._dropped_before, self._held_before = 0, '', 0, 0
+        self.publish_error, self.publish_errors = '', 0
         self._last_image, self._frame_id, self._warned = float('-inf'), '', dict[str, float]()
         reliability = ReliabilityPolicy.BEST_EFFORT if cfg.reliability == 'best_effort' else ReliabilityPolicy.RELIABLE
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=cfg.depth, reliability=reliability)
@@ -125,10 +126,12 @@ class PredictorNode(Node):
             self.inference_latency.add(time.monotonic() - start)
             try:
                 self._publish(window, predicted, latent, cfg)
-            except Exception:  # noqa: BLE001 - publishing races the shutdown of the context on Ctrl-C
+                self.publish_error = ''
+            except Exception as e:  # noqa: BLE001 - reported in diagnostics; the thread must outlive a bad prediction
                 if not self.context.ok():
-                    return
-                raise
+                    return  # publishing raced the shutdown of the context on Ctrl-C
+                self.publish_error, self.publish_errors = f'{type(e).__name__}: {e}', self.publish_errors + 1
+                self._warn('publish', f'publishing a prediction failed: {self.publish_error}')
 
     def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, cfg: PredictorConfig) -> None:
         self.prediction_pub.publish(prediction_message(window, predicted, latent, self.period_ns, self.card.id,
@@ -158,7 +161,8 @@ class PredictorNode(Node):
             skipped=self.mailbox.skipped, predictions=self.predictions,
             inference_p50=inf.percentile(50), inference_p99=inf.percentile(99),
             end_to_end_p50=e2e.percentile(50), end_to_end_p99=e2e.percentile(99), ssim=ssim, psnr=psnr,
-            backend_error=self.backend_error, dropped_recently=dropped - self._dropped_before,
+            backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
+            dropped_recently=dropped - self._dropped_before,
             held_recently=c.held - self._held_before))
         self._dropped_before, self._held_before = dropped, c.held
         status = diagnostic_status(f'{self.get_name()}: prediction', self.card.id, level, message, values)

@@ -146,6 +146,8 @@ class HealthInputs:
     ssim: list[float] = field(default_factory=list)
     psnr: list[float] = field(default_factory=list)
     backend_error: str = ''
+    publish_error: str = ''  # the last failure after inference (filmstrip, self-evaluation, publishing); '' once fixed
+    publish_errors: int = 0  # predictions whose publishing failed, since start-up
     dropped_recently: int = 0  # dropped since the previous status
     held_recently: int = 0  # ticks filled by repeating a frame since the previous status
 
@@ -154,6 +156,8 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
     """(level OK/WARN/ERROR, one-line message, key/value pairs) of one diagnostic status."""
     if h.backend_error:
         level, message = ERROR, f'inference failing: {h.backend_error}'
+    elif h.publish_error:
+        level, message = ERROR, f'publishing failing: {h.publish_error}'
     elif h.since_last_image > h.input_timeout:
         level = WARN
         message = ('no image received yet' if h.since_last_image == float('inf')
@@ -177,6 +181,7 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
         *[(f'dropped_{kind}', str(n)) for kind, n in sorted(h.dropped.items())],
         ('buffer_resets', str(h.resets)), ('held_ticks', str(h.held)), ('buffered_frames', str(h.buffered)),
         ('predictions', str(h.predictions)), ('skipped_windows', str(h.skipped)),
+        ('publish_errors', str(h.publish_errors)),
         ('inference_p50_ms', f'{h.inference_p50 * ms:.2f}'), ('inference_p99_ms', f'{h.inference_p99 * ms:.2f}'),
         ('end_to_end_p50_ms', f'{h.end_to_end_p50 * ms:.2f}'), ('end_to_end_p99_ms', f'{h.end_to_end_p99 * ms:.2f}'),
         *[(f'ssim_h{k + 1}', f'{v:.4f}') for k, v in enumerate(h.ssim)],

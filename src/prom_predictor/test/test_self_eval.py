@@ -82,6 +82,7 @@ def _inputs(**changes) -> HealthInputs:
     ({'dropped_recently': 2}, WARN, '2 bad image(s) dropped'),
     ({'held_recently': 3}, WARN, '3 tick(s) had no new frame'),
     ({'backend_error': 'RuntimeError: boom'}, ERROR, 'inference failing: RuntimeError: boom'),
+    ({'publish_error': 'ValueError: no strip', 'publish_errors': 4}, ERROR, 'publishing failing: ValueError: no strip'),
 ])
 def test_health_level_and_message(changes, level, message):
     got_level, got_message, _ = health(_inputs(**changes))
@@ -93,3 +94,4 @@ def test_health_values_carry_counts_latencies_and_per_horizon_scores():
     assert values['images_dropped'] == '2' and values['dropped_encoding'] == '2'
     assert values['inference_p50_ms'] == '4.00' and values['end_to_end_p99_ms'] == '12.00'
     assert values['ssim_h2'] == '0.8000' and values['psnr_h1_db'] == '30.00' and values['skipped_windows'] == '3'
+    assert values['publish_errors'] == '0' and dict(health(_inputs(publish_errors=4))[2])['publish_errors'] == '4'
