@@ -40,6 +40,7 @@ class MpcPlannerNode(Node):
         config = self.params.config
         self.planner = MpcPlanner(config)
         self.status = ''
+        self.restarts = 0                           # planner restarts already logged
         self.last_warning: dict[str, float] = {}   # per kind of rejection: steady time of its last warning
         self.cmd_publisher = self.create_publisher(Twist, 'cmd_vel', 10)
         self.plan_publisher = self.create_publisher(Path, 'mpc/plan', 10)
@@ -65,6 +66,7 @@ class MpcPlannerNode(Node):
     def _on_prediction(self, msg: Prediction) -> None:
         try:
             self.planner.on_prediction_message(msg, self._now())
+            self._say_restart()
         except PredictionRejected as e:
             # throttled per kind, so a second kind of fault is not hidden behind the first
             now = time.monotonic()
@@ -101,6 +103,7 @@ class MpcPlannerNode(Node):
     def _on_timer(self) -> None:
         now = self._now()
         plan = self.planner.step(now)
+        self._say_restart()
         v, w = plan.command
         twist = Twist()
         twist.linear.x, twist.angular.z = v, w
@@ -115,6 +118,12 @@ class MpcPlannerNode(Node):
             else:
                 self.get_logger().warning(line)
             self.status = plan.status
+
+    def _say_restart(self) -> None:
+        if self.planner.restarts != self.restarts:
+            self.restarts = self.planner.restarts
+            self.get_logger().warning(f'{self.planner.restart_reason}: taking it as a new stream (watchdog, warm '
+                                      'start and dead-reckoning times reset; goal kept)')
 
     def _path(self, plan: Plan) -> Path:
         path = Path()

@@ -4,7 +4,9 @@ Keeps, besides the optimiser, the three things a cycle needs that no single mess
 - where the robot has gone since the goal and the forecast were given (dead reckoning of the commands it issued;
   the stack has no odometry input yet), so both stay put in the world while the robot moves; a short trail of it
   says where the robot was at a camera frame's or a prediction's stamp;
-- the watchdog: no accepted prediction stamped within `prediction_timeout` of now → stop;
+- the watchdog: no accepted prediction stamped within `prediction_timeout` of now → stop; when the node's clock
+  goes back, or a prediction is stamped more than `prediction_timeout` before the newest one, the planner takes it
+  as a new stream (`restart`) instead of waiting for the old clock's time to come round again;
 - the camera model (intrinsics from CameraInfo, mounting from the config).
 """
 from __future__ import annotations
@@ -58,6 +60,9 @@ class MpcPlanner:
         self.forecast_pose = np.zeros(3)      # dead-reckoned pose of the frame the forecast is in
         self.accepted = 0
         self.rejected: dict[str, int] = {}     # per kind of check that failed
+        self.clock = -np.inf                  # newest node time seen (step or prediction)
+        self.restarts = 0                     # new streams taken after the clock or the stamps went back
+        self.restart_reason = ''
 
     def reconfigure(self, config: PlannerConfig) -> None:
         """New settings (from `ros2 param set`): critics and the optimiser are rebuilt, goal, camera and forecast
@@ -101,6 +106,10 @@ class MpcPlanner:
         if prediction.stamp > now + self.config.prediction_timeout:
             raise PredictionRejected(f'stamped {prediction.stamp - now:.3f} s in the future: do the predictor and '
                                      'the planner use the same clock (use_sim_time)?', 'stamp')
+        self._follow_clock(now)
+        if prediction.stamp < self.prediction_stamp - self.config.prediction_timeout:
+            self.restart(f'prediction stamped {self.prediction_stamp - prediction.stamp:.3f} s before the newest '
+                         'one (the predictor or its source restarted)')
         if prediction.stamp <= self.prediction_stamp:
             return   # older than what we have (reordered delivery): nothing new
         if self.camera is None:
@@ -118,6 +127,7 @@ class MpcPlanner:
     def step(self, now: float) -> Plan:
         """Advance the dead reckoning to `now`, check the watchdog, run one MPPI cycle; the plan's command is for
         now."""
+        self._follow_clock(now)
         elapsed = 0.0 if self.last_step is None else max(0.0, now - self.last_step)
         self.last_step = now
         self.pose = compose(self.pose, self.state.v, self.state.w, elapsed)
@@ -145,6 +155,28 @@ class MpcPlanner:
         times = now + dt * np.arange(1, c.horizon + 1) - self.forecast.stamp
         steps = np.clip(np.rint(times / self.forecast.frame_period).astype(np.intp) - 1, 0, self.forecast.horizon - 1)
         return self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps)
+
+    def restart(self, reason: str) -> None:
+        """Take a new stream (a replay or bag restarted, the clock went back): forget what was stamped on the old
+        clock — the watchdog's newest prediction, the forecast, the warm start, the dead reckoning's times and the
+        predictor's track — and keep the pose in the start frame and the goal in it."""
+        self.restarts += 1
+        self.restart_reason = reason
+        self.prediction_stamp = -np.inf
+        self.forecast, self.cost_map = None, None
+        self.last_step = None
+        self.trail.clear()
+        self.state = RobotState()
+        if self.optimizer is not None:
+            self.optimizer.reset()
+        reset = getattr(self.predictor, 'reset', None)
+        if callable(reset):
+            reset()
+
+    def _follow_clock(self, now: float) -> None:
+        if now < self.clock:
+            self.restart(f'the clock went back {self.clock - now:.3f} s (a replay or bag restarted?)')
+        self.clock = now
 
     def pose_at(self, stamp: float) -> np.ndarray:
         """(3,) dead-reckoned pose at `stamp` (node clock): the last step at or before it, driven on with that

@@ -1,6 +1,8 @@
 """The planner in closed loop on the synthetic camera: what a user of the robot would watch for."""
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame
@@ -91,6 +93,38 @@ def test_no_fresh_prediction_stops_the_robot_and_fresh_ones_resume():
     p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=last + 0.7), last + 0.7)
     resumed = p.step(last + 0.7)
     assert resumed.status == 'ok' and resumed.command[0] > 0.0
+
+
+def feed(p: MpcPlanner, times: Sequence[float], stamps: Sequence[float] | None = None) -> list[str]:
+    """An empty scene: one prediction (stamped `stamps`, default the node time) and one cycle per node time."""
+    statuses = []
+    for now, stamp in zip(times, times if stamps is None else stamps, strict=True):
+        p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=float(stamp)), float(now))
+        statuses.append(p.step(float(now)).status)
+    return statuses
+
+
+def test_after_the_clock_goes_back_the_new_stream_is_taken_and_the_watchdog_still_stops_the_robot():
+    p = planner()
+    assert feed(p, 100.0 + 0.1 * np.arange(15))[-1] == 'ok'    # a replay at t = 100 s, then restarted at 0
+    assert p.restarts == 0
+    statuses = feed(p, 0.1 * np.arange(10))
+    assert p.restarts == 1 and 'clock went back' in p.restart_reason
+    assert statuses[-1] == 'ok' and p.forecast is not None and p.forecast.stamp == 0.9   # the new stream's
+    assert p.step(1.2).status == 'ok'
+    assert p.step(1.5).status == 'stale'                          # its newest prediction is 0.6 s old
+    assert p.step(1.6).command == (0.0, 0.0)
+    assert feed(p, [1.7, 1.8])[-1] == 'ok' and p.restarts == 1   # and resumes on fresh ones
+
+
+def test_predictions_stamped_well_before_the_newest_are_a_new_stream():
+    p = planner()
+    feed(p, 0.1 * np.arange(10))                                  # newest prediction stamped 0.9
+    feed(p, [1.0], stamps=[0.6])                                  # 0.3 s older: reordered delivery, ignored
+    assert p.restarts == 0 and p.prediction_stamp == 0.9
+    feed(p, [1.0], stamps=[0.3])                                  # 0.6 s older (> prediction_timeout): restarted
+    assert p.restarts == 1 and p.prediction_stamp == 0.3          # taken, not ignored until 0.9 comes round
+    assert p.step(1.0).status == 'stale'                          # though 0.7 s old: the watchdog still stops
 
 
 def test_without_camera_info_or_before_the_background_is_known_the_robot_waits():
