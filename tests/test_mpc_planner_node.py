@@ -107,13 +107,15 @@ def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(pla
     assert probe.wait_until(lambda: bool(plans) and plans[-1].poses[-1].pose.position.x > 0.05, timeout=5)
     assert plans[-1].header.frame_id == 'base_link'
 
+    logged_before = len(node.output())   # at start-up the same line may come once (camera_info before predictions)
     feeder.make = lambda: None
     stopped_at = time.monotonic()
     # zero velocity once the newest prediction is older than the timeout (plus a control period and DDS latency)
     settle = stopped_at + TIMEOUT + 0.5
     assert probe.wait_until(lambda: all_stopped_after(twists, settle) and time.monotonic() > settle + 0.5,
                             timeout=10), f'kept driving without predictions:\n{node.output()}'
-    assert node.output().count('no prediction newer than prediction_timeout') == 1, 'say it once, not every cycle'
+    said = node.output()[logged_before:].count('no prediction newer than prediction_timeout')
+    assert said == 1, f'say it once, not every cycle:\n{node.output()}'
 
     feeder.make = lambda: prediction(probe)
     resumed_at = time.monotonic()
