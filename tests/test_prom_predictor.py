@@ -55,10 +55,14 @@ def stamp(t) -> int:
 RELIABLE = {'reliability': 'reliable', 'depth': 100}  # so that exact counts can be asserted
 
 
-def start(card, probe, **params):
+DEPTH = 100  # the probe's publisher and subscriptions keep every message of a test: no loss however late a reader is
+
+
+def start(card, probe, namespace: str = '', **params):
     """The node with the fixture model, once the probe's publisher is matched with its subscription."""
-    node = NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json'), **params})
-    publisher = probe.publisher(Image, '/camera/image_raw')
+    node = NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json'), **params},
+                       remaps={'__ns': namespace} if namespace else None)
+    publisher = probe.publisher(Image, f'{namespace}/camera/image_raw', DEPTH)
     matched = probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
     assert matched and node.running(), node.output()
     time.sleep(0.5)  # let the node's side of discovery finish too
@@ -79,15 +83,21 @@ def last_status(diagnostics) -> dict[str, str]:
 
 
 def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, probe):
-    predictions = probe.collect(Prediction, '/prom/prediction')
-    strips = probe.collect(Image, '/prom/prediction_image')
-    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    predictions = probe.collect(Prediction, '/prom/prediction', DEPTH)
+    strips = probe.collect(Image, '/prom/prediction_image', DEPTH)
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics', DEPTH)
     stamps = [BASE_NS + round(i * NS / 30) for i in range(75)]  # 2.5 s of a 30 Hz camera
     node, publisher = start(card, probe, **RELIABLE)
+
+    def settled() -> bool:  # every image in, the newest window predicted, and a status counting all of it
+        status = last_status(diagnostics) if diagnostics else {}
+        return (status.get('images_received') == '75' and len(predictions) >= 5
+                and stamp(predictions[-1].header.stamp) >= stamps[-3]
+                and status['predictions'] == str(len(predictions)))
+
     with node:
         publish(publisher, [image(i, s) for i, s in enumerate(stamps)])
-        assert probe.wait_until(lambda: len(predictions) >= 5 and len(diagnostics) >= 2, 10), node.output()
-        time.sleep(1.2)  # one more diagnostics period after the last prediction
+        assert probe.wait_until(settled, 20), node.output() + str(last_status(diagnostics) if diagnostics else '')
         assert node.running(), node.output()
         assert node.interrupt() == 0, node.output()
     for msg in predictions:
@@ -110,6 +120,18 @@ def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, prob
     assert status['model_id'] == card.id and int(status['predictions']) == len(predictions)
     assert int(status['images_received']) == 75 and status['images_dropped'] == '0'
     assert float(status['end_to_end_p50_ms']) > 0 and status['ssim_h1'] != 'nan'
+
+
+def test_a_namespace_moves_images_and_predictions_but_not_diagnostics(card, probe):
+    predictions = probe.collect(Prediction, '/robot1/prom/prediction', DEPTH)
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics', DEPTH)
+    node, publisher = start(card, probe, namespace='/robot1', **RELIABLE)
+    with node:
+        publish(publisher, [image(i, BASE_NS + i * PERIOD_NS) for i in range(12)])
+        assert probe.wait_until(lambda: len(predictions) >= 1 and diagnostics, 15), node.output()
+        assert probe.node.count_publishers('/prom/prediction') == 0, 'nothing outside the namespace but /diagnostics'
+        assert node.interrupt() == 0
+    assert stamp(predictions[-1].header.stamp) == BASE_NS + 11 * PERIOD_NS
 
 
 BAD = {

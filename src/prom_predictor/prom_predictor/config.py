@@ -30,7 +30,7 @@ class PredictorConfig:
     float_max: float = field(default=1.0, metadata=param(
         '32FC1 value shown as white (pixels are divided by it, then clipped to [0, 1])', min=1e-6, max=1e6))
     publish_filmstrip: bool = field(default=True, metadata=param(
-        'Publish /prom/prediction_image (inputs and predictions side by side, mono8)'))
+        'Publish prom/prediction_image (inputs and predictions side by side, mono8)'))
     self_evaluation: bool = field(default=True, metadata=param(
         'Score each prediction (SSIM/PSNR per horizon) once the real frames arrive'))
     diagnostics_period: float = field(default=1.0, metadata=param(

@@ -1,4 +1,4 @@
-"""prom_predictor node: /camera/image_raw → PROM-Net → /prom/prediction, /prom/prediction_image, /diagnostics.
+"""prom_predictor node: camera/image_raw → PROM-Net → prom/prediction, prom/prediction_image, /diagnostics.
 
 Thin by design: images and parameters become calls on the plain-Python core (stream, inference, self_eval) and
 results become messages (messages). Inference runs on its own thread fed by a single-slot mailbox, so the
@@ -66,9 +66,11 @@ class PredictorNode(Node):
         self._last_image, self._frame_id, self._warned = float('-inf'), '', dict[str, float]()
         reliability = ReliabilityPolicy.BEST_EFFORT if cfg.reliability == 'best_effort' else ReliabilityPolicy.RELIABLE
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=cfg.depth, reliability=reliability)
-        self.create_subscription(Image, '/camera/image_raw', self._on_image, qos)
-        self.prediction_pub = self.create_publisher(Prediction, '/prom/prediction', 10)
-        self.filmstrip_pub = self.create_publisher(Image, '/prom/prediction_image', 10)
+        # relative names, like camera_replay, mpc_planner and prom_sim, so that a namespace moves the whole chain;
+        # /diagnostics stays absolute (ROS convention: one aggregated topic)
+        self.create_subscription(Image, 'camera/image_raw', self._on_image, qos)
+        self.prediction_pub = self.create_publisher(Prediction, 'prom/prediction', 10)
+        self.filmstrip_pub = self.create_publisher(Image, 'prom/prediction_image', 10)
         self.diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self._diagnostics_timer = self.create_timer(cfg.diagnostics_period, self._publish_diagnostics)
         self._rate_timer = self._make_rate_timer(cfg.predict_rate)
