@@ -85,9 +85,10 @@ def test_every_frame_of_a_lossless_video_arrives_byte_exact_in_order_with_stamps
     assert [s - stamps[0] for s in stamps] == [round(i * 1e9 / 30) for i in range(30)]
     assert abs(stamps[0] - time.time_ns()) < 30e9      # start time is now, not 1970
     assert {m.header.frame_id for m in got} == {'camera_optical_frame'}
-    arrivals = np.array([t for _, t in images])        # 30 Hz: 29 periods of 33 ms; a busy machine delays some
-    assert 0.8 / 30 < np.median(np.diff(arrivals)) < 1.25 / 30, np.diff(arrivals)
-    assert 0.5 * 29 / 30 < arrivals[-1] - arrivals[0] < 3 * 29 / 30, arrivals[-1] - arrivals[0]
+    # paced, not dumped: the whole clip takes about its 29 periods of 33 ms; arrival jitter (which a loaded machine
+    # decides, not the node) is measured by scripts/bench/camera_replay_bench.py, not asserted here
+    span = images[-1][1] - images[0][1]
+    assert 0.5 * 29 / 30 < span < 3 * 29 / 30, span
     assert {stamp_ns(m) for m in infos.messages()} <= set(stamps) and infos
     assert all(m.width == 32 and m.height == 24 for m in infos.messages())
 
@@ -138,7 +139,8 @@ def test_arm_folder_with_manifest_gives_intrinsics_grayscale_and_resize(probe, t
     assert code == 0, log
     got = images.messages()
     assert [(m.encoding, m.width, m.height) for m in got] == [('mono8', 16, 12)] * 4
-    assert infos and list(infos.messages()[-1].k) == [k / 2 for k in K[:8]] + [1.0]
+    # halved: focal lengths halve, the principal point maps pixel centre to pixel centre ((c + 0.5) / 2 - 0.5)
+    assert infos and list(infos.messages()[-1].k) == [20.0, 0.0, 7.75, 0.0, 20.0, 5.75, 0.0, 0.0, 1.0]
 
 
 def _bad_inputs(tmp: Path) -> dict[str, tuple[dict, str]]:
