@@ -34,10 +34,13 @@ class CameraModel:
         return any(self.K)
 
     def scaled(self, width: int, height: int) -> CameraModel:
-        """The same camera after resizing its images to width × height (fx, cx scale with x; fy, cy with y)."""
+        """The same camera after resizing its images to width × height, as cv2.resize maps pixels: focal lengths (and
+        skew) scale, the principal point maps pixel centre to pixel centre, c' = (c + 0.5)·s − 0.5."""
         sx, sy = width / self.width, height / self.height
         k = list(self.K)
-        k[0], k[2], k[4], k[5] = k[0] * sx, k[2] * sx, k[4] * sy, k[5] * sy
+        if self.calibrated:
+            k[0], k[1], k[2] = k[0] * sx, k[1] * sx, (k[2] + 0.5) * sx - 0.5
+            k[4], k[5] = k[4] * sy, (k[5] + 0.5) * sy - 0.5
         return CameraModel(width, height, tuple(k), self.D, self.distortion_model, self.frame_id)
 
     def projection(self) -> tuple[float, ...]:

@@ -42,5 +42,17 @@ def test_resize_and_scaled_intrinsics():
     assert resize(np.zeros((24, 32, 3), np.uint8), 16, 12).shape == (12, 16, 3)
     camera = CameraModel(32, 24, (100.0, 0.0, 16.0, 0.0, 90.0, 12.0, 0.0, 0.0, 1.0))
     half = camera.scaled(16, 12)
-    assert half.K == (50.0, 0.0, 8.0, 0.0, 45.0, 6.0, 0.0, 0.0, 1.0) and half.calibrated
-    assert not CameraModel(4, 4).calibrated
+    assert half.K == (50.0, 0.0, 7.75, 0.0, 45.0, 5.75, 0.0, 0.0, 1.0) and half.calibrated
+    assert not CameraModel(4, 4).calibrated and not CameraModel(4, 4).scaled(2, 2).calibrated
+
+
+@pytest.mark.parametrize('width, height', [(16, 12), (64, 48), (40, 18)])
+def test_the_scaled_principal_point_sits_where_the_resized_image_shows_the_original_one(width, height):
+    """Resize images whose pixels hold their own column / row (in the original): at the new cx, cy they must read the
+    original cx, cy, whatever resize does (area averaging down, bilinear up)."""
+    camera = CameraModel(32, 24, (100.0, 0.0, 16.0, 0.0, 90.0, 12.0, 0.0, 0.0, 1.0))
+    scaled = camera.scaled(width, height)
+    columns = resize(np.tile(np.arange(32, dtype=np.float32), (24, 1)), width, height)[height // 2]
+    rows = resize(np.tile(np.arange(24, dtype=np.float32)[:, None], (1, 32)), width, height)[:, width // 2]
+    assert np.interp(scaled.K[2], np.arange(width), columns) == pytest.approx(16.0, abs=1e-4)
+    assert np.interp(scaled.K[5], np.arange(height), rows) == pytest.approx(12.0, abs=1e-4)
