@@ -110,7 +110,8 @@ class FrameStream:
     last frame before it and the first frame at or after it; a frame also settles the tick when it is within half
     the camera's current frame interval of it (the next frame would be farther), so an on-time frame is used without
     waiting for its successor. A tick with no new frame repeats the last one (held, counted); a stamp gap longer
-    than `max_gap`, or a stamp going backwards, resets the buffer.
+    than `max_gap`, or a stamp going backwards by more than `max_gap`, resets the buffer. A frame older than the
+    newest one by `max_gap` or less came late (out of order): it is dropped, the buffer stays.
     """
 
     def __init__(self, n_in: int, frame_period: float, max_gap: float) -> None:
@@ -138,14 +139,19 @@ class FrameStream:
         self.epoch += 1
 
     def push(self, stamp_ns: int, frame: np.ndarray) -> PushResult:
-        """Offer one converted frame (C, H, W); BadFrame('duplicate') for a repeated stamp."""
+        """Offer one converted frame (C, H, W); BadFrame('duplicate') for a repeated stamp, BadFrame('out_of_order')
+        for a frame at most max_gap older than the newest one (the buffer is kept)."""
         result = PushResult()
         if self._last is not None:
             gap = stamp_ns - self._last[0]
             if gap == 0:
                 raise BadFrame('duplicate', f'stamp {stamp_ns / 1e9:.9f} s repeats the previous frame')
+            if -self._max_gap_ns <= gap < 0:
+                raise BadFrame('out_of_order', f'stamp {stamp_ns / 1e9:.9f} s is {-gap / 1e9:.3f} s older than the '
+                                               'newest frame (arrived late)')
             if gap < 0:
-                result.reset = f'stamps went backwards by {-gap / 1e9:.3f} s (looped bag or clock reset)'
+                result.reset = (f'stamps went backwards by {-gap / 1e9:.3f} s, more than max_gap {self.max_gap:g} s '
+                                '(looped bag or clock reset)')
             elif gap > self._max_gap_ns:
                 result.reset = f'gap of {gap / 1e9:.3f} s between frames exceeds max_gap {self.max_gap:g} s'
             if result.reset:

@@ -130,13 +130,24 @@ def test_a_lost_frame_is_bridged_by_holding_the_last_one():
     assert results[-1].window is not None and results[-1].window.stamps_ns == [100 * MS, 100 * MS, 300 * MS]
 
 
-@pytest.mark.parametrize('last, reason', [(700 * MS, 'exceeds max_gap'), (50 * MS, 'went backwards')])
-def test_a_long_gap_or_a_backwards_stamp_resets_the_buffer(last, reason):
+@pytest.mark.parametrize('last, reason', [(1900 * MS, 'exceeds max_gap'), (500 * MS, 'went backwards by 0.700 s')])
+def test_a_long_gap_or_a_jump_back_beyond_max_gap_resets_the_buffer(last, reason):
     stream = FrameStream(n_in=3, frame_period=0.1, max_gap=0.25)
-    results, _ = _push_all(stream, [0, 100 * MS, 200 * MS, last])
+    results, _ = _push_all(stream, [1000 * MS, 1100 * MS, 1200 * MS, last])
     assert reason in results[-1].reset
     assert [t.stamp_ns for t in stream.ring_buffer] == [last] and results[-1].window is None
     assert results[-1].ticks[0].epoch == results[0].ticks[0].epoch + 1 and results[-1].ticks[0].index == 0
+
+
+def test_a_single_late_frame_is_dropped_as_out_of_order_and_the_stream_goes_on():
+    stream = FrameStream(n_in=3, frame_period=0.1, max_gap=0.25)
+    _push_all(stream, [0, 100 * MS, 200 * MS])
+    with pytest.raises(BadFrame) as e:
+        stream.push(150 * MS, _frame(9))  # delivered after the 0.2 s frame
+    assert e.value.kind == 'out_of_order'
+    result = stream.push(300 * MS, _frame(3))
+    assert not result.reset and result.window is not None
+    assert result.window.stamps_ns == [100 * MS, 200 * MS, 300 * MS] and result.window.epoch == 0
 
 
 def test_a_repeated_stamp_is_dropped_as_duplicate():
