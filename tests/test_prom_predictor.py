@@ -17,6 +17,7 @@ from prom_predictor.model_card import load_card
 from prom_predictor.stream import Window, decode_image, to_model_input
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import SetParameters
+from rclpy.qos import qos_profile_sensor_data
 from ros_harness import REPO, NodeProcess, Probe, executable
 from sensor_msgs.msg import Image
 
@@ -132,6 +133,19 @@ def test_a_namespace_moves_images_and_predictions_but_not_diagnostics(card, prob
         assert probe.node.count_publishers('/prom/prediction') == 0, 'nothing outside the namespace but /diagnostics'
         assert node.interrupt() == 0
     assert stamp(predictions[-1].header.stamp) == BASE_NS + 11 * PERIOD_NS
+
+
+def test_a_best_effort_camera_on_a_reliable_subscription_is_named_with_the_parameter_to_change(card, probe):
+    node = NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json'), 'reliability': 'reliable'})
+    publisher = probe.publisher(Image, '/camera/image_raw', qos_profile_sensor_data)  # best effort, twice
+    probe.publisher(Image, '/camera/image_raw', qos_profile_sensor_data)
+    with node:
+        said = probe.wait_until(lambda: 'reliability:=best_effort' in node.output() or not node.running(), 30)
+        assert said and node.running(), node.output()
+        publisher.publish(image(0, BASE_NS))
+        assert node.interrupt() == 0
+        log = node.output()
+    assert log.count('offers incompatible QoS (reliability)') == 1, log
 
 
 BAD = {

@@ -16,8 +16,9 @@ from diagnostic_msgs.msg import DiagnosticArray
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
 from rcl_interfaces.msg import SetParametersResult
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import HistoryPolicy, QoSPolicyKind, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Image
 from std_msgs.msg import Header
 
@@ -68,7 +69,9 @@ class PredictorNode(Node):
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=cfg.depth, reliability=reliability)
         # relative names, like camera_replay, mpc_planner and prom_sim, so that a namespace moves the whole chain;
         # /diagnostics stays absolute (ROS convention: one aggregated topic)
-        self.create_subscription(Image, 'camera/image_raw', self._on_image, qos)
+        self._qos_warned = False
+        self.create_subscription(Image, 'camera/image_raw', self._on_image, qos,
+                                 event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_incompatible_qos))
         self.prediction_pub = self.create_publisher(Prediction, 'prom/prediction', 10)
         self.filmstrip_pub = self.create_publisher(Image, 'prom/prediction_image', 10)
         self.diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
@@ -111,6 +114,20 @@ class PredictorNode(Node):
                 self.evaluator.observe(tick.epoch, tick.index, tick.frame)
         if result.window is not None:
             self.scheduler.offer(dataclasses.replace(result.window, received=received))
+
+    def _on_incompatible_qos(self, info: Any) -> None:
+        """A camera publisher that can never be matched: say once what to change (usually `reliability`)."""
+        if self._qos_warned:
+            return
+        self._qos_warned = True
+        policy = QoSPolicyKind(info.last_policy_kind).name.lower()
+        if policy == 'reliability':
+            hint = ("a best-effort publisher cannot feed a reliable subscription: set this node's parameter "
+                    'reliability:=best_effort (the REP-2003 default for camera images)')
+        else:
+            hint = f"make the publisher's {policy} QoS compatible with this subscription's"
+        self.get_logger().warning(f'an image publisher on {self.resolve_topic_name("camera/image_raw")} offers '
+                                  f'incompatible QoS ({policy}), so none of its images arrive: {hint}')
 
     # --- inference thread ------------------------------------------------------------------------------------------
     def _predict_loop(self) -> None:
