@@ -1,0 +1,38 @@
+"""The shipped model (models/prom_net_paper) is what its card says, and ONNX Runtime gives what torch gives."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import onnxruntime as ort
+import torch
+from prom_predictor.model import load_model
+from prom_predictor.model_card import load_card
+
+SHIPPED = Path(__file__).resolve().parents[3] / 'models' / 'prom_net_paper'
+
+
+def test_card_matches_the_node_contract():
+    card = load_card(SHIPPED)  # every file's sha256 checked
+    assert (card.n_in, card.n_out, card.channels, card.height, card.width) == (10, 10, 1, 64, 64)
+    assert card.frame_period == 0.1 and card.latent_shape == [32, 8, 8]
+    assert card.params == 418_465 and card.training['data']['split'] == 'trajectory'
+    assert {'trajectory', 'goal'} <= set(card.evaluation)
+
+
+def test_onnx_runtime_matches_torch_on_the_shipped_model():
+    card = load_card(SHIPPED)
+    session = ort.InferenceSession(str(card.onnx_path), providers=['CPUExecutionProvider'])
+    # Frames like the camera's: a smooth background and a dark blob, moving; plus noise so every pixel varies.
+    rng = np.random.default_rng(0)
+    frames = np.full((2, 10, 1, 64, 64), 0.7, np.float32)
+    for t in range(10):
+        frames[:, t, 0, 25:45, 20 + t:34 + t] = 0.1
+    frames = np.clip(frames + rng.normal(0, 0.02, frames.shape), 0, 1).astype(np.float32)
+    predicted, latent = session.run(['predicted', 'latent'], {'frames': frames})
+    with torch.no_grad():
+        t_predicted, t_latent = load_model(card)(torch.from_numpy(frames))
+    assert predicted.shape == (2, 10, 1, 64, 64) and latent.shape == (2, 32, 8, 8)
+    assert np.abs(predicted - t_predicted.numpy()).max() < 1e-4
+    assert np.abs(latent - t_latent.numpy()).max() < 1e-4
+    assert 0.0 <= predicted.min() and predicted.max() <= 1.0
