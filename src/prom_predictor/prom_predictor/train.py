@@ -71,7 +71,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--batch', type=int, default=64, help='global batch (split over DDP processes)')
     p.add_argument('--lr', type=float, default=1e-3)
     p.add_argument('--rmsprop-alpha', type=float, default=0.9,
-                   help='RMSProp decay (0.9 as Keras, which the paper most likely used)')
+                   help="RMSProp decay (0.9: Keras's default; the paper names no framework)")
     p.add_argument('--clip-grad-norm', type=float, default=1.0, help='0 disables')
     p.add_argument('--seed', type=int, default=0, help='weights and data order')
     p.add_argument('--out', required=True, help='run folder: checkpoint, metrics.csv, TensorBoard events')
