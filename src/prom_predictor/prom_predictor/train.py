@@ -128,11 +128,11 @@ def save_checkpoint(path: Path, state: dict[str, Any]) -> None:
     os.replace(tmp, path)
 
 
-def load_checkpoint(path: Path) -> dict[str, Any]:
+def load_checkpoint(path: Path, missing_hint: str = "pass a train run's checkpoint.pt") -> dict[str, Any]:
     try:
         state: dict[str, Any] = torch.load(path, map_location='cpu', weights_only=True)
     except FileNotFoundError:
-        raise ConfigError(f'no checkpoint at {path} to resume from; drop --resume to start afresh') from None
+        raise ConfigError(f'no checkpoint at {path}: {missing_hint}') from None
     except Exception as e:  # a truncated or foreign file: say which, never unpickle arbitrary objects
         raise ConfigError(f'cannot read checkpoint {path}: {e}') from None
     return state
@@ -189,7 +189,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     cfg = model_config(args)
     state: dict[str, Any] | None = None
     if args.resume:
-        state = load_checkpoint(ckpt_path)
+        state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')
         cfg = config_from_dict(state['arch'])  # the checkpoint's architecture wins over the command line's
     elif ckpt_path.exists():
         raise ConfigError(f'{ckpt_path} exists: pass --resume to continue it, or choose another --out')
