@@ -44,7 +44,7 @@ import tempfile
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -160,6 +160,7 @@ class MpcPolicy:
         self.planner = MpcPlanner(config, predictor)
         self.planner.set_camera(cam.K.ravel(), cam.width, cam.height)
         self.stream.reset()
+        self.forecast_log: list[tuple[float, np.ndarray, ObstacleForecast]] = []
 
     def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
         card, now = self.card, float(info['time'])
@@ -180,6 +181,9 @@ class MpcPolicy:
                 if self.obstacles in ORACLES:
                     self._set_oracle_future(env, info, in_view_only=self.obstacles == 'oracle_in_view')
             self.planner.on_prediction(PredictedFrames(stamp, card.frame_period, frames, latent_state, card.id), now)
+            if self.planner.forecast is not None and self.obstacles != 'blind':
+                # the points are in the robot frame at planner.forecast_pose (start frame = world frame here)
+                self.forecast_log.append((stamp, self.planner.forecast_pose.copy(), self.planner.forecast))
         return self.planner.step(now).command
 
     def _set_oracle_future(self, env: SimEnv, info: dict[str, Any], in_view_only: bool) -> None:
@@ -269,6 +273,10 @@ class Episode:
     path_length_m: float
     final_distance_to_goal_m: float
     wall_s: float
+    # per horizon step in HIT_STEPS: forecasts made while a crosser was in view within HIT_RANGE, and how many of
+    # them put an obstacle point within HIT_MARGIN of that crosser's outline where it truly was k steps later
+    forecast_chances: list[int] = field(default_factory=list)
+    forecast_hits: list[int] = field(default_factory=list)
 
     @property
     def success(self) -> bool:
@@ -286,6 +294,40 @@ def closest_bearing(info: dict[str, Any]) -> float:
     return math.degrees(math.atan2(y, x))
 
 
+HIT_STEPS = (1, 5, 10)   # horizon steps the forecast is checked at (0.1, 0.5, 1 s ahead at the usual period)
+HIT_MARGIN = 0.25        # m beyond the crosser's outline that still counts as "it said the crosser would be there"
+HIT_RANGE = 3.0          # m: crossers farther away are out of the planner's cost map anyway
+
+
+def forecast_hits(log: list[tuple[float, np.ndarray, ObstacleForecast]],
+                  truth: dict[int, tuple[np.ndarray, np.ndarray]], dt: float, half_fov: float,
+                  ) -> tuple[list[int], list[int]]:
+    """(chances, hits) per HIT_STEPS: for each forecast and each crosser then in view, whether the forecast's
+    points at step k come within HIT_MARGIN of the crosser's outline where it truly was k frame periods later.
+    truth: control step index → (ego pose, crosser poses (M, 3)) in the world."""
+    chances, hits = [0] * len(HIT_STEPS), [0] * len(HIT_STEPS)
+    for stamp, pose, forecast in log:
+        i = round(stamp / dt)
+        if i not in truth:
+            continue
+        ego, crossers = truth[i]
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        for m, crosser in enumerate(crossers):
+            seen = relative_pose(crosser, ego)[:2]
+            if not (in_view(seen, half_fov) and np.hypot(*seen) <= HIT_RANGE):
+                continue
+            for j, k in enumerate(HIT_STEPS):
+                later = i + round(k * forecast.frame_period / dt)
+                if k > forecast.horizon or later not in truth:
+                    continue
+                points = forecast.points[k - 1]                                        # (P, 2) robot frame
+                world = pose[:2] + points @ np.array([[c, s], [-s, c]])                # (P, 2) world
+                gap = np.hypot(*(world - truth[later][1][m, :2]).T) if len(points) else np.array([np.inf])
+                chances[j] += 1
+                hits[j] += int(gap.min() <= BASE_RADIUS + HIT_MARGIN)
+    return chances, hits
+
+
 def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] | None = None) -> Episode:
     """One episode of `policy` on `env.reset(seed=seed, options=options)` until the goal, a contact or max_steps."""
     start = time.perf_counter()
@@ -293,9 +335,12 @@ def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] 
     policy.reset(env, info)
     clearance, bearing = math.inf, math.nan
     path, where = 0.0, np.asarray(info['ego_pose'][:2])
+    dt = env.config.control_period
+    truth = {round(info['time'] / dt): (np.asarray(info['ego_pose']), np.asarray(info['crosser_poses']))}
     while True:
         v, w = policy.act(env, obs, info)
         obs, _, terminated, truncated, info = env.step(np.array([v, w]))
+        truth[round(info['time'] / dt)] = (np.asarray(info['ego_pose']), np.asarray(info['crosser_poses']))
         if float(info['min_clearance']) < clearance:
             clearance, bearing = float(info['min_clearance']), closest_bearing(info)
         path += float(np.hypot(*(info['ego_pose'][:2] - where)))
@@ -303,9 +348,11 @@ def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] 
         if terminated or truncated:
             break
     outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
+    log = getattr(policy, 'forecast_log', None)
+    chances, hits = ([], []) if log is None else forecast_hits(log, truth, dt, math.radians(env.camera.hfov_deg) / 2)
     return Episode(policy.name, seed, outcome, round(float(info['time']), 2), round(clearance, 3),
                    round(bearing, 1), round(path, 3),
-                   round(float(info['distance_to_goal']), 3), round(time.perf_counter() - start, 2))
+                   round(float(info['distance_to_goal']), 3), round(time.perf_counter() - start, 2), chances, hits)
 
 
 def summarise(episodes: list[Episode]) -> dict[str, Any]:
@@ -317,7 +364,19 @@ def summarise(episodes: list[Episode]) -> dict[str, Any]:
             'timeout_rate': round(sum(e.outcome == 'timeout' for e in episodes) / n, 3),
             'mean_time_to_goal_s': mean(times), 'mean_min_clearance_m': mean([e.min_clearance_m for e in episodes]),
             'mean_path_length_m': mean([e.path_length_m for e in episodes]),
+            'forecast_hit_rate': forecast_rates(episodes),
             'wall_s': round(sum(e.wall_s for e in episodes), 1)}
+
+
+def forecast_rates(episodes: list[Episode]) -> dict[str, Any] | None:
+    """Hits / chances per horizon step over the episodes; None for a policy without forecasts."""
+    if not any(sum(e.forecast_chances) for e in episodes):
+        return None
+    chances = np.sum([e.forecast_chances for e in episodes if e.forecast_chances], axis=0)
+    hits = np.sum([e.forecast_hits for e in episodes if e.forecast_chances], axis=0)
+    return {'chances': {f'h{k}': int(c) for k, c in zip(HIT_STEPS, chances, strict=True)},
+            **{f'h{k}': round(float(h / c), 3) if c else None for k, h, c in zip(HIT_STEPS, hits, chances,
+                                                                                  strict=True)}}
 
 
 # ---- model ------------------------------------------------------------------------------------------------------
@@ -409,6 +468,16 @@ def markdown(result: dict[str, Any]) -> str:
         lines.append(f"| `{name}` | {s['success_rate']:.0%} | {s['collision_rate']:.0%} | {s['timeout_rate']:.0%} "
                      f"| {fmt(s['mean_time_to_goal_s'])} | {fmt(s['mean_min_clearance_m'])} "
                      f"| {fmt(s['mean_path_length_m'])} |")
+    rated = {name: p['summary']['forecast_hit_rate'] for name, p in result['policies'].items()
+             if p['summary']['forecast_hit_rate']}
+    if rated:
+        lines += ['', f'Forecasts made while a crosser was in view (within {HIT_RANGE:g} m): how often step k put an '
+                  f'obstacle within {HIT_MARGIN} m of where the crosser truly was k frames later:', '',
+                  '| policy | ' + ' | '.join(f'k = {k}' for k in HIT_STEPS) + ' |', '|---|' + '---|' * len(HIT_STEPS)]
+        for name, rate in rated.items():
+            cells = ['–' if rate[f'h{k}'] is None else f"{rate[f'h{k}']:.0%} of {rate['chances'][f'h{k}']}"
+                     for k in HIT_STEPS]
+            lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
     seeds = [e['seed'] for e in next(iter(result['policies'].values()))['episodes']]
     lines += ['', 'Per episode: G goal, C collision, T timeout; the closest footprint gap to a crosser (m); for a '
               "collision, the crosser's bearing then (the camera sees ±50°).", '',
