@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
+import tempfile
 import warnings
 from pathlib import Path
 from typing import Any
@@ -80,15 +82,32 @@ def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any]) -
     model = build_model(cfg)
     model.load_state_dict(state['model'])
     model.eval()
-    out.mkdir(parents=True, exist_ok=True)
-    save_file({k: v.contiguous() for k, v in model.state_dict().items()}, str(out / WEIGHTS),
-              metadata={'arch': json.dumps(state['arch'])})
-    export_onnx(model, out / ONNX, cfg.n_in, cfg.channels, cfg.height, cfg.width)
-    card = build_card(name, state, model, evaluation)
-    card.root = out
-    card.record_files()
-    card.save(out / 'card.json')
-    return load_card(out)  # read back: the card on disk is valid and its hashes match
+    # Build the whole model folder beside its destination and swap it in at the end, so a crash mid-export never
+    # leaves weights and a card that disagree (the node would refuse them).
+    out.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f'.{out.name}.', dir=out.parent))
+    try:
+        save_file({k: v.contiguous() for k, v in model.state_dict().items()}, str(staging / WEIGHTS),
+                  metadata={'arch': json.dumps(state['arch'])})
+        export_onnx(model, staging / ONNX, cfg.n_in, cfg.channels, cfg.height, cfg.width)
+        card = build_card(name, state, model, evaluation)
+        card.root = staging
+        card.record_files()
+        card.save(staging / 'card.json')
+        load_card(staging)  # read back: the card on disk is valid and its hashes match
+        for f in staging.iterdir():
+            f.chmod(0o644)
+        if out.exists():
+            retired = Path(tempfile.mkdtemp(prefix=f'.{out.name}.old.', dir=out.parent))
+            out.rename(retired / out.name)
+            staging.rename(out)
+            shutil.rmtree(retired)
+        else:
+            staging.rename(out)
+    finally:
+        if staging.exists():
+            shutil.rmtree(staging)
+    return load_card(out)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -53,3 +53,12 @@ def test_weights_of_another_architecture_are_refused(exported, tmp_path):
     card.arch = dict(card.arch, width_mult=0.5)
     with pytest.raises(ModelCardError, match='cannot load weights'):
         load_model(card)
+
+
+def test_exporting_again_replaces_the_folder_whole_and_leaves_nothing_behind(exported):
+    root = exported.parent
+    (exported / 'stale.txt').write_text('from an older export')
+    assert export_main(['--checkpoint', str(root / 'run' / 'checkpoint.pt'), '--out', str(exported)]) == 0
+    assert sorted(p.name for p in exported.iterdir()) == ['card.json', 'model.onnx', 'weights.safetensors']
+    assert load_card(exported).evaluation == {}  # the new card, not the old one
+    assert not [p for p in root.iterdir() if p.name.startswith('.model.')], 'staging folders left behind'
