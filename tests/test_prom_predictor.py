@@ -275,8 +275,14 @@ def test_the_shipped_model_is_the_default_and_serves_a_stream(probe):
         assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 60)
         assert node.running(), node.output()
         period = round(model.frame_period * NS)
-        publish(publisher, [image(i, BASE_NS + i * period) for i in range(model.n_in + 3)])
-        assert probe.wait_until(lambda: len(predictions) >= 1, 15), node.output()
+        # a camera keeps streaming: with the default best-effort QoS a frame sent before discovery settles is lost
+        deadline, i = time.monotonic() + 30, 0
+        while not predictions and time.monotonic() < deadline:
+            publisher.publish(image(i, BASE_NS + i * period))
+            i += 1
+            time.sleep(model.frame_period / 2)
+        assert predictions, node.output()
+        assert i >= model.n_in, 'a prediction needs a full window of input frames'
         assert node.interrupt() == 0
     msg = predictions[-1]
     assert msg.model_id == model.id and len(msg.frames) == model.n_out
