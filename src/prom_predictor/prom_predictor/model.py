@@ -15,6 +15,12 @@ first-convolution features (32×32) into D3, and (`skip64`, our addition where t
 layer) the full-size first-convolution features into a final 3×3 convolution after the last transposed convolution,
 so fine detail of the static scene need not pass through the 8×8 bottleneck; see docs/prom_net.md.
 
+The output layer (`output`, where the paper only says "a final output in [0,1]") is by default a composite: it gives,
+per pixel, a drawn value and a mask, both through a sigmoid, and the predicted frame is mask · (last input frame) +
+(1 − mask) · (drawn value), still in [0, 1]. Where nothing moves the network need only open the mask, so the static
+scene is copied exactly instead of being redrawn through the bottleneck; `output='frame'` is the paper's direct
+sigmoid output. docs/prom_net.md has the measurement behind the choice.
+
 The paper's values are the defaults of `PromNetConfig`; `width_mult` multiplies every channel count, `channels=3`
 makes it
 RGB. Everything here is plain torch, no ROS.
@@ -30,6 +36,9 @@ from torch import Tensor, nn
 
 if TYPE_CHECKING:
     from prom_predictor.model_card import ModelCard
+
+
+OUTPUTS = ('frame', 'composite')
 
 
 @dataclass
@@ -48,6 +57,7 @@ class PromNetConfig:
     dec3: int = 8  # ConvLSTM D3 at H/2
     kernel: int = 5  # ConvLSTM kernels
     skip64: bool = True  # also skip the first convolution's full-size features into a 3×3 output convolution
+    output: str = 'composite'  # 'frame': the decoder draws each frame (the paper); 'composite': see the module doc
 
     def ch(self, n: int) -> int:
         return max(1, round(n * self.width_mult))
@@ -63,6 +73,8 @@ class PromNetConfig:
             raise ValueError(f'channels must be 1 (grey) or 3 (RGB), got {self.channels}')
         if self.n_in < 1 or self.n_out < 1 or self.width_mult <= 0:
             raise ValueError('n_in, n_out and width_mult must be positive')
+        if self.output not in OUTPUTS:
+            raise ValueError(f'output must be one of {", ".join(OUTPUTS)}, got {self.output!r}')
 
 
 @dataclass
@@ -96,10 +108,13 @@ class ConvLSTMCell(nn.Module):
 
     def forward(self, x: Tensor | None, state: tuple[Tensor, Tensor]) -> tuple[Tensor, Tensor]:
         h, c = state  # (B, hidden, H, W) each
-        z = self.gates(h if x is None else torch.cat([x, h], dim=1))
-        i, f, o, g = torch.chunk(z, 4, dim=1)
-        c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
-        h = torch.sigmoid(o) * torch.tanh(c)
+        z = self.gates(h if x is None else torch.cat([x, h], dim=1))  # gates i, f, o, g along the channels
+        # one sigmoid over i, f, o, and split sizes that are constants: in the exported graph a few nodes per cell
+        # instead of a chain of shape arithmetic and a slice per gate
+        sig, g = torch.split(z, [3 * self.hidden, self.hidden], dim=1)
+        i, f, o = torch.split(torch.sigmoid(sig), self.hidden, dim=1)
+        c = f * c + i * torch.tanh(g)
+        h = o * torch.tanh(c)
         return h, c
 
 
@@ -123,11 +138,12 @@ class PromNet(nn.Module):
         self.up2 = nn.ConvTranspose2d(e1, d3, 4, stride=2, padding=1)
         self.dec3 = ConvLSTMCell(d3 + c1, d3, k)
         self.bn3 = nn.BatchNorm2d(d3)
+        out_ch = cfg.channels + (cfg.output == 'composite')  # + the mask's logit
         if cfg.skip64:
             self.up3 = nn.ConvTranspose2d(d3, c1, 4, stride=2, padding=1)
-            self.head: nn.Module = nn.Conv2d(c1 + c1, cfg.channels, 3, padding=1)
+            self.head: nn.Module = nn.Conv2d(c1 + c1, out_ch, 3, padding=1)
         else:
-            self.up3 = nn.ConvTranspose2d(d3, cfg.channels, 4, stride=2, padding=1)
+            self.up3 = nn.ConvTranspose2d(d3, out_ch, 4, stride=2, padding=1)
             self.head = nn.Identity()
 
     def forward(self, frames: Tensor) -> tuple[Tensor, Tensor]:
@@ -158,9 +174,13 @@ class PromNet(nn.Module):
             y = torch.relu(self.up2(self.bn2(d2[0])))  # (B, d3, H/2, W/2)
             d3 = self.dec3(torch.cat([y, skip32], dim=1), d3)
             y = self.up3(self.bn3(d3[0]))
-            if self.cfg.skip64:  # (B, c1, H, W) + the last frame's features → (B, C, H, W)
+            if self.cfg.skip64:  # (B, c1, H, W) + the last frame's features → (B, C[+1], H, W)
                 y = self.head(torch.cat([torch.relu(y), skip64], dim=1))
-            out.append(torch.sigmoid(y))  # (B, C, H, W)
+            if self.cfg.output == 'composite':  # mask · last frame + (1 − mask) · drawn frame
+                mask = torch.sigmoid(y[:, C:])
+                out.append(mask * frames[:, -1] + (1 - mask) * torch.sigmoid(y[:, :C]))
+            else:
+                out.append(torch.sigmoid(y))  # (B, C, H, W)
         return torch.stack(out, dim=1), latent
 
     @staticmethod
@@ -230,47 +250,18 @@ def count_params(model: nn.Module) -> int:
 
 
 def count_flops(model: nn.Module, n_in: int, channels: int, height: int, width: int) -> int:
-    """FLOPs of one full prediction at batch 1 (a multiply-add counts 2), counted from the layers actually run:
-    convolutions, transposed convolutions, linear and LSTM-cell matrix products (element-wise gate maths excluded)."""
-    total = 0
+    """FLOPs of one full prediction at batch 1 (a multiply-add counts 2) as torch runs it: every convolution and
+    matrix product torch's FlopCounterMode sees (element-wise gate maths excluded)."""
+    from torch.utils.flop_counter import FlopCounterMode
 
-    def conv_hook(m: nn.Module, inp: tuple[Tensor, ...], out: Tensor) -> None:
-        nonlocal total
-        assert isinstance(m, nn.Conv2d | nn.ConvTranspose2d)
-        k = m.kernel_size[0] * m.kernel_size[1]
-        if isinstance(m, nn.Conv2d):
-            total += 2 * out.numel() * (m.in_channels // m.groups) * k
-        else:  # every input pixel scatters into k output taps per output channel
-            total += 2 * inp[0].numel() * m.out_channels * k
-
-    def linear_hook(m: nn.Module, inp: tuple[Tensor, ...], out: Tensor) -> None:
-        nonlocal total
-        assert isinstance(m, nn.Linear)
-        total += 2 * out.numel() * m.in_features
-
-    def lstm_hook(m: nn.Module, inp: tuple[Tensor, ...], out: Any) -> None:
-        nonlocal total
-        assert isinstance(m, nn.LSTMCell)
-        total += 2 * 4 * m.hidden_size * (m.input_size + m.hidden_size) * inp[0].shape[0]
-
-    hooks = []
-    for m in model.modules():
-        if isinstance(m, nn.Conv2d | nn.ConvTranspose2d):
-            hooks.append(m.register_forward_hook(conv_hook))
-        elif isinstance(m, nn.Linear):
-            hooks.append(m.register_forward_hook(linear_hook))
-        elif isinstance(m, nn.LSTMCell):
-            hooks.append(m.register_forward_hook(lstm_hook))
     was_training = model.training
     model.eval()
     try:
-        with torch.no_grad():
+        with torch.no_grad(), FlopCounterMode(display=False) as counter:
             model(torch.zeros(1, n_in, channels, height, width))
     finally:
-        for h in hooks:
-            h.remove()
         model.train(was_training)
-    return total
+    return int(counter.get_total_flops())
 
 
 def load_model(card: ModelCard) -> nn.Module:

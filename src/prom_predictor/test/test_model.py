@@ -29,15 +29,18 @@ def test_paper_config_parameter_count_is_the_described_architecture():
         + _convlstm(16, 8) + 2 * 8 + (8 * 8 * 16 + 8)  # D3 [up, conv1 skip] + BN + deconv 8→8
         + (16 * 1 * 9 + 1)  # output conv over [up, full-size conv1 skip]
     )
-    model = build_model(PromNetConfig())
+    model = build_model(PromNetConfig(output='frame'))
     assert count_params(model) == expected == 418_465
+    # the composite output (the default) adds one output channel, the mask: 16 × 3×3 weights and a bias
+    assert count_params(build_model(PromNetConfig())) == expected + 16 * 9 + 1
     # ~1.45 GFLOP per 10-in/10-out prediction: far below what a CPU does in the 100 ms frame period.
     assert 1.3e9 < count_flops(model, 10, 1, 64, 64) < 1.6e9
 
 
+@pytest.mark.parametrize('output', ['frame', 'composite'])
 @pytest.mark.parametrize('channels', [1, 3])
-def test_forward_contract(channels):
-    cfg = PromNetConfig(width_mult=0.25, channels=channels, n_in=4, n_out=3)
+def test_forward_contract(channels, output):
+    cfg = PromNetConfig(width_mult=0.25, channels=channels, n_in=4, n_out=3, output=output)
     model = build_model(cfg).eval()
     frames = torch.rand(2, 4, channels, 64, 64)
     with torch.no_grad():
@@ -45,6 +48,21 @@ def test_forward_contract(channels):
     assert predicted.shape == (2, 3, channels, 64, 64)
     assert latent.shape == (2, *cfg.latent_shape) == (2, 8, 8, 8)
     assert predicted.min() >= 0 and predicted.max() <= 1
+
+
+@pytest.mark.parametrize('skip64', [True, False])
+def test_composite_output_is_the_last_frame_where_the_mask_is_open_and_drawn_where_shut(skip64):
+    torch.manual_seed(0)
+    model = build_model(PromNetConfig(n_in=3, n_out=2, skip64=skip64)).eval()
+    last = model.head if skip64 else model.up3  # the layer whose last output channel is the mask's logit
+    frames = torch.rand(1, 3, 1, 64, 64)
+    with torch.no_grad():
+        last.bias[-1] = 30.0  # mask = 1 everywhere
+        opened, _ = model(frames)
+        last.bias[-1] = -30.0  # mask = 0 everywhere
+        shut, _ = model(frames)
+    assert torch.allclose(opened, frames[:, -1:].expand_as(opened), atol=1e-6)
+    assert not torch.allclose(shut, frames[:, -1:].expand_as(shut), atol=1e-2)
 
 
 def test_paper_latent_is_32x8x8():
@@ -77,3 +95,5 @@ def test_config_round_trip_and_bad_configs():
         config_from_dict({'arch': 'transformer'})
     with pytest.raises(ValueError, match='multiple of 8'):
         build_model(PromNetConfig(height=60))
+    with pytest.raises(ValueError, match='output must be one of'):
+        build_model(PromNetConfig(output='residual'))
