@@ -66,7 +66,16 @@ def start(card, probe, namespace: str = '', **params):
     publisher = probe.publisher(Image, f'{namespace}/camera/image_raw', DEPTH)
     matched = probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
     assert matched and node.running(), node.output()
-    time.sleep(0.5)  # let the node's side of discovery finish too
+    # The node's side of discovery: once its first /diagnostics reaches the probe, its other publishers (same
+    # participant, same discovery exchange) are matched with the probe's subscriptions too. On sim time nothing is
+    # published before /clock runs: there the endpoints being discovered has to do.
+    topics = [f'{namespace}/prom/prediction', '/diagnostics']
+    assert probe.wait_until(lambda: all(probe.node.count_publishers(t) for t in topics), 30), node.output()
+    if not params.get('use_sim_time'):
+        heard = probe.collect(DiagnosticArray, '/diagnostics')
+        assert probe.wait_until(lambda: bool(heard) or not node.running(), 30) and node.running(), node.output()
+    else:
+        time.sleep(0.5)
     return node, publisher
 
 
@@ -129,10 +138,11 @@ def test_a_namespace_moves_images_and_predictions_but_not_diagnostics(card, prob
     node, publisher = start(card, probe, namespace='/robot1', **RELIABLE)
     with node:
         publish(publisher, [image(i, BASE_NS + i * PERIOD_NS) for i in range(12)])
-        assert probe.wait_until(lambda: len(predictions) >= 1 and diagnostics, 15), node.output()
+        newest = BASE_NS + 11 * PERIOD_NS
+        assert probe.wait_until(lambda: predictions and stamp(predictions[-1].header.stamp) == newest and diagnostics,
+                                15), node.output()
         assert probe.node.count_publishers('/prom/prediction') == 0, 'nothing outside the namespace but /diagnostics'
         assert node.interrupt() == 0
-    assert stamp(predictions[-1].header.stamp) == BASE_NS + 11 * PERIOD_NS
 
 
 def test_a_best_effort_camera_on_a_reliable_subscription_is_named_with_the_parameter_to_change(card, probe):
@@ -165,15 +175,15 @@ def test_each_bad_input_is_dropped_and_counted_while_good_frames_still_predict(c
         good = [image(i, BASE_NS + i * PERIOD_NS) for i in range(16)]
         bad = [BAD[kind](i, BASE_NS + i * PERIOD_NS + PERIOD_NS // 2) for i, kind in enumerate(BAD, start=11)]
         publish(publisher, good[:11] + [m for pair in zip(bad, good[11:15], strict=True) for m in pair] + good[15:])
-        done = probe.wait_until(lambda: last_status(diagnostics).get('images_received') == '20'
-                                if diagnostics else False, 10)
+        newest = BASE_NS + 15 * PERIOD_NS
+        done = probe.wait_until(lambda: bool(diagnostics) and last_status(diagnostics).get('images_received') == '20'
+                                and bool(predictions) and stamp(predictions[-1].header.stamp) == newest, 10)
         assert done and node.running(), node.output()
         status = last_status(diagnostics)
         assert node.interrupt() == 0
         log = node.output()
     assert {k: status[f'dropped_{k}'] for k in BAD} == {k: '1' for k in BAD}, status
     assert status['images_dropped'] == '4' and status['images_accepted'] == '16' and status['buffer_resets'] == '0'
-    assert stamp(predictions[-1].header.stamp) == BASE_NS + 15 * PERIOD_NS
     assert all(f'dropped an image ({k})' in log for k in BAD), log
 
 
@@ -211,7 +221,7 @@ def _set(probe, **values) -> list:
 
 def test_run_time_parameters_take_effect_or_are_rejected_with_a_reason(card, probe):
     predictions = probe.collect(Prediction, '/prom/prediction')
-    node, publisher = start(card, probe)
+    node, publisher = start(card, probe, **RELIABLE)
     with node:
         assert 'read-only' in _set(probe, model='/elsewhere/card.json')[0].reason
         rejected = _set(probe, max_gap=0.05)[0]
@@ -249,13 +259,14 @@ def test_a_replayed_image_folder_becomes_predictions(card, probe, tmp_path):
         cv2.imwrite(str(folder / f'frame_{i:05d}.png'), cv2.cvtColor(scene(i), cv2.COLOR_GRAY2BGR))
     predictions = probe.collect(Prediction, '/prom/prediction')
     diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
-    with NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json')}) as node:
+    with NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json'), **RELIABLE}) as node:
         assert probe.wait_until(lambda: probe.node.count_publishers('/prom/prediction') > 0, 30), node.output()
         replay_params = {'source': str(folder), 'fps': 30.0, 'wait_for_subscribers': 1, 'qos_depth': 50}
         with NodeProcess('camera_replay', params=replay_params) as replay:
             assert replay.wait(30) == 0, replay.output()
+        # camera_replay publishes reliably and waits for the node's subscription: every frame arrives
         got_all = probe.wait_until(lambda: len(predictions) >= 1 and diagnostics and int(
-            last_status(diagnostics)['images_received']) >= 40, 10)
+            last_status(diagnostics)['images_received']) == 45, 10)
         assert got_all, node.output() + str(last_status(diagnostics) if diagnostics else 'no diagnostics')
         assert node.interrupt() == 0
     for msg in predictions:
@@ -296,19 +307,27 @@ def test_with_sim_time_rates_and_staleness_follow_the_clock_topic(card, probe):
     diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
     clock = probe.publisher(Clock, '/clock')
     node, publisher = start(card, probe, use_sim_time=True, **RELIABLE)
+
+    def all_in() -> dict[str, str]:  # the first status of sim time that counts every image
+        statuses = [last_status([a]) for a in diagnostics if stamp(a.header.stamp) >= BASE_NS
+                    and any(s.name == 'prom_predictor: prediction' for s in a.status)]
+        return next((s for s in statuses if s['images_received'] == '40'), {})
+
     with node:
         for i in range(40):  # 10 Hz in simulated time, played 5× faster than real time
             t = BASE_NS + i * PERIOD_NS
             clock.publish(Clock(clock=image(0, t).header.stamp))
             publisher.publish(image(i, t))
             time.sleep(0.02)
-        seen = probe.wait_until(lambda: any(stamp(a.header.stamp) >= BASE_NS for a in diagnostics), 10)
-        assert seen, node.output()
-        status = last_status([a for a in diagnostics if stamp(a.header.stamp) >= BASE_NS])
-        for i in range(40, 70):  # the clock runs on with no images: stale after input_timeout (2 s) of sim time
-            clock.publish(Clock(clock=image(0, BASE_NS + i * PERIOD_NS).header.stamp))
+        deadline, i = time.monotonic() + 20, 40
+        while 'no image for' not in last_status(diagnostics)['_message'] and time.monotonic() < deadline:
+            clock.publish(Clock(clock=image(0, BASE_NS + i * PERIOD_NS).header.stamp))  # the clock runs on, no images
+            i += 1
             time.sleep(0.02)
-        assert probe.wait_until(lambda: 'no image for' in last_status(diagnostics)['_message'], 10), node.output()
+        assert 'no image for' in last_status(diagnostics)['_message'], node.output()
+        assert i > 40 + 20, 'stale only after input_timeout (2 s) of sim time with no image'
+        status = all_in()
+        assert status, node.output()
         assert node.interrupt() == 0
     assert 8.0 < float(status['input_rate_hz']) < 12.0, status  # by the sim clock: 10 Hz, not the 50 Hz of real time
     assert last_status(diagnostics)['_level'] == '1'
