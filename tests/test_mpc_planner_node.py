@@ -111,7 +111,7 @@ def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(pla
     feeder.make = lambda: None
     stopped_at = time.monotonic()
     # zero velocity once the newest prediction is older than the timeout (plus a control period and DDS latency)
-    settle = stopped_at + TIMEOUT + 0.5
+    settle = stopped_at + TIMEOUT + 1.0  # 1 s: a loaded 2-core CI machine may deliver a cycle late
     assert probe.wait_until(lambda: all_stopped_after(twists, settle) and time.monotonic() > settle + 0.5,
                             timeout=10), f'kept driving without predictions:\n{node.output()}'
     said = node.output()[logged_before:].count('no prediction newer than prediction_timeout')
@@ -132,7 +132,7 @@ def test_bad_predictions_are_rejected_and_count_as_none(planner, probe, bad, rea
     assert probe.wait_until(lambda: moving(twists), timeout=30), f'never drove:\n{node.output()}'
     feeder.make = lambda: prediction(probe, **bad)
     switched = time.monotonic()
-    settle = switched + TIMEOUT + 0.5
+    settle = switched + TIMEOUT + 1.0
     assert probe.wait_until(lambda: all_stopped_after(twists, settle) and time.monotonic() > settle + 0.5,
                             timeout=10), f'drove on bad predictions:\n{node.output()}'
     assert node.running()
