@@ -19,9 +19,7 @@ The output layer (`output`, where the paper only says "a final output in [0,1]")
 per pixel, a drawn value and a mask, both through a sigmoid, and the predicted frame is mask · (last input frame) +
 (1 − mask) · (drawn value), still in [0, 1]. Where nothing moves the network need only open the mask, so the static
 scene is copied exactly instead of being redrawn through the bottleneck; `output='frame'` is the paper's direct
-sigmoid output. And the forecaster runs `warmup` steps (default 1) before its first output: D3 starts from a zero
-state, and with no warm-up the first predicted frame was the worst of all ten, worse than the second. Both choices
-are measured in docs/prom_net.md.
+sigmoid output. docs/prom_net.md has the measurement behind the choice.
 
 The paper's values are the defaults of `PromNetConfig`; `width_mult` multiplies every channel count, `channels=3`
 makes it
@@ -60,7 +58,6 @@ class PromNetConfig:
     kernel: int = 5  # ConvLSTM kernels
     skip64: bool = True  # also skip the first convolution's full-size features into a 3×3 output convolution
     output: str = 'composite'  # 'frame': the decoder draws each frame (the paper); 'composite': see the module doc
-    warmup: int = 1  # forecaster steps run before the first output (0 = Shi et al. exactly); see the module doc
 
     def ch(self, n: int) -> int:
         return max(1, round(n * self.width_mult))
@@ -76,8 +73,6 @@ class PromNetConfig:
             raise ValueError(f'channels must be 1 (grey) or 3 (RGB), got {self.channels}')
         if self.n_in < 1 or self.n_out < 1 or self.width_mult <= 0:
             raise ValueError('n_in, n_out and width_mult must be positive')
-        if self.warmup < 0:
-            raise ValueError(f'warmup must be 0 or more, got {self.warmup}')
         if self.output not in OUTPUTS:
             raise ValueError(f'output must be one of {", ".join(OUTPUTS)}, got {self.output!r}')
 
@@ -172,14 +167,12 @@ class PromNet(nn.Module):
         d1, d2 = s2, s1  # forecaster states start from the encoder's
         d3 = self._zeros(frames, self.dec3.hidden, H // 2, W // 2)
         out = []
-        for step in range(self.cfg.warmup + self.cfg.n_out):
+        for _ in range(self.cfg.n_out):
             d1 = self.dec1(None, d1)
             y = torch.relu(self.up1(self.bn1(d1[0])))  # (B, e1, H/4, W/4)
             d2 = self.dec2(torch.cat([y, skip16], dim=1), d2)
             y = torch.relu(self.up2(self.bn2(d2[0])))  # (B, d3, H/2, W/2)
             d3 = self.dec3(torch.cat([y, skip32], dim=1), d3)
-            if step < self.cfg.warmup:  # a warm-up step only advances the states
-                continue
             y = self.up3(self.bn3(d3[0]))
             if self.cfg.skip64:  # (B, c1, H, W) + the last frame's features → (B, C[+1], H, W)
                 y = self.head(torch.cat([torch.relu(y), skip64], dim=1))

@@ -69,8 +69,6 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--width-mult', type=float, default=1.0, help='PROM-Net channel multiplier')
     p.add_argument('--output', choices=OUTPUTS, default=PromNetConfig.output,
                    help="PROM-Net output layer: 'composite' (mask over the last frame) or 'frame' (the paper's)")
-    p.add_argument('--warmup', type=int, default=PromNetConfig.warmup,
-                   help='PROM-Net forecaster steps before the first output (0: none, as Shi et al.)')
     p.add_argument('--hidden', type=int, default=FcLstmConfig.hidden, help='FC-LSTM hidden units')
     p.add_argument('--rgb', action='store_true', help='colour frames (3 channels) instead of grey')
     p.add_argument('--size', type=int, default=64, help='frame height = width in pixels')
@@ -115,8 +113,7 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
                                   channels=3 if args.rgb else 1)
     if args.arch == 'fc_lstm':
         return FcLstmConfig(hidden=args.hidden, **common)
-    return PromNetConfig(width_mult=args.width_mult, output=args.output, warmup=args.warmup,
-                         **common)
+    return PromNetConfig(width_mult=args.width_mult, output=args.output, **common)
 
 
 def open_sources(spec: DataSpec, synthetic: int | None) -> tuple[WindowSource, WindowSource]:

@@ -29,7 +29,7 @@ def test_paper_config_parameter_count_is_the_described_architecture():
         + _convlstm(16, 8) + 2 * 8 + (8 * 8 * 16 + 8)  # D3 [up, conv1 skip] + BN + deconv 8→8
         + (16 * 1 * 9 + 1)  # output conv over [up, full-size conv1 skip]
     )
-    model = build_model(PromNetConfig(output='frame', warmup=0))
+    model = build_model(PromNetConfig(output='frame'))
     assert count_params(model) == expected == 418_465
     # the composite output (the default) adds one output channel, the mask: 16 × 3×3 weights and a bias
     assert count_params(build_model(PromNetConfig())) == expected + 16 * 9 + 1
@@ -65,17 +65,6 @@ def test_composite_output_is_the_last_frame_where_the_mask_is_open_and_drawn_whe
     assert not torch.allclose(shut, frames[:, -1:].expand_as(shut), atol=1e-2)
 
 
-def test_warmup_steps_advance_the_forecaster_before_its_first_output():
-    torch.manual_seed(0)
-    no_warmup = build_model(PromNetConfig(n_in=3, n_out=4, warmup=0)).eval()
-    warmed = build_model(PromNetConfig(n_in=3, n_out=3, warmup=1)).eval()
-    warmed.load_state_dict(no_warmup.state_dict())  # warm-up adds no parameters
-    frames = torch.rand(2, 3, 1, 64, 64)
-    with torch.no_grad():
-        (every, latent0), (later, latent1) = no_warmup(frames), warmed(frames)
-    assert torch.equal(later, every[:, 1:]) and torch.equal(latent0, latent1)
-
-
 def test_paper_latent_is_32x8x8():
     assert PromNetConfig().latent_shape == [32, 8, 8]
 
@@ -108,5 +97,3 @@ def test_config_round_trip_and_bad_configs():
         build_model(PromNetConfig(height=60))
     with pytest.raises(ValueError, match='output must be one of'):
         build_model(PromNetConfig(output='residual'))
-    with pytest.raises(ValueError, match='warmup must be 0 or more'):
-        build_model(PromNetConfig(warmup=-1))
