@@ -97,6 +97,7 @@ def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any]) -
         load_card(staging)  # read back: the card on disk is valid and its hashes match
         for f in staging.iterdir():
             f.chmod(0o644)
+        staging.chmod(0o755)  # mkdtemp makes it 0700; a model folder is readable by every user, like an install
         if out.exists():
             retired = Path(tempfile.mkdtemp(prefix=f'.{out.name}.old.', dir=out.parent))
             out.rename(retired / out.name)

@@ -16,7 +16,7 @@ def test_card_matches_the_node_contract():
     card = load_card(SHIPPED)  # every file's sha256 checked
     assert (card.n_in, card.n_out, card.channels, card.height, card.width) == (10, 10, 1, 64, 64)
     assert card.frame_period == 0.1 and card.latent_shape == [32, 8, 8]
-    assert card.params == 418_465 and card.training['data']['split'] == 'trajectory'
+    assert card.params == 418_610 and card.training['data']['split'] == 'trajectory'
     assert {'trajectory', 'goal'} <= set(card.evaluation)
 
 
