@@ -51,7 +51,7 @@ from typing import Any, Protocol
 import cv2
 import numpy as np
 from mpc_planner.camera import CameraModel
-from mpc_planner.config import PlannerConfig
+from mpc_planner.config import ALL_CRITICS, PlannerConfig
 from mpc_planner.data import CameraFrame, ObstacleForecast, PredictedFrames
 from mpc_planner.foreground import BackgroundModel, foreground_mask, ground_contacts
 from mpc_planner.obstacles import MIN_BACKGROUND_FRAMES, ObstaclePredictor, OraclePredictor, make_predictor
@@ -93,6 +93,7 @@ class BenchConfig:
     height: int = 240
     max_steps: int = 250      # 25 s: straight needs 14 s, a planner that yields needs more
     threads: int = 1          # ONNX Runtime intra-op threads
+    without_critics: tuple[str, ...] = ()  # critics left out of every MPC policy (an ablation; blind has none anyway)
 
 
 # ---- policies ---------------------------------------------------------------------------------------------------
@@ -127,7 +128,8 @@ class MpcPolicy:
     """MpcPlanner in the loop, fed one prediction per model tick. `obstacles`: prom_net | constant_velocity |
     oracle | oracle_in_view | blind."""
 
-    def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig) -> None:
+    def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
+                 without_critics: tuple[str, ...] = ()) -> None:
         self.name = f'mpc_{obstacles}'
         self.obstacles = obstacles
         self.card = card
@@ -138,6 +140,7 @@ class MpcPolicy:
                                                                           env_config.omega_max))
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
+        self.settings = replace(self.settings, critics=[c for c in self.settings.critics if c not in without_critics])
         if obstacles.startswith('prom_net') and backend is None:
             raise ConfigError('mpc_prom_net needs an inference backend')
         self.planner = MpcPlanner(self.settings)
@@ -252,11 +255,12 @@ POLICIES = ('mpc_prom_net', 'mpc_prom_net_step_bg', 'mpc_constant_velocity', 'mp
             'mpc_blind', 'straight')
 
 
-def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig) -> Policy:
+def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
+                without_critics: tuple[str, ...] = ()) -> Policy:
     if name == 'straight':
         return StraightPolicy()
     if name.startswith('mpc_') and name in POLICIES:
-        return MpcPolicy(name[4:], card, backend, env_config)
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics)
     raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")
 
 
@@ -401,6 +405,7 @@ class Runner:
         self.env_config = SimEnvConfig(environment=config.environment, width=config.width, height=config.height,
                                        crossers=config.crossers, max_steps=config.max_steps)
         self.card = card
+        self.without_critics = config.without_critics
         uses_network = any(p.startswith('mpc_prom_net') for p in policies)
         self.backend = load_backend('onnxruntime', card, config.threads) if uses_network else None
         self.env = SimEnv(self.env_config)
@@ -408,7 +413,7 @@ class Runner:
 
     def episode(self, name: str, seed: int) -> Episode:
         if name not in self.policies:
-            self.policies[name] = make_policy(name, self.card, self.backend, self.env_config)
+            self.policies[name] = make_policy(name, self.card, self.backend, self.env_config, self.without_critics)
         return run_episode(self.env, self.policies[name], seed)
 
     def close(self) -> None:
@@ -515,6 +520,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--threads', type=int, default=BenchConfig.threads, help='ONNX Runtime threads per worker')
     parser.add_argument('--workers', type=int, default=1,
                         help='processes running episodes in parallel (same results; use 2 on an idle 2-core machine)')
+    parser.add_argument('--without-critics', default='', metavar='A,B',
+                        help='leave these mpc_planner critics out of every MPC policy (an ablation, e.g. area_growth)')
     parser.add_argument('--out', default=str(DEFAULT_OUT),
                         help='JSON result; the Markdown table goes beside it (.md), and into docs/closed_loop.md '
                         'when this is the default')
@@ -525,8 +532,12 @@ def main(argv: list[str]) -> int:
     unknown = [p for p in policies if p not in POLICIES]
     if unknown:
         raise ConfigError(f"unknown policy {', '.join(unknown)}: choose from {', '.join(POLICIES)}")
+    without = tuple(c.strip() for c in args.without_critics.split(',') if c.strip())
+    unknown = [c for c in without if c not in ALL_CRITICS]
+    if unknown:
+        raise ConfigError(f"--without-critics: unknown {', '.join(unknown)}; choose from {', '.join(ALL_CRITICS)}")
     config = BenchConfig(episodes=args.episodes, seed=args.seed, crossers=args.crossers, max_steps=args.max_steps,
-                         threads=args.threads)
+                         threads=args.threads, without_critics=without)
     started = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix='closed_loop-') as scratch:
         card, note = resolve_model(args.model, Path(scratch))
@@ -542,7 +553,8 @@ def main(argv: list[str]) -> int:
                    'seeds': f'{config.seed}..{config.seed + config.episodes - 1}',
                    'camera': f'{config.width}x{config.height} rgb8 on the moving ego, 0.3 m high, pitched 8° down',
                    'control_period_s': 0.1, 'max_steps': config.max_steps, 'straight_speed_mps': STRAIGHT_SPEED,
-                   'onnxruntime_threads': config.threads, 'workers': args.workers},
+                   'onnxruntime_threads': config.threads, 'workers': args.workers,
+                   'without_critics': list(config.without_critics)},
         'policies': {name: {'summary': summarise(rows), 'episodes': [{**vars(e), 'success': e.success} for e in rows]}
                      for name, rows in episodes.items()},
         'wall_s': round(time.perf_counter() - started, 1),
