@@ -63,19 +63,23 @@ def start(card, probe, namespace: str = '', **params):
     """The node with the fixture model, once the probe's publisher is matched with its subscription."""
     node = NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json'), **params},
                        remaps={'__ns': namespace} if namespace else None)
-    publisher = probe.publisher(Image, f'{namespace}/camera/image_raw', DEPTH)
-    matched = probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
-    assert matched and node.running(), node.output()
-    # The node's side of discovery: once its first /diagnostics reaches the probe, its other publishers (same
-    # participant, same discovery exchange) are matched with the probe's subscriptions too. On sim time nothing is
-    # published before /clock runs: there the endpoints being discovered has to do.
-    topics = [f'{namespace}/prom/prediction', '/diagnostics']
-    assert probe.wait_until(lambda: all(probe.node.count_publishers(t) for t in topics), 30), node.output()
-    if not params.get('use_sim_time'):
-        heard = probe.collect(DiagnosticArray, '/diagnostics')
-        assert probe.wait_until(lambda: bool(heard) or not node.running(), 30) and node.running(), node.output()
-    else:
-        time.sleep(0.5)
+    try:  # a node that fails to come up must not outlive the test (it would talk on the next test's topics)
+        publisher = probe.publisher(Image, f'{namespace}/camera/image_raw', DEPTH)
+        matched = probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
+        assert matched and node.running(), node.output()
+        # The node's side of discovery: once its first /diagnostics reaches the probe, its other publishers (same
+        # participant, same discovery exchange) are matched with the probe's subscriptions too. On sim time nothing is
+        # published before /clock runs: there the endpoints being discovered has to do.
+        topics = [f'{namespace}/prom/prediction', '/diagnostics']
+        assert probe.wait_until(lambda: all(probe.node.count_publishers(t) for t in topics), 30), node.output()
+        if not params.get('use_sim_time'):
+            heard = probe.collect(DiagnosticArray, '/diagnostics')
+            assert probe.wait_until(lambda: bool(heard) or not node.running(), 30) and node.running(), node.output()
+        else:
+            time.sleep(0.5)
+    except BaseException:
+        node.__exit__()
+        raise
     return node, publisher
 
 
