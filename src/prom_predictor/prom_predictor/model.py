@@ -21,9 +21,9 @@ per pixel, a drawn value and a mask, both through a sigmoid, and the predicted f
 scene is copied exactly instead of being redrawn through the bottleneck; `output='frame'` is the paper's direct
 sigmoid output. docs/prom_net.md has the measurement behind the choice.
 
-The paper's values are the defaults of `PromNetConfig`; `width_mult` multiplies every channel count, `channels=3`
-makes it
-RGB. Everything here is plain torch, no ROS.
+`PromNetConfig`'s defaults are the paper's values except those two additions (`skip64=False, output='frame'` is the
+paper's text); `width_mult` multiplies every channel count, `channels=3` makes it RGB. Everything here is plain torch,
+no ROS.
 """
 from __future__ import annotations
 
