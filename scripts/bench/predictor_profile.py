@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Where one PROM-Net prediction spends its time in ONNX Runtime, and what int8 quantisation would buy.
+
+    source scripts/env.sh && python scripts/bench/predictor_profile.py      # about 1 min
+
+For a model card (default: the shipped models/prom_net_paper): ONNX Runtime's own profile of `--runs` predictions
+at 1 thread, summed per operator type and, for convolutions, per input shape; then the model's convolutions quantised
+to int8 (static QDQ: per-channel int8 weights, uint8 activations, calibrated on `--calibration` windows of random
+frames) timed against the float32 model, interleaved, with the largest output difference on those windows.
+Exploratory: the int8 model is written to a temporary folder, never shipped. Writes
+docs/results/predictor_profile.json.
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import onnxruntime as ort
+from prom_common.cli import run_cli
+from prom_predictor.config import resolve_model_path
+from prom_predictor.model_card import load_card
+
+REPO = Path(__file__).resolve().parents[2]
+OUT = REPO / 'docs' / 'results' / 'predictor_profile.json'
+
+
+def session(path: Path, threads: int, profile: bool = False) -> ort.InferenceSession:
+    options = ort.SessionOptions()  # as prom_predictor.inference sets it up
+    options.intra_op_num_threads, options.inter_op_num_threads = threads, 1
+    options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+    options.add_session_config_entry('session.intra_op.allow_spinning', '0')
+    options.enable_profiling = profile
+    return ort.InferenceSession(str(path), options, providers=['CPUExecutionProvider'])
+
+
+def op_profile(path: Path, frames: np.ndarray, runs: int) -> dict[str, Any]:
+    s = session(path, 1, profile=True)
+    for _ in range(runs):
+        s.run(None, {'frames': frames})
+    trace = Path(s.end_profiling())  # ONNX Runtime writes it into the working directory
+    events = json.loads(trace.read_text())
+    trace.unlink()
+    by_op: dict[str, list[float]] = collections.defaultdict(list)
+    by_conv: dict[str, list[float]] = collections.defaultdict(list)
+    for e in events:
+        if e.get('cat') != 'Node' or not e['name'].endswith('_kernel_time'):
+            continue
+        op = e['args']['op_name']
+        by_op[op].append(e['dur'] / 1000)
+        if op in ('Conv', 'ConvTranspose', 'QLinearConv'):
+            shapes = [list(t.values())[0] for t in e['args'].get('input_type_shape', [])[:2]]
+            by_conv[f'{op} {shapes}'].append(e['dur'] / 1000)
+    total = sum(map(sum, by_op.values())) / runs
+    ops = {op: {'ms_per_prediction': round(sum(v) / runs, 3), 'nodes': len(v) // runs,
+                'share': round(sum(v) / runs / total, 3)}
+           for op, v in sorted(by_op.items(), key=lambda kv: -sum(kv[1]))}
+    convs = {k: {'ms_per_prediction': round(sum(v) / runs, 3), 'calls': len(v) // runs}
+             for k, v in sorted(by_conv.items(), key=lambda kv: -sum(kv[1]))}
+    return {'kernel_ms_per_prediction': round(total, 3), 'by_operator': ops, 'convolutions_by_input_shape': convs}
+
+
+def quantise(path: Path, frames: np.ndarray, folder: Path) -> Path:
+    from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_static
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+
+    class Windows(CalibrationDataReader):
+        def __init__(self) -> None:
+            self.i = 0
+
+        def get_next(self) -> dict[str, np.ndarray] | None:
+            self.i += 1
+            return {'frames': frames[self.i - 1:self.i]} if self.i <= len(frames) else None
+
+    pre, q8 = folder / 'pre.onnx', folder / 'int8.onnx'
+    quant_pre_process(str(path), str(pre))
+    quantize_static(str(pre), str(q8), Windows(), quant_format=QuantFormat.QDQ, per_channel=True,
+                    activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8,
+                    op_types_to_quantize=['Conv', 'ConvTranspose'])
+    return q8
+
+
+def timed(paths: dict[str, Path], frames: np.ndarray, threads: int, rounds: int) -> dict[str, float]:
+    sessions = {k: session(p, threads) for k, p in paths.items()}
+    times: dict[str, list[float]] = {k: [] for k in paths}
+    for _ in range(rounds):  # interleaved, so the machine's load falls on every case alike
+        for k, s in sessions.items():
+            for _ in range(3):
+                start = time.perf_counter()
+                s.run(None, {'frames': frames})
+                times[k].append(time.perf_counter() - start)
+    return {k: round(float(np.median(v)) * 1000, 2) for k, v in times.items()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_cli(_main, argv)
+
+
+def _main(argv: list[str]) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    p.add_argument('--model', default='', help='model card (default: the shipped one)')
+    p.add_argument('--runs', type=int, default=50, help='predictions profiled')
+    p.add_argument('--calibration', type=int, default=16, help='random windows to calibrate int8 on')
+    p.add_argument('--rounds', type=int, default=60, help='interleaved timing rounds (3 predictions per case each)')
+    p.add_argument('--out', default=str(OUT))
+    args = p.parse_args(argv)
+    card = load_card(resolve_model_path(args.model))
+    rng = np.random.default_rng(0)
+    windows = rng.random((args.calibration, card.n_in, card.channels, card.height, card.width), np.float32)
+    one = windows[:1]
+    result: dict[str, Any] = {'command': ' '.join(['python', 'scripts/bench/predictor_profile.py', *argv]),
+                              'model': card.id, 'float32_profile_1_thread': op_profile(card.onnx_path, one, args.runs)}
+    with tempfile.TemporaryDirectory(prefix='prom-int8-') as scratch:
+        q8 = quantise(card.onnx_path, windows, Path(scratch))
+        result['int8_profile_1_thread'] = op_profile(q8, one, args.runs)
+        paths = {'float32': card.onnx_path, 'int8': q8}
+        result['p50_ms'] = {f'{t}_threads': timed(paths, one, t, args.rounds) for t in (1, 2)}
+        ref = session(card.onnx_path, 2).run(['predicted'], {'frames': windows})[0]
+        got = session(q8, 2).run(['predicted'], {'frames': windows})[0]
+        result['int8_vs_float32_on_calibration_windows'] = {'max_abs': round(float(np.abs(got - ref).max()), 4),
+                                                           'mse': float(((got - ref) ** 2).mean())}
+    Path(args.out).write_text(json.dumps(result, indent=1) + '\n')
+    f32, i8 = result['float32_profile_1_thread'], result['int8_profile_1_thread']
+    print(f"model {card.id}; float32 kernels {f32['kernel_ms_per_prediction']} ms per prediction at 1 thread:")
+    for op, v in list(f32['by_operator'].items())[:6]:
+        print(f"  {op:20s} {v['ms_per_prediction']:7.2f} ms  {v['nodes']:4d} nodes  {100 * v['share']:4.1f} %")
+    for k, v in list(f32['convolutions_by_input_shape'].items())[:4]:
+        print(f"  {k}: {v['ms_per_prediction']:.2f} ms over {v['calls']} calls")
+    qconv = i8['by_operator'].get('QLinearConv', {}).get('ms_per_prediction')
+    print(f"int8: kernels {i8['kernel_ms_per_prediction']} ms, of which QLinearConv {qconv} ms")
+    print(f"p50 float32 / int8: {result['p50_ms']}; int8 vs float32 {result['int8_vs_float32_on_calibration_windows']}")
+    print(f'wrote {args.out}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
