@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 from prom_common.params import param
 
-ALL_CRITICS = ['goal', 'obstacles', 'area_growth', 'smoothness', 'prefer_forward']
+ALL_CRITICS = ['goal', 'obstacles', 'area_growth', 'path_align', 'smoothness', 'prefer_forward']
 
 
 @dataclass
@@ -33,10 +33,24 @@ class PlannerConfig:
     frame_encoding: str = field(default='mono8', metadata=param('Encoding the predicted frames must have',
                                                                 choices=('mono8', 'rgb8')))
     obstacle_predictor: str = field(default='prom_net', metadata=param(
-        'Where future obstacles come from: the predicted frames, or camera frames extrapolated at constant velocity',
-        choices=('prom_net', 'constant_velocity'), read_only=True))
+        'Where future obstacles come from: the predicted frames, camera frames extrapolated at constant velocity, '
+        'or the newest camera frame held still (reactive)',
+        choices=('prom_net', 'constant_velocity', 'reactive'), read_only=True))
+
+    # --- odometry and frames
+    odom_frame: str = field(default='odom', metadata=param(
+        'The odometry frame: goals may be given in it as well as in robot_frame'))
+    odom_timeout: float = field(default=0.5, metadata=param(
+        'Odometry older than this (s, node clock) → the pose is dead-reckoned from the commands', min=0.01,
+        max=10.0))
+    enable_stamped_cmd_vel: bool = field(default=False, metadata=param(
+        'Publish cmd_vel as geometry_msgs/TwistStamped (stamped now, in robot_frame) instead of Twist',
+        read_only=True))
 
     # --- MPPI (names and defaults after nav2_mppi_controller where they exist)
+    time_steps: int = field(default=30, metadata=param(
+        'Steps of the plan; it may reach past the forecast (see obstacle_extrapolation)', min=1, max=200))
+    model_dt: float = field(default=0.1, metadata=param('Duration of one plan step (s)', min=0.01, max=1.0))
     samples: int = field(default=2000, metadata=param('Candidate control sequences per cycle (batch_size)',
                                                       min=2, max=20000))
     temperature: float = field(default=0.3, metadata=param('Softmax temperature of the sample weights',
@@ -64,10 +78,21 @@ class PlannerConfig:
     area_growth_weight: float = field(default=20.0, metadata=param(
         'Area-growth critic: cost of driving toward an obstacle whose area grows in the predicted frames',
         min=0.0, max=1e4))
+    path_align_weight: float = field(default=10.0, metadata=param(
+        'Path-align critic: cost per metre of mean lateral distance from the straight path to the goal',
+        min=0.0, max=1e4))
     smoothness_weight: float = field(default=0.2, metadata=param(
         'Smoothness critic: cost per (m/s)² and (rad/s)² of change between steps', min=0.0, max=1e4))
     prefer_forward_weight: float = field(default=5.0, metadata=param(
         'Prefer-forward critic: cost per metre driven backwards', min=0.0, max=1e4))
+
+    # --- obstacles past the forecast, and out of view
+    obstacle_extrapolation: str = field(default='constant_velocity', metadata=param(
+        "Obstacles after the forecast's last frame: moved on at the velocity seen over the forecast, or held",
+        choices=('constant_velocity', 'hold')))
+    memory_timeout: float = field(default=3.0, metadata=param(
+        'Obstacles that left the camera view stay in the cost (odometry frame, moving on) this long after they '
+        'were last forecast (s; 0: no memory)', min=0.0, max=60.0))
 
     # --- obstacle cost map (robot frame, per future step)
     robot_radius: float = field(default=0.2, metadata=param('Robot radius: obstacles are inflated by it (m)',

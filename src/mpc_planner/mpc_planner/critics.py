@@ -28,7 +28,8 @@ class CriticInput:
     forecast_x: np.ndarray            # (N, K) the rollouts in the robot frame at the forecast's stamp
     forecast_y: np.ndarray
     forecast_yaw: np.ndarray
-    forecast_steps: np.ndarray        # (K,) intp: the forecast step matching each horizon step's time
+    forecast_steps: np.ndarray        # (K,) intp: the cost-map layer (forecast step) matching each plan step's time
+    path_start: np.ndarray            # (2,) robot frame now: where the straight path to the goal starts
 
 
 class Critic(Protocol):
@@ -79,11 +80,30 @@ class AreaGrowthCritic:
     def score(self, data: CriticInput) -> np.ndarray:
         if data.forecast is None or not data.forecast.area_growth.any():
             return np.zeros(len(data.batch.x))
-        growth = data.forecast.area_growth[data.forecast_steps].astype(np.float32)   # (K,)
-        bearing = data.forecast.bearing[data.forecast_steps].astype(np.float32)      # (K,)
+        steps = np.minimum(data.forecast_steps, data.forecast.horizon - 1)         # past the forecast: its last
+        growth = data.forecast.area_growth[steps].astype(np.float32)               # (K,)
+        bearing = data.forecast.bearing[steps].astype(np.float32)                  # (K,)
         toward = np.maximum(np.cos(data.forecast_yaw - bearing), 0.0)              # (N, K)
         forward = np.maximum(data.batch.vx, 0.0)                                    # (N, K)
         return self.weight * (growth * toward * forward).sum(axis=1) * data.model_dt
+
+
+class PathAlignCritic:
+    """Stay near the straight path from where the goal was given to the goal: mean lateral distance from it. A
+    detour costs, so yielding to a crosser (slowing, waiting) beats racing it sideways."""
+    name = 'path_align'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.weight = config.path_align_weight
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        direction = data.goal - data.path_start
+        length = float(np.hypot(*direction))
+        if length < 1e-6:
+            return np.zeros(len(data.batch.x), dtype=np.float32)
+        ux, uy = direction / length
+        lateral = np.abs((data.batch.x - data.path_start[0]) * uy - (data.batch.y - data.path_start[1]) * ux)
+        return self.weight * lateral.mean(axis=1)
 
 
 class SmoothnessCritic:
@@ -117,6 +137,7 @@ CRITICS: dict[str, Callable[[PlannerConfig], Critic]] = {
     'goal': GoalCritic,
     'obstacles': ObstaclesCritic,
     'area_growth': AreaGrowthCritic,
+    'path_align': PathAlignCritic,
     'smoothness': SmoothnessCritic,
     'prefer_forward': PreferForwardCritic,
 }

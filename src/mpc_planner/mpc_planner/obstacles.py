@@ -4,6 +4,7 @@
   floor plane → obstacle points per predicted frame, plus the growth of the foreground area (the paper's signal).
 - `constant_velocity`: the camera frames the network sees, foreground blob tracked over the last few, extrapolated
   at constant velocity to the same future times.
+- `reactive`: the obstacles of the newest camera frame, held still (no prediction at all).
 - `oracle`: future obstacle positions handed over by a simulator (ground truth), for an upper bound.
 
 Each returns an `ObstacleForecast` in the robot frame at the prediction's stamp (`constant_velocity`: at its newest
@@ -124,6 +125,14 @@ class ConstantVelocityPredictor:
         self.latest_pose = np.zeros(3)
         self.latest_stamp = -np.inf
 
+    def rebase(self, transform: np.ndarray) -> None:
+        """The planner's world frame moved (to the odometry frame): so does the track; `transform` is the old
+        frame's pose (x, y, yaw) in the new one."""
+        self.track = deque(((t, _rotate(p, transform[2]) + transform[:2]) for t, p in self.track),
+                           maxlen=self.track.maxlen)
+        self.latest_pose = np.array([*(_rotate(self.latest_pose[:2], transform[2]) + transform[:2]),
+                                     self.latest_pose[2] + transform[2]])
+
     def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
         self.background.update(frame.image)
         if camera is None or len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
@@ -167,6 +176,15 @@ class ConstantVelocityPredictor:
                                 np.array([_bearing(p) for p in points]), pose=self.latest_pose.copy())
 
 
+class ReactivePredictor(ConstantVelocityPredictor):
+    """What a planner without prediction does: the obstacles of the newest camera frame, held still."""
+
+    name = 'reactive'
+
+    def velocity(self) -> np.ndarray:
+        return np.zeros(2)
+
+
 def _rotate(xy: np.ndarray, angle: float) -> np.ndarray:
     """(2,) or (M, 2) vectors rotated by angle (rad, counter-clockwise)."""
     c, s = np.cos(angle), np.sin(angle)
@@ -206,6 +224,7 @@ class OraclePredictor:
 PREDICTORS: dict[str, Callable[[PlannerConfig], ObstaclePredictor]] = {
     'prom_net': PromNetPredictor,
     'constant_velocity': ConstantVelocityPredictor,
+    'reactive': ReactivePredictor,
     'oracle': OraclePredictor,
 }
 
@@ -218,16 +237,18 @@ def make_predictor(name: str, config: PlannerConfig) -> ObstaclePredictor:
                                     f"choose from {', '.join(PREDICTORS)}") from None
 
 
-def build_cost_map(forecast: ObstacleForecast, config: PlannerConfig) -> ObstacleCostMap:
-    """Per step: distance of every cell to the nearest obstacle point → 1 within the robot radius, then a quadratic
-    fall-off to 0 at robot_radius + inflation_radius (as Nav2's inflation layer, in spirit)."""
+def build_cost_map(points: list[np.ndarray], stamp: float, frame_period: float,
+                   config: PlannerConfig) -> ObstacleCostMap:
+    """Per layer k (obstacle points (M, 2) at stamp + (k + 1) · frame_period): distance of every cell to the nearest
+    point → 1 within the robot radius, then a quadratic fall-off to 0 at robot_radius + inflation_radius (as Nav2's
+    inflation layer, in spirit)."""
     G = int(round(config.costmap_size / config.costmap_resolution))
     origin = -0.5 * G * config.costmap_resolution
-    cost = np.zeros((forecast.horizon, G, G), dtype=np.float32)
-    for k, points in enumerate(forecast.points):   # K = 10 distance transforms on a G × G grid
-        if len(points) == 0:
+    cost = np.zeros((len(points), G, G), dtype=np.float32)
+    for k, layer in enumerate(points):   # one distance transform on a G × G grid per layer
+        if len(layer) == 0:
             continue
-        ij = np.floor((points - origin) / config.costmap_resolution).astype(np.intp)
+        ij = np.floor((layer - origin) / config.costmap_resolution).astype(np.intp)
         ij = ij[((ij >= 0) & (ij < G)).all(axis=1)]
         if len(ij) == 0:
             continue
@@ -237,4 +258,4 @@ def build_cost_map(forecast: ObstacleForecast, config: PlannerConfig) -> Obstacl
         beyond = (distance - config.robot_radius) / max(config.inflation_radius, 1e-9)
         inflation = 0.8 * np.clip(1.0 - beyond, 0.0, 1.0) ** 2
         cost[k] = np.where(distance <= config.robot_radius, 1.0, inflation)
-    return ObstacleCostMap(forecast.stamp, forecast.frame_period, cost, origin, config.costmap_resolution)
+    return ObstacleCostMap(stamp, frame_period, cost, origin, config.costmap_resolution)

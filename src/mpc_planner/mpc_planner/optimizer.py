@@ -86,13 +86,15 @@ class Optimizer:
         return u
 
     def optimize(self, state: RobotState, goal: np.ndarray, forecast: ObstacleForecast | None,
-                 cost_map: ObstacleCostMap | None, forecast_frame: np.ndarray, forecast_steps: np.ndarray) -> Plan:
+                 cost_map: ObstacleCostMap | None, forecast_frame: np.ndarray, forecast_steps: np.ndarray,
+                 path_start: np.ndarray | None = None) -> Plan:
         """One MPPI cycle. `forecast_frame`: the robot's pose at the forecast's stamp, in the current robot frame;
         `forecast_steps`: (K,) forecast step matching each horizon step's time."""
         vx, wz = self.sample(state)                                      # (N, K) each
         x, y, yaw = rollout(vx, wz, self.model_dt)
         data = CriticInput(Trajectories(vx, wz, x, y, yaw), state, self.model_dt, goal.astype(np.float32), forecast,
-                           cost_map, *to_frame(x, y, yaw, forecast_frame.astype(np.float32)), forecast_steps)
+                           cost_map, *to_frame(x, y, yaw, forecast_frame.astype(np.float32)), forecast_steps,
+                           np.zeros(2, np.float32) if path_start is None else path_start.astype(np.float32))
         costs = np.zeros(len(vx))
         for critic in self.critics:
             costs += critic.score(data)

@@ -1,17 +1,14 @@
-"""The planner the node drives: predictions and camera frames in, one plan per control cycle out.
+"""The planner the node drives: odometry, predictions and camera frames in, one plan per control cycle out.
 
-Keeps, besides the optimiser, the three things a cycle needs that no single message carries:
-- where the robot has gone since the goal and the forecast were given (dead reckoning of the commands it issued;
-  the stack has no odometry input yet), so both stay put in the world while the robot moves; a short trail of it
-  says where the robot was at a camera frame's or a prediction's stamp;
-- the watchdog: no accepted prediction stamped within `prediction_timeout` of now → stop; when the node's clock
-  goes back, or a prediction is stamped more than `prediction_timeout` before the newest one, the planner takes it
-  as a new stream (`restart`) instead of waiting for the old clock's time to come round again;
-- the camera model (intrinsics from CameraInfo, mounting from the config).
+Keeps what a cycle needs that no single message carries: where the robot is (odometry; dead reckoning of its own
+commands while none arrives), and a short trail of it to place a frame or a prediction at its stamp; the goal and
+the obstacles of earlier forecasts in the odometry frame (`ObstacleMemory`); the watchdog (no accepted prediction
+within `prediction_timeout` → stop; a clock or stamps that go back start a new stream); the camera model.
 """
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -23,10 +20,11 @@ from mpc_planner.critics import make_critics
 from mpc_planner.data import CameraFrame, ObstacleCostMap, ObstacleForecast, Plan, PredictedFrames, RobotState
 from mpc_planner.errors import PredictionRejected
 from mpc_planner.inputs import decode_prediction
+from mpc_planner.memory import Obstacle, ObstacleMemory, obstacles_of
 from mpc_planner.obstacles import ObstaclePredictor, build_cost_map, make_predictor
-from mpc_planner.optimizer import Optimizer, relative_pose
+from mpc_planner.optimizer import Optimizer, relative_pose, to_frame
 
-# Seconds of dead reckoning kept, so that a camera frame or a prediction can be put where the robot was at its stamp.
+# Seconds of poses kept, so that a camera frame or a prediction can be put where the robot was at its stamp.
 TRAIL_SECONDS = 2.0
 
 
@@ -40,6 +38,21 @@ def compose(pose: np.ndarray, v: float, w: float, dt: float) -> np.ndarray:
                      yaw + w * dt])
 
 
+def transform_between(pose_new: np.ndarray, pose_old: np.ndarray) -> np.ndarray:
+    """(3,) pose of the old frame in the new one, given one robot pose expressed in both."""
+    yaw = pose_new[2] - pose_old[2]
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([pose_new[0] - (c * pose_old[0] - s * pose_old[1]),
+                     pose_new[1] - (s * pose_old[0] + c * pose_old[1]), yaw])
+
+
+def apply(transform: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    """(3,) pose in the frame whose pose in the new one is `transform`, expressed in the new frame."""
+    c, s = np.cos(transform[2]), np.sin(transform[2])
+    return np.array([transform[0] + c * pose[0] - s * pose[1], transform[1] + s * pose[0] + c * pose[1],
+                     pose[2] + transform[2]])
+
+
 class MpcPlanner:
     def __init__(self, config: PlannerConfig, predictor: ObstaclePredictor | None = None) -> None:
         self.config = config
@@ -47,17 +60,25 @@ class MpcPlanner:
         self.critics = make_critics(config.critics, config)
         self.camera: CameraModel | None = None
         self.optimizer: Optimizer | None = None
-        self.state = RobotState()
-        self.pose = np.zeros(3)               # dead-reckoned pose in the frame the robot started in
-        # (time, pose, v, w) after each step: where the robot was and what it drove from then on
+        self.state = RobotState()             # the last command (open loop, as Nav2's velocity smoother)
+        # The world frame is the odometry frame once odometry has arrived; before that, the frame the robot started
+        # in (dead reckoning), re-expressed in the odometry frame when the first odometry comes.
+        self.pose = np.zeros(3)
+        self.odometry: tuple[float, np.ndarray, float, float] | None = None   # newest (stamp, pose, v, w)
+        self.odometry_frame_known = False
+        # (time, pose, v, w): where the robot was and what it drove from then on (odometry, or the commands)
         self.trail: deque[tuple[float, np.ndarray, float, float]] = deque(
-            maxlen=max(2, int(TRAIL_SECONDS * config.control_rate)))
+            maxlen=max(2, int(TRAIL_SECONDS * max(config.control_rate, 50.0))))
         self.goal = self._world(np.array([config.goal_x, config.goal_y]))
+        self.path_start = self.pose[:2].copy()   # world: where the robot was when it got the goal
+        self.pending_odom_goal: np.ndarray | None = None
         self.last_step: float | None = None
         self.prediction_stamp = -np.inf       # stamp of the newest accepted prediction
         self.forecast: ObstacleForecast | None = None
+        self.remembered: list[Obstacle] = []  # out-of-view obstacles added to the newest forecast (world frame)
+        self.memory = ObstacleMemory(config.memory_timeout)
         self.cost_map: ObstacleCostMap | None = None
-        self.forecast_pose = np.zeros(3)      # dead-reckoned pose of the frame the forecast is in
+        self.forecast_pose = np.zeros(3)      # world pose of the frame the forecast is in
         self.accepted = 0
         self.rejected: dict[str, int] = {}     # per kind of check that failed
         self.clock = -np.inf                  # newest node time seen (step or prediction)
@@ -69,10 +90,11 @@ class MpcPlanner:
         kept. The predictor's own settings are read each call; those fixed at construction are read-only."""
         self.config = config
         self.critics = make_critics(config.critics, config)
+        self.memory.timeout = config.memory_timeout
         if hasattr(self.predictor, 'config'):
             self.predictor.config = config
         if self.optimizer is not None:
-            self.optimizer = Optimizer(config, self.critics, config.horizon, self.optimizer.model_dt)
+            self.optimizer = Optimizer(config, self.critics, config.time_steps, config.model_dt)
         if self.camera is not None:
             self.camera = CameraModel(self.camera.K, self.camera.width, self.camera.height, config.camera_height,
                                       config.camera_pitch, config.camera_x_offset)
@@ -86,8 +108,44 @@ class MpcPlanner:
     def set_goal(self, x: float, y: float) -> None:
         """A goal in the robot frame as it is now."""
         self.goal = self._world(np.array([x, y]))
+        self.path_start = self.pose[:2].copy()
+        self.pending_odom_goal = None
         if self.optimizer is not None:
             self.optimizer.reset()
+
+    def set_goal_in_odometry_frame(self, x: float, y: float) -> None:
+        """A goal in the odometry frame; kept until the first odometry says where that frame is."""
+        if not self.odometry_frame_known:
+            self.pending_odom_goal = np.array([x, y], dtype=np.float64)
+            return
+        self.goal = np.array([x, y], dtype=np.float64)
+        self.path_start = self.pose[:2].copy()
+        if self.optimizer is not None:
+            self.optimizer.reset()
+
+    def on_odometry(self, stamp: float, pose: np.ndarray | tuple[float, float, float], v: float, w: float) -> None:
+        """The robot's pose in the odometry frame and its measured velocity at `stamp` (node clock)."""
+        pose = np.asarray(pose, dtype=np.float64)
+        if not np.isfinite(pose).all() or not (np.isfinite(v) and np.isfinite(w)):
+            raise ValueError('odometry with NaN/inf')
+        if self.odometry is not None and stamp < self.odometry[0]:
+            if self.odometry[0] - stamp <= self.config.odom_timeout:
+                return   # reordered delivery: the newer one is already in
+            self.trail.clear()   # a new stream of odometry (a bag or simulator restarted)
+        if not self.odometry_frame_known:
+            # The start frame (dead reckoning) becomes the odometry frame: everything kept in it moves over.
+            self._rebase(transform_between(pose, self.pose_at(stamp)))
+            self.odometry_frame_known = True
+            if self.pending_odom_goal is not None:
+                self.goal, self.pending_odom_goal = self.pending_odom_goal, None
+                self.path_start = self.pose[:2].copy()
+        self.odometry = (stamp, pose, float(v), float(w))
+        self.trail.append((stamp, pose.copy(), float(v), float(w)))
+
+    def pose_source(self, now: float) -> str:
+        """'odometry' while odometry is fresh (within odom_timeout of now), else 'dead_reckoning'."""
+        fresh = self.odometry is not None and now - self.odometry[0] <= self.config.odom_timeout
+        return 'odometry' if fresh else 'dead_reckoning'
 
     def observe(self, frame: CameraFrame) -> None:
         """A camera frame, handed to the predictor with where the robot was at its stamp."""
@@ -116,54 +174,103 @@ class MpcPlanner:
             return   # nothing can be put on the floor yet; the watchdog keeps the robot stopped
         self.accepted += 1
         self.prediction_stamp = prediction.stamp
-        if self.optimizer is None or abs(self.optimizer.model_dt - prediction.frame_period) > 1e-6:
-            self.optimizer = Optimizer(self.config, self.critics, self.config.horizon, prediction.frame_period)
+        if self.optimizer is None:
+            self.optimizer = Optimizer(self.config, self.critics, self.config.time_steps, self.config.model_dt)
         self.forecast = self.predictor.forecast(prediction, self.camera)
-        self.cost_map = None if self.forecast is None else build_cost_map(self.forecast, self.config)
-        self.forecast_pose = self.pose_at(prediction.stamp) if self.forecast is None or self.forecast.pose is None \
+        if self.forecast is None:
+            self.cost_map = None
+            return
+        self.forecast_pose = self.pose_at(prediction.stamp) if self.forecast.pose is None \
             else self.forecast.pose.copy()
+        self.cost_map = self._cost_map(self.forecast)
+
+    def _cost_map(self, forecast: ObstacleForecast) -> ObstacleCostMap:
+        """Cost layers from the forecast's stamp over the whole plan (and the watchdog's grace): the forecast's own
+        frames, then its obstacles moved on (or held), plus the remembered ones out of view, in its frame."""
+        c = self.config
+        layers = int(np.ceil((c.time_steps * c.model_dt + c.prediction_timeout) / forecast.frame_period)) + 1
+        current = obstacles_of(forecast)
+        to_world, from_world = self.forecast_pose, relative_pose(np.zeros(3), self.forecast_pose)
+        self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(
+            [o.moved(to_world) for o in current], forecast.stamp, self._sees_from(self.forecast_pose))
+        extra = current + [o.moved(from_world) for o in self.remembered]
+        extrapolate = c.obstacle_extrapolation == 'constant_velocity'
+        points = []
+        for k in range(max(layers, forecast.horizon)):
+            t = forecast.stamp + (k + 1) * forecast.frame_period
+            own = [forecast.points[k]] if k < forecast.horizon else [o.at(t, extrapolate) for o in current]
+            remembered = [o.at(t, extrapolate) for o in extra[len(current):]]
+            points.append(np.concatenate([np.zeros((0, 2)), *own, *remembered]))
+        return build_cost_map(points, forecast.stamp, forecast.frame_period, c)
+
+    def _sees_from(self, pose: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
+        """(M, 2) world points → (M,) whether the camera, with the robot at `pose`, sees that spot of the floor
+        (within the cost map's reach)."""
+        camera = self.camera
+        assert camera is not None
+        reach = 0.5 * self.config.costmap_size
+
+        def sees(points: np.ndarray) -> np.ndarray:
+            x, y, _ = to_frame(points[:, 0], points[:, 1], np.zeros(len(points)), pose)
+            uv = camera.floor_to_pixel(np.column_stack([x, y]))
+            with np.errstate(invalid='ignore'):
+                inside = (uv[:, 0] >= 0) & (uv[:, 0] < camera.width) & (uv[:, 1] >= 0) & (uv[:, 1] < camera.height)
+            return inside & (np.hypot(x, y) <= reach)
+        return sees
 
     # --- one control cycle
     def step(self, now: float) -> Plan:
-        """Advance the dead reckoning to `now`, check the watchdog, run one MPPI cycle; the plan's command is for
-        now."""
+        """Bring the pose to `now` (odometry, else dead reckoning), check the watchdog, run one MPPI cycle; the
+        plan's command is for now."""
         self._follow_clock(now)
         elapsed = 0.0 if self.last_step is None else max(0.0, now - self.last_step)
         self.last_step = now
-        self.pose = compose(self.pose, self.state.v, self.state.w, elapsed)
+        odometry = self.pose_source(now) == 'odometry'
+        if odometry:
+            assert self.odometry is not None
+            stamp, pose, v, w = self.odometry
+            self.pose = compose(pose, v, w, max(0.0, now - stamp))
+        else:
+            self.pose = compose(self.pose, self.state.v, self.state.w, elapsed)
         plan = self._plan(now, elapsed)
         self.state = RobotState(*plan.command)
-        self.trail.append((now, self.pose.copy(), self.state.v, self.state.w))
+        if not odometry:
+            self.trail.append((now, self.pose.copy(), self.state.v, self.state.w))
         if plan.status != 'ok' and self.optimizer is not None:
             self.optimizer.reset()
         return plan
 
     def _plan(self, now: float, elapsed: float) -> Plan:
         c = self.config
-        dt = 0.1 if self.optimizer is None else self.optimizer.model_dt
         if self.camera is None:
-            return Plan.stop(c.horizon, dt, 'no_camera_info')
+            return Plan.stop(c.time_steps, c.model_dt, 'no_camera_info')
         if self.optimizer is None or now - self.prediction_stamp > c.prediction_timeout:
-            return Plan.stop(c.horizon, dt, 'stale')
+            return Plan.stop(c.time_steps, c.model_dt, 'stale')
         if self.forecast is None or self.cost_map is None:
-            return Plan.stop(c.horizon, dt, 'warming_up')
+            return Plan.stop(c.time_steps, c.model_dt, 'warming_up')
         goal = self.goal_in_robot_frame()
         if np.hypot(*goal) <= c.goal_tolerance:
-            return Plan.stop(c.horizon, dt, 'goal_reached')
+            return Plan.stop(c.time_steps, c.model_dt, 'goal_reached')
         self.optimizer.shift(elapsed)
         forecast_frame = relative_pose(self.forecast_pose, self.pose)    # robot at the forecast, seen from now
-        times = now + dt * np.arange(1, c.horizon + 1) - self.forecast.stamp
-        steps = np.clip(np.rint(times / self.forecast.frame_period).astype(np.intp) - 1, 0, self.forecast.horizon - 1)
-        return self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps)
+        times = now + c.model_dt * np.arange(1, c.time_steps + 1) - self.forecast.stamp
+        steps = np.clip(np.rint(times / self.forecast.frame_period).astype(np.intp) - 1, 0,
+                        self.cost_map.cost.shape[0] - 1)
+        path_start = relative_pose(np.array([*self.path_start, 0.0]), self.pose)[:2]
+        return self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps,
+                                       path_start)
 
     def restart(self, reason: str) -> None:
         """Take a new stream (a replay or bag restarted, the clock went back): forget what was stamped on the old
-        clock — the watchdog's newest prediction, the forecast, the warm start, the dead reckoning's times and the
-        predictor's track — and keep the pose in the start frame and the goal in it."""
+        clock — the watchdog's newest prediction, the forecast and the memory, the warm start, the pose trail's
+        times, the odometry and the predictor's track — and keep the pose and the goal in the world frame."""
         self.restarts += 1
         self.restart_reason = reason
         self.prediction_stamp = -np.inf
         self.forecast, self.cost_map = None, None
+        self.memory.clear()
+        self.remembered = []
+        self.odometry = None
         self.last_step = None
         self.trail.clear()
         self.state = RobotState()
@@ -178,9 +285,21 @@ class MpcPlanner:
             self.restart(f'the clock went back {self.clock - now:.3f} s (a replay or bag restarted?)')
         self.clock = now
 
+    def _rebase(self, transform: np.ndarray) -> None:
+        """Re-express everything kept in the world frame in a new one, in which the old has pose `transform`."""
+        self.pose = apply(transform, self.pose)
+        self.goal = apply(transform, np.array([*self.goal, 0.0]))[:2]
+        self.path_start = apply(transform, np.array([*self.path_start, 0.0]))[:2]
+        self.forecast_pose = apply(transform, self.forecast_pose)
+        self.trail = deque(((t, apply(transform, p), v, w) for t, p, v, w in self.trail), maxlen=self.trail.maxlen)
+        self.memory.rebase(transform)
+        rebase = getattr(self.predictor, 'rebase', None)
+        if callable(rebase):
+            rebase(transform)
+
     def pose_at(self, stamp: float) -> np.ndarray:
-        """(3,) dead-reckoned pose at `stamp` (node clock): the last step at or before it, driven on with that
-        step's command (at most `prediction_timeout` on); before the trail, its oldest pose."""
+        """(3,) world pose at `stamp` (node clock): the last trail entry at or before it, driven on with its
+        velocity (at most `prediction_timeout` on); before the trail, its oldest pose."""
         for t, pose, v, w in reversed(self.trail):
             if t <= stamp:
                 return compose(pose, v, w, min(stamp - t, self.config.prediction_timeout))

@@ -24,9 +24,10 @@ def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), fore
     for name, amount in (jitter or {}).items():
         vx[names.index(name)] += amount * np.array([(-1) ** k for k in range(K)], dtype=np.float32)
     x, y, yaw = rollout(vx, wz, DT)
-    cost_map = None if forecast is None else build_cost_map(forecast, CONFIG)
+    cost_map = None if forecast is None else build_cost_map(forecast.points, forecast.stamp, forecast.frame_period,
+                                                            CONFIG)
     data = CriticInput(Trajectories(vx, wz, x, y, yaw), state, DT, np.array(goal, dtype=np.float32), forecast,
-                       cost_map, x, y, yaw, np.arange(K))
+                       cost_map, x, y, yaw, np.arange(K), np.zeros(2, np.float32))
     return data, names
 
 

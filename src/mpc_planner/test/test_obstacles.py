@@ -15,7 +15,7 @@ EMPTY = [[] for _ in range(10)]
 
 
 def test_predictors_are_chosen_by_name():
-    assert set(PREDICTORS) == {'prom_net', 'constant_velocity', 'oracle'}
+    assert set(PREDICTORS) == {'prom_net', 'constant_velocity', 'reactive', 'oracle'}
     with pytest.raises(UnknownComponentError, match='prom_net'):
         make_predictor('kalman', CONFIG)
 
@@ -84,7 +84,7 @@ def test_oracle_puts_given_future_positions_into_the_forecast():
 def test_cost_map_is_lethal_within_the_robot_radius_and_fades_across_the_inflation():
     point = np.array([[1.0, 0.0]])
     forecast = ObstacleForecast(0.0, 0.1, [point, np.zeros((0, 2))], np.zeros(2), np.zeros(2))
-    cost_map = build_cost_map(forecast, CONFIG)
+    cost_map = build_cost_map(forecast.points, forecast.stamp, forecast.frame_period, CONFIG)
     r, band = CONFIG.robot_radius, CONFIG.inflation_radius
     xs = np.array([[1.0, 1.0 - r + 0.06, 1.0 - r - band / 2, 1.0 - r - band - 0.1]])
     cost = cost_map.lookup(xs, np.zeros_like(xs), np.zeros(4, dtype=np.intp))[0]

@@ -33,6 +33,36 @@ class CopyLast:
         return np.repeat(frames[:, -1:], self.n_out, axis=1)
 
 
+class OpticalFlow:
+    """The practitioner's first try: dense optical flow (OpenCV DIS) between the last two frames, and the last frame
+    warped along it k times for step k (the motion of each pixel held constant)."""
+
+    def __init__(self, n_out: int = 10, name: str = 'optical_flow') -> None:
+        import cv2
+
+        self.name, self.n_out = name, n_out
+        self.cv2 = cv2
+        self.flow = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST)
+
+    def predict(self, frames: np.ndarray) -> np.ndarray:
+        cv2 = self.cv2
+        B, _, C, H, W = frames.shape
+        out = np.empty((B, self.n_out, C, H, W), np.float32)
+        grid = np.stack(np.meshgrid(np.arange(W, dtype=np.float32), np.arange(H, dtype=np.float32)), axis=-1)
+        for b in range(B):
+            grey = [np.clip(f.mean(axis=0) * 255.0 + 0.5, 0, 255).astype(np.uint8) for f in frames[b, -2:]]
+            # flow from the last frame back to the one before: last(p) ≈ before(p + back(p)), so one frame on,
+            # p shows what was at p + back(p) now
+            back = self.flow.calc(grey[1], grey[0], None)                             # (H, W, 2)
+            last = np.ascontiguousarray(frames[b, -1].transpose(1, 2, 0))             # (H, W, C)
+            for k in range(self.n_out):
+                where = grid + (k + 1) * back
+                warped = cv2.remap(last, where[..., 0], where[..., 1], cv2.INTER_LINEAR,
+                                   borderMode=cv2.BORDER_REPLICATE)
+                out[b, k] = warped.reshape(H, W, C).transpose(2, 0, 1)
+        return out
+
+
 class TorchPredictor:
     """A trained torch model (PROM-Net or FC-LSTM) whose forward returns (predicted, latent)."""
 
@@ -48,6 +78,7 @@ class TorchPredictor:
 
 BASELINES: dict[str, Callable[[int], Predictor]] = {
     'copy_last': lambda n_out: CopyLast(n_out),
+    'optical_flow': lambda n_out: OpticalFlow(n_out),
 }
 
 

@@ -22,6 +22,7 @@ import numpy as np
 from .camera import CameraModel
 from .environments import environment
 from .errors import PresetError
+from .odometry import OdometryNoise, WheelOdometry
 from .robot import MAX_SPEED, MAX_TURN_RATE, PIDController, PIDGains
 from .scene import PHYSICS_TIMESTEP, RobotSpec, Scene, SceneSpec
 
@@ -66,6 +67,7 @@ class SimEnvConfig:
     goal_reward: float = 10.0
     step_reward: float = -0.01
     camera: CameraModel | None = field(default=None)  # None: the dataset's camera at width × height
+    odometry: OdometryNoise = field(default_factory=OdometryNoise)  # info['odometry']; OdometryNoise(0, 0, 0, 0): truth
 
 
 class SimEnv:
@@ -88,15 +90,19 @@ class SimEnv:
         self._rng = np.random.default_rng()
         self._controllers: dict[str, PIDController] = {}
         self._delays: dict[str, float] = {}
+        self._pauses: dict[str, list[tuple[float, float]]] = {}
         self.goal = (cfg.goal_distance, 0.0)
         self._steps = 0
         self._command = (0.0, 0.0)
+        self.odometry = WheelOdometry(cfg.odometry)
         self._reset_done = False
 
     # ---- Gymnasium API ----------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None,
               ) -> tuple[np.ndarray, dict[str, Any]]:
-        """options: 'goal' (x, y), 'crossers' {name: {'start': (x, y, yaw), 'goal': (x, y)}} to fix a scenario."""
+        """options fix a scenario: 'goal' (x, y); 'crossers' {name: {'start': (x, y, yaw), 'goal': (x, y), and
+        optionally 'delay' s before it sets off, 'waypoints' [(x, y), ...] to pass on the way, 'pauses'
+        [(from_s, to_s), ...] when it stands still, 'gains' (PIDGains fields)}}."""
         if seed is not None:
             self._rng = np.random.default_rng(seed)
         options = options or {}
@@ -108,6 +114,7 @@ class SimEnv:
         poses: dict[str, tuple[float, float, float]] = {EGO: (0.0, 0.0, 0.0)}
         self._controllers = {}
         self._delays = {}
+        self._pauses = {}
         fixed = options.get('crossers', {})
         for name in self.crosser_names:
             # Cross the ego's straight path to its goal somewhere in front of it, from one side to the other.
@@ -125,10 +132,15 @@ class SimEnv:
                 ex, ey = (float(v) for v in fixed[name]['goal'])
                 end = (ex, ey)
                 delay = float(fixed[name].get('delay', 0.0))
+                if 'gains' in fixed[name]:
+                    gains = PIDGains(**fixed[name]['gains'])
+            waypoints = [tuple(float(v) for v in p) for p in fixed.get(name, {}).get('waypoints', [])]
+            self._pauses[name] = [(float(a), float(b)) for a, b in fixed.get(name, {}).get('pauses', [])]
             self._delays[name] = delay
             poses[name] = start
-            self._controllers[name] = PIDController(gains, [end])
+            self._controllers[name] = PIDController(gains, [*waypoints, end])
         self.scene.reset(poses, seed=int(rng.integers(2 ** 31)))
+        self.odometry.reset(np.random.default_rng(int(rng.integers(2 ** 31))))
         self._steps = 0
         self._command = (0.0, 0.0)
         self._reset_done = True
@@ -181,12 +193,15 @@ class SimEnv:
         sub = int(round(CONTROL_SUBSTEP / PHYSICS_TIMESTEP))
         while remaining > 0:
             for name, pid in controllers.items():
-                waiting = scene.time < self._delays[name] - 1e-9
+                waiting = scene.time < self._delays[name] - 1e-9 or any(
+                    a <= scene.time < b for a, b in self._pauses.get(name, ()))
                 scene.drive(name, *((0.0, 0.0) if waiting else pid.command(scene.pose(name), CONTROL_SUBSTEP)))
             scene.drive(EGO, *self._command)
             n = min(sub, remaining)
             scene.step(n * PHYSICS_TIMESTEP)
             remaining -= n
+            if scene is self.scene:
+                self.odometry.step(*scene.velocity(EGO), n * PHYSICS_TIMESTEP)
             if check_contact and any(scene.touching(EGO, name) for name in controllers):
                 collided = True
         if self.style.clutter:
@@ -202,6 +217,8 @@ class SimEnv:
             'time': self.scene.time,
             'ego_pose': np.array(self.scene.pose(EGO)),
             'ego_velocity': np.array(self.scene.velocity(EGO)),
+            # what the robot's wheel odometry says (noisy, drifting): (x, y, yaw, v, omega) in its start frame
+            'odometry': np.concatenate([self.odometry.pose, self.odometry.velocity]),
             'crosser_poses': np.array([self.scene.pose(n) for n in self.crosser_names]).reshape(-1, 3),
             'goal': np.array(self.goal),
             'distance_to_goal': self._distance_to_goal(),

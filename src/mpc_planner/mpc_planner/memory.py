@@ -1,0 +1,113 @@
+"""Obstacles past the forecast: their motion after its last frame, and a world-frame memory of those out of view.
+
+A forecast is split into obstacles (clusters of its points); each gets a velocity from where its cluster is at the
+forecast's first and last frames. Past the last frame an obstacle keeps that velocity (or is held, by configuration).
+The memory keeps each obstacle of the last forecasts in the odometry frame; while it is out of the camera's view it
+stays in the cost, moved on at its velocity, until `memory_timeout` after it was last forecast.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from mpc_planner.data import ObstacleForecast
+
+CLUSTER_LINK = 0.3   # m: points closer than this belong to one obstacle
+MAX_OBSTACLE_SPEED = 1.0   # m/s: a cluster farther from its first-frame match than this allows is a new obstacle
+
+
+@dataclass
+class Obstacle:
+    """One obstacle: its points at `time` and its velocity, in one frame (the forecast's, or the odometry frame)."""
+    points: np.ndarray            # (M, 2) m
+    velocity: np.ndarray          # (2,) m/s
+    time: float                   # s, node clock
+    seen: float                   # stamp of the forecast it last came from
+
+    def at(self, t: float, extrapolate: bool = True) -> np.ndarray:
+        """(M, 2) points at time t (moved at the velocity, or held where they were)."""
+        return self.points + self.velocity * (t - self.time) if extrapolate else self.points
+
+    def moved(self, pose: np.ndarray) -> Obstacle:
+        """The same obstacle in the frame in which the current frame has pose (x, y, yaw)."""
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        rotation = np.array([[c, s], [-s, c]])   # row vectors: p @ rotation rotates by +yaw
+        return Obstacle(self.points @ rotation + pose[:2], self.velocity @ rotation, self.time, self.seen)
+
+
+def clusters(points: np.ndarray, link: float = CLUSTER_LINK) -> list[np.ndarray]:
+    """Index arrays of the connected groups of points (single linkage at `link`); M is tens to a few hundred."""
+    if len(points) == 0:
+        return []
+    near = np.hypot(*(points[:, None, :] - points[None, :, :]).transpose(2, 0, 1)) <= link   # (M, M)
+    labels = np.arange(len(points))
+    while True:   # each pass lowers every label to its smallest neighbour's; stops when no label changes
+        lowered = np.where(near, labels[None, :], len(points)).min(axis=1)
+        if np.array_equal(lowered, labels):
+            break
+        labels = lowered
+    return [np.nonzero(labels == label)[0] for label in np.unique(labels)]
+
+
+def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
+    """The obstacles of a forecast at its last frame, in its frame, each with the velocity of its cluster between
+    the first and the last frame (zero for a single-frame forecast or a cluster with no first-frame match)."""
+    K = forecast.horizon
+    last_time = forecast.stamp + K * forecast.frame_period
+    span = (K - 1) * forecast.frame_period
+    first = [forecast.points[0][i].mean(axis=0) for i in clusters(forecast.points[0])] if K > 1 else []
+    out = []
+    for index in clusters(forecast.points[-1]):
+        points = forecast.points[-1][index]
+        velocity = np.zeros(2)
+        if first:
+            centre = points.mean(axis=0)
+            gaps = [float(np.hypot(*(centre - f))) for f in first]
+            nearest = int(np.argmin(gaps))
+            if gaps[nearest] <= MAX_OBSTACLE_SPEED * span + CLUSTER_LINK:
+                velocity = (centre - first[nearest]) / span
+        out.append(Obstacle(points, velocity, last_time, forecast.stamp))
+    return out
+
+
+class ObstacleMemory:
+    """Obstacles of earlier forecasts, in the odometry frame, kept while the camera cannot see them."""
+
+    def __init__(self, timeout: float) -> None:
+        self.timeout = timeout
+        self.obstacles: list[Obstacle] = []
+
+    def __len__(self) -> int:
+        return len(self.obstacles)
+
+    def clear(self) -> None:
+        self.obstacles = []
+
+    def update(self, current: list[Obstacle], stamp: float, in_view: Callable[[np.ndarray], np.ndarray],
+               ) -> list[Obstacle]:
+        """The remembered obstacles to add to a new forecast stamped `stamp` (all in the odometry frame): those
+        not forecast for longer than the timeout are forgotten, and so are those the camera sees whole now
+        (`in_view`: (M, 2) points → (M,) bool) — the new forecast says where they are, or that they are gone —
+        and those that a current obstacle overlaps. Then the current obstacles join the memory."""
+        kept = []
+        for old in self.obstacles:
+            if stamp - old.seen > self.timeout:
+                continue
+            where = old.at(stamp)
+            if in_view(where).all():
+                continue
+            if any(_overlap(where, new.at(stamp)) for new in current):
+                continue
+            kept.append(old)
+        self.obstacles = current + kept
+        return kept
+
+    def rebase(self, transform: np.ndarray) -> None:
+        """Express every obstacle in a new frame, in which the old frame has pose `transform` (x, y, yaw)."""
+        self.obstacles = [o.moved(transform) for o in self.obstacles]
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    return bool(len(a) and len(b) and np.hypot(*(a.mean(axis=0) - b.mean(axis=0))) <= 2 * CLUSTER_LINK)

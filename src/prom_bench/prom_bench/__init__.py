@@ -1,0 +1,1 @@
+"""The closed-loop benchmark: does planning on predicted frames beat simpler obstacle sources? (ROS-free)"""

@@ -1,0 +1,266 @@
+"""Episodes of the closed-loop benchmark: run them (in parallel, resumable), measure them, summarise them.
+
+Each episode depends only on its family, policy and seed, so any number of worker processes give the same episodes,
+and a run that stops can be resumed from the per-episode lines it has written (JSON Lines).
+"""
+from __future__ import annotations
+
+import json
+import math
+import multiprocessing
+import time
+from collections.abc import Callable, Iterator
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from mpc_planner.data import ObstacleForecast
+from mpc_planner.optimizer import relative_pose
+from prom_predictor.inference import Backend, load_backend
+from prom_predictor.model_card import ModelCard, load_card
+from prom_sim.env import SimEnv, SimEnvConfig
+from prom_sim.robot import BASE_RADIUS
+
+from prom_bench.policies import Policy, make_policy
+from prom_bench.scenarios import family, in_view
+
+# Intel IPP's distance transform (behind mpc_planner's cost maps) rounds differently from call to call (~1e-6 on
+# the same input, depending on buffer alignment), and MPPI in the loop amplifies that into different episodes;
+# OpenCV's own implementation is repeatable. Set on import, so spawned workers get it too.
+cv2.ipp.setUseIPP(False)
+
+HIT_STEPS = (1, 5, 10)   # horizon steps the forecast is checked at (0.1, 0.5, 1 s ahead at the usual period)
+HIT_MARGIN = 0.25        # m beyond the crosser's outline that still counts as "it said the crosser would be there"
+HIT_RANGE = 3.0          # m: crossers farther away are out of the planner's cost map anyway
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    family: str = 'ahead'
+    episodes: int = 100
+    seed: int = 0
+    environment: str = 'sim_lab'
+    width: int = 320          # the node's camera (prom_sim default), resized to the model's size as in the node
+    height: int = 240
+    max_steps: int = 300      # 30 s: straight needs 14 s, a planner that yields needs more
+    threads: int = 1          # ONNX Runtime intra-op threads
+    without_critics: tuple[str, ...] = ()  # critics left out of every MPC policy (an ablation)
+
+
+@dataclass
+class Episode:
+    policy: str
+    seed: int
+    outcome: str                    # goal | collision | timeout
+    time_s: float                   # simulated time at the end
+    min_clearance_m: float          # closest footprint gap to any crosser (0 or less: touching)
+    bearing_at_closest_deg: float   # where that crosser was then, seen from the ego (0 ahead, + left; the camera
+                                    # sees ±50°): a collision beyond that came from outside the camera's view
+    path_length_m: float
+    final_distance_to_goal_m: float
+    wall_s: float
+    # per horizon step in HIT_STEPS: forecasts made while a crosser was in view within HIT_RANGE, and how many of
+    # them put an obstacle point within HIT_MARGIN of that crosser's outline where it truly was k steps later
+    forecast_chances: list[int] = field(default_factory=list)
+    forecast_hits: list[int] = field(default_factory=list)
+    family: str = ''
+
+    @property
+    def success(self) -> bool:
+        return self.outcome == 'goal'
+
+
+def closest_bearing(info: dict[str, Any]) -> float:
+    """Bearing (degrees, left positive) of the nearest crosser from the ego; NaN without crossers."""
+    crossers = np.asarray(info['crosser_poses'])
+    if len(crossers) == 0:
+        return math.nan
+    ego = np.asarray(info['ego_pose'], dtype=np.float64)
+    seen = np.array([relative_pose(c, ego)[:2] for c in crossers])          # (M, 2) in the ego frame
+    x, y = seen[int(np.argmin(np.hypot(seen[:, 0], seen[:, 1])))]
+    return math.degrees(math.atan2(y, x))
+
+
+def forecast_hits(log: list[tuple[float, np.ndarray, ObstacleForecast]],
+                  truth: dict[int, tuple[np.ndarray, np.ndarray]], dt: float, half_fov: float,
+                  ) -> tuple[list[int], list[int]]:
+    """(chances, hits) per HIT_STEPS: for each forecast and each crosser then in view, whether the forecast's
+    points at step k come within HIT_MARGIN of the crosser's outline where it truly was k frame periods later.
+    log: (stamp, world pose of the forecast's frame, forecast); truth: control step → (ego pose, crosser poses)."""
+    chances, hits = [0] * len(HIT_STEPS), [0] * len(HIT_STEPS)
+    for stamp, pose, forecast in log:
+        i = round(stamp / dt)
+        if i not in truth:
+            continue
+        ego, crossers = truth[i]
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        for m, crosser in enumerate(crossers):
+            seen = relative_pose(crosser, ego)[:2]
+            if not (in_view(seen, half_fov) and np.hypot(*seen) <= HIT_RANGE):
+                continue
+            for j, k in enumerate(HIT_STEPS):
+                later = i + round(k * forecast.frame_period / dt)
+                if k > forecast.horizon or later not in truth:
+                    continue
+                points = forecast.points[k - 1]                                        # (P, 2) robot frame
+                world = pose[:2] + points @ np.array([[c, s], [-s, c]])                # (P, 2) world
+                gap = np.hypot(*(world - truth[later][1][m, :2]).T) if len(points) else np.array([np.inf])
+                chances[j] += 1
+                hits[j] += int(gap.min() <= BASE_RADIUS + HIT_MARGIN)
+    return chances, hits
+
+
+def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] | None = None,
+                hold_s: float = 0.0) -> Episode:
+    """One episode of `policy` on `env.reset(seed=seed, options=options)` until the goal, a contact or max_steps.
+    For the first `hold_s` seconds the ego is held still (the policy still sees every frame)."""
+    start = time.perf_counter()
+    obs, info = env.reset(seed=seed, options=options)
+    policy.reset(env, info)
+    clearance, bearing = math.inf, math.nan
+    path, where = 0.0, np.asarray(info['ego_pose'][:2])
+    dt = env.config.control_period
+    truth = {round(info['time'] / dt): (np.asarray(info['ego_pose']), np.asarray(info['crosser_poses']))}
+    while True:
+        v, w = policy.act(env, obs, info)
+        if info['time'] < hold_s - 1e-9:
+            v, w = 0.0, 0.0
+        obs, _, terminated, truncated, info = env.step(np.array([v, w]))
+        truth[round(info['time'] / dt)] = (np.asarray(info['ego_pose']), np.asarray(info['crosser_poses']))
+        if float(info['min_clearance']) < clearance:
+            clearance, bearing = float(info['min_clearance']), closest_bearing(info)
+        path += float(np.hypot(*(info['ego_pose'][:2] - where)))
+        where = np.asarray(info['ego_pose'][:2])
+        if terminated or truncated:
+            break
+    outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
+    log = getattr(policy, 'forecast_log', None)
+    chances, hits = ([], []) if log is None else forecast_hits(log, truth, dt, math.radians(env.camera.hfov_deg) / 2)
+    return Episode(policy.name, seed, outcome, round(float(info['time']), 2), round(clearance, 3),
+                   round(bearing, 1), round(path, 3), round(float(info['distance_to_goal']), 3),
+                   round(time.perf_counter() - start, 2), chances, hits)
+
+
+def wilson(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
+    """Wilson score interval (95 % by default) of a binomial rate."""
+    if n == 0:
+        return 0.0, 1.0
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def summarise(episodes: list[Episode]) -> dict[str, Any]:
+    n = len(episodes)
+    times = [e.time_s for e in episodes if e.success]
+    mean = (lambda xs: round(float(np.mean(xs)), 3) if xs else None)   # noqa: E731
+    counts = {o: sum(e.outcome == o for e in episodes) for o in ('goal', 'collision', 'timeout')}
+    rate = (lambda o: round(counts[o] / n, 3))   # noqa: E731
+    interval = (lambda o: [round(v, 3) for v in wilson(counts[o], n)])   # noqa: E731
+    return {'episodes': n, 'success_rate': rate('goal'), 'success_95': interval('goal'),
+            'collision_rate': rate('collision'), 'collision_95': interval('collision'),
+            'timeout_rate': rate('timeout'),
+            'mean_time_to_goal_s': mean(times), 'mean_min_clearance_m': mean([e.min_clearance_m for e in episodes]),
+            'mean_path_length_m': mean([e.path_length_m for e in episodes]),
+            'forecast_hit_rate': forecast_rates(episodes),
+            'wall_s': round(sum(e.wall_s for e in episodes), 1)}
+
+
+def forecast_rates(episodes: list[Episode]) -> dict[str, Any] | None:
+    """Hits / chances per horizon step over the episodes; None for a policy without forecasts."""
+    if not any(sum(e.forecast_chances) for e in episodes):
+        return None
+    chances = np.sum([e.forecast_chances for e in episodes if e.forecast_chances], axis=0)
+    hits = np.sum([e.forecast_hits for e in episodes if e.forecast_chances], axis=0)
+    return {'chances': {f'h{k}': int(c) for k, c in zip(HIT_STEPS, chances, strict=True)},
+            **{f'h{k}': round(float(h / c), 3) if c else None for k, h, c in zip(HIT_STEPS, hits, chances,
+                                                                                  strict=True)}}
+
+
+class Runner:
+    """One simulator of a family, one inference backend and the policies, for running (policy, seed) episodes in
+    one process."""
+
+    def __init__(self, config: BenchConfig, card: ModelCard, policies: list[str]) -> None:
+        self.family = family(config.family)
+        self.env_config = SimEnvConfig(environment=config.environment, width=config.width, height=config.height,
+                                       crossers=self.family.crossers, max_steps=config.max_steps)
+        self.card = card
+        self.without_critics = config.without_critics
+        uses_network = 'mpc_prom_net' in policies
+        self.backend: Backend | None = load_backend('onnxruntime', card, config.threads) if uses_network else None
+        self.env = SimEnv(self.env_config)
+        self.policies: dict[str, Policy] = {}
+
+    def episode(self, name: str, seed: int) -> Episode:
+        if name not in self.policies:
+            self.policies[name] = make_policy(name, self.card, self.backend, self.env_config, self.without_critics)
+        scenario = self.family.make(seed)
+        episode = run_episode(self.env, self.policies[name], seed, scenario.options, scenario.hold_s)
+        episode.family = self.family.name
+        return episode
+
+    def close(self) -> None:
+        self.env.close()
+
+
+_worker: Runner | None = None   # the Runner of a worker process
+
+
+def _start_worker(config: BenchConfig, card_path: str, policies: list[str]) -> None:
+    global _worker
+    _worker = Runner(config, load_card(card_path), policies)
+
+
+def _worker_episode(name: str, seed: int) -> Episode:
+    assert _worker is not None
+    return _worker.episode(name, seed)
+
+
+def read_log(path: Path) -> Iterator[Episode]:
+    """The episodes a run has written so far (a torn last line, from a run killed mid-write, is skipped)."""
+    if not path.is_file():
+        return
+    for line in path.read_text().splitlines():
+        try:
+            row = json.loads(line)
+            row.pop('success', None)
+            yield Episode(**row)
+        except (json.JSONDecodeError, TypeError):
+            continue
+
+
+def run(config: BenchConfig, card: ModelCard, policies: list[str], workers: int = 1, log: Path | None = None,
+        progress: Callable[[Episode], None] = lambda episode: None) -> dict[str, list[Episode]]:
+    """Every policy on seeds seed .. seed + episodes - 1 of the family. With `log`, each finished episode is
+    appended to it as a JSON line, and those already there (same family) are not run again."""
+    seeds = range(config.seed, config.seed + config.episodes)
+    done = {(e.policy, e.seed): e for e in (read_log(log) if log else []) if e.family == config.family
+            and e.seed in seeds and e.policy in policies}
+    jobs = [(name, seed) for name in policies for seed in seeds if (name, seed) not in done]
+
+    def finished(episode: Episode) -> None:
+        done[(episode.policy, episode.seed)] = episode
+        if log is not None:
+            with log.open('a') as f:
+                f.write(json.dumps({**asdict(episode), 'success': episode.success}) + '\n')
+        progress(episode)
+
+    if jobs and workers <= 1:
+        runner = Runner(config, card, policies)
+        try:
+            for name, seed in jobs:
+                finished(runner.episode(name, seed))
+        finally:
+            runner.close()
+    elif jobs:
+        context = multiprocessing.get_context('spawn')   # a fresh GL context per process
+        with ProcessPoolExecutor(workers, mp_context=context, initializer=_start_worker,
+                                 initargs=(config, str(card.root / 'card.json'), policies)) as pool:
+            for future in as_completed([pool.submit(_worker_episode, name, seed) for name, seed in jobs]):
+                finished(future.result())
+    return {name: [done[(name, seed)] for seed in seeds] for name in policies}

@@ -1,0 +1,165 @@
+"""Policies of the closed-loop benchmark: one MpcPlanner configuration, fed from different obstacle sources.
+
+Every MPC policy gets a prediction on the same cadence (one per model tick once n_in frames are buffered) and the
+same wheel odometry the prom_sim node publishes, so only where the obstacles come from differs:
+`prom_net` (the network's frames, as the node runs it), `optical_flow` (the camera frames extrapolated by flow),
+`constant_velocity` and `reactive` (blob in the camera frames, moved on or held), `oracle` (the crossers' true
+future), `oracle_in_view` (the same for crossers the camera sees now), `blind` (no obstacle critics);
+`straight` ignores everything.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import Any, Protocol
+
+import numpy as np
+from mpc_planner.config import PlannerConfig
+from mpc_planner.data import CameraFrame, ObstacleForecast, PredictedFrames
+from mpc_planner.obstacles import ObstaclePredictor, OraclePredictor, make_predictor
+from mpc_planner.optimizer import relative_pose
+from mpc_planner.planner import MpcPlanner, apply, transform_between
+from prom_common.errors import ConfigError
+from prom_predictor.baselines import OpticalFlow
+from prom_predictor.config import PredictorConfig
+from prom_predictor.filmstrip import to_mono8
+from prom_predictor.inference import Backend
+from prom_predictor.model_card import ModelCard
+from prom_predictor.stream import FrameStream, decode_image, to_model_input
+from prom_sim.env import SimEnv, SimEnvConfig
+from prom_sim.robot import BASE_RADIUS
+
+from prom_bench.scenarios import in_view
+
+STRAIGHT_SPEED = 0.25  # m/s, the speed the crossers are timed against
+BLIND_CRITICS = ['goal', 'smoothness', 'prefer_forward']
+ORACLES = ('oracle', 'oracle_in_view')
+FRAME_SOURCES = ('prom_net', 'optical_flow')   # obstacles from predicted frames
+POLICIES = ('mpc_prom_net', 'mpc_optical_flow', 'mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle_in_view',
+            'mpc_oracle', 'mpc_blind', 'straight')
+
+
+class Policy(Protocol):
+    name: str
+
+    def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
+        """A new episode has started (info from env.reset)."""
+
+    def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
+        """(v m/s, omega rad/s) for the next control period, from the newest frame (and, for the oracle, env)."""
+
+
+def steer_to_goal(info: dict[str, Any]) -> float:
+    x, y, yaw = info['ego_pose']
+    gx, gy = info['goal']
+    error = math.atan2(gy - y, gx - x) - yaw
+    return float(np.clip(2.0 * math.atan2(math.sin(error), math.cos(error)), -1.5, 1.5))
+
+
+class StraightPolicy:
+    name = 'straight'
+
+    def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
+        pass
+
+    def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
+        return STRAIGHT_SPEED, steer_to_goal(info)
+
+
+def planner_config(card: ModelCard, env_config: SimEnvConfig, without_critics: tuple[str, ...] = ()) -> PlannerConfig:
+    """The node's planner settings (PlannerConfig defaults), with the model's contract and the simulated robot's
+    speed limits: the same for every MPC policy."""
+    config = PlannerConfig(horizon=card.n_out, latent_shape=list(card.latent_shape),
+                           frame_encoding='mono8' if card.channels == 1 else 'rgb8', vx_max=env_config.v_max,
+                           wz_max=min(PlannerConfig().wz_max, env_config.omega_max))
+    return replace(config, critics=[c for c in config.critics if c not in without_critics])
+
+
+class MpcPolicy:
+    """MpcPlanner in the loop, fed one prediction per model tick and the wheel odometry every control step."""
+
+    def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
+                 without_critics: tuple[str, ...] = ()) -> None:
+        self.name = f'mpc_{obstacles}'
+        self.obstacles = obstacles
+        self.card = card
+        self.backend = backend
+        self.settings = planner_config(card, env_config, without_critics)
+        if obstacles == 'blind':
+            self.settings = replace(self.settings, critics=BLIND_CRITICS)
+        if obstacles == 'prom_net' and backend is None:
+            raise ConfigError('mpc_prom_net needs an inference backend')
+        self.flow = OpticalFlow(card.n_out) if obstacles == 'optical_flow' else None
+        self.planner = MpcPlanner(self.settings)
+        self.stream = FrameStream(card.n_in, card.frame_period, PredictorConfig().max_gap)
+        self.blank = np.zeros((card.n_out, card.height, card.width), np.uint8)   # (K, H, W) for timing-only
+        self.latent = np.zeros(card.latent_shape, np.float32)
+        self.forecast_log: list[tuple[float, np.ndarray, ObstacleForecast]] = []
+
+    def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
+        gx, gy = info['goal']   # world frame = the ego's start frame (it starts at the origin facing +x)
+        cam = env.camera        # the planner's camera mounting is the simulated one (0.3 m high, 8° down)
+        config = replace(self.settings, goal_x=float(gx), goal_y=float(gy), camera_height=cam.position[2],
+                         camera_pitch=math.radians(cam.pitch_deg), camera_x_offset=cam.position[0])
+        predictor: ObstaclePredictor
+        if self.obstacles in ORACLES + ('blind',):
+            predictor = OraclePredictor(config)
+        elif self.obstacles in FRAME_SOURCES:
+            predictor = make_predictor('prom_net', config)
+        else:
+            predictor = make_predictor(self.obstacles, config)
+        self.planner = MpcPlanner(config, predictor)
+        self.planner.set_camera(cam.K.ravel(), cam.width, cam.height)
+        self.stream.reset()
+        self.forecast_log = []
+
+    def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
+        card, now = self.card, float(info['time'])
+        odometry = np.asarray(info['odometry'], dtype=np.float64)   # (x, y, yaw, v, w), as prom_sim publishes it
+        self.planner.on_odometry(now, odometry[:3], float(odometry[3]), float(odometry[4]))
+        h, w = obs.shape[:2]
+        image = decode_image('rgb8', h, w, w * 3, obs.tobytes())                          # (H, W, 3) in [0, 1]
+        frame = to_model_input(image, card.channels, card.height, card.width)             # (C, h, w)
+        window = self.stream.push(round(now * 1e9), frame).window
+        if self.obstacles in ('constant_velocity', 'reactive'):   # the frames the network sees, as mono8
+            self.planner.observe(CameraFrame(now, to_mono8(frame[None])[0]))
+        if window is not None:
+            stamp = window.stamp_ns / 1e9
+            if self.obstacles == 'prom_net':
+                assert self.backend is not None
+                predicted, latent = self.backend.predict(window.frames)                 # (1, K, C, h, w), (1, ...)
+                frames, latent_state = to_mono8(predicted[0]), latent[0]
+            elif self.flow is not None:
+                frames, latent_state = to_mono8(self.flow.predict(window.frames)[0]), self.latent
+            else:
+                frames, latent_state = self.blank, self.latent
+                if self.obstacles in ORACLES:
+                    self._set_oracle_future(env, info, in_view_only=self.obstacles == 'oracle_in_view')
+            self.planner.on_prediction(PredictedFrames(stamp, card.frame_period, frames, latent_state, card.id), now)
+            if self.planner.forecast is not None and self.obstacles != 'blind':
+                # the points are in the robot frame at forecast_pose (odometry frame); put that pose in the world
+                to_world = transform_between(np.asarray(info['ego_pose'], dtype=np.float64), self.planner.pose_at(now))
+                self.forecast_log.append((stamp, apply(to_world, self.planner.forecast_pose), self.planner.forecast))
+        return self.planner.step(now).command
+
+    def _set_oracle_future(self, env: SimEnv, info: dict[str, Any], in_view_only: bool) -> None:
+        """Crossers' true poses at stamp + k·frame_period, k = 1..K, in the ego frame now (what a perfect
+        predictor would report); with `in_view_only`, only those the camera sees now."""
+        future = env.future_poses(self.card.n_out, period=self.card.frame_period)       # (M, K, 3) world
+        ego = np.asarray(info['ego_pose'], dtype=np.float64)
+        if in_view_only:
+            half_fov = math.radians(env.camera.hfov_deg) / 2
+            future = future[[in_view(relative_pose(p, ego)[:2], half_fov) for p in info['crosser_poses']]]
+        centres = np.stack([[relative_pose(p, ego)[:2] for p in crosser] for crosser in future], axis=1) \
+            if len(future) else np.zeros((self.card.n_out, 0, 2))                        # (K, M, 2)
+        assert isinstance(self.planner.predictor, OraclePredictor)
+        self.planner.predictor.set_future(centres, np.full(len(future), BASE_RADIUS))
+
+
+def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
+                without_critics: tuple[str, ...] = ()) -> Policy:
+    if name == 'straight':
+        return StraightPolicy()
+    if name.startswith('mpc_') and name in POLICIES:
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics)
+    raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")
