@@ -9,9 +9,9 @@ from collections.abc import Callable, Iterator
 import numpy as np
 import pytest
 from builtin_interfaces.msg import Duration
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from mpc_planner.synthetic import camera_64, render
-from nav_msgs.msg import Path
+from nav_msgs.msg import Odometry, Path
 from ros_harness import NodeProcess, Probe
 from sensor_msgs.msg import CameraInfo, Image
 
@@ -60,6 +60,8 @@ class Feeder:
         self.info = probe.publisher(CameraInfo, '/camera/camera_info')
         self.predictions = probe.publisher(Prediction, '/prom/prediction')
         self.make: Callable[[], Prediction | None] = lambda: prediction(probe)
+        self.odometry: Callable[[], Odometry | None] = lambda: None
+        self.odometry_publisher = probe.publisher(Odometry, '/odom')
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
         self._thread.start()
@@ -70,6 +72,9 @@ class Feeder:
             msg = self.make()
             if msg is not None:
                 self.predictions.publish(msg)
+            odometry = self.odometry()
+            if odometry is not None:
+                self.odometry_publisher.publish(odometry)
 
     def close(self) -> None:
         self._stop.set()
@@ -137,3 +142,44 @@ def test_bad_predictions_are_rejected_and_count_as_none(planner, probe, bad, rea
                             timeout=10), f'drove on bad predictions:\n{node.output()}'
     assert node.running()
     assert f'rejected prediction ({reason}' in node.output()
+
+
+def test_odometry_places_the_robot_goals_may_be_in_the_odom_frame_and_cmd_vel_can_be_stamped(probe):
+    commands = probe.collect(TwistStamped, '/cmd_vel')
+    goals = probe.publisher(PoseStamped, '/goal_pose')
+
+    def odometry() -> Odometry:   # the robot stands at (1, 0.5) in odom, facing +y
+        msg = Odometry()
+        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = probe.node.get_clock().now().to_msg(), 'odom', \
+            'base_link'
+        msg.pose.pose.position.x, msg.pose.pose.position.y = 1.0, 0.5
+        msg.pose.pose.orientation.z = msg.pose.pose.orientation.w = 0.5 ** 0.5
+        return msg
+
+    def goal() -> PoseStamped:    # 1 m along +x in odom: to the robot's right
+        msg = PoseStamped()
+        msg.header.frame_id = 'odom'
+        msg.pose.position.x, msg.pose.position.y = 2.0, 0.5
+        return msg
+
+    with NodeProcess('mpc_planner', params={**PARAMS, 'enable_stamped_cmd_vel': True}) as node:
+        feeder = Feeder(probe)
+        feeder.odometry = odometry
+        try:
+            assert probe.wait_until(lambda: 'pose from odometry' in node.output(), timeout=30), node.output()
+
+            def goal_taken() -> bool:
+                goals.publish(goal())
+                return "new goal (2.00, 0.50) in 'odom'" in node.output()
+
+            assert probe.wait_until(goal_taken, timeout=20, interval=0.5), node.output()
+            turning_right = lambda: any(m.twist.angular.z < -0.3 for m in commands[-5:])   # noqa: E731
+            assert probe.wait_until(turning_right, timeout=20), node.output()
+            assert all(m.header.frame_id == 'base_link' for m in commands)
+            assert commands[-1].header.stamp.sec > 0
+            assert not any(m.twist.angular.z > 0.3 for m in commands[-5:]), 'the goal is to the right'
+            feeder.odometry = lambda: None   # odometry stops: the planner says it dead-reckons
+            assert probe.wait_until(lambda: 'dead-reckoning' in node.output(), timeout=10), node.output()
+            assert node.interrupt() == 0, node.output()
+        finally:
+            feeder.close()

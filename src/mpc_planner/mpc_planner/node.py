@@ -1,4 +1,4 @@
-"""mpc_planner node: predictions, camera_info and a goal in; /cmd_vel and the chosen rollout (/mpc/plan) out.
+"""mpc_planner node: predictions, odometry, camera_info and a goal in; cmd_vel and the chosen rollout (mpc/plan) out.
 
 Everything that decides anything lives in `MpcPlanner`; this file only turns messages into its calls and its plans
 back into messages.
@@ -8,8 +8,8 @@ from __future__ import annotations
 import math
 import time
 
-from geometry_msgs.msg import PoseStamped, Twist
-from nav_msgs.msg import Path
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from nav_msgs.msg import Odometry, Path
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
 from rclpy.node import Node
@@ -42,14 +42,17 @@ class MpcPlannerNode(Node):
         self.status = ''
         self.restarts = 0                           # planner restarts already logged
         self.last_warning: dict[str, float] = {}   # per kind of rejection: steady time of its last warning
-        self.cmd_publisher = self.create_publisher(Twist, 'cmd_vel', 10)
+        self.pose_source = ''
+        self.cmd_publisher = self.create_publisher(TwistStamped if config.enable_stamped_cmd_vel else Twist,
+                                                   'cmd_vel', 10)
         self.plan_publisher = self.create_publisher(Path, 'mpc/plan', 10)
         # Subscribers take the sensor-data QoS (REP-2003): best effort matches both reliable and best-effort
         # publishers, and only the newest prediction matters.
         self.create_subscription(Prediction, 'prom/prediction', self._on_prediction, qos_profile_sensor_data)
         self.create_subscription(CameraInfo, 'camera/camera_info', self._on_camera_info, qos_profile_sensor_data)
+        self.create_subscription(Odometry, 'odom', self._on_odometry, qos_profile_sensor_data)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, 10)
-        if config.obstacle_predictor == 'constant_velocity':
+        if config.obstacle_predictor in ('constant_velocity', 'reactive'):
             self.create_subscription(Image, 'camera/image_raw', self._on_image, qos_profile_sensor_data)
         self.create_timer(1.0 / config.control_rate, self._on_timer)
         self.get_logger().info(f'planning with {config.obstacle_predictor} obstacles, {config.samples} samples, '
@@ -91,14 +94,32 @@ class MpcPlannerNode(Node):
         except ValueError as e:
             self.get_logger().warning(f'camera image dropped: {e}', throttle_duration_sec=THROTTLE_S)
 
+    def _on_odometry(self, msg: Odometry) -> None:
+        q = msg.pose.pose.orientation
+        yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+        p = msg.pose.pose.position
+        try:
+            self.planner.on_odometry(seconds(msg.header.stamp), (p.x, p.y, yaw), msg.twist.twist.linear.x,
+                                     msg.twist.twist.angular.z)
+        except ValueError as e:
+            self.planner.rejected['odometry'] = self.planner.rejected.get('odometry', 0) + 1
+            self.get_logger().warning(f'odometry dropped: {e}', throttle_duration_sec=THROTTLE_S)
+
     def _on_goal(self, msg: PoseStamped) -> None:
-        frame = self.params.config.robot_frame
-        if msg.header.frame_id not in ('', frame):
-            self.get_logger().warning(f"goal in frame '{msg.header.frame_id}' ignored: send it in '{frame}' "
-                                      '(the planner has no tf)', throttle_duration_sec=THROTTLE_S)
+        config = self.params.config
+        x, y, frame = msg.pose.position.x, msg.pose.position.y, msg.header.frame_id
+        if frame in ('', config.robot_frame):
+            self.planner.set_goal(x, y)
+        elif frame == config.odom_frame:
+            self.planner.set_goal_in_odometry_frame(x, y)
+            if self.planner.pending_odom_goal is not None:
+                self.get_logger().info(f"goal in '{frame}' kept until odometry arrives")
+        else:
+            self.get_logger().warning(f"goal in frame '{frame}' ignored: send it in '{config.robot_frame}' or "
+                                      f"'{config.odom_frame}' (the planner has no tf)",
+                                      throttle_duration_sec=THROTTLE_S)
             return
-        self.planner.set_goal(msg.pose.position.x, msg.pose.position.y)
-        self.get_logger().info(f'new goal ({msg.pose.position.x:.2f}, {msg.pose.position.y:.2f}) in {frame}')
+        self.get_logger().info(f"new goal ({x:.2f}, {y:.2f}) in '{frame or config.robot_frame}'")
 
     def _on_timer(self) -> None:
         now = self._now()
@@ -107,7 +128,18 @@ class MpcPlannerNode(Node):
         v, w = plan.command
         twist = Twist()
         twist.linear.x, twist.angular.z = v, w
-        self.cmd_publisher.publish(twist)
+        if self.params.config.enable_stamped_cmd_vel:   # as Nav2's enable_stamped_cmd_vel
+            stamped = TwistStamped(twist=twist)
+            stamped.header.stamp = self.get_clock().now().to_msg()
+            stamped.header.frame_id = self.params.config.robot_frame
+            self.cmd_publisher.publish(stamped)
+        else:
+            self.cmd_publisher.publish(twist)
+        source = self.planner.pose_source(now)
+        if source != self.pose_source:
+            self.get_logger().info('pose from odometry' if source == 'odometry' else
+                                   'no fresh odometry: dead-reckoning the commands')
+            self.pose_source = source
         self.plan_publisher.publish(self._path(plan))
         if plan.status != self.status:   # say each change of state once, not every cycle
             rejected = sum(self.planner.rejected.values())

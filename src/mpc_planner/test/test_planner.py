@@ -4,6 +4,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+import pytest
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame
 from mpc_planner.optimizer import relative_pose
@@ -141,3 +142,69 @@ def test_same_seed_same_plan():
     a = drive(planner(seed=7), CAMERA, crossing_box, cycles=12)
     b = drive(planner(seed=7), CAMERA, crossing_box, cycles=12)
     assert np.array_equal(a.commands, b.commands)
+
+
+def ready(p: MpcPlanner, t: float = 0.0) -> float:
+    """Warm the planner's background up on an empty floor; the time after."""
+    for i in range(6):
+        t = 0.1 * i
+        p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=t), t)
+    return t
+
+
+def test_odometry_is_the_pose_and_the_goal_moves_into_its_frame_when_it_first_comes():
+    p = planner(goal_x=2.0)
+    t = ready(p)
+    p.on_odometry(t, (5.0, 1.0, np.pi / 2), 0.0, 0.0)       # the robot stands at (5, 1) in odom, facing +y
+    p.step(t)
+    assert p.pose_source(t) == 'odometry'
+    np.testing.assert_allclose(p.pose, [5.0, 1.0, np.pi / 2], atol=1e-9)
+    np.testing.assert_allclose(p.goal, [5.0, 3.0], atol=1e-9)   # 2 m ahead, as given at start-up
+    np.testing.assert_allclose(p.goal_in_robot_frame(), [2.0, 0.0], atol=1e-9)
+    p.on_odometry(t + 0.1, (5.0, 2.0, np.pi / 2), 0.5, 0.0)    # odometry says it moved 1 m: so it did
+    p.step(t + 0.1)
+    np.testing.assert_allclose(p.goal_in_robot_frame(), [1.0, 0.0], atol=1e-9)
+    p.set_goal_in_odometry_frame(6.0, 2.0)                     # 1 m along +x in odom: to the robot's right
+    np.testing.assert_allclose(p.goal_in_robot_frame(), [0.0, -1.0], atol=1e-9)
+
+
+def test_a_goal_in_the_odometry_frame_waits_for_the_first_odometry():
+    p = planner()
+    p.set_goal_in_odometry_frame(1.0, 1.0)
+    assert p.pending_odom_goal is not None
+    p.on_odometry(0.0, (1.0, 0.0, 0.0), 0.0, 0.0)
+    np.testing.assert_allclose(p.goal_in_robot_frame(), [0.0, 1.0], atol=1e-9)
+
+
+def test_without_fresh_odometry_the_planner_dead_reckons_from_the_last_pose():
+    p = planner(odom_timeout=0.3)
+    t = ready(p)
+    p.on_odometry(t, (1.0, 0.0, 0.0), 0.0, 0.0)
+    p.step(t)
+    for i in range(1, 10):   # odometry stops; fresh predictions keep the robot driving
+        now = t + 0.1 * i
+        p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=now), now)
+        p.step(now)
+    assert p.pose_source(t + 0.9) == 'dead_reckoning'
+    assert p.pose[0] > 1.1, 'dead reckoning of its commands moved it on from the last odometry'
+    with_nan = planner()
+    try:
+        with_nan.on_odometry(0.0, (np.nan, 0.0, 0.0), 0.0, 0.0)
+        raise AssertionError('NaN odometry accepted')
+    except ValueError:
+        pass
+
+
+def test_the_plan_reaches_past_the_forecast_and_obstacles_move_on_in_it():
+    p = planner(time_steps=30, model_dt=0.1, camera_pitch=0.0)   # pitch as the synthetic camera's
+    frames = [[Box(1.5, 0.6 - 0.03 * (k + 1))] for k in range(10)]   # a box crossing at 0.3 m/s
+    t = ready(p)
+    t += 0.1
+    p.on_prediction(prediction(CAMERA, frames, stamp=t), t)
+    plan = p.step(t)
+    assert plan.controls.shape == (30, 2)
+    assert p.cost_map is not None and p.cost_map.cost.shape[0] >= 35, '3 s of plan + the watchdog grace'
+    def centre(layer: int) -> float:   # mean y of the cells inside the obstacle in that layer
+        rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
+        return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
+    assert centre(9) - centre(29) == pytest.approx(0.3 * 2.0, abs=0.1), 'moved on at its velocity past the forecast'

@@ -23,9 +23,9 @@ from prom_predictor.inference import Backend, load_backend
 from prom_predictor.model_card import ModelCard, load_card
 from prom_sim.env import SimEnv, SimEnvConfig
 from prom_sim.robot import BASE_RADIUS
+from prom_sim.scenarios import family, in_view
 
 from prom_bench.policies import Policy, make_policy
-from prom_bench.scenarios import family, in_view
 
 # Intel IPP's distance transform (behind mpc_planner's cost maps) rounds differently from call to call (~1e-6 on
 # the same input, depending on buffer alignment), and MPPI in the loop amplifies that into different episodes;
@@ -242,6 +242,9 @@ def run(config: BenchConfig, card: ModelCard, policies: list[str], workers: int 
     done = {(e.policy, e.seed): e for e in (read_log(log) if log else []) if e.family == config.family
             and e.seed in seeds and e.policy in policies}
     jobs = [(name, seed) for name in policies for seed in seeds if (name, seed) not in done]
+    if log is not None and log.is_file() and not log.read_bytes().endswith(b'\n') and log.stat().st_size:
+        with log.open('a') as f:
+            f.write('\n')   # end a line torn by a killed run, so the next episode starts a line of its own
 
     def finished(episode: Episode) -> None:
         done[(episode.policy, episode.seed)] = episode

@@ -28,8 +28,7 @@ from prom_predictor.model_card import ModelCard
 from prom_predictor.stream import FrameStream, decode_image, to_model_input
 from prom_sim.env import SimEnv, SimEnvConfig
 from prom_sim.robot import BASE_RADIUS
-
-from prom_bench.scenarios import in_view
+from prom_sim.scenarios import in_view
 
 STRAIGHT_SPEED = 0.25  # m/s, the speed the crossers are timed against
 BLIND_CRITICS = ['goal', 'smoothness', 'prefer_forward']

@@ -6,6 +6,8 @@ from dataclasses import dataclass, field
 from prom_common.params import param
 
 from .environments import ENVIRONMENTS
+from .odometry import OdometryNoise
+from .scenarios import FAMILIES
 
 
 @dataclass
@@ -20,8 +22,11 @@ class SimNodeConfig:
         min=1.0, max=100.0, read_only=True))
     real_time_factor: float = field(default=1.0, metadata=param(
         'Simulated seconds per wall-clock second', min=0.05, max=20.0, read_only=True))
-    crossers: int = field(default=1, metadata=param('Robots crossing the ego path under PID', min=0, max=8,
-                                                    read_only=True))
+    crossers: int = field(default=1, metadata=param('Robots crossing the ego path under PID (without a family)',
+                                                    min=0, max=8, read_only=True))
+    family: str = field(default='', metadata=param(
+        "Scenario family of the closed-loop benchmark (its crossers, goal and ego hold); '': SimEnv's own crossing",
+        choices=('', *FAMILIES), read_only=True))
     seed: int = field(default=0, metadata=param('Seed of the first episode; episode k uses seed + k', min=0,
                                                 read_only=True))
     max_steps: int = field(default=400, metadata=param('Steps before an episode is truncated', min=1,
@@ -37,3 +42,19 @@ class SimNodeConfig:
     frame_id: str = field(default='camera_optical_frame', metadata=param('frame_id of the camera images',
                                                                          read_only=True))
     world_frame: str = field(default='odom', metadata=param('Frame of the ground-truth poses', read_only=True))
+    # wheel odometry published on odom (noise and drift; all zero: ground truth, which prom_sim/ground_truth has)
+    odom_linear_noise: float = field(default=OdometryNoise.linear_std, metadata=param(
+        'Odometry: white noise on the measured forward speed (m/s, std per 20 ms step)', min=0.0, max=1.0,
+        read_only=True))
+    odom_angular_noise: float = field(default=OdometryNoise.angular_std, metadata=param(
+        'Odometry: white noise on the measured turn rate (rad/s, std per 20 ms step)', min=0.0, max=1.0,
+        read_only=True))
+    odom_scale_error: float = field(default=OdometryNoise.linear_scale_std, metadata=param(
+        'Odometry: spread (std) of the per-episode scale error of the forward speed (0.01 = 1 %)', min=0.0,
+        max=0.5, read_only=True))
+    odom_gyro_bias: float = field(default=OdometryNoise.angular_bias_std, metadata=param(
+        'Odometry: spread (std) of the per-episode turn-rate bias (rad/s)', min=0.0, max=0.5, read_only=True))
+
+    def odometry_noise(self) -> OdometryNoise:
+        return OdometryNoise(self.odom_linear_noise, self.odom_angular_noise, self.odom_scale_error,
+                             self.odom_gyro_bias)

@@ -1,7 +1,8 @@
 """prom_sim node: hosts the closed-loop environment (`SimEnv`) as a robot would appear to the stack.
 
-Publishes the ego camera on camera/image_raw (rgb8) + camera/camera_info, simulated time on /clock, ground truth on
-odom (ego, nav_msgs/Odometry), prom_sim/crossers (geometry_msgs/PoseArray), prom_sim/goal (PoseStamped) and one JSON
+Publishes the ego camera on camera/image_raw (rgb8) + camera/camera_info, simulated time on /clock, the ego's wheel
+odometry (noisy, drifting) on odom and its true pose on prom_sim/ground_truth (nav_msgs/Odometry), ground truth on
+prom_sim/crossers (geometry_msgs/PoseArray), prom_sim/goal (PoseStamped) and one JSON
 line per finished episode on prom_sim/episode (std_msgs/String); subscribes cmd_vel (geometry_msgs/Twist). The world
 advances one step per timer tick, holding the latest command; a stale command (cmd_timeout) means stop.
 """
@@ -25,6 +26,7 @@ from std_msgs.msg import String
 
 from .config import SimNodeConfig
 from .env import SimEnv, SimEnvConfig
+from .scenarios import family
 
 
 def _stamp(seconds: float) -> Time:
@@ -44,10 +46,14 @@ class SimNode(Node):
         super().__init__('prom_sim')
         self.params = bind_parameters(self, SimNodeConfig)
         cfg = self.params.config
+        self.family = family(cfg.family) if cfg.family else None
+        self.hold_until = 0.0   # simulated time (this episode's) until which the family holds the ego still
         try:
             self.env = SimEnv(SimEnvConfig(environment=cfg.environment, width=cfg.width, height=cfg.height,
                                            control_period=1.0 / cfg.step_rate, max_steps=cfg.max_steps,
-                                           crossers=cfg.crossers, goal_distance=cfg.goal_distance))
+                                           crossers=self.family.crossers if self.family else cfg.crossers,
+                                           goal_distance=cfg.goal_distance,
+                                           odometry=cfg.odometry_noise()))
         except Exception as e:  # noqa: BLE001 - MuJoCo/GL start-up failures become one clear line
             raise ConfigError(f'cannot start the simulator: {e}') from None
         self.episode = 0
@@ -58,16 +64,18 @@ class SimNode(Node):
         self.info_pub = self.create_publisher(CameraInfo, 'camera/camera_info', 10)
         self.clock_pub = self.create_publisher(Clock, '/clock', 10)
         self.odom_pub = self.create_publisher(Odometry, 'odom', 10)
+        self.truth_pub = self.create_publisher(Odometry, 'prom_sim/ground_truth', 10)
         self.crossers_pub = self.create_publisher(PoseArray, 'prom_sim/crossers', 10)
         self.future_pub = self.create_publisher(PoseArray, 'prom_sim/crossers_future', 10)
         self.goal_pub = self.create_publisher(PoseStamped, 'prom_sim/goal', 10)
         self.episode_pub = self.create_publisher(String, 'prom_sim/episode', 10)
         self.create_subscription(Twist, 'cmd_vel', self._on_cmd_vel, qos_profile_sensor_data)
         self.camera_info = self._camera_info()
-        obs, info = self.env.reset(seed=cfg.seed)
+        obs, info = self._reset(cfg.seed)
         self._publish(obs, info)
         self.create_timer(1.0 / (cfg.step_rate * cfg.real_time_factor), self._on_timer)
-        self.get_logger().info(f'{cfg.environment}: {cfg.crossers} crossing robot(s), {cfg.width}x{cfg.height} '
+        scenarios = f"family '{cfg.family}'" if self.family else f'{cfg.crossers} crossing robot(s)'
+        self.get_logger().info(f'{cfg.environment}: {scenarios}, {cfg.width}x{cfg.height} '
                                f'camera at {cfg.step_rate:g} Hz sim, real-time factor {cfg.real_time_factor:g}')
 
     def _now(self) -> float:
@@ -84,7 +92,8 @@ class SimNode(Node):
     def _on_timer(self) -> None:
         cfg = self.params.config
         fresh = self._now() - self.command_time <= cfg.cmd_timeout
-        action = np.array(self.command if fresh else (0.0, 0.0))
+        held = self.env.scene.time < self.hold_until - 1e-9
+        action = np.array(self.command if fresh and not held else (0.0, 0.0))
         obs, reward, terminated, truncated, info = self.env.step(action)
         self._publish(obs, info)
         if terminated or truncated:
@@ -96,8 +105,13 @@ class SimNode(Node):
             if cfg.auto_reset:
                 self.sim_offset += self.env.scene.time
                 self.episode += 1
-                obs, info = self.env.reset(seed=cfg.seed + self.episode)
+                obs, info = self._reset(cfg.seed + self.episode)
                 self._publish(obs, info)
+
+    def _reset(self, seed: int) -> tuple[np.ndarray, dict]:
+        scenario = self.family.make(seed) if self.family else None
+        self.hold_until = scenario.hold_s if scenario else 0.0
+        return self.env.reset(seed=seed, options=scenario.options if scenario else None)
 
     def _publish(self, obs: np.ndarray, info: dict) -> None:
         cfg = self.params.config
@@ -110,11 +124,13 @@ class SimNode(Node):
         self.camera_info.header.stamp = stamp
         self.image_pub.publish(image)
         self.info_pub.publish(self.camera_info)
-        odom = Odometry()
-        odom.header.stamp, odom.header.frame_id, odom.child_frame_id = stamp, cfg.world_frame, 'base_link'
-        odom.pose.pose = _pose(*info['ego_pose'])
-        odom.twist.twist.linear.x, odom.twist.twist.angular.z = (float(v) for v in info['ego_velocity'])
-        self.odom_pub.publish(odom)
+        for publisher, (x, y, yaw, v, w) in ((self.odom_pub, info['odometry']),
+                                             (self.truth_pub, (*info['ego_pose'], *info['ego_velocity']))):
+            odom = Odometry()
+            odom.header.stamp, odom.header.frame_id, odom.child_frame_id = stamp, cfg.world_frame, 'base_link'
+            odom.pose.pose = _pose(x, y, yaw)
+            odom.twist.twist.linear.x, odom.twist.twist.angular.z = float(v), float(w)
+            publisher.publish(odom)
         crossers = PoseArray(poses=[_pose(*p) for p in info['crosser_poses']])
         crossers.header.stamp, crossers.header.frame_id = stamp, cfg.world_frame
         self.crossers_pub.publish(crossers)

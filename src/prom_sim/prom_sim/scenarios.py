@@ -1,4 +1,4 @@
-"""Scenario families of the closed-loop benchmark: episode `seed` of a family is one fixed scenario for every policy.
+"""Scenario families of the closed loop: episode `seed` of a family is one fixed scenario, whoever drives the ego.
 
 A family turns a seed into SimEnv.reset options (goal and crossers: start, goal, delay, waypoints, pauses, gains),
 plus how long the ego is held still at the start. The definitions and seeds are frozen once results are published,
@@ -12,8 +12,9 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from prom_common.errors import ConfigError
-from prom_sim.robot import BASE_RADIUS, PIDGains
+
+from .errors import PresetError
+from .robot import BASE_RADIUS, PIDGains
 
 NOMINAL_SPEED = 0.25   # m/s: the ego speed crossers are timed against (a straight drive to the goal)
 GOAL_DISTANCE = 3.5    # m
@@ -160,4 +161,4 @@ def family(name: str) -> Family:
     try:
         return FAMILIES[name]
     except KeyError:
-        raise ConfigError(f"unknown family '{name}': choose from {', '.join(FAMILIES)}") from None
+        raise PresetError(f"unknown family '{name}': choose from {', '.join(FAMILIES)}") from None

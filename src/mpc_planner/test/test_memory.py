@@ -1,0 +1,61 @@
+"""Obstacles past the forecast and out of view: split into obstacles with their velocities, remembered in the world
+while the camera cannot see them, forgotten when it sees they are gone or after the timeout."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from mpc_planner.data import ObstacleForecast
+from mpc_planner.memory import Obstacle, ObstacleMemory, clusters, obstacles_of
+
+
+def ring(centre: tuple[float, float], radius: float = 0.17) -> np.ndarray:
+    angles = np.linspace(0, 2 * np.pi, 12, endpoint=False)
+    return np.asarray(centre) + radius * np.column_stack([np.cos(angles), np.sin(angles)])
+
+
+def test_points_split_into_obstacles():
+    points = np.concatenate([ring((1.0, 0.0)), ring((1.0, 1.5)), [[3.0, -1.0]]])
+    assert sorted(len(c) for c in clusters(points)) == [1, 12, 12]
+    assert clusters(np.zeros((0, 2))) == []
+
+
+def test_each_obstacle_gets_the_velocity_it_has_over_the_forecast():
+    # one robot crossing right to left at 0.2 m/s, one standing still; 10 frames of 0.1 s
+    points = [np.concatenate([ring((1.5, -0.5 + 0.02 * (k + 1))), ring((2.5, 1.0))]) for k in range(10)]
+    forecast = ObstacleForecast(5.0, 0.1, points, np.zeros(10), np.zeros(10))
+    obstacles = sorted(obstacles_of(forecast), key=lambda o: o.points[:, 0].mean())
+    assert len(obstacles) == 2
+    assert obstacles[0].velocity == pytest.approx([0.0, 0.2], abs=1e-6)
+    assert obstacles[1].velocity == pytest.approx([0.0, 0.0], abs=1e-6)
+    assert obstacles[0].time == pytest.approx(6.0)
+    later = obstacles[0].at(7.0)
+    assert later.mean(axis=0) == pytest.approx([1.5, -0.3 + 0.2], abs=1e-6)
+    assert np.array_equal(obstacles[0].at(7.0, extrapolate=False), obstacles[0].points)
+
+
+def test_out_of_view_obstacles_are_kept_moving_and_forgotten_after_the_timeout():
+    memory = ObstacleMemory(timeout=2.0)
+    beside = Obstacle(ring((0.0, 1.0)), np.array([0.1, 0.0]), time=1.0, seen=0.0)
+    sees_ahead = lambda p: p[:, 0] > 0.5   # noqa: E731 - the camera sees x > 0.5 only
+    assert memory.update([beside], 0.0, sees_ahead) == []   # nothing remembered yet; now it is
+    kept = memory.update([], 1.0, sees_ahead)
+    assert len(kept) == 1 and kept[0].at(2.0).mean(axis=0) == pytest.approx([0.1, 1.0])
+    assert memory.update([], 1.9, sees_ahead) != []
+    assert memory.update([], 2.5, sees_ahead) == [], 'forgotten 2 s after it was last forecast'
+
+
+def test_an_obstacle_the_camera_sees_is_not_remembered_and_a_re_seen_one_is_not_doubled():
+    memory = ObstacleMemory(timeout=5.0)
+    ahead = Obstacle(ring((2.0, 0.0)), np.zeros(2), time=0.0, seen=0.0)
+    memory.update([ahead], 0.0, lambda p: p[:, 0] > 0.5)
+    assert memory.update([], 0.5, lambda p: p[:, 0] > 0.5) == [], 'in view and not forecast: it is gone'
+    memory.update([ahead], 1.0, lambda p: p[:, 0] > 0.5)
+    assert memory.update([ahead], 1.5, lambda p: p[:, 0] > 5.0) == [], 'forecast again: no second copy'
+
+
+def test_rebase_moves_every_obstacle_into_the_new_frame():
+    memory = ObstacleMemory(timeout=5.0)
+    memory.update([Obstacle(np.array([[1.0, 0.0]]), np.array([1.0, 0.0]), 0.0, 0.0)], 0.0, lambda p: p[:, 0] > 9)
+    memory.rebase(np.array([2.0, 0.0, np.pi / 2]))   # the old frame sits at (2, 0), turned 90° left
+    moved = memory.obstacles[0]
+    assert moved.points[0] == pytest.approx([2.0, 1.0]) and moved.velocity == pytest.approx([0.0, 1.0])

@@ -1,0 +1,92 @@
+"""The closed-loop benchmark's episodes mean what they say: on a fixed scenario the straight policy is hit by a robot
+crossing its path and the ground-truth MPC is not, with the path clear the straight policy reaches its goal, rates
+come with their intervals, and a run resumes from its log. (ROS-free; a small camera keeps it to seconds.)"""
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+from prom_bench.episodes import BenchConfig, Episode, read_log, run, run_episode, summarise, wilson
+from prom_bench.policies import make_policy
+from prom_predictor.model_card import ModelCard
+from prom_sim.env import SimEnv, SimEnvConfig
+
+GOAL = (1.5, 0.0)
+# A robot starting 0.9 m left of the ego's path at x = 1 m and driving straight across it: the ego, driving at
+# 0.25 m/s, gets there at the same time.
+CROSSING = {'goal': GOAL, 'crossers': {'crosser0': {'start': (1.0, 0.9, -math.pi / 2), 'goal': (1.0, -1.5)}}}
+# The same robot well off to the side, going nowhere near the path.
+CLEAR = {'goal': GOAL, 'crossers': {'crosser0': {'start': (1.0, 2.0, 0.0), 'goal': (1.3, 2.0)}}}
+
+
+@pytest.fixture(scope='module')
+def env():
+    e = SimEnv(SimEnvConfig(width=64, height=48, max_steps=200))
+    yield e
+    e.close()
+
+
+@pytest.fixture(scope='module')
+def card(tmp_path_factory):
+    # what the policies read of a model card: the window and horizon, frame size and period (no network runs here)
+    root = tmp_path_factory.mktemp('card')
+    return ModelCard(id='test-000000000000', name='test', arch={}, n_in=10, n_out=10, height=64, width=64,
+                     channels=1, frame_period=0.1, latent_shape=[32, 8, 8], weights='', onnx='', root=root)
+
+
+def test_straight_reaches_the_goal_when_nothing_is_in_its_way(env, card):
+    episode = run_episode(env, make_policy('straight', card, None, env.config), 0, CLEAR)
+    assert episode.outcome == 'goal' and episode.success
+    assert episode.min_clearance_m > 1.0
+    assert episode.path_length_m == pytest.approx(GOAL[0] - env.config.goal_tolerance, abs=0.1)
+
+
+def test_a_crossing_hits_straight_but_not_the_mpc_with_the_true_future(env, card):
+    straight = run_episode(env, make_policy('straight', card, None, env.config), 0, CROSSING)
+    assert straight.outcome == 'collision' and straight.min_clearance_m <= 0.0
+    oracle = run_episode(env, make_policy('mpc_oracle', card, None, env.config), 0, CROSSING)
+    assert oracle.outcome == 'goal' and oracle.min_clearance_m > 0.1
+    assert oracle.forecast_chances and oracle.forecast_hits[0] == oracle.forecast_chances[0], \
+        'the true future puts an obstacle where the crosser is'
+
+
+def test_a_held_ego_does_not_move_for_the_hold(env, card):
+    episode = run_episode(env, make_policy('straight', card, None, env.config), 0, CLEAR, hold_s=2.0)
+    free = run_episode(env, make_policy('straight', card, None, env.config), 0, CLEAR)
+    assert episode.outcome == 'goal'
+    assert episode.time_s == pytest.approx(free.time_s + 2.0, abs=0.25)
+
+
+def test_summary_rates_count_outcomes_with_wilson_intervals():
+    rows = [Episode('p', s, outcome, 10.0 + s, 0.1 * s, 0.0, 3.0, 0.0, 1.0)
+            for s, outcome in enumerate(['goal', 'collision', 'goal', 'timeout'])]
+    summary = summarise(rows)
+    assert (summary['success_rate'], summary['collision_rate'], summary['timeout_rate']) == (0.5, 0.25, 0.25)
+    assert summary['mean_time_to_goal_s'] == pytest.approx(11.0)   # over the successful episodes only
+    low, high = summary['success_95']
+    assert low < 0.5 < high
+
+
+def test_wilson_interval_matches_the_textbook_values():
+    assert wilson(97, 100) == pytest.approx((0.9154, 0.9897), abs=1e-3)
+    assert wilson(0, 20) == pytest.approx((0.0, 0.1611), abs=1e-3)
+    low, high = wilson(100, 100)
+    assert high == 1.0 and low == pytest.approx(0.963, abs=1e-3)
+
+
+def test_a_run_resumes_from_its_log_and_a_torn_line_is_skipped(card, tmp_path):
+    config = BenchConfig(family='ahead', episodes=2, width=64, height=48, max_steps=5)
+    log = tmp_path / 'log.jsonl'
+    first = run(config, card, ['straight'], log=log)
+    assert [e.seed for e in first['straight']] == [0, 1]
+    with log.open('a') as f:
+        f.write('{"policy": "straight", "se')   # a run killed mid-write
+    ran: list[Episode] = []
+    again = run(config, card, ['straight'], log=log, progress=ran.append)
+    assert ran == [] and again == first
+    more = run(BenchConfig(family='ahead', episodes=3, width=64, height=48, max_steps=5), card, ['straight'], log=log,
+               progress=ran.append)
+    assert [e.seed for e in ran] == [2] and len(more['straight']) == 3
+    assert [json.loads(line)['seed'] for line in log.read_text().splitlines()[:2]] == [0, 1]
+    assert len(list(read_log(log))) == 3
