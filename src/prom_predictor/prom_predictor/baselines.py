@@ -42,7 +42,7 @@ class OpticalFlow:
 
         self.name, self.n_out = name, n_out
         self.cv2 = cv2
-        self.flow = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST)
+        self.flow = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST)  # type: ignore[attr-defined]
 
     def predict(self, frames: np.ndarray) -> np.ndarray:
         cv2 = self.cv2

@@ -134,7 +134,7 @@ class SimEnv:
                 delay = float(fixed[name].get('delay', 0.0))
                 if 'gains' in fixed[name]:
                     gains = PIDGains(**fixed[name]['gains'])
-            waypoints = [tuple(float(v) for v in p) for p in fixed.get(name, {}).get('waypoints', [])]
+            waypoints = [(float(px), float(py)) for px, py in fixed.get(name, {}).get('waypoints', [])]
             self._pauses[name] = [(float(a), float(b)) for a, b in fixed.get(name, {}).get('pauses', [])]
             self._delays[name] = delay
             poses[name] = start

@@ -45,7 +45,7 @@ class WheelOdometry:
         n = self.noise
         v_measured = v * self.scale + float(self._rng.normal(0.0, n.linear_std))
         w_measured = w + self.bias + float(self._rng.normal(0.0, n.angular_std))
-        x, y, yaw = self.pose
+        x, y, yaw = (float(v) for v in self.pose)
         if abs(w_measured) < 1e-9:
             x, y = x + v_measured * dt * math.cos(yaw), y + v_measured * dt * math.sin(yaw)
         else:
