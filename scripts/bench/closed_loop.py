@@ -3,7 +3,8 @@
 
 The same seeded episodes of one scenario family (prom_bench.scenarios) for every policy (prom_bench.policies), in
 prom_sim's SimEnv with the ego camera and wheel odometry the node publishes; no ROS. Each finished episode is
-appended to a log (runs/closed_loop/<environment>-<family>.jsonl), so an interrupted run resumes where it stopped.
+appended to a log (docs/results/closed_loop/<environment>-<family>.jsonl, committed), so an interrupted run resumes
+where it stopped, in this session or a later one.
 
     source scripts/env.sh && python scripts/bench/closed_loop.py --family ahead --quick      # a smoke run
     python scripts/bench/closed_loop.py --family ahead --episodes 100 --workers 2
@@ -59,8 +60,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--without-critics', default='', metavar='A,B',
                         help='leave these mpc_planner critics out of every MPC policy (an ablation)')
     parser.add_argument('--quick', action='store_true', help='a smoke run: 3 episodes, 150 steps, not recorded')
-    parser.add_argument('--log', default=None, help='per-episode log to resume from (default runs/closed_loop/'
-                        '<environment>-<family>.jsonl; --quick: none)')
+    parser.add_argument('--log', default=None, help='per-episode log to resume from (default docs/results/'
+                        'closed_loop/<environment>-<family>.jsonl; --quick: none)')
     parser.add_argument('--out', default=str(DEFAULT_OUT), help='results JSON (.md and .png beside it)')
     args = parser.parse_args(argv)
     if args.episodes < 1 or args.max_steps < 1:
@@ -72,7 +73,7 @@ def main(argv: list[str]) -> int:
                          without_critics=without)
     card = load_card(args.model)
     ablation = '-without-' + '-'.join(without) if without else ''
-    log = None if args.quick else Path(args.log or REPO / 'runs' / 'closed_loop' /
+    log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' /
                                        f'{config.environment}-{config.family}{ablation}.jsonl')
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)

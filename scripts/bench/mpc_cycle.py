@@ -46,7 +46,7 @@ def time_cycles(samples: int, repeats: int) -> dict[str, float]:
         times.append(time.perf_counter() - start)
         assert plan.status == 'ok', plan.status
     ms = np.array(times) * 1e3
-    return {'samples': samples, 'horizon': planner.config.horizon, 'p50_ms': round(float(np.percentile(ms, 50)), 3),
+    return {'samples': samples, 'time_steps': planner.config.time_steps, 'p50_ms': round(float(np.percentile(ms, 50)), 3),
             'p99_ms': round(float(np.percentile(ms, 99)), 3), 'mean_ms': round(float(ms.mean()), 3),
             'repeats': repeats}
 
@@ -74,15 +74,17 @@ def main(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     scaling = [time_cycles(n, args.repeats) for n in args.samples]
     for row in scaling:
-        print(f"{row['samples']:>6} samples x {row['horizon']} steps: p50 {row['p50_ms']:.2f} ms, "
+        print(f"{row['samples']:>6} samples x {row['time_steps']} steps: p50 {row['p50_ms']:.2f} ms, "
               f"p99 {row['p99_ms']:.2f} ms")
     forecast = time_forecast(100)
-    print(f"forecast (10 frames 64x64 → cost maps), once per prediction: p50 {forecast['p50_ms']:.2f} ms")
+    print(f"forecast (10 frames 64x64 → cost maps over the plan), once per prediction: p50 {forecast['p50_ms']:.2f} ms")
     result = {
         'what': 'one MPPI cycle of mpc_planner (MpcPlanner.step), all critics, crossing-obstacle forecast',
         'command': 'python scripts/bench/mpc_cycle.py',
         'critics': list(ALL_CRITICS),
-        'goal_p50_ms_at_2000x10': 3.0,
+        'goal_p50_ms_at_defaults': 5.0,
+        'defaults': {'samples': PlannerConfig().samples, 'time_steps': PlannerConfig().time_steps},
+        'load_average_1min': round(os.getloadavg()[0], 2),
         'scaling': scaling,
         'forecast_per_prediction': forecast,
         'machine': {'cpu_count': os.cpu_count(), 'processor': platform.processor() or platform.machine(),

@@ -64,25 +64,28 @@ class Optimizer:
         """(N, K) vx and wz around the warm start, within the velocity and acceleration limits. Sample 0 is the warm
         start itself and sample 1 is "brake as hard as allowed", so both are always on the table."""
         c, N, K = self.config, self.config.samples, self.horizon
-        noise = self.rng.standard_normal((2, N, K), dtype=np.float32)  # (2, N, K)
-        vx = noise[0] * np.float32(c.vx_std) + self.vx
-        wz = noise[1] * np.float32(c.wz_std) + self.wz
-        vx[0], wz[0] = self.vx, self.wz
-        vx[1], wz[1] = 0.0, 0.0
-        return (self.clip(vx, state.v, c.vx_min, c.vx_max, c.ax_max * self.model_dt),
-                self.clip(wz, state.w, -c.wz_max, c.wz_max, c.az_max * self.model_dt))
+        # (2, K, N): time-major while clipping, so each step's N values are contiguous
+        noise = self.rng.standard_normal((2, K, N), dtype=np.float32)
+        vx, wz = noise[0], noise[1]
+        vx *= np.float32(c.vx_std)
+        vx += self.vx[:, None]
+        wz *= np.float32(c.wz_std)
+        wz += self.wz[:, None]
+        vx[:, 0], wz[:, 0] = self.vx, self.wz
+        vx[:, 1], wz[:, 1] = 0.0, 0.0
+        self.clip(vx, state.v, c.vx_min, c.vx_max, c.ax_max * self.model_dt)
+        self.clip(wz, state.w, -c.wz_max, c.wz_max, c.az_max * self.model_dt)
+        return np.ascontiguousarray(vx.T), np.ascontiguousarray(wz.T)
 
     @staticmethod
     def clip(u: np.ndarray, now: float, low: float, high: float, max_change: float) -> np.ndarray:
-        """(N, K) controls within [low, high] and changing by at most max_change per step, from `now` (in place)."""
-        previous = np.full(u.shape[0], min(max(now, low), high), dtype=np.float32)
-        for k in range(u.shape[1]):   # K steps, each over all samples at once
-            column = u[:, k]
-            np.minimum(column, previous + max_change, out=column)
-            np.maximum(column, previous - max_change, out=column)
-            np.minimum(column, high, out=column)
-            np.maximum(column, low, out=column)
-            previous = column
+        """(K, N) controls within [low, high] and changing by at most max_change per step, from `now` (in place)."""
+        previous = np.full(u.shape[1], min(max(now, low), high), dtype=np.float32)
+        for step in u:   # K steps, each over all samples at once
+            np.minimum(step, previous + max_change, out=step)
+            np.maximum(step, previous - max_change, out=step)
+            np.clip(step, low, high, out=step)
+            previous = step
         return u
 
     def optimize(self, state: RobotState, goal: np.ndarray, forecast: ObstacleForecast | None,
