@@ -109,17 +109,17 @@ class MpcPlannerNode(Node):
         config = self.params.config
         x, y, frame = msg.pose.position.x, msg.pose.position.y, msg.header.frame_id
         if frame in ('', config.robot_frame):
-            self.planner.set_goal(x, y)
+            new = self.planner.set_goal(x, y)
         elif frame == config.odom_frame:
-            self.planner.set_goal_in_odometry_frame(x, y)
-            if self.planner.pending_odom_goal is not None:
-                self.get_logger().info(f"goal in '{frame}' kept until odometry arrives")
+            new = self.planner.set_goal_in_odometry_frame(x, y)
         else:
             self.get_logger().warning(f"goal in frame '{frame}' ignored: send it in '{config.robot_frame}' or "
                                       f"'{config.odom_frame}' (the planner has no tf)",
                                       throttle_duration_sec=THROTTLE_S)
             return
-        self.get_logger().info(f"new goal ({x:.2f}, {y:.2f}) in '{frame or config.robot_frame}'")
+        if new:   # the same goal sent again (each cycle, by some senders) is said once
+            waiting = ' (kept until odometry arrives)' if self.planner.pending_odom_goal is not None else ''
+            self.get_logger().info(f"new goal ({x:.2f}, {y:.2f}) in '{frame or config.robot_frame}'{waiting}")
 
     def _on_timer(self) -> None:
         now = self._now()

@@ -26,6 +26,7 @@ from mpc_planner.optimizer import Optimizer, relative_pose, to_frame
 
 # Seconds of poses kept, so that a camera frame or a prediction can be put where the robot was at its stamp.
 TRAIL_SECONDS = 2.0
+GOAL_UNCHANGED = 0.01   # m: a goal this close to the current one is the same goal
 
 
 def compose(pose: np.ndarray, v: float, w: float, dt: float) -> np.ndarray:
@@ -105,23 +106,31 @@ class MpcPlanner:
         self.camera = CameraModel.from_camera_info(k, width, height, mount_height=c.camera_height,
                                                    pitch=c.camera_pitch, x_offset=c.camera_x_offset)
 
-    def set_goal(self, x: float, y: float) -> None:
-        """A goal in the robot frame as it is now."""
-        self.goal = self._world(np.array([x, y]))
-        self.path_start = self.pose[:2].copy()
+    def set_goal(self, x: float, y: float) -> bool:
+        """A goal in the robot frame as it is now; whether it is a new one."""
         self.pending_odom_goal = None
-        if self.optimizer is not None:
-            self.optimizer.reset()
+        return self._new_goal(self._world(np.array([x, y])))
 
-    def set_goal_in_odometry_frame(self, x: float, y: float) -> None:
-        """A goal in the odometry frame; kept until the first odometry says where that frame is."""
+    def set_goal_in_odometry_frame(self, x: float, y: float) -> bool:
+        """A goal in the odometry frame, kept until the first odometry says where that frame is; whether it is a
+        new one."""
+        goal = np.array([x, y], dtype=np.float64)
         if not self.odometry_frame_known:
-            self.pending_odom_goal = np.array([x, y], dtype=np.float64)
-            return
-        self.goal = np.array([x, y], dtype=np.float64)
+            new = self.pending_odom_goal is None or np.hypot(*(goal - self.pending_odom_goal)) > GOAL_UNCHANGED
+            self.pending_odom_goal = goal
+            return new
+        return self._new_goal(goal)
+
+    def _new_goal(self, world: np.ndarray) -> bool:
+        """A goal (world frame) sent again unchanged, as a simulator or a mission node may each cycle, keeps the
+        plan and the path it started on; a new one starts both afresh."""
+        if np.hypot(*(world - self.goal)) <= GOAL_UNCHANGED:
+            return False
+        self.goal = world
         self.path_start = self.pose[:2].copy()
         if self.optimizer is not None:
             self.optimizer.reset()
+        return True
 
     def on_odometry(self, stamp: float, pose: np.ndarray | tuple[float, float, float], v: float, w: float) -> None:
         """The robot's pose in the odometry frame and its measured velocity at `stamp` (node clock)."""
