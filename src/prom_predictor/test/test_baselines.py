@@ -11,3 +11,18 @@ def test_copy_last_repeats_the_newest_frame():
     assert predicted.shape == (2, 3, 1, 8, 8)
     for k in range(3):
         np.testing.assert_array_equal(predicted[:, k], frames[:, -1])
+
+
+def test_optical_flow_carries_a_moving_texture_on_where_copy_last_leaves_it():
+    rng = np.random.default_rng(1)
+    texture = np.kron(rng.random((16, 24)), np.ones((4, 4))).astype(np.float32)   # (64, 96) blocky texture
+    shift = 1   # pixels per frame, to the right
+    frames = np.stack([texture[:, 16 - shift * t: 80 - shift * t] for t in range(10)])[None, :, None]  # (1, 10, 1, H, W)
+    truth = np.stack([texture[:, 16 - shift * (10 + k): 80 - shift * (10 + k)] for k in range(5)])
+    flow = BASELINES['optical_flow'](5).predict(frames)[0, :, 0]
+    copy = BASELINES['copy_last'](5).predict(frames)[0, :, 0]
+    inner = (slice(8, -8), slice(8, -8))   # away from the borders the warp replicates
+    for k in range(5):
+        flow_error = np.abs(flow[k][inner] - truth[k][inner]).mean()
+        copy_error = np.abs(copy[k][inner] - truth[k][inner]).mean()
+        assert flow_error < 0.5 * copy_error, f'step {k + 1}: flow {flow_error:.3f}, copy-last {copy_error:.3f}'
