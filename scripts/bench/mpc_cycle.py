@@ -46,7 +46,8 @@ def time_cycles(samples: int, repeats: int) -> dict[str, float]:
         times.append(time.perf_counter() - start)
         assert plan.status == 'ok', plan.status
     ms = np.array(times) * 1e3
-    return {'samples': samples, 'time_steps': planner.config.time_steps, 'p50_ms': round(float(np.percentile(ms, 50)), 3),
+    return {'samples': samples, 'time_steps': planner.config.time_steps,
+            'p50_ms': round(float(np.percentile(ms, 50)), 3),
             'p99_ms': round(float(np.percentile(ms, 99)), 3), 'mean_ms': round(float(ms.mean()), 3),
             'repeats': repeats}
 
