@@ -17,7 +17,7 @@ def test_optical_flow_carries_a_moving_texture_on_where_copy_last_leaves_it():
     rng = np.random.default_rng(1)
     texture = np.kron(rng.random((16, 24)), np.ones((4, 4))).astype(np.float32)   # (64, 96) blocky texture
     shift = 1   # pixels per frame, to the right
-    frames = np.stack([texture[:, 16 - shift * t: 80 - shift * t] for t in range(10)])[None, :, None]  
+    frames = np.stack([texture[:, 16 - shift * t: 80 - shift * t] for t in range(10)])[None, :, None]
     truth = np.stack([texture[:, 16 - shift * (10 + k): 80 - shift * (10 + k)] for k in range(5)])
     flow = BASELINES['optical_flow'](5).predict(frames)[0, :, 0]
     copy = BASELINES['copy_last'](5).predict(frames)[0, :, 0]
