@@ -27,7 +27,7 @@ def camera_info(probe: Probe) -> CameraInfo:
     info.header.stamp = probe.node.get_clock().now().to_msg()
     info.header.frame_id = 'camera_optical_frame'
     info.width, info.height = CAMERA.width, CAMERA.height
-    info.k = CAMERA.K.ravel().tolist()
+    info.k = list(CAMERA.K)
     return info
 
 

@@ -26,7 +26,7 @@ REPO = Path(__file__).resolve().parents[2]
 def ready_planner(samples: int) -> tuple[MpcPlanner, float]:
     camera = camera_64()
     planner = MpcPlanner(PlannerConfig(samples=samples, critics=list(ALL_CRITICS), goal_x=3.0))
-    planner.set_camera(camera.K.ravel(), camera.width, camera.height)
+    planner.set_camera(camera.K, camera.width, camera.height)
     t = 0.0
     for i in range(6):   # warm the background up, then a box crossing 1.2 m ahead
         t = 0.1 * i

@@ -4,12 +4,16 @@
   <name>prom_common</name>
   <version>0.1.0</version>
   <description>What every node of the PROM-Net stack shares: one configuration path (dataclass to ROS parameters with
-    descriptors and validation), the Jazzy node runner, command-line error handling, and diagnostics helpers.</description>
+    descriptors and validation), the Jazzy node runner, command-line error handling, the pinhole camera model, image
+    encodings, stamps, and the footage reader.</description>
   <maintainer email="maintainers@prom-net.dev">PROM-Net stack maintainers</maintainer>
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

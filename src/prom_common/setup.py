@@ -15,6 +15,6 @@ setup(
     zip_safe=True,
     maintainer='PROM-Net stack maintainers',
     maintainer_email='maintainers@prom-net.dev',
-    description="Shared configuration, node runner and error handling of the PROM-Net stack's nodes.",
+    description="What the PROM-Net packages share: configuration, node runner, errors, camera, encodings, footage.",
     license='Apache-2.0',
 )

@@ -16,8 +16,6 @@
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>prom_msgs</exec_depend>
   <exec_depend>prom_common</exec_depend>
-  <!-- training and evaluation read datasets through prom_sim's ARM-layout loader -->
-  <exec_depend>prom_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>

@@ -14,8 +14,12 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
+from prom_common.camera import CameraModel
+from prom_common.image_encoding import decode, encode
+from prom_common.stamps import ns_of, to_time
+
 from camera_replay.errors import BagError, ConvertError
-from camera_replay.frames import CameraModel, Frame, data_bytes, image_from_bytes
+from camera_replay.frames import Frame
 
 IMAGE_TYPE = 'sensor_msgs/msg/Image'
 CAMERA_INFO_TYPE = 'sensor_msgs/msg/CameraInfo'
@@ -102,9 +106,8 @@ class BagSource:
             with Reader(self.path) as reader:
                 for index, (connection, timestamp, raw) in enumerate(reader.messages(connections=self._connections)):
                     msg = store.deserialize_cdr(raw, connection.msgtype)
-                    image = image_from_bytes(msg.data, msg.width, msg.height, msg.step, msg.encoding,
-                                             bool(msg.is_bigendian))
-                    stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+                    image = decode(msg.data, msg.width, msg.height, msg.step, msg.encoding, bool(msg.is_bigendian))
+                    stamp = ns_of(msg.header.stamp)
                     yield Frame(image, msg.encoding, (timestamp - self.t0) / 1e9, self.topic, index, stamp,
                                 msg.header.frame_id)
         except ValueError as e:
@@ -126,7 +129,7 @@ def image_message(frame: Frame, stamp_ns: int, frame_id: str) -> Any:
     import numpy as np
 
     types = typestore().types
-    data, step = data_bytes(frame.image)
+    data, step = encode(frame.image)
     header = types['std_msgs/msg/Header'](stamp=_time(stamp_ns), frame_id=frame_id)
     return types[IMAGE_TYPE](header=header, height=frame.height, width=frame.width, encoding=frame.encoding,
                              is_bigendian=0, step=step, data=np.frombuffer(data, dtype=np.uint8))
@@ -147,8 +150,7 @@ def camera_info_message(camera: CameraModel, stamp_ns: int, frame_id: str) -> An
 
 
 def _time(stamp_ns: int) -> Any:
-    return typestore().types['builtin_interfaces/msg/Time'](sec=stamp_ns // 1_000_000_000,
-                                                            nanosec=stamp_ns % 1_000_000_000)
+    return to_time(stamp_ns, typestore().types['builtin_interfaces/msg/Time'])
 
 
 def write_bag(frames: Iterable[Frame], out: Path, *, storage: str = 'mcap', topic: str = '/camera/image_raw',

@@ -14,8 +14,10 @@ from collections import deque
 
 from builtin_interfaces.msg import Time
 from prom_common.errors import PromError
+from prom_common.image_encoding import encode
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
+from prom_common.stamps import to_time
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -24,13 +26,8 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image
 
 from camera_replay.config import ReplayConfig
-from camera_replay.frames import data_bytes
 from camera_replay.playback import ScheduledFrame
 from camera_replay.replay import OutputFrame, Replay
-
-
-def _time(stamp_ns: int) -> Time:
-    return Time(sec=stamp_ns // 1_000_000_000, nanosec=stamp_ns % 1_000_000_000)
 
 
 def image_msg(out: OutputFrame, stamp: Time) -> Image:
@@ -38,7 +35,7 @@ def image_msg(out: OutputFrame, stamp: Time) -> Image:
     msg.header.stamp, msg.header.frame_id = stamp, out.frame_id
     msg.height, msg.width = int(out.image.shape[0]), int(out.image.shape[1])
     msg.encoding, msg.is_bigendian = out.encoding, 0
-    data, msg.step = data_bytes(out.image)
+    data, msg.step = encode(out.image)
     msg.data = array.array('B', data)   # the array.array path skips rclpy's per-byte check
     return msg
 
@@ -119,9 +116,9 @@ class ReplayNode(Node):
 
     def _publish(self, scheduled: ScheduledFrame) -> None:
         out = self.replay.output(scheduled.frame)
-        stamp = _time(scheduled.stamp_ns)
+        stamp = to_time(scheduled.stamp_ns)
         if self.clock_pub is not None:
-            self.clock_pub.publish(Clock(clock=_time(scheduled.clock_ns)))
+            self.clock_pub.publish(Clock(clock=to_time(scheduled.clock_ns)))
         self.info_pub.publish(camera_info_msg(out, stamp))
         self.image_pub.publish(image_msg(out, stamp))
         self._sent += 1

@@ -6,10 +6,11 @@ import threading
 from dataclasses import dataclass
 
 import numpy as np
+from prom_common.camera import CameraModel
 
 from camera_replay.config import ReplayConfig
 from camera_replay.errors import SourceError
-from camera_replay.frames import CameraModel, Frame, convert_encoding, resize
+from camera_replay.frames import Frame, convert_encoding, resize
 from camera_replay.playback import Player, Timing
 from camera_replay.sources import FrameSource, SourceOptions, open_source
 
@@ -71,8 +72,8 @@ class Replay:
             else:
                 model = CameraModel(width, height)
             if (model.width, model.height) != (width, height):
-                model = model.scaled(width, height)   # intrinsics given for another size than the frames have
-            self._cameras[key] = model.scaled(*size) if (width, height) != size else model
+                model = model.scaled_to(width, height)   # intrinsics given for another size than the frames have
+            self._cameras[key] = model.scaled_to(*size)
         return self._cameras[key]
 
     def _source_camera(self, clip: str) -> CameraModel:

@@ -8,23 +8,19 @@ one clear `SourceError`, not half-way through a replay.
 from __future__ import annotations
 
 import fnmatch
-import json
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
 import numpy as np
+from prom_common.camera import CameraModel
+from prom_common.errors import FootageError
+from prom_common.footage import BAG_SUFFIXES, IMAGE_SUFFIXES, MANIFEST_NAME, VIDEO_SUFFIXES
 
 from camera_replay.errors import SourceError
-from camera_replay.frames import CameraModel, Frame
-
-VIDEO_SUFFIXES = ('.avi', '.mp4', '.mkv', '.mov', '.webm', '.m4v', '.mpg', '.mpeg', '.wmv', '.flv', '.ogv')
-IMAGE_SUFFIXES = ('.png', '.jpg', '.jpeg', '.bmp', '.tif', '.tiff', '.pgm', '.ppm', '.webp')
-BAG_SUFFIXES = ('.mcap', '.db3')
-MANIFEST_NAME = 'manifest.json'
-MANIFEST_FORMAT = 'prom-arm-manifest/1'
-IMAGE_FOLDER_FPS = 30.0   # image folders carry no frame rate; `fps` overrides it
+from camera_replay.frames import Frame
+from prom_common import footage
 
 
 @dataclass(frozen=True)
@@ -47,36 +43,15 @@ class FrameSource(Protocol):
         ...
 
 
-def _quiet_cv2() -> None:
-    import cv2
-
-    try:
-        cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_ERROR)
-    except AttributeError:  # pragma: no cover - an OpenCV build without the logging module
-        pass
-
-
 class VideoSource:
     """A video file OpenCV can decode. OpenCV hands out 3-channel BGR, so frames are `bgr8`."""
 
     def __init__(self, path: Path, fps: float | None = None, camera: CameraModel | None = None,
                  clip: str = '') -> None:
-        import cv2
-
-        _quiet_cv2()
-        if not path.is_file():
-            raise SourceError(f'video {path} does not exist: check the source path')
-        capture = cv2.VideoCapture(str(path))
         try:
-            if not capture.isOpened():
-                raise SourceError(f'OpenCV cannot open video {path} (unknown container or codec): '
-                                  'convert it to FFV1 .avi or MJPG, or use an image folder')
-            ok, first = capture.read()
-            if not ok or first is None:
-                raise SourceError(f'video {path} has no frames (empty or undecodable)')
-            container_fps = float(capture.get(cv2.CAP_PROP_FPS) or 0.0)
-        finally:
-            capture.release()
+            first, container_fps = footage.probe_video(path)
+        except FootageError as e:
+            raise SourceError(str(e)) from None
         self.path = path
         self.clip = clip or path.name
         self.fps = fps or container_fps
@@ -86,53 +61,32 @@ class VideoSource:
         self.description = f'video {path} ({first.shape[1]}×{first.shape[0]} at {self.fps:g} fps)'
 
     def frames(self) -> Iterator[Frame]:
-        import cv2
-
-        capture = cv2.VideoCapture(str(self.path))
-        try:
-            index = 0
-            while True:
-                ok, image = capture.read()   # (H, W, 3) BGR
-                if not ok or image is None:
-                    return
-                yield Frame(image, 'bgr8', index / self.fps, self.clip, index=index)
-                index += 1
-        finally:
-            capture.release()
+        for index, image in enumerate(footage.video_frames(self.path)):   # (H, W, 3) BGR
+            yield Frame(image, 'bgr8', index / self.fps, self.clip, index=index)
 
 
 def _read_image(path: Path) -> tuple[np.ndarray, str]:
-    """An image file as it is stored: 8-bit grey → mono8, 16-bit grey → mono16, colour → bgr8 / bgra8."""
-    import cv2
-
-    image = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if image is None:
-        raise SourceError(f'cannot decode image {path}: remove it from the folder or re-save it as PNG')
-    if image.ndim == 3 and image.shape[2] == 1:
-        image = image[:, :, 0]
-    if image.ndim == 2:
-        encoding = {np.dtype('uint8'): 'mono8', np.dtype('uint16'): 'mono16'}.get(image.dtype)
-    else:
-        encoding = {3: 'bgr8', 4: 'bgra8'}.get(image.shape[2]) if image.dtype == np.uint8 else None
-    if encoding is None:
-        raise SourceError(f'image {path} has an unsupported pixel format ({image.dtype}, shape {image.shape})')
-    return image, encoding
+    try:
+        return footage.read_image(path)
+    except FootageError as e:
+        raise SourceError(str(e)) from None
 
 
 class ImageFolderSource:
     """A folder of images played in name order; every image must have the size and encoding of the first."""
 
-    def __init__(self, path: Path, fps: float | None = None) -> None:
+    def __init__(self, path: Path, fps: float | None = None, clip: str = '') -> None:
         if not path.is_dir():
             raise SourceError(f'image folder {path} does not exist: check the source path')
-        self.files = sorted(p for p in path.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES and p.is_file())
+        self.files = footage.image_files(path)
         if not self.files:
             raise SourceError(f'folder {path} has no images ({", ".join(IMAGE_SUFFIXES)}): check the source path')
         first, encoding = _read_image(self.files[0])
         self.shape, self.encoding = first.shape, encoding
         self.path = path
-        self.fps = fps or IMAGE_FOLDER_FPS
+        self.fps = fps or footage.IMAGE_FOLDER_FPS
         self.camera: CameraModel | None = None
+        self.clip = clip
         self.description = (f'image folder {path} ({len(self.files)} {encoding} images, '
                             f'{first.shape[1]}×{first.shape[0]} at {self.fps:g} fps)')
 
@@ -142,7 +96,7 @@ class ImageFolderSource:
             if image.shape != self.shape or encoding != self.encoding:
                 raise SourceError(f'image {file} is {encoding} {image.shape}, unlike the first image of the folder '
                                   f'({self.encoding} {self.shape}): a camera stream has one size and encoding')
-            yield Frame(image, encoding, index / self.fps, file.name, index=index)
+            yield Frame(image, encoding, index / self.fps, self.clip or file.name, index=index)
 
 
 @dataclass(frozen=True)
@@ -155,44 +109,28 @@ class ArmVideo:
     camera: CameraModel | None = None
 
 
-def _camera_from_manifest(entry: dict) -> CameraModel | None:
-    camera = entry.get('camera')
-    if not isinstance(camera, dict):
-        return None
-    try:
-        k = tuple(float(v) for v in camera['K'])
-        if len(k) != 9:
-            raise ValueError('K must have 9 numbers')
-        return CameraModel(int(camera['width']), int(camera['height']), k,
-                           tuple(float(v) for v in camera.get('D', ())),
-                           str(camera.get('distortion_model', 'plumb_bob')), str(camera.get('frame_id', '')))
-    except (KeyError, TypeError, ValueError) as e:
-        raise SourceError(f"manifest camera of {entry.get('path')!r} is malformed ({e}): fix or remove "
-                          f'{MANIFEST_NAME}') from None
-
-
 def arm_videos(root: Path, select: str = '') -> list[ArmVideo]:
-    """The videos of an ARM folder in play order (sorted by relative path), those matching `select` only."""
-    manifest = root / MANIFEST_NAME
-    videos: list[ArmVideo] = []
-    if manifest.is_file():
-        try:
-            doc = json.loads(manifest.read_text())
-            if doc.get('format') != MANIFEST_FORMAT:
-                raise ValueError(f"format is {doc.get('format')!r}, expected {MANIFEST_FORMAT!r}")
-            for entry in doc['videos']:
-                fps = float(entry['fps']) if entry.get('fps') else None
-                videos.append(ArmVideo(root / entry['path'], entry['path'], fps, _camera_from_manifest(entry)))
-        except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
-            raise SourceError(f'cannot read ARM manifest {manifest} ({e}): fix or remove it') from None
-    else:
-        videos = [ArmVideo(p, p.relative_to(root).as_posix()) for p in root.glob('*/*/*')
-                  if p.suffix.lower() in VIDEO_SUFFIXES and p.is_file()]
-    videos.sort(key=lambda v: v.relative)
+    """The videos of an ARM folder (files or frame folders) in play order (sorted by relative path), those matching
+    `select` only, with the fps and camera of their manifest entries."""
+    try:
+        paths = footage.find_videos(root)
+        manifest = footage.read_manifest(root)
+        videos = []
+        for path in paths:
+            relative = path.relative_to(root).as_posix()
+            entry = manifest.get(relative, {})
+            camera = entry.get('camera')
+            try:
+                model = footage.camera_from_manifest(camera) if isinstance(camera, dict) else None
+            except (KeyError, TypeError, ValueError) as e:
+                raise SourceError(f'manifest camera of {relative!r} is malformed ({e}): fix or remove '
+                                  f'{MANIFEST_NAME}') from None
+            videos.append(ArmVideo(path, relative, float(entry['fps']) if entry.get('fps') else None, model))
+    except FootageError as e:
+        raise SourceError(str(e)) from None
     chosen = [v for v in videos if not select or fnmatch.fnmatchcase(v.relative, select)]
     if not chosen:
-        what = f"matching select='{select}'" if select else 'in the <environment>/<trajectory_type>/<video> layout'
-        raise SourceError(f'ARM folder {root} has no videos {what}')
+        raise SourceError(f"ARM folder {root} has no videos matching select='{select}'")
     return chosen
 
 
@@ -202,7 +140,7 @@ class ArmFolderSource:
     def __init__(self, path: Path, select: str = '', fps: float | None = None) -> None:
         if not path.is_dir():
             raise SourceError(f'ARM folder {path} does not exist: check the source path')
-        self.videos = [VideoSource(v.path, fps or v.fps, v.camera, v.relative) for v in arm_videos(path, select)]
+        self.videos = [_arm_video_source(v, fps) for v in arm_videos(path, select)]
         self.fps = self.videos[0].fps
         self.camera = self.videos[0].camera
         self.description = f'ARM folder {path} ({len(self.videos)} videos from {self.videos[0].clip})'
@@ -219,6 +157,14 @@ class ArmFolderSource:
                 index += 1
                 yield frame
             offset = last + 1.0 / video.fps
+
+
+def _arm_video_source(video: ArmVideo, fps: float | None) -> VideoSource | ImageFolderSource:
+    if video.path.is_dir():
+        source = ImageFolderSource(video.path, fps or video.fps, video.relative)
+        source.camera = video.camera
+        return source
+    return VideoSource(video.path, fps or video.fps, video.camera, video.relative)
 
 
 def _bag_source(path: Path, options: SourceOptions, fps: float | None) -> FrameSource:
@@ -249,7 +195,7 @@ def detect_kind(path: Path) -> str:
             return 'arm'
         if any(p.suffix.lower() in IMAGE_SUFFIXES for p in path.iterdir()):
             return 'images'
-        if any(p.suffix.lower() in VIDEO_SUFFIXES for p in path.glob('*/*/*')):
+        if any(p.suffix.lower() in VIDEO_SUFFIXES or footage.is_frame_folder(p) for p in path.glob('*/*/*')):
             return 'arm'
         raise SourceError(f'folder {path} has no images, no ARM videos (<environment>/<trajectory_type>/<video>) '
                           'and no rosbag2 metadata.yaml: nothing to play')

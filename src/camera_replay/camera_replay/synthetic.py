@@ -6,8 +6,7 @@ import json
 from pathlib import Path
 
 import numpy as np
-
-from camera_replay.sources import MANIFEST_FORMAT
+from prom_common.footage import MANIFEST_FORMAT
 
 
 def frames(count: int, width: int = 32, height: int = 24, channels: int = 3, seed: int = 0) -> list[np.ndarray]:

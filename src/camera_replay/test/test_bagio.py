@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 from camera_replay.bagio import BagSource, typestore, write_bag
 from camera_replay.errors import BagError, ConvertError
-from camera_replay.frames import CameraModel, Frame
+from camera_replay.frames import Frame
 from camera_replay.sources import open_source
+from prom_common.camera import CameraModel
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 
 from camera_replay import synthetic

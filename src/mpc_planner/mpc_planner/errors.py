@@ -17,9 +17,5 @@ class PredictionRejected(MpcError):
         self.kind = kind
 
 
-class CameraModelError(MpcError):
-    """The camera intrinsics are missing or unusable, so pixels cannot be put on the floor."""
-
-
 class UnknownComponentError(MpcError):
     """A critic or obstacle predictor was asked for by a name that is not registered."""

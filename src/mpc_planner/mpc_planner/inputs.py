@@ -8,36 +8,12 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from prom_common.image_encoding import grey_image
+from prom_common.stamps import seconds
 
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import PredictedFrames
 from mpc_planner.errors import PredictionRejected
-
-CHANNELS = {'mono8': 1, '8UC1': 1, 'rgb8': 3, 'bgr8': 3, 'rgba8': 4, 'bgra8': 4}
-GREY_WEIGHTS = {'rgb8': (0.299, 0.587, 0.114), 'bgr8': (0.114, 0.587, 0.299),
-                'rgba8': (0.299, 0.587, 0.114, 0.0), 'bgra8': (0.114, 0.587, 0.299, 0.0)}
-
-
-def seconds(stamp: Any) -> float:
-    """builtin_interfaces Time or Duration → seconds."""
-    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
-
-
-def grey_image(image: Any) -> np.ndarray:
-    """sensor_msgs/Image (8-bit encodings) → (H, W) uint8 grey. ValueError saying what is wrong."""
-    encoding = image.encoding
-    if encoding not in CHANNELS:
-        raise ValueError(f"encoding '{encoding}' is not supported (use one of {', '.join(CHANNELS)})")
-    channels, height, width, step = CHANNELS[encoding], int(image.height), int(image.width), int(image.step)
-    data = np.frombuffer(image.data, dtype=np.uint8)
-    if height <= 0 or width <= 0 or step < width * channels or data.size < step * height:
-        raise ValueError(f'{width}×{height} {encoding} image with step {step} carries {data.size} bytes: '
-                         'the size fields do not match the data')
-    pixels = data[:step * height].reshape(height, step)[:, :width * channels].reshape(height, width, channels)
-    if channels == 1:
-        return pixels[..., 0]
-    grey = pixels.astype(np.float32) @ np.asarray(GREY_WEIGHTS[encoding], dtype=np.float32)
-    return np.clip(grey + 0.5, 0, 255).astype(np.uint8)
 
 
 def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:

@@ -10,16 +10,18 @@ import time
 
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Path
+from prom_common.errors import PromError
+from prom_common.image_encoding import grey_image
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
+from prom_common.stamps import seconds
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
 
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame, Plan
-from mpc_planner.errors import MpcError, PredictionRejected
-from mpc_planner.inputs import grey_image, seconds
+from mpc_planner.errors import PredictionRejected
 from mpc_planner.planner import MpcPlanner
 from prom_msgs.msg import Prediction
 
@@ -78,11 +80,11 @@ class MpcPlannerNode(Node):
     def _on_camera_info(self, msg: CameraInfo) -> None:
         camera = self.planner.camera
         if camera is not None and (camera.width, camera.height) == (msg.width, msg.height) \
-                and list(camera.K.ravel()) == list(msg.k):
+                and list(camera.K) == list(msg.k):
             return
         try:
             self.planner.set_camera(list(msg.k), msg.width, msg.height)
-        except MpcError as e:
+        except PromError as e:   # MpcError, or the CameraModelError of unusable intrinsics
             self.get_logger().warning(str(e), throttle_duration_sec=THROTTLE_S)
 
     def _on_image(self, msg: Image) -> None:

@@ -18,8 +18,8 @@ from typing import Protocol
 
 import cv2
 import numpy as np
+from prom_common.camera import CameraModel
 
-from mpc_planner.camera import CameraModel
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame, ObstacleCostMap, ObstacleForecast, PredictedFrames
 from mpc_planner.errors import UnknownComponentError

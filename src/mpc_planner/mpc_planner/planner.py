@@ -16,8 +16,8 @@ from dataclasses import replace
 from typing import Any
 
 import numpy as np
+from prom_common.camera import CameraModel
 
-from mpc_planner.camera import CameraModel
 from mpc_planner.config import PlannerConfig
 from mpc_planner.critics import make_critics
 from mpc_planner.data import CameraFrame, ObstacleCostMap, ObstacleForecast, Plan, PredictedFrames, RobotState
@@ -74,14 +74,14 @@ class MpcPlanner:
         if self.optimizer is not None:
             self.optimizer = Optimizer(config, self.critics, config.horizon, self.optimizer.model_dt)
         if self.camera is not None:
-            self.camera = CameraModel(self.camera.K, self.camera.width, self.camera.height, config.camera_height,
-                                      config.camera_pitch, config.camera_x_offset)
+            self.camera = replace(self.camera, position=(config.camera_x_offset, 0.0, config.camera_height),
+                                  pitch=config.camera_pitch)
 
     # --- inputs
     def set_camera(self, k: list[float] | np.ndarray, width: int, height: int) -> None:
         c = self.config
-        self.camera = CameraModel.from_camera_info(k, width, height, mount_height=c.camera_height,
-                                                   pitch=c.camera_pitch, x_offset=c.camera_x_offset)
+        self.camera = CameraModel.from_camera_info(k, width, height, position=(c.camera_x_offset, 0.0, c.camera_height),
+                                                   pitch=c.camera_pitch)
 
     def set_goal(self, x: float, y: float) -> None:
         """A goal in the robot frame as it is now."""

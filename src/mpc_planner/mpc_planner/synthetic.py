@@ -7,8 +7,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from prom_common.camera import CameraModel
 
-from mpc_planner.camera import CameraModel
 from mpc_planner.data import PredictedFrames
 
 FLOOR, WALL, OBSTACLE = 110, 170, 30
@@ -25,15 +25,15 @@ class Box:
 def camera_64(mount_height: float = 0.3, pitch: float = 0.0, hfov: float = 1.2) -> CameraModel:
     """A 320 × 240 camera (as the simulator's) seen through its 64 × 64 resize."""
     f = 160.0 / np.tan(hfov / 2)
-    K = np.array([[f, 0.0, 159.5], [0.0, f, 119.5], [0.0, 0.0, 1.0]])
-    return CameraModel(K, 320, 240, mount_height, pitch, 0.0).scaled_to(64, 64)
+    K = (f, 0.0, 159.5, 0.0, f, 119.5, 0.0, 0.0, 1.0)
+    return CameraModel(320, 240, K, position=(0.0, 0.0, mount_height), pitch=pitch).scaled_to(64, 64)
 
 
 def render(camera: CameraModel, boxes: Sequence[Box]) -> np.ndarray:
     """(H, W) uint8 frame of the boxes on the floor."""
     H, W = camera.height, camera.width
     image = np.full((H, W), FLOOR, dtype=np.uint8)
-    horizon = camera.point_to_pixel(np.array([[1e6, 0.0, camera.mount_height]]))[0, 1]
+    horizon = camera.point_to_pixel(np.array([[1e6, 0.0, camera.position[2]]]))[0, 1]
     image[: int(np.clip(np.floor(horizon + 0.5), 0, H))] = WALL
     u, v = np.arange(W), np.arange(H)
     for box in sorted(boxes, key=lambda b: -b.x):   # far boxes first, near ones paint over them

@@ -15,7 +15,7 @@ CAMERA = camera_64()
 
 def planner(**overrides) -> MpcPlanner:
     p = MpcPlanner(PlannerConfig(**{'goal_x': 3.0, 'goal_y': 0.0, 'samples': 1000, **overrides}))
-    p.set_camera(CAMERA.K.ravel(), CAMERA.width, CAMERA.height)
+    p.set_camera(CAMERA.K, CAMERA.width, CAMERA.height)
     return p
 
 
@@ -131,7 +131,7 @@ def test_without_camera_info_or_before_the_background_is_known_the_robot_waits()
     p = MpcPlanner(PlannerConfig())
     p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=0.0), 0.0)
     assert p.step(0.0).status == 'no_camera_info'
-    p.set_camera(CAMERA.K.ravel(), CAMERA.width, CAMERA.height)
+    p.set_camera(CAMERA.K, CAMERA.width, CAMERA.height)
     p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=0.1), 0.1)
     plan = p.step(0.1)
     assert plan.status == 'warming_up' and plan.command == (0.0, 0.0)

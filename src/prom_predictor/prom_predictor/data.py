@@ -1,12 +1,12 @@
-"""Training and evaluation data: windows of n_in + n_out frames cut from videos read by prom_sim's ARM-layout loader.
+"""Training and evaluation data: windows of n_in + n_out frames cut from videos read by prom_common.footage.
 
-This module does not read video itself (that is `prom_sim.dataset`); it chooses the split, turns the model's frame
-period into a frame stride, and hands out batches as tensors. A window source is anything with `len()`,
-`[i] -> (n_in + n_out, C, H, W) uint8` and `positions(i) -> (n_in + n_out, 2)` pixel positions of the mover (NaN where
-unknown): prom_sim's `WindowSampler`.
+This module does not read video itself; it splits the videos, turns the model's frame period into a frame stride,
+cuts the windows (`WindowSampler`) and hands out batches as tensors.
 """
 from __future__ import annotations
 
+import hashlib
+import json
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -15,10 +15,10 @@ from typing import Any, Protocol
 
 import numpy as np
 import torch
-from prom_sim.dataset import Video, WindowSampler
+from prom_common.errors import DatasetLayoutError
+from prom_common.footage import Video, load_dataset
 
 from prom_predictor.errors import ConfigError, PromError
-from prom_sim import dataset
 
 SPLITS = ('trajectory', 'goal')
 # The paper's fourth goal point (observer frame, metres): held out by the `goal` split unless told otherwise.
@@ -73,7 +73,7 @@ def _video_fps(videos: Sequence[Video]) -> float:
 
 
 def load_splits(spec: DataSpec, synthetic: int | None = None) -> tuple[list[Video], list[Video]]:
-    """(train videos, test videos): the folder `spec.root` through prom_sim's loader, or `synthetic` moving-squares
+    """(train videos, test videos): the folder `spec.root` through the footage reader, or `synthetic` moving-squares
     clips (a quarter of them held out; for the goal split, the clips of goal index `held_out_goal[0]`)."""
     if spec.split not in SPLITS:
         raise ConfigError(f'unknown split {spec.split!r}; choose one of {", ".join(SPLITS)}')
@@ -85,15 +85,116 @@ def load_splits(spec: DataSpec, synthetic: int | None = None) -> tuple[list[Vide
     else:
         if not Path(spec.root).is_dir():
             raise ConfigError(f'dataset folder {spec.root} does not exist; make one with `ros2 run prom_sim generate`')
-        videos = dataset.load_dataset(spec.root, size=(spec.width, spec.height), grey=spec.grey,
+        videos = load_dataset(spec.root, size=(spec.width, spec.height), grey=spec.grey,
                                       cache_dir=spec.cache_dir or None)
     try:
         if spec.split == 'trajectory':
-            return dataset.split_by_video(videos, test_fraction=0.25, seed=spec.seed)
-        return dataset.split_held_out_goal(videos, (spec.held_out_goal[0], spec.held_out_goal[1]))
+            return split_by_video(videos, test_fraction=0.25, seed=spec.seed)
+        return split_held_out_goal(videos, (spec.held_out_goal[0], spec.held_out_goal[1]))
     except (PromError, ValueError) as e:
         raise ConfigError(f'cannot make the {spec.split} split of {spec.root}: {e}') from None
 
+
+# ---- splits -------------------------------------------------------------------------------------------------------
+
+def split_by_video(videos: Sequence[Video], test_fraction: float = 0.25, seed: int = 0,
+                   ) -> tuple[list[Video], list[Video]]:
+    """Deterministic train/test split by whole videos, stratified by (environment, trajectory_type) so every cell
+    is on both sides when it has enough videos. No video is on both sides."""
+    if not 0.0 <= test_fraction < 1.0:
+        raise ValueError(f'test_fraction must be in [0, 1) (got {test_fraction})')
+    groups: dict[tuple[str, str], list[Video]] = {}
+    for v in sorted(videos, key=lambda v: v.name):
+        groups.setdefault((v.environment, v.trajectory_type), []).append(v)
+    train: list[Video] = []
+    test: list[Video] = []
+    for key in sorted(groups):
+        members = groups[key]
+        digest = hashlib.sha256(json.dumps([seed, *key]).encode()).digest()
+        order = np.random.default_rng(int.from_bytes(digest[:8], 'little')).permutation(len(members))
+        n_test = int(math.floor(len(members) * test_fraction + 0.5)) if len(members) > 1 else 0
+        test += [members[i] for i in order[:n_test]]
+        train += [members[i] for i in order[n_test:]]
+    if not test and test_fraction > 0 and len(train) > 1:  # many single-video cells: split globally
+        order = np.random.default_rng(seed).permutation(len(train))
+        n_test = max(1, int(math.floor(len(train) * test_fraction + 0.5)))
+        test = [train[i] for i in sorted(order[:n_test])]
+        train = [train[i] for i in sorted(order[n_test:])]
+    key_fn = (lambda v: v.name)  # noqa: E731
+    return sorted(train, key=key_fn), sorted(test, key=key_fn)
+
+
+def split_held_out_goal(videos: Sequence[Video], goal: tuple[float, float], tolerance: float = 0.05,
+                        ) -> tuple[list[Video], list[Video]]:
+    """Train on the videos whose goal (manifest, x, y in metres) is not `goal`, test on those whose goal is (paper:
+    three goals against the fourth)."""
+    target = (float(goal[0]), float(goal[1]))
+    missing = [v.name for v in videos if 'goal' not in v.meta]
+    if missing:
+        raise DatasetLayoutError(f'{len(missing)} videos have no goal in manifest.json (e.g. {missing[0]}): the '
+                                 'held-out-goal split needs a prom_sim manifest; use split_by_video instead')
+    train: list[Video] = []
+    test: list[Video] = []
+    for v in videos:
+        gx, gy = (float(c) for c in v.meta['goal'])
+        (test if math.hypot(gx - target[0], gy - target[1]) <= tolerance else train).append(v)
+    if not test:
+        raise DatasetLayoutError(f'no video has goal {target}: the goals present are '
+                                 f'{sorted({tuple(v.meta["goal"]) for v in videos})}')
+    return train, test
+
+
+# ---- windows ------------------------------------------------------------------------------------------------------
+
+class WindowSampler:
+    """Every window of n_in + n_out frames, `frame_stride` frames apart (the model's frame period is
+    frame_stride / fps), starting every `step` frames, over a list of videos.
+
+    sampler[i] -> (n_in + n_out, C, H, W) uint8; sampler.positions(i) -> (n_in + n_out, 2) mover pixels.
+    """
+
+    def __init__(self, videos: Sequence[Video], n_in: int = 10, n_out: int = 10, frame_stride: int = 1,
+                 step: int = 1) -> None:
+        if n_in < 1 or n_out < 0 or frame_stride < 1 or step < 1:
+            raise ValueError('n_in >= 1, n_out >= 0, frame_stride >= 1 and step >= 1 are required')
+        self.videos = list(videos)
+        self.n_in, self.n_out, self.frame_stride, self.step = n_in, n_out, frame_stride, step
+        span = (n_in + n_out - 1) * frame_stride + 1  # frames one window covers
+        counts = [max(0, (len(v) - span) // step + 1) for v in self.videos]
+        self._offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+
+    def __len__(self) -> int:
+        return int(self._offsets[-1])
+
+    def locate(self, i: int) -> tuple[int, int]:
+        """(video index, first frame) of window i."""
+        if not -len(self) <= i < len(self):
+            raise IndexError(f'window {i} out of range (0..{len(self) - 1})')
+        i = i % len(self)
+        k = int(np.searchsorted(self._offsets, i, side='right') - 1)
+        return k, int(i - self._offsets[k]) * self.step
+
+    def _indices(self, i: int) -> tuple[Video, np.ndarray]:
+        k, first = self.locate(i)
+        return self.videos[k], first + self.frame_stride * np.arange(self.n_in + self.n_out)
+
+    def __getitem__(self, i: int) -> np.ndarray:  # (n_in + n_out, C, H, W) uint8
+        video, idx = self._indices(i)
+        return video.frames[idx]
+
+    def positions(self, i: int) -> np.ndarray:  # (n_in + n_out, 2) float, NaN when unknown
+        video, idx = self._indices(i)
+        if len(video.mover_px) < len(video):
+            return np.full((len(idx), 2), np.nan)
+        return video.mover_px[idx]
+
+    def frame_period(self, i: int) -> float:
+        """Seconds between the frames of window i."""
+        video, _ = self._indices(i)
+        return self.frame_stride / video.fps
+
+
+# ---- batches ------------------------------------------------------------------------------------------------------
 
 def make_windows(videos: Sequence[Video], spec: DataSpec, step: int) -> WindowSampler:
     stride = frame_stride(spec.frame_period, _video_fps(videos))

@@ -3,8 +3,9 @@ Uses only the message classes (no rclpy node), so it is tested with plain pytest
 from __future__ import annotations
 
 import numpy as np
-from builtin_interfaces.msg import Duration, Time
+from builtin_interfaces.msg import Duration
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from prom_common.stamps import to_time
 from sensor_msgs.msg import Image
 from std_msgs.msg import Header
 
@@ -12,22 +13,12 @@ from prom_msgs.msg import Prediction
 from prom_predictor.filmstrip import to_mono8
 from prom_predictor.stream import Window
 
-NS = 1_000_000_000
-
-
-def ros_time(ns: int) -> Time:
-    return Time(sec=ns // NS, nanosec=ns % NS)
-
-
-def stamp_ns(t: Time) -> int:
-    return t.sec * NS + t.nanosec
-
 
 def image_message(pixels: np.ndarray, stamp: int, frame_id: str) -> Image:
     """uint8 (H, W) → mono8, or uint8 (H, W, 3) → rgb8."""
     height, width = pixels.shape[:2]
     channels = 1 if pixels.ndim == 2 else pixels.shape[2]
-    return Image(header=Header(stamp=ros_time(stamp), frame_id=frame_id), height=height, width=width,
+    return Image(header=Header(stamp=to_time(stamp), frame_id=frame_id), height=height, width=width,
                  encoding='mono8' if channels == 1 else 'rgb8', is_bigendian=0, step=width * channels,
                  data=np.ascontiguousarray(pixels).tobytes())
 
@@ -43,13 +34,13 @@ def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray
         pixels = (np.clip(frames, 0.0, 1.0).transpose(0, 2, 3, 1) * 255.0 + 0.5).astype(np.uint8)
     base = window.stamp_ns
     return Prediction(
-        header=Header(stamp=ros_time(base), frame_id=frame_id),
-        frame_period=Duration(sec=frame_period_ns // NS, nanosec=frame_period_ns % NS),
+        header=Header(stamp=to_time(base), frame_id=frame_id),
+        frame_period=to_time(frame_period_ns, Duration),
         frames=[image_message(p, base + (k + 1) * frame_period_ns, frame_id) for k, p in enumerate(pixels)],
         latent=np.ascontiguousarray(latent[0], np.float32).ravel(),
         latent_shape=list(latent.shape[1:]),
         model_id=model_id,
-        input_stamps=[ros_time(s) for s in window.stamps_ns])
+        input_stamps=[to_time(s) for s in window.stamps_ns])
 
 
 def diagnostic_status(name: str, hardware_id: str, level: int, message: str,

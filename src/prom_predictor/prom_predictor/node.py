@@ -15,6 +15,7 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
+from prom_common.stamps import ns_from_seconds, ns_of, to_time
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
@@ -27,7 +28,7 @@ from prom_predictor.config import PredictorConfig, resolve_model_path
 from prom_predictor.errors import ConfigError, PromError
 from prom_predictor.filmstrip import filmstrip
 from prom_predictor.inference import Backend, load_backend
-from prom_predictor.messages import diagnostic_status, image_message, prediction_message, ros_time, stamp_ns
+from prom_predictor.messages import diagnostic_status, image_message, prediction_message
 from prom_predictor.model_card import load_card
 from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
 from prom_predictor.stream import (
@@ -93,7 +94,7 @@ class PredictorNode(Node):
         try:
             image = decode_image(msg.encoding, msg.height, msg.width, msg.step, msg.data, bool(msg.is_bigendian),
                                  cfg.float_max)
-            result = self.stream.push(stamp_ns(msg.header.stamp), to_model_input(image, card.channels, card.height,
+            result = self.stream.push(ns_of(msg.header.stamp), to_model_input(image, card.channels, card.height,
                                                                                  card.width))
         except BadFrame as e:
             self.counters.dropped[e.kind] += 1
@@ -185,7 +186,8 @@ class PredictorNode(Node):
             held_recently=c.held - self._held_before))
         self._dropped_before, self._held_before = dropped, c.held
         status = diagnostic_status(f'{self.get_name()}: prediction', self.card.id, level, message, values)
-        self.diagnostics_pub.publish(DiagnosticArray(header=Header(stamp=ros_time(int(now * 1e9))), status=[status]))
+        header = Header(stamp=to_time(ns_from_seconds(now)))
+        self.diagnostics_pub.publish(DiagnosticArray(header=header, status=[status]))
 
     # --- parameters ------------------------------------------------------------------------------------------------
     def _check_against_model(self, params: list[Any]) -> SetParametersResult:

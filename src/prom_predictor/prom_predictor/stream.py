@@ -12,13 +12,10 @@ from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
+from prom_common.image_encoding import ENCODINGS, ImageDecodeError, decode
 
-# encoding -> (numpy dtype, channels in the message, order of the colour channels or '' for grey)
-ENCODINGS: dict[str, tuple[str, int, str]] = {
-    'mono8': ('u1', 1, ''), 'mono16': ('u2', 1, ''), '32FC1': ('f4', 1, ''),
-    'rgb8': ('u1', 3, 'rgb'), 'bgr8': ('u1', 3, 'bgr'), 'rgba8': ('u1', 4, 'rgb'), 'bgra8': ('u1', 4, 'bgr'),
-}
-SCALE = {'u1': 255.0, 'u2': 65535.0}  # integer encodings: full scale → 1.0, as the training frames
+ACCEPTED = ('mono8', 'mono16', '32FC1', 'rgb8', 'bgr8', 'rgba8', 'bgra8')
+SCALE = {'uint8': 255.0, 'uint16': 65535.0}  # integer encodings: full scale → 1.0, as the training frames
 
 
 class BadFrame(ValueError):
@@ -33,32 +30,27 @@ def decode_image(encoding: str, height: int, width: int, step: int, data: bytes 
                  is_bigendian: bool = False, float_max: float = 1.0) -> np.ndarray:
     """A sensor_msgs/Image's fields → float32 (H, W, C) in [0, 1], C = 1 (grey) or 3 (RGB order); BadFrame if the
     encoding is not accepted, the step or data length does not match, or a 32FC1 pixel is NaN/inf."""
-    if encoding not in ENCODINGS:
-        raise BadFrame('encoding', f"encoding '{encoding}' is not accepted (use one of {', '.join(ENCODINGS)})")
-    dtype, channels, order = ENCODINGS[encoding]
-    item = np.dtype(dtype).itemsize
-    row = width * channels * item
-    if height <= 0 or width <= 0:
-        raise BadFrame('size', f'image of {width}×{height} pixels')
-    if step < row:
-        raise BadFrame('step', f'step {step} is shorter than a row of {width} {encoding} pixels ({row} bytes)')
-    if len(data) != step * height:
-        raise BadFrame('size', f'data has {len(data)} bytes, step × height is {step * height}')
-    rows = np.frombuffer(data, np.uint8).reshape(height, step)[:, :row]  # drop any row padding
-    pixels = np.ascontiguousarray(rows).view(('>' if is_bigendian else '<') + dtype).reshape(height, width, channels)
-    if dtype == 'f4':
+    if encoding not in ACCEPTED:
+        raise BadFrame('encoding', f"encoding '{encoding}' is not accepted (use one of {', '.join(ACCEPTED)})")
+    try:
+        pixels = decode(data, width, height, step, encoding, is_bigendian, exact=True)
+    except ImageDecodeError as e:
+        raise BadFrame(e.kind, str(e)) from None
+    spec = ENCODINGS[encoding]
+    pixels = pixels.reshape(height, width, spec.channels)
+    if spec.dtype == 'float32':
         if not np.isfinite(pixels).all():
             raise BadFrame('nonfinite', f'{int((~np.isfinite(pixels)).sum())} NaN/inf pixels in a 32FC1 image')
         image = np.clip(pixels.astype(np.float32) / np.float32(float_max), 0.0, 1.0)
     else:
-        image = pixels.astype(np.float32) / np.float32(SCALE[dtype])
-    image = image[..., :3] if channels == 4 else image
-    return image[..., ::-1] if order == 'bgr' else image
+        image = pixels.astype(np.float32) / np.float32(SCALE[spec.dtype])
+    image = image[..., :3] if spec.channels == 4 else image
+    return image[..., ::-1] if spec.colour == 'bgr' else image
 
 
 def to_model_input(image: np.ndarray, channels: int, height: int, width: int) -> np.ndarray:
     """float32 (H, W, 1 or 3) in [0, 1] → the model's frame float32 (channels, height, width), prepared as the
-    training frames are (prom_sim.dataset): resized first (area averaging when shrinking, bilinear when enlarging),
+    training frames are (prom_common.footage): resized first (area averaging when shrinking, bilinear when enlarging),
     then grey by ITU-R 601 luma (OpenCV's RGB2GRAY weights) or kept RGB."""
     h, w = image.shape[:2]
     if (h, w) != (height, width):

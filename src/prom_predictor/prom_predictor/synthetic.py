@@ -1,13 +1,13 @@
 """Moving-squares clips: a stand-in dataset for smoke tests and for checking an install without any video.
 
 A bright square crosses a static textured background at constant velocity, bouncing off the borders; its centre is
-the mover's pixel position. The clips are `prom_sim.dataset.Video`s, so they go through the same window sampler as
+the mover's pixel position. The clips are `prom_common.footage.Video`s, so they go through the same window sampler as
 simulated or real video.
 """
 from __future__ import annotations
 
 import numpy as np
-from prom_sim.dataset import Video
+from prom_common.footage import Video
 
 
 def moving_squares(n_videos: int, n_frames: int, size: int = 64, channels: int = 1, seed: int = 0,

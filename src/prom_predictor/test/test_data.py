@@ -1,9 +1,23 @@
-"""The model's frame period becomes a frame stride, and splits never put one video on both sides."""
+"""The model's frame period becomes a frame stride, splits never put one video on both sides, and windows never
+straddle two videos."""
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
-from prom_predictor.data import DataSpec, batch_of, frame_stride, load_splits, make_windows, to_unit
+from prom_common.errors import DatasetLayoutError
+from prom_common.footage import Video, load_dataset
+from prom_predictor.data import (
+    DataSpec,
+    WindowSampler,
+    batch_of,
+    frame_stride,
+    load_splits,
+    make_windows,
+    split_by_video,
+    split_held_out_goal,
+    to_unit,
+)
 from prom_predictor.errors import ConfigError
 
 
@@ -43,3 +57,94 @@ def test_missing_folder_and_unknown_split_are_clear():
         load_splits(DataSpec(root='/nonexistent/data'))
     with pytest.raises(ConfigError, match='unknown split'):
         load_splits(DataSpec(root='x', split='random'), synthetic=4)
+
+
+# ---- splits -------------------------------------------------------------------------------------------------------
+
+GOALS = ((2.0, 0.0), (1.5, 1.0), (1.5, -1.0), (0.5, -0.5))   # like the paper's four
+
+
+def _fake(n_per_goal: int = 8) -> list[Video]:
+    out = []
+    for g, goal in enumerate(GOALS):
+        for k in range(n_per_goal):
+            out.append(Video(name=f'sim_lab/goal{g}/goal{g}_{k:02d}.avi', environment='sim_lab',
+                             trajectory_type=f'goal{g}', frames=np.zeros((30, 1, 4, 4), np.uint8), fps=30.0,
+                             meta={'goal': list(goal)}, mover_px=np.zeros((30, 2))))
+    return out
+
+
+def test_split_by_video_is_three_to_one_deterministic_and_disjoint():
+    videos = _fake()
+    train, test = split_by_video(videos, test_fraction=0.25, seed=0)
+    names_train, names_test = {v.name for v in train}, {v.name for v in test}
+    assert not names_train & names_test
+    assert names_train | names_test == {v.name for v in videos}
+    assert len(test) == 8 and len(train) == 24
+    assert {v.trajectory_type for v in test} == {f'goal{g}' for g in range(4)}  # every goal on both sides
+    again = split_by_video(list(reversed(videos)), test_fraction=0.25, seed=0)
+    assert [v.name for v in again[1]] == [v.name for v in test]
+    other = split_by_video(videos, test_fraction=0.25, seed=1)
+    assert [v.name for v in other[1]] != [v.name for v in test]
+
+
+def test_split_of_single_video_cells_still_has_a_test_side():
+    videos = _fake(1)
+    train, test = split_by_video(videos)
+    assert len(test) == 1 and len(train) == 3
+
+
+def test_held_out_goal_split():
+    train, test = split_held_out_goal(_fake(), (0.5, -0.5))
+    assert {v.trajectory_type for v in test} == {'goal3'}
+    assert {v.trajectory_type for v in train} == {'goal0', 'goal1', 'goal2'}
+
+
+def test_held_out_goal_needs_goals(tmp_path):
+    videos = _fake()
+    videos[0].meta = {}
+    with pytest.raises(DatasetLayoutError, match='no goal'):
+        split_held_out_goal(videos, GOALS[0])
+
+
+# ---- windows ------------------------------------------------------------------------------------------------------
+
+def _counting_video(name: str, n: int) -> Video:
+    frames = np.arange(n, dtype=np.uint8).reshape(n, 1, 1, 1) * np.ones((1, 1, 2, 2), np.uint8)
+    px = np.stack([np.arange(n, dtype=float), -np.arange(n, dtype=float)], axis=1)
+    return Video(name=name, environment='e', trajectory_type='t', frames=frames, fps=30.0, mover_px=px)
+
+
+def test_windows_cover_every_start_at_the_stride():
+    videos = [_counting_video('a', 50), _counting_video('b', 23)]
+    sampler = WindowSampler(videos, n_in=10, n_out=10, frame_stride=2, step=3)
+    span = 19 * 2 + 1  # 39 frames per window
+    assert len(sampler) == (50 - span) // 3 + 1  # b (23 frames) is too short for a window
+    w = sampler[1]
+    assert w.shape == (20, 1, 2, 2)
+    assert list(w[:, 0, 0, 0]) == list(range(3, 3 + 40, 2))
+    assert list(sampler.positions(1)[:, 0]) == list(range(3, 3 + 40, 2))
+    assert sampler.frame_period(0) == pytest.approx(2 / 30)
+    assert np.array_equal(sampler[-1], sampler[len(sampler) - 1])
+    with pytest.raises(IndexError):
+        sampler[len(sampler)]
+
+
+def test_windows_never_straddle_two_videos():
+    videos = [_counting_video('a', 25), _counting_video('b', 25)]
+    sampler = WindowSampler(videos, n_in=10, n_out=10)
+    assert len(sampler) == 12
+    for i in range(len(sampler)):
+        seq = sampler[i][:, 0, 0, 0].astype(int)
+        assert np.all(np.diff(seq) == 1)
+
+
+def test_windows_from_a_user_folder(tmp_path):
+    (tmp_path / 'lab' / 'walk').mkdir(parents=True)
+    w = cv2.VideoWriter(str(tmp_path / 'lab' / 'walk' / 'a.avi'), cv2.VideoWriter.fourcc(*'FFV1'), 10, (80, 60))
+    for k in range(16):
+        w.write(np.full((60, 80, 3), 10 * k, np.uint8))
+    w.release()
+    sampler = WindowSampler(load_dataset(tmp_path, cache_dir=tmp_path / 'c'), n_in=4, n_out=4)
+    assert len(sampler) == 16 - 7
+    assert sampler[0].shape == (8, 1, 64, 64) and np.isnan(sampler.positions(0)).all()

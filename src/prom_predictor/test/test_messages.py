@@ -2,8 +2,9 @@
 from __future__ import annotations
 
 import numpy as np
+from prom_common.stamps import ns_of as stamp_ns
 from prom_predictor.filmstrip import GAP, filmstrip
-from prom_predictor.messages import diagnostic_status, prediction_message, stamp_ns
+from prom_predictor.messages import diagnostic_status, prediction_message
 from prom_predictor.stream import Window
 
 

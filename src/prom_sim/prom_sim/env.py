@@ -18,8 +18,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from prom_common.camera import CameraModel
 
-from .camera import CameraModel
+from .camera import sim_camera
 from .environments import environment
 from .errors import PresetError
 from .robot import MAX_SPEED, MAX_TURN_RATE, PIDController, PIDGains
@@ -76,7 +77,7 @@ class SimEnv:
         if cfg.crossers < 0 or cfg.control_period < PHYSICS_TIMESTEP or cfg.max_steps < 1:
             raise PresetError('crossers >= 0, control_period >= 0.002 s and max_steps >= 1 are required')
         self.style = environment(cfg.environment)
-        self.camera = cfg.camera or CameraModel(width=cfg.width, height=cfg.height)
+        self.camera = cfg.camera or sim_camera(cfg.width, cfg.height)
         self.crosser_names = [f'crosser{i}' for i in range(cfg.crossers)]
         robots = (RobotSpec(EGO, (0.0, 0.0, 0.0), rgba=(0.3, 0.3, 0.35, 1.0)),
                   *(RobotSpec(n, (0.0, 3.0 * (i + 1), 0.0)) for i, n in enumerate(self.crosser_names)))

@@ -23,8 +23,9 @@ from typing import Any
 
 import cv2
 import numpy as np
+from prom_common.footage import camera_to_manifest
 
-from .camera import CameraModel
+from .camera import sim_camera
 from .environments import environment
 from .errors import OutputError, PresetError
 from .presets import PRESETS, VideoSpec, preset_specs
@@ -41,7 +42,7 @@ MOVER = 'mover'
 def simulate(spec: VideoSpec, render: bool = True) -> tuple[list[np.ndarray], list[list[float]], bool]:
     """Run one video: frames (H, W, 3) RGB, poses [t, x, y, yaw] per frame, and whether the goal was reached."""
     style = environment(spec.environment)
-    camera = CameraModel(width=spec.width, height=spec.height)
+    camera = sim_camera(spec.width, spec.height)
     rng = np.random.default_rng(spec.seed)
     frames: list[np.ndarray] = []
     poses: list[list[float]] = []
@@ -100,7 +101,7 @@ def render_video(spec: VideoSpec, out: Path) -> dict[str, Any]:
     path = out / spec.path
     path.parent.mkdir(parents=True, exist_ok=True)
     write_video(path, frames, spec.fps)
-    camera = CameraModel(width=spec.width, height=spec.height)
+    camera = sim_camera(spec.width, spec.height)
     entry: dict[str, Any] = {
         'path': spec.path,
         'environment': spec.environment,
@@ -116,7 +117,7 @@ def render_video(spec: VideoSpec, out: Path) -> dict[str, Any]:
         'height': spec.height,
         'goal_reached': reached,
         'mover': {'radius': 0.17, 'height': BODY_HEIGHT, 'colour_rgba': list(environment(spec.environment).mover_rgba)},
-        'camera': camera.to_manifest(),
+        'camera': camera_to_manifest(camera),
         'poses': [[round(v, 6) for v in p] for p in poses],
     }
     if spec.depth is not None:

@@ -11,12 +11,12 @@ import json
 import math
 
 import numpy as np
-from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped, Twist
 from nav_msgs.msg import Odometry
 from prom_common.errors import ConfigError
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
+from prom_common.stamps import ns_from_seconds, to_time
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from rosgraph_msgs.msg import Clock
@@ -25,11 +25,6 @@ from std_msgs.msg import String
 
 from .config import SimNodeConfig
 from .env import SimEnv, SimEnvConfig
-
-
-def _stamp(seconds: float) -> Time:
-    ns = int(round(seconds * 1e9))
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
 
 
 def _pose(x: float, y: float, yaw: float) -> Pose:
@@ -101,7 +96,7 @@ class SimNode(Node):
 
     def _publish(self, obs: np.ndarray, info: dict) -> None:
         cfg = self.params.config
-        stamp = _stamp(self._now())
+        stamp = to_time(ns_from_seconds(self._now()))
         if cfg.publish_clock:
             self.clock_pub.publish(Clock(clock=stamp))
         image = Image(height=obs.shape[0], width=obs.shape[1], encoding='rgb8', is_bigendian=0,
@@ -129,12 +124,10 @@ class SimNode(Node):
 
     def _camera_info(self) -> CameraInfo:
         cam = self.env.camera
-        info = CameraInfo(width=cam.width, height=cam.height, distortion_model='plumb_bob')
+        info = CameraInfo(width=cam.width, height=cam.height, distortion_model=cam.distortion_model)
         info.header.frame_id = self.params.config.frame_id
-        info.k = [float(v) for v in cam.K.reshape(-1)]
-        info.d = [0.0] * 5
+        info.k, info.d, info.p = list(cam.K), list(cam.D), list(cam.projection())
         info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
-        info.p = [cam.fx, 0.0, cam.cx, 0.0, 0.0, cam.fy, cam.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
         return info
 
     def destroy_node(self) -> None:

@@ -14,8 +14,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
+from prom_common.camera import CameraModel
 
-from .camera import CameraModel
+from .camera import sim_camera
 from .environments import ARM_ENVIRONMENTS, PAPER_ENVIRONMENT
 from .errors import PresetError
 from .robot import PIDGains
@@ -74,7 +75,7 @@ def _paper_start(rng: np.random.Generator, goal: tuple[float, float], camera: Ca
 
 
 def paper_preset(seed: int, fps: float, width: int, height: int) -> list[VideoSpec]:
-    camera = CameraModel(width=width, height=height)
+    camera = sim_camera(width, height)
     specs = []
     # k-major order, so the first N videos cover every goal (--limit).
     for k in range(PAPER_VIDEOS_PER_GOAL):
@@ -114,7 +115,7 @@ def _arm_path(kind: str, depth: float, leftward: bool, half_fov: float, rng: np.
 
 
 def arm_preset(seed: int, fps: float, width: int, height: int) -> list[VideoSpec]:
-    camera = CameraModel(width=width, height=height)
+    camera = sim_camera(width, height)
     half_fov = math.tan(math.radians(camera.hfov_deg) / 2)
     specs = []
     index = 0

@@ -17,9 +17,8 @@ import sys
 from pathlib import Path
 
 import numpy as np
-
-from .dataset import find_videos, read_frames
-from .errors import DatasetLayoutError, VideoDecodeError
+from prom_common.errors import DatasetLayoutError, VideoDecodeError
+from prom_common.footage import find_videos, read_frames
 
 
 def psnr_per_frame(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -13,8 +13,9 @@ from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
+from prom_common.camera import CameraModel
 
-from .camera import CameraModel
+from .camera import mujoco_xyaxes, sim_camera
 from .environments import EnvironmentStyle, Light
 from .robot import BASE_RADIUS, actuators_xml, robot_xml, wheel_speeds
 
@@ -34,7 +35,7 @@ class RobotSpec:
 class SceneSpec:
     style: EnvironmentStyle
     robots: tuple[RobotSpec, ...]
-    camera: CameraModel = field(default_factory=CameraModel)
+    camera: CameraModel = field(default_factory=sim_camera)
     camera_on: str | None = None  # None: a static observer at the world origin; else the robot carrying the camera
     seed: int = 0  # clutter placement and drift
 
@@ -53,7 +54,7 @@ def _light_xml(light: Light) -> str:
 
 def scene_xml(spec: SceneSpec) -> str:
     style, cam = spec.style, spec.camera
-    camera_xml = (f'<camera name="camera" pos="{_f(cam.position)}" xyaxes="{cam.mujoco_xyaxes()}" '
+    camera_xml = (f'<camera name="camera" pos="{_f(cam.position)}" xyaxes="{mujoco_xyaxes(cam)}" '
                   f'fovy="{cam.fovy_deg:.9g}"/>')
     bodies = []
     for r in spec.robots:

@@ -6,8 +6,9 @@ import math
 import cv2
 import numpy as np
 import pytest
-from prom_sim.camera import CameraModel, rescale_pixels
-from prom_sim.dataset import load_dataset
+from prom_common.camera import CameraModel, rescale_pixels
+from prom_common.footage import camera_from_manifest, camera_to_manifest, load_dataset
+from prom_sim.camera import sim_camera
 from prom_sim.environments import ENVIRONMENTS
 from prom_sim.robot import BODY_HEIGHT
 from prom_sim.scene import RobotSpec, Scene, SceneSpec
@@ -23,7 +24,7 @@ def _render(style: str, camera: CameraModel, pose: tuple[float, float, float]) -
 
 
 def test_optical_axis_projects_to_the_principal_point():
-    cam = CameraModel(width=320, height=240, pitch_deg=0.0)
+    cam = sim_camera(320, 240, pitch_deg=0.0)
     u, v = cam.project(np.array([[3.0, 0.0, cam.position[2]]]))[0]
     assert (u, v) == pytest.approx((cam.cx, cam.cy))
     left = cam.project(np.array([[3.0, 1.0, 0.3]]))[0]
@@ -32,8 +33,8 @@ def test_optical_axis_projects_to_the_principal_point():
 
 
 def test_manifest_round_trip_keeps_the_camera():
-    cam = CameraModel(width=160, height=120, pitch_deg=5.0)
-    again = CameraModel.from_manifest(cam.to_manifest())
+    cam = sim_camera(160, 120, pitch_deg=5.0)
+    again = camera_from_manifest(camera_to_manifest(cam))
     pts = np.array([[1.0, 0.5, 0.1], [2.5, -0.7, 0.0]])
     assert np.allclose(again.project(pts), cam.project(pts))
 
@@ -43,7 +44,7 @@ POSES = [(1.0, 0.8, 0.3), (1.5, -0.8, 2.0), (2.0, 0.0, -1.0), (0.6, -0.45, 1.2)]
 
 @pytest.mark.parametrize('style', ['sim_lab', 'atrium_day', 'atrium_night', 'pavement', 'airstrip'])
 def test_mover_pixels_are_where_the_projected_pose_says(style):
-    cam = CameraModel(width=160, height=120)
+    cam = sim_camera(160, 120)
     with Scene(SceneSpec(style=ENVIRONMENTS[style], robots=(RobotSpec('mover', POSES[0]),), camera=cam)) as scene:
         scene.set_pose('mover', (-20.0, 0.0, 0.0))  # far behind the camera
         background = _grey(scene.render())
@@ -62,7 +63,7 @@ def test_mover_pixels_are_where_the_projected_pose_says(style):
 def test_loaded_dataset_positions_point_at_the_mover(tiny_paper, tmp_path):
     """Through the whole pipeline: generator -> FFV1 -> loader (grey, 64×64) -> mover_px."""
     videos = load_dataset(tiny_paper, size=(64, 64), cache_dir=tmp_path)
-    cam = CameraModel.from_manifest(videos[0].meta['camera'])
+    cam = camera_from_manifest(videos[0].meta['camera'])
     bg_rgb = _render('sim_lab', cam, (-20.0, 0.0, 0.0))
     background = cv2.cvtColor(cv2.resize(cv2.cvtColor(bg_rgb, cv2.COLOR_RGB2BGR), (64, 64),
                                          interpolation=cv2.INTER_AREA), cv2.COLOR_BGR2GRAY).astype(np.int16)
