@@ -17,8 +17,8 @@ import time
 from pathlib import Path
 
 import numpy as np
-from prom_sim.camera import CameraModel
-from prom_sim.dataset import load_dataset
+from prom_common.footage import load_dataset
+from prom_sim.camera import sim_camera
 from prom_sim.env import SimEnv, SimEnvConfig
 from prom_sim.environments import ENVIRONMENTS
 from prom_sim.generate import generate, simulate
@@ -30,7 +30,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 def render_ms(style: str, n: int = 40) -> float:
     with Scene(SceneSpec(style=ENVIRONMENTS[style], robots=(RobotSpec('mover', (1.5, 0.3, 0.5)),),
-                         camera=CameraModel(320, 240))) as scene:
+                         camera=sim_camera(320, 240))) as scene:
         scene.render()  # GL context and textures
         times = []
         for _ in range(n):

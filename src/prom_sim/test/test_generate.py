@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from prom_sim.dataset import read_frames
+from prom_common.footage import read_frames
 from prom_sim.errors import OutputError, PresetError
 from prom_sim.generate import generate, main_cli, simulate
 from prom_sim.presets import PAPER_GOALS, preset_specs
