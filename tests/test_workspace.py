@@ -15,6 +15,7 @@ PACKAGES = {
     'prom_predictor': 'ros.ament_python',
     'mpc_planner': 'ros.ament_python',
     'prom_sim': 'ros.ament_python',
+    'prom_bringup': 'ros.ament_python',
 }
 
 # package -> (node name in the graph, parameters it needs to start)

@@ -1,5 +1,5 @@
 """The one configuration of the replay node: defaults here, ROS parameters declared from it, YAML in
-ros2_ws/config/camera_replay.yaml, the README table generated from it."""
+prom_bringup/config/camera_replay.yaml (what the stack changes), the README table generated from it."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field

@@ -1,5 +1,5 @@
 """The prom_predictor node's settings: one dataclass, declared as ROS parameters by the node, set by
-ros2_ws/config/prom_predictor.yaml, tabulated in docs/prom_predictor.md. Plain Python (no rclpy)."""
+prom_bringup/config/prom_predictor.yaml (what the stack changes), tabulated in docs/prom_predictor.md. Plain Python."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field

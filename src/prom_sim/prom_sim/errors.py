@@ -14,11 +14,3 @@ class PresetError(SimError):
 
 class OutputError(SimError):
     """The output folder cannot be created or written."""
-
-
-class DatasetLayoutError(SimError):
-    """A folder is not in the ARM layout (root/<environment>/<trajectory_type>/<video>) or its manifest is broken."""
-
-
-class VideoDecodeError(SimError):
-    """A video file OpenCV cannot open or decode, or one without frames."""

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from prom_sim.errors import DatasetLayoutError
+from prom_common.errors import DatasetLayoutError
 from prom_sim.generate import generate
 from prom_sim.presets import preset_specs
 from prom_sim.psnr_plot import main_cli, psnr_per_frame

@@ -1,0 +1,1 @@
+"""The PROM-Net stack as a whole: what runs (stack.py), read by the launch file and by the `stack` runner."""
