@@ -12,7 +12,7 @@ from ros_harness import NodeProcess, executable
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image
 
-from camera_replay import synthetic
+from prom_testing import footage
 
 RELIABLE = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
 K = [40.0, 0.0, 16.0, 0.0, 40.0, 12.0, 0.0, 0.0, 1.0]
@@ -66,8 +66,8 @@ def settle(probe, received, count, timeout=10.0):
 
 @pytest.fixture
 def clip(tmp_path):
-    frames = synthetic.frames(30, 32, 24, 3, seed=7)
-    return synthetic.write_video(tmp_path / 'clip.avi', frames, fps=30.0), frames
+    frames = footage.frames(30, 32, 24, 3, seed=7)
+    return footage.write_video(tmp_path / 'clip.avi', frames, fps=30.0), frames
 
 
 def test_every_frame_of_a_lossless_video_arrives_byte_exact_in_order_with_stamps_at_its_rate(probe, clip):
@@ -112,7 +112,7 @@ def test_bag_round_trip_convert_then_replay_gives_the_original_frames_and_record
 
 
 def test_looped_replay_publishes_monotonic_clock_and_stamps_across_loops(probe, tmp_path):
-    folder = synthetic.write_image_folder(tmp_path / 'pngs', synthetic.frames(4, 8, 8, 1))
+    folder = footage.write_image_folder(tmp_path / 'pngs', footage.frames(4, 8, 8, 1))
     clock = listen(probe, Clock, '/clock')
     images = listen(probe, Image, '/camera/image_raw')
     params = {'source': folder, 'loop': True, 'publish_clock': True, 'fps': 100.0, 'wait_for_subscribers': 1,
@@ -129,8 +129,8 @@ def test_looped_replay_publishes_monotonic_clock_and_stamps_across_loops(probe, 
 
 
 def test_arm_folder_with_manifest_gives_intrinsics_grayscale_and_resize(probe, tmp_path):
-    root = synthetic.write_arm_folder(tmp_path / 'arm', {'lab/linear/a.avi': synthetic.frames(3),
-                                                         'lab/random/b.avi': synthetic.frames(4, seed=3)},
+    root = footage.write_arm_folder(tmp_path / 'arm', {'lab/linear/a.avi': footage.frames(3),
+                                                         'lab/random/b.avi': footage.frames(4, seed=3)},
                                       fps=50.0, camera_k=K)
     images = listen(probe, Image, '/camera/image_raw')
     infos = listen(probe, CameraInfo, '/camera/camera_info')
@@ -154,14 +154,14 @@ def _bad_inputs(tmp: Path) -> dict[str, tuple[dict, str]]:
     (tmp / 'no_images').mkdir()
     (tmp / 'no_images' / 'readme.txt').write_text('nothing')
     bag = tmp / 'bag'
-    subprocess.run([str(executable('camera_replay', 'convert')), str(synthetic.write_image_folder(
-        tmp / 'pngs', synthetic.frames(10, 8, 8, 1))), str(bag)], check=True, capture_output=True, timeout=60)
+    subprocess.run([str(executable('camera_replay', 'convert')), str(footage.write_image_folder(
+        tmp / 'pngs', footage.frames(10, 8, 8, 1))), str(bag)], check=True, capture_output=True, timeout=60)
     truncated = tmp / 'truncated'
     truncated.mkdir()
     (truncated / 'metadata.yaml').write_bytes((bag / 'metadata.yaml').read_bytes())
     (truncated / 'bag.mcap').write_bytes((bag / 'bag.mcap').read_bytes()[:2000])
-    mixed = synthetic.write_image_folder(tmp / 'mixed', synthetic.frames(3, 8, 8, 1))
-    synthetic.write_image_folder(tmp / 'odd', synthetic.frames(1, 4, 4, 1))
+    mixed = footage.write_image_folder(tmp / 'mixed', footage.frames(3, 8, 8, 1))
+    footage.write_image_folder(tmp / 'odd', footage.frames(1, 4, 4, 1))
     (tmp / 'odd' / 'frame_00000.png').rename(mixed / 'frame_00001b.png')
     return {
         'image of another size mid-replay': ({'source': mixed, 'rate': 10.0}, 'unlike the first image'),
@@ -190,7 +190,7 @@ def test_each_bad_input_is_one_clear_error_line_and_a_non_zero_exit(tmp_path):
 def test_converter_rejects_a_truncated_bag_with_one_line(tmp_path):
     bag = tmp_path / 'bag'
     convert = str(executable('camera_replay', 'convert'))
-    folder = synthetic.write_image_folder(tmp_path / 'pngs', synthetic.frames(10, 8, 8, 1))
+    folder = footage.write_image_folder(tmp_path / 'pngs', footage.frames(10, 8, 8, 1))
     subprocess.run([convert, str(folder), str(bag)], check=True, capture_output=True, timeout=60)
     data = bag / 'bag.mcap'
     data.write_bytes(data.read_bytes()[:1500])

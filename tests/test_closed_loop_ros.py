@@ -9,8 +9,8 @@ import math
 
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
-from prom_predictor.fixture_model import write_fixture_model
 from prom_predictor.model_card import load_card
+from prom_testing.fixture_model import write_fixture_model
 from ros_harness import NodeProcess
 from std_msgs.msg import String
 

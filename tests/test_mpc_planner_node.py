@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import Twist
-from mpc_planner.synthetic import camera_64, render
 from nav_msgs.msg import Path
+from prom_testing.boxes import camera_64, render
 from ros_harness import NodeProcess, Probe
 from sensor_msgs.msg import CameraInfo, Image
 

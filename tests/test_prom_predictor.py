@@ -1,7 +1,7 @@
 """prom_predictor over real Fast DDS: the installed node in its own process, fed images by this test's probe (or by
 camera_replay's node), watched on /prom/prediction, /prom/prediction_image and /diagnostics.
 
-The model is the copy-last fixture of prom_predictor.fixture_model (the shipped model's I/O contract), so every
+The model is the copy-last fixture of prom_testing.fixture_model (the shipped model's I/O contract), so every
 predicted frame must be the newest input frame as the node converted it: this checks decoding and resizing too.
 """
 from __future__ import annotations
@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
-from prom_predictor.fixture_model import write_fixture_model
 from prom_predictor.model_card import load_card
 from prom_predictor.stream import Window, decode_image, to_model_input
+from prom_testing.fixture_model import write_fixture_model
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import SetParameters
 from rclpy.qos import qos_profile_sensor_data

@@ -16,6 +16,7 @@ PACKAGES = {
     'mpc_planner': 'ros.ament_python',
     'prom_sim': 'ros.ament_python',
     'prom_bringup': 'ros.ament_python',
+    'prom_testing': 'ros.ament_python',
 }
 
 # package -> (node name in the graph, parameters it needs to start)

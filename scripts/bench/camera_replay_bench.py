@@ -2,7 +2,7 @@
 """How steadily camera_replay publishes: rate achieved and jitter p50/p99 at 30 Hz and at the highest rate it
 sustains, for 320×240 mono8 and bgr8, as a Python subscriber in another process sees them over Fast DDS.
 
-The installed node plays a lossless FFV1 video of camera-like 320×240 footage (`synthetic.scene`) to its end; this
+The installed node plays a lossless FFV1 video of camera-like 320×240 footage (`footage.scene`) to its end; this
 process subscribes (reliable) and records receive times. Jitter is |interval - nominal period| between two consecutive
 frames as the subscriber sees them; `schedule_error` is each frame's distance from the absolute schedule of the first
 one (it would grow with drift); `pacing_lateness` is what the node itself logs at the end: how long after its due time
@@ -35,7 +35,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
 from ros_harness import NodeProcess, Probe  # noqa: E402
 from sensor_msgs.msg import Image  # noqa: E402
 
-from camera_replay import synthetic  # noqa: E402
+from prom_testing import footage  # noqa: E402
 
 LATENESS = re.compile(r'pacing lateness p50 ([\d.]+) ms, p99 ([\d.]+) ms')
 
@@ -83,7 +83,7 @@ def main() -> int:
     args = parser.parse_args()
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
-        video = synthetic.write_video(Path(tmp) / 'bench.avi', synthetic.scene(args.frames + 10), 30.0)
+        video = footage.write_video(Path(tmp) / 'bench.avi', footage.scene(args.frames + 10), 30.0)
         probe = Probe('camera_replay_bench')
         try:
             runs = []
@@ -94,7 +94,7 @@ def main() -> int:
         finally:
             probe.close()
     report = {'command': 'python scripts/bench/camera_replay_bench.py',
-              'source': 'FFV1 .avi of synthetic.scene (camera-like)',
+              'source': 'FFV1 .avi of footage.scene (camera-like)',
               'transport': 'Fast DDS, reliable, node and subscriber in two processes', 'cpu_count': os.cpu_count(),
               'machine': platform.processor() or platform.machine(), 'python': platform.python_version(),
               'load_average_1min': {'before': round(load_before, 2), 'after': round(os.getloadavg()[0], 2)},

@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 from mpc_planner.config import ALL_CRITICS, PlannerConfig
 from mpc_planner.planner import MpcPlanner
-from mpc_planner.synthetic import camera_64, crossing, prediction
 from prom_common.cli import run_cli
+from prom_testing.boxes import camera_64, crossing, prediction
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -74,7 +74,7 @@ def choose_card(args: argparse.Namespace, scratch: Path) -> tuple[ModelCard, str
             return load_card(stand_in_paper(scratch)), 'untrained paper architecture (no shipped model yet)'
         except ImportError as e:
             print(f'paper architecture not available ({e}); using the copy-last fixture', file=sys.stderr)
-    from prom_predictor.fixture_model import write_fixture_model
+    from prom_testing.fixture_model import write_fixture_model
     return load_card(write_fixture_model(scratch)), 'copy-last fixture (no shipped model yet)'
 
 

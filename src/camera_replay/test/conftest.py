@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from camera_replay import synthetic
+from prom_testing import footage
 
 
 class FakeTime(threading.Event):
@@ -31,15 +31,15 @@ def fake_time() -> FakeTime:
 
 @pytest.fixture
 def colour_frames():
-    return synthetic.frames(12, 32, 24, 3, seed=1)
+    return footage.frames(12, 32, 24, 3, seed=1)
 
 
 @pytest.fixture
 def video(tmp_path: Path, colour_frames) -> Path:
-    return synthetic.write_video(tmp_path / 'clip.avi', colour_frames, fps=25.0)
+    return footage.write_video(tmp_path / 'clip.avi', colour_frames, fps=25.0)
 
 
 @pytest.fixture
 def mono_folder(tmp_path: Path):
-    images = synthetic.frames(5, 16, 8, 1, seed=2)
-    return synthetic.write_image_folder(tmp_path / 'pngs', images), images
+    images = footage.frames(5, 16, 8, 1, seed=2)
+    return footage.write_image_folder(tmp_path / 'pngs', images), images

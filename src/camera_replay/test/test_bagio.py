@@ -11,14 +11,14 @@ from camera_replay.sources import open_source
 from prom_common.camera import CameraModel
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 
-from camera_replay import synthetic
+from prom_testing import footage
 
 START = 1_750_000_000_000_000_000
 K = (200.0, 0.0, 16.0, 0.0, 200.0, 12.0, 0.0, 0.0, 1.0)
 
 
 def mono_frames(count=6, fps=20.0):
-    return [Frame(image, 'mono8', i / fps) for i, image in enumerate(synthetic.frames(count, 32, 24, 1))]
+    return [Frame(image, 'mono8', i / fps) for i, image in enumerate(footage.frames(count, 32, 24, 1))]
 
 
 @pytest.mark.parametrize(('storage', 'suffix'), [('mcap', '.mcap'), ('sqlite3', '.db3')])

@@ -6,7 +6,7 @@ from camera_replay.convert import main
 from camera_replay.sources import open_source
 from prom_common.cli import run_cli
 
-from camera_replay import synthetic
+from prom_testing import footage
 
 K = [100.0, 0.0, 16.0, 0.0, 100.0, 12.0, 0.0, 0.0, 1.0]
 
@@ -24,8 +24,8 @@ def test_video_to_bag_to_video_is_lossless(tmp_path, video, colour_frames):
 
 
 def test_arm_folder_to_sqlite3_bag_in_grayscale_with_manifest_intrinsics(tmp_path):
-    root = synthetic.write_arm_folder(tmp_path / 'arm', {'lab/linear/a.avi': synthetic.frames(3),
-                                                         'lab/random/b.avi': synthetic.frames(2, seed=9)},
+    root = footage.write_arm_folder(tmp_path / 'arm', {'lab/linear/a.avi': footage.frames(3),
+                                                         'lab/random/b.avi': footage.frames(2, seed=9)},
                                       fps=10.0, camera_k=K)
     assert convert(root, tmp_path / 'bag', '--storage', 'sqlite3', '--encoding', 'mono8', '--select',
                    'lab/random/*', '--topic', '/front/image_raw') == 0
@@ -48,7 +48,7 @@ def test_bad_conversions_are_one_line_and_exit_1(tmp_path, video, capsys, case):
     elif case == 'bad_fps':
         argv = [video, out, '--fps', '0']
     else:
-        folder = synthetic.write_image_folder(tmp_path / 'deep', [np.full((4, 4), 1000, np.uint16)] * 2)
+        folder = footage.write_image_folder(tmp_path / 'deep', [np.full((4, 4), 1000, np.uint16)] * 2)
         convert(folder, tmp_path / 'bag16')
         argv = [tmp_path / 'bag16', tmp_path / 'deep.avi']
     capsys.readouterr()

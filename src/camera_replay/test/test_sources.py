@@ -7,7 +7,7 @@ import pytest
 from camera_replay.errors import SourceError
 from camera_replay.sources import SourceOptions, detect_kind, open_source
 
-from camera_replay import synthetic
+from prom_testing import footage
 
 K = [100.0, 0.0, 16.0, 0.0, 100.0, 12.0, 0.0, 0.0, 1.0]
 
@@ -42,9 +42,9 @@ def test_fps_override_retimes_the_source(mono_folder):
 
 
 def test_arm_folder_plays_all_videos_in_order_or_the_selected_ones(tmp_path):
-    clips = {'office/linear/b.avi': synthetic.frames(3, seed=3), 'office/linear/a.avi': synthetic.frames(2, seed=4),
-             'street/circular/c.avi': synthetic.frames(4, seed=5)}
-    root = synthetic.write_arm_folder(tmp_path / 'arm', clips, fps=20.0)
+    clips = {'office/linear/b.avi': footage.frames(3, seed=3), 'office/linear/a.avi': footage.frames(2, seed=4),
+             'street/circular/c.avi': footage.frames(4, seed=5)}
+    root = footage.write_arm_folder(tmp_path / 'arm', clips, fps=20.0)
     assert detect_kind(root) == 'arm'
     frames = list(open_source(root).frames())
     assert [f.clip for f in frames] == ['office/linear/a.avi'] * 2 + ['office/linear/b.avi'] * 3 + \
@@ -57,7 +57,7 @@ def test_arm_folder_plays_all_videos_in_order_or_the_selected_ones(tmp_path):
 
 
 def test_arm_manifest_gives_fps_and_intrinsics(tmp_path):
-    root = synthetic.write_arm_folder(tmp_path / 'arm', {'lab/random/x.avi': synthetic.frames(2)}, fps=15.0,
+    root = footage.write_arm_folder(tmp_path / 'arm', {'lab/random/x.avi': footage.frames(2)}, fps=15.0,
                                       camera_k=K)
     source = open_source(root)
     assert source.fps == 15.0
@@ -67,13 +67,13 @@ def test_arm_manifest_gives_fps_and_intrinsics(tmp_path):
 
 @pytest.mark.parametrize('select', ['nothing/*', 'lab/random/y.avi'])
 def test_arm_filter_matching_no_video_is_an_error(tmp_path, select):
-    root = synthetic.write_arm_folder(tmp_path / 'arm', {'lab/random/x.avi': synthetic.frames(2)})
+    root = footage.write_arm_folder(tmp_path / 'arm', {'lab/random/x.avi': footage.frames(2)})
     with pytest.raises(SourceError, match='no videos matching'):
         open_source(root, options=SourceOptions(select=select))
 
 
 def test_malformed_manifest_is_an_error(tmp_path):
-    root = synthetic.write_arm_folder(tmp_path / 'arm', {'lab/random/x.avi': synthetic.frames(2)}, camera_k=K)
+    root = footage.write_arm_folder(tmp_path / 'arm', {'lab/random/x.avi': footage.frames(2)}, camera_k=K)
     (root / 'manifest.json').write_text(json.dumps({'format': 'something-else', 'videos': []}))
     with pytest.raises(SourceError, match='manifest'):
         open_source(root)
@@ -110,7 +110,7 @@ def test_folder_without_images_is_an_error(tmp_path):
 
 def test_image_of_another_size_in_a_folder_is_an_error(mono_folder):
     folder, _ = mono_folder
-    synthetic.write_image_folder(folder / 'x', [np.zeros((4, 4), np.uint8)])
+    footage.write_image_folder(folder / 'x', [np.zeros((4, 4), np.uint8)])
     (folder / 'x' / 'frame_00000.png').rename(folder / 'zz.png')
     with pytest.raises(SourceError, match='unlike the first image'):
         list(open_source(folder).frames())

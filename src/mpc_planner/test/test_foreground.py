@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, foreground_mask, ground_contacts
-from mpc_planner.synthetic import Box, camera_64, render
+from prom_testing.boxes import Box, camera_64, render
 
 
 def test_median_background_drops_a_moving_obstacle():

@@ -7,7 +7,7 @@ from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame, ObstacleForecast
 from mpc_planner.errors import UnknownComponentError
 from mpc_planner.obstacles import PREDICTORS, build_cost_map, make_predictor
-from mpc_planner.synthetic import Box, camera_64, prediction, render
+from prom_testing.boxes import Box, camera_64, prediction, render
 
 CAMERA = camera_64()
 CONFIG = PlannerConfig()

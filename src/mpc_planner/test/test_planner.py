@@ -8,7 +8,7 @@ from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame
 from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner
-from mpc_planner.synthetic import Box, camera_64, drive, prediction, render
+from prom_testing.boxes import Box, camera_64, drive, prediction, render
 
 CAMERA = camera_64()
 

@@ -20,6 +20,8 @@ from prom_predictor.model_card import ModelCard
 
 INPUT, OUTPUTS = 'frames', ('predicted', 'latent')
 DEFAULT_LOADER = 'prom_predictor.model:load_model'
+# A card is data: its loader may only name code of these packages (the test fixture model lives in prom_testing).
+LOADER_PACKAGES = ('prom_predictor', 'prom_testing')
 
 
 class Backend(Protocol):
@@ -73,7 +75,7 @@ class TorchBackend:
         torch.set_num_threads(threads)
         self._torch = torch
         module_name, _, function = card.arch.get('loader', DEFAULT_LOADER).partition(':')
-        if not module_name.startswith('prom_predictor.') or not function:
+        if module_name.split('.')[0] not in LOADER_PACKAGES or '.' not in module_name or not function:
             raise ModelCardError(f"model card {card.root / 'card.json'}: arch.loader {card.arch.get('loader')!r} must "
                                  "name a function of the prom_predictor package as 'prom_predictor.<module>:<name>'")
         try:

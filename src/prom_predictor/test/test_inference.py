@@ -8,9 +8,9 @@ import numpy as np
 import onnx
 import pytest
 from prom_predictor.errors import ModelCardError
-from prom_predictor.fixture_model import write_fixture_model
 from prom_predictor.inference import BACKENDS, load_backend, window_shape
 from prom_predictor.model_card import load_card
+from prom_testing.fixture_model import write_fixture_model
 
 
 @pytest.fixture(scope='module')

@@ -7,9 +7,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from prom_common.camera import CameraModel
-
 from mpc_planner.data import PredictedFrames
+from prom_common.camera import CameraModel
 
 FLOOR, WALL, OBSTACLE = 110, 170, 30
 

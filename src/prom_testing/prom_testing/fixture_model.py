@@ -15,7 +15,7 @@ from typing import Any
 
 from prom_predictor.model_card import ModelCard, TensorSpec, load_card
 
-LOADER = 'prom_predictor.fixture_model:load_model'
+LOADER = 'prom_testing.fixture_model:load_model'
 
 
 def _module(arch: dict[str, Any]) -> Any:

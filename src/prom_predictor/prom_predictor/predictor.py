@@ -1,0 +1,157 @@
+"""The predictor the node drives, in plain Python: images in, windows to inference, predictions and health out.
+
+It owns everything the node counts and measures (input counters, rates, latencies, the online self-evaluation, the
+last errors) and builds the diagnostic status from them, as `mpc_planner.planner.MpcPlanner` does for the planner;
+the node only turns messages and parameters into calls on it and its results back into messages.
+"""
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from prom_predictor.config import PredictorConfig
+from prom_predictor.errors import ConfigError
+from prom_predictor.inference import Backend
+from prom_predictor.model_card import ModelCard
+from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
+from prom_predictor.stream import (
+    BadFrame,
+    FrameStream,
+    InputCounters,
+    LatestWindowMailbox,
+    PredictionScheduler,
+    Window,
+    decode_image,
+    to_model_input,
+)
+
+
+@dataclass(frozen=True)
+class Problem:
+    """Something the node should warn about (throttled per `kind`)."""
+    kind: str
+    text: str
+
+
+class Predictor:
+    def __init__(self, config: PredictorConfig, card: ModelCard, backend: Backend) -> None:
+        if config.max_gap < card.frame_period:
+            raise ConfigError(gap_problem(config.max_gap, card))
+        self.config, self.card, self.backend = config, card, backend
+        self.stream = FrameStream(card.n_in, card.frame_period, config.max_gap)
+        self.counters = InputCounters()
+        self.mailbox = LatestWindowMailbox()
+        self.scheduler = PredictionScheduler(self.mailbox, config.predict_rate)
+        self._reset_stats(config.stats_window)
+        self.input_rate, self.prediction_rate = RateMeter(), RateMeter()
+        self.predictions = 0
+        self.backend_error = ''
+        self.publish_error, self.publish_errors = '', 0
+        self.last_image = float('-inf')         # node time of the newest image
+        self.frame_id = ''                       # of the newest accepted image
+        self._dropped_before = self._held_before = 0
+
+    # --- images in (the subscription's thread) ---------------------------------------------------------------------
+    def on_image(self, encoding: str, height: int, width: int, step: int, data: bytes | bytearray | memoryview,
+                 is_bigendian: bool, stamp_ns: int, frame_id: str, now: float) -> Problem | None:
+        """One camera image: decoded, resampled onto the model's frame grid, a full window offered to inference."""
+        received = time.monotonic()
+        self.counters.received += 1
+        self.input_rate.tick(now)
+        self.last_image = now
+        card, cfg = self.card, self.config
+        try:
+            image = decode_image(encoding, height, width, step, data, is_bigendian, cfg.float_max)
+            result = self.stream.push(stamp_ns, to_model_input(image, card.channels, card.height, card.width))
+        except BadFrame as e:
+            self.counters.dropped[e.kind] += 1
+            return Problem(e.kind, f'dropped an image ({e.kind}): {e}')
+        except Exception as e:  # noqa: BLE001 - whatever else an odd image trips, the node must not stop on input
+            self.counters.dropped['other'] += 1
+            return Problem('other', f'dropped an image (other): {type(e).__name__}: {e}')
+        self.counters.accepted += 1
+        self.frame_id = frame_id
+        for tick in result.ticks:
+            self.counters.held += tick.held
+            if cfg.self_evaluation and not tick.held:
+                self.evaluator.observe(tick.epoch, tick.index, tick.frame)
+        if result.window is not None:
+            self.scheduler.offer(dataclasses.replace(result.window, received=received))
+        if result.reset:
+            self.counters.resets += 1
+            return Problem('reset', f'buffer reset: {result.reset}')
+        return None
+
+    # --- inference (its own thread) --------------------------------------------------------------------------------
+    def infer(self, window: Window) -> tuple[np.ndarray, np.ndarray] | Problem:
+        """(predicted (1, n_out, C, H, W), latent) of a window, or the Problem that stopped it."""
+        start = time.monotonic()
+        try:
+            predicted, latent = self.backend.predict(window.frames)
+            if not (np.isfinite(predicted).all() and np.isfinite(latent).all()):
+                raise ValueError('the model returned NaN or inf')
+        except Exception as e:  # noqa: BLE001 - a failing model is reported in diagnostics, the node goes on
+            self.backend_error = f'{type(e).__name__}: {e}'
+            return Problem('inference', f'prediction failed: {self.backend_error}')
+        self.inference_latency.add(time.monotonic() - start)
+        return predicted, latent
+
+    def published(self, window: Window, predicted: np.ndarray, now: float) -> None:
+        """A prediction went out: counted, timed from its newest image's arrival, queued for self-evaluation."""
+        self.end_to_end_latency.add(time.monotonic() - window.received)
+        self.backend_error = ''
+        self.predictions += 1
+        self.prediction_rate.tick(now)
+        if self.config.self_evaluation:
+            self.evaluator.add_prediction(window.epoch, window.index, predicted[0])
+            self.evaluator.score()
+
+    def publish_failed(self, error: Exception | None) -> Problem | None:
+        """After each publication attempt: None when it went out, else the error, reported in diagnostics."""
+        if error is None:
+            self.publish_error = ''
+            return None
+        self.publish_error, self.publish_errors = f'{type(error).__name__}: {error}', self.publish_errors + 1
+        return Problem('publish', f'publishing a prediction failed: {self.publish_error}')
+
+    # --- settings --------------------------------------------------------------------------------------------------
+    def reconfigure(self, config: PredictorConfig, changed: set[str], backend: Backend | None = None) -> None:
+        self.config = config
+        if backend is not None:
+            self.backend = backend
+        self.stream.max_gap = config.max_gap
+        self.scheduler.rate = config.predict_rate
+        if 'stats_window' in changed:
+            self._reset_stats(config.stats_window)
+
+    def _reset_stats(self, window: int) -> None:
+        self.evaluator = SelfEvaluator(self.card.n_out, window)
+        self.inference_latency, self.end_to_end_latency = LatencyStats(window), LatencyStats(window)
+
+    # --- diagnostics -----------------------------------------------------------------------------------------------
+    def health(self, now: float) -> tuple[int, str, list[tuple[str, str]]]:
+        """(level, message, key/values) of the diagnostic status; 'recently' counts run from the previous call."""
+        cfg, c = self.config, self.counters
+        dropped = sum(c.dropped.values())
+        ssim, psnr = self.evaluator.means() if cfg.self_evaluation else ([], [])
+        inf, e2e = self.inference_latency, self.end_to_end_latency
+        status = health(HealthInputs(
+            model_id=self.card.id, backend=cfg.backend, input_rate=self.input_rate.rate(now),
+            prediction_rate=self.prediction_rate.rate(now), since_last_image=now - self.last_image,
+            input_timeout=cfg.input_timeout, buffered=len(self.stream.ring_buffer), n_in=self.card.n_in,
+            received=c.received, accepted=c.accepted, dropped=dict(c.dropped), resets=c.resets, held=c.held,
+            skipped=self.mailbox.skipped, predictions=self.predictions,
+            inference_p50=inf.percentile(50), inference_p99=inf.percentile(99),
+            end_to_end_p50=e2e.percentile(50), end_to_end_p99=e2e.percentile(99), ssim=ssim, psnr=psnr,
+            backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
+            dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before))
+        self._dropped_before, self._held_before = dropped, c.held
+        return status
+
+
+def gap_problem(max_gap: float, card: ModelCard) -> str:
+    return (f"parameter 'max_gap': {max_gap:g} s is shorter than the model's frame period "
+            f'{card.frame_period:g} s, so every frame would reset the buffer; use at least that')
