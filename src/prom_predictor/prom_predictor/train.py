@@ -5,12 +5,13 @@
 Reads top to bottom as one loop: data → model → RMSProp (lr 1e-3, batch 64, MSE, as the paper) → for each epoch, for
 each batch: forward, loss, step. The checkpoint (`<out>/checkpoint.pt`, a plain dict of tensors and numbers loaded with
 `weights_only=True`) carries the architecture config, so evaluation and export rebuild the model from it. It is written
-atomically at the end of every epoch and when SIGINT/SIGTERM arrives (at the next batch boundary); `--resume` continues
-from it at the exact batch, with the same data order, so a killed run loses at most the batch in flight.
+atomically at the end of every epoch and when SIGINT/SIGTERM arrives (at the next batch boundary; under DDP at the next
+log interval); `--resume` continues from it at the exact batch, with the same data order.
 
 Multi-GPU / multi-node: launch with `torchrun --nproc_per_node N -m prom_predictor.train ...`; each process takes
 `batch / N` windows of a DistributedSampler's share (the global batch stays `--batch`), DDP averages the gradients,
-rank 0 writes the checkpoint and logs. Backend nccl on CUDA, gloo on CPU.
+rank 0 writes the checkpoint and logs. Backend nccl on CUDA, gloo on CPU. As in nanoGPT, the loss stays on the device
+and is synchronised (across processes too) once per log interval, not with `.item()` every step.
 """
 from __future__ import annotations
 
@@ -88,7 +89,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--resume', action='store_true', help='continue from <out>/checkpoint.pt')
     p.add_argument('--device', default='auto', help='auto (CUDA when present), cpu, cuda, cuda:1 ...')
     p.add_argument('--threads', type=int, default=2, help='CPU threads for torch')
-    p.add_argument('--cache-dir', default='', help='where prom_sim caches decoded, resized frames')
+    p.add_argument('--cache-dir', default='', help='where the footage reader caches decoded, resized frames')
     p.add_argument('--log-every', type=int, default=10, help='steps between log lines')
     return p
 
@@ -264,7 +265,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     from tqdm import tqdm
 
     bar = tqdm(total=total_steps, initial=step, disable=not is_main, mininterval=30, file=sys.stderr, desc=cfg.arch)
-    running, n_running = 0.0, 0
+    running, n_running = torch.zeros((), device=device), 0   # loss summed on the device since the last log line
     net.train()
     interrupted = False
     try:
@@ -282,32 +283,42 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
                 if args.clip_grad_norm > 0:
                     nn.utils.clip_grad_norm_(model.parameters(), args.clip_grad_norm)
                 opt.step()
-                if not math.isfinite(loss.item()):
-                    raise ConfigError(f'loss became {loss.item()} at step {step}; lower --lr or keep --clip-grad-norm')
                 step += 1
                 batch_in_epoch += 1
                 wall_s += time.monotonic() - t0
-                running += loss.item()
+                running += loss.detach()
                 n_running += 1
                 bar.update(1)
-                if is_main and (step % args.log_every == 0 or step == total_steps):
-                    mean = running / n_running
-                    running, n_running = 0.0, 0
-                    assert writer is not None and csv_file is not None
-                    writer.add_scalar('train/mse', mean, step)
-                    csv_file.write(f'{step},{epoch},{mean:.6g},{args.lr},{wall_s:.1f}\n')
-                    csv_file.flush()
-                    log(f'step {step}/{total_steps} epoch {epoch} mse {mean:.5f} '
-                        f'{wall_s / max(step, 1):.2f} s/step', flush=True)
-                stop_now = torch.tensor(float(stop.requested))
-                if world > 1:
-                    dist.all_reduce(stop_now)  # every process stops at the same batch
-                if stop_now.item() > 0:
+                if step % args.log_every == 0 or step == total_steps:
+                    # The one wait for the device per log interval; under DDP one all_reduce, on the training device
+                    # (NCCL takes no CPU tensors), gives the mean loss over processes and whether any must stop.
+                    sync = torch.stack([running / n_running, torch.tensor(float(stop.requested), device=device)])
+                    if world > 1:
+                        dist.all_reduce(sync)
+                    total_loss, stop_votes = sync.tolist()
+                    mean = total_loss / world
+                    running.zero_()
+                    n_running = 0
+                    if not math.isfinite(mean):
+                        raise ConfigError(f'loss became {mean} by step {step}; lower --lr or keep --clip-grad-norm')
+                    if is_main:
+                        assert writer is not None and csv_file is not None
+                        writer.add_scalar('train/mse', mean, step)
+                        csv_file.write(f'{step},{epoch},{mean:.6g},{args.lr},{wall_s:.1f}\n')
+                        csv_file.flush()
+                        log(f'step {step}/{total_steps} epoch {epoch} mse {mean:.5f} '
+                            f'{wall_s / max(step, 1):.2f} s/step', flush=True)
+                    if stop_votes > 0:   # every process stops at the same batch
+                        interrupted = True
+                        break
+                elif world == 1 and stop.requested:   # alone, stopping needs no sync: at the next batch
                     interrupted = True
                     break
             if not interrupted and batch_in_epoch >= batches_per_epoch:
                 epoch, batch_in_epoch = epoch + 1, 0
             checkpoint()
+            if world > 1:
+                dist.barrier()   # no process exits (and has the launcher stop the others) before rank 0 has written it
             if is_main:
                 log(f'checkpoint {ckpt_path}: step {step}, epoch {epoch}', flush=True)
     finally:

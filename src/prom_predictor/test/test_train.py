@@ -6,6 +6,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 import torch
@@ -68,6 +69,51 @@ def test_ddp_two_processes_on_cpu(tmp_path):
     state = _state(run)
     assert state['world_size'] == 2 and state['step'] == 2 and state['batch'] == 4  # 2 per process
     assert all(torch.isfinite(t).all() for t in state['model'].values())
+
+
+def _descendants(pid: int) -> list[int]:
+    out = []
+    for task in Path(f'/proc/{pid}/task').iterdir():
+        for child in (task / 'children').read_text().split():
+            out += [int(child), *_descendants(int(child))]
+    return out
+
+
+def _worker_of_rank(launcher: int, rank: int) -> int | None:
+    for pid in _descendants(launcher):
+        try:
+            env = Path(f'/proc/{pid}/environ').read_bytes().split(b'\0')
+        except OSError:
+            continue
+        if f'RANK={rank}'.encode() in env and b'prom_predictor.train' in Path(f'/proc/{pid}/cmdline').read_bytes():
+            return pid
+    return None
+
+
+def test_ddp_a_stop_on_one_process_stops_both_at_the_same_log_step(tmp_path):
+    """SIGTERM to rank 1 alone: the flag reaches rank 0 through the all_reduce at the next log step (without it,
+    rank 0 would wait forever in DDP's gradient all_reduce), rank 0 checkpoints there and both exit."""
+    run = tmp_path / 'ddp'
+    assert TINY[-2:] == ['--log-every', '1']
+    tiny = [*TINY[:-1], '2']   # a log step (and so a sync) every second step
+    launcher = subprocess.Popen([sys.executable, '-m', 'torch.distributed.run', '--standalone', '--nproc_per_node',
+                                 '2', '-m', 'prom_predictor.train', *tiny, '--epochs', '1000', '--out', str(run)],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                env=dict(os.environ, OMP_NUM_THREADS='1'))
+    try:
+        deadline = time.monotonic() + 240
+        while not (run / 'metrics.csv').exists() or (run / 'metrics.csv').read_text().count('\n') < 3:
+            assert launcher.poll() is None and time.monotonic() < deadline, launcher.stdout.read().decode()
+            time.sleep(0.2)
+        worker = _worker_of_rank(launcher.pid, 1)
+        assert worker is not None
+        os.kill(worker, signal.SIGTERM)
+        out = launcher.communicate(timeout=120)[0].decode()
+    finally:
+        launcher.kill()
+    assert 'continue with --resume' in out, out   # rank 0 (the one that logs) stopped too
+    state = _state(run)
+    assert state['world_size'] == 2 and state['step'] % 2 == 0 and state['step'] >= 4
 
 
 @pytest.fixture(autouse=True)
