@@ -1,15 +1,9 @@
 #!/usr/bin/env python3
 """Keep the parameter tables in README.md and docs/*.md generated from the config dataclasses.
 
-A table lives between a marker and its end marker:
-
-    <!-- params node=camera_replay config=camera_replay.config:ReplayConfig -->
-    (generated table)
-    <!-- /params -->
-
-A start marker alone is enough for a new table: `--write` adds the end marker. `--write` regenerates every table;
-`--check` (the default, run by the tests) exits 1 naming each stale table.
-"""
+A table lives between `<!-- params node=NODE config=MODULE:CLASS -->` and `<!-- /params -->`; a start marker alone
+is enough for a new table (`--write` adds the end marker). `--write` regenerates every table; `--check` (the
+default, run by the tests) exits 1 naming each stale table."""
 from __future__ import annotations
 
 import argparse

@@ -3,18 +3,15 @@ from __future__ import annotations
 
 import os
 import random
-import sys
 from collections.abc import Iterator
-from pathlib import Path
 
 import pytest
 
 # Isolate DDS when pytest is run by hand (make sets these too): a domain of our own, discovery on localhost only.
 os.environ.setdefault('ROS_DOMAIN_ID', str(random.Random(os.getpid()).randint(1, 100)))
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-sys.path.insert(0, str(Path(__file__).parent))
 
-from ros_harness import Probe  # noqa: E402
+from prom_testing.harness import Probe  # noqa: E402
 
 
 @pytest.fixture

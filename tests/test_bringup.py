@@ -2,7 +2,11 @@
 all stopped on Ctrl-C or when one exits, and a non-zero exit when any of them failed."""
 from __future__ import annotations
 
-from ros_harness import REPO, NodeProcess
+from pathlib import Path
+
+from prom_testing.harness import NodeProcess
+
+REPO = Path(__file__).resolve().parents[1]
 
 IMAGES = REPO / 'src/camera_replay/test/data/images'
 
@@ -20,8 +24,9 @@ def test_a_replay_that_ends_stops_the_stack_and_it_exits_zero():
 
 def test_ctrl_c_stops_every_node_and_it_exits_zero(probe):
     with NodeProcess('prom_bringup', 'stack', args=['use_camera:=false']) as stack:
+        # up: both in the graph and the model loaded (the predictor joins the graph before it loads the model)
         assert probe.wait_until(lambda: {'prom_predictor', 'mpc_planner'} <= set(probe.node_names())
-                                or not stack.running(), timeout=60), stack.output()
+                                and 'thread(s)' in stack.output() or not stack.running(), timeout=60), stack.output()
         assert stack.running(), stack.output()
         assert stack.interrupt(timeout=30) == 0, stack.output()
         assert probe.wait_until(lambda: not {'prom_predictor', 'mpc_planner'} & set(probe.node_names()), timeout=10)

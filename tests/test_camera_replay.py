@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from prom_testing.harness import NodeProcess, executable
 from rclpy.qos import QoSProfile, ReliabilityPolicy
-from ros_harness import NodeProcess, executable
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image
 

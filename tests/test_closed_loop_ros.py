@@ -11,7 +11,7 @@ from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
 from prom_predictor.model_card import load_card
 from prom_testing.fixture_model import write_fixture_model
-from ros_harness import NodeProcess
+from prom_testing.harness import NodeProcess
 from std_msgs.msg import String
 
 from prom_msgs.msg import Prediction

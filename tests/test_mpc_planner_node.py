@@ -12,7 +12,7 @@ from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Path
 from prom_testing.boxes import camera_64, render
-from ros_harness import NodeProcess, Probe
+from prom_testing.harness import NodeProcess, Probe
 from sensor_msgs.msg import CameraInfo, Image
 
 from prom_msgs.msg import Prediction

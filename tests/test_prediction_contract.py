@@ -5,16 +5,22 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 from mpc_planner.config import PlannerConfig
 from mpc_planner.inputs import decode_prediction
+from prom_testing.sample_prediction import (
+    FRAME_PERIOD_NS,
+    HORIZON,
+    LATENT_SHAPE,
+    N_IN,
+    SIZE,
+    newest_stamp_ns,
+    sample,
+    sample_arrays,
+)
 
 from prom_msgs.msg import Prediction
-
-sys.path.insert(0, str(Path(__file__).parent / 'tools'))
-from sample_prediction import FRAME_PERIOD_NS, HORIZON, LATENT_SHAPE, N_IN, SIZE, newest_stamp_ns, sample, sample_arrays  # noqa: E402
 
 
 def _ns(t) -> int:
@@ -23,7 +29,7 @@ def _ns(t) -> int:
 
 def test_prediction_crosses_processes_intact_and_decodes_to_the_model_output(probe):
     received = probe.collect(Prediction, '/prom/prediction')
-    publisher = subprocess.Popen([sys.executable, str(Path(__file__).parent / 'tools' / 'sample_prediction.py')],
+    publisher = subprocess.Popen([sys.executable, '-m', 'prom_testing.sample_prediction'],
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=os.environ.copy())
     try:
         assert probe.wait_until(lambda: len(received) >= 5, timeout=20), \

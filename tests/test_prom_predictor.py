@@ -7,6 +7,7 @@ predicted frame must be the newest input frame as the node converted it: this ch
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,14 +16,16 @@ from diagnostic_msgs.msg import DiagnosticArray
 from prom_predictor.model_card import load_card
 from prom_predictor.stream import Window, decode_image, to_model_input
 from prom_testing.fixture_model import write_fixture_model
+from prom_testing.harness import NodeProcess, Probe, executable
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import SetParameters
 from rclpy.qos import qos_profile_sensor_data
-from ros_harness import REPO, NodeProcess, Probe, executable
 from sensor_msgs.msg import Image
 
 from prom_msgs.msg import Prediction
 from prom_predictor import node as node_module
+
+REPO = Path(__file__).resolve().parents[1]
 
 NS = 1_000_000_000
 PERIOD_NS = 100_000_000  # the fixture's frame period
@@ -281,7 +284,7 @@ def test_a_replayed_image_folder_becomes_predictions(card, probe, tmp_path):
 def test_the_shipped_model_is_the_default_and_serves_a_stream(probe):
     shipped = REPO / 'models' / 'prom_net_paper' / 'card.json'
     if not shipped.is_file():
-        pytest.skip(f'{shipped.relative_to(REPO)} is not shipped yet (issue 5)')
+        pytest.skip(f'{shipped.relative_to(REPO)} is not shipped yet')
     model = load_card(shipped)
     predictions = probe.collect(Prediction, '/prom/prediction')
     node = NodeProcess('prom_predictor')  # model '' = the shipped one
@@ -350,10 +353,10 @@ def test_a_failure_after_inference_is_reported_in_diagnostics_and_the_worker_goe
         node.diagnostics_pub = type('Sink', (), {'publish': staticmethod(statuses.append)})()
         frames = np.zeros((1, card.n_in, card.channels, card.height, card.width), np.float32)
         for k in range(2):
-            node.mailbox.put(Window(frames, [BASE_NS + i * PERIOD_NS for i in range(card.n_in)], 0, card.n_in + k,
+            node.core.mailbox.put(Window(frames, [BASE_NS + i * PERIOD_NS for i in range(card.n_in)], 0, card.n_in + k,
                                     time.monotonic()))
-            assert Probe.wait_until(lambda n=k + 1: node.publish_errors == n, 10)
-        assert node._worker.is_alive() and node.predictions == 2
+            assert Probe.wait_until(lambda n=k + 1: node.core.publish_errors == n, 10)
+        assert node._worker.is_alive() and node.core.predictions == 2
         node._publish_diagnostics()
         status = statuses[-1].status[0]
         assert status.level[0] == 2 and 'publishing failing: ValueError: no strip today' in status.message

@@ -5,7 +5,7 @@ import json
 
 from geometry_msgs.msg import PoseArray, Twist
 from nav_msgs.msg import Odometry
-from ros_harness import NodeProcess
+from prom_testing.harness import NodeProcess
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String

@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import os
 import subprocess
+from pathlib import Path
 
 import pytest
-from ros_harness import REPO, NodeProcess, executable
+from prom_testing.harness import NodeProcess, executable
+
+REPO = Path(__file__).resolve().parents[1]
 
 PACKAGES = {
     'prom_msgs': 'ros.ament_cmake',

@@ -2,16 +2,11 @@
 """How steadily camera_replay publishes: rate achieved and jitter p50/p99 at 30 Hz and at the highest rate it
 sustains, for 320×240 mono8 and bgr8, as a Python subscriber in another process sees them over Fast DDS.
 
-The installed node plays a lossless FFV1 video of camera-like 320×240 footage (`footage.scene`) to its end; this
-process subscribes (reliable) and records receive times. Jitter is |interval - nominal period| between two consecutive
-frames as the subscriber sees them; `schedule_error` is each frame's distance from the absolute schedule of the first
-one (it would grow with drift); `pacing_lateness` is what the node itself logs at the end: how long after its due time
-each frame was handed to the publisher (the pacing alone, without message building, DDS and the subscriber). "max"
-asks for 2000 fps and reports what arrives, decoding between frames and 4 frames ahead (`decode_ahead`).
-Writes docs/results/camera_replay_bench.json.
-
     source scripts/env.sh && python scripts/bench/camera_replay_bench.py      # about 50 s, takes the CPU
-"""
+
+The installed node plays a lossless FFV1 video (`prom_testing.footage.scene`) to its end while this process records
+receive times. What jitter, schedule_error and pacing_lateness measure: docs/camera_replay.md ("Benchmark").
+Writes docs/results/camera_replay_bench.json."""
 from __future__ import annotations
 
 import argparse
@@ -19,7 +14,6 @@ import json
 import os
 import platform
 import re
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -27,12 +21,12 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / 'tests'))
+
 os.environ.setdefault('ROS_DOMAIN_ID', '32')
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
+from prom_testing.harness import NodeProcess, Probe  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
-from ros_harness import NodeProcess, Probe  # noqa: E402
 from sensor_msgs.msg import Image  # noqa: E402
 
 from prom_testing import footage  # noqa: E402

@@ -3,13 +3,10 @@
 
     source scripts/env.sh && python scripts/bench/predictor_latency.py            # about 40 s
 
-For a model card (default: the shipped models/prom_net_paper; until it exists, the paper architecture with untrained
-weights, which costs the same to run): p50/p99 of one prediction on a (1, n_in, C, H, W) window with ONNX Runtime
-and torch eager at 1 and 2 threads, the card's FLOPs and the achieved GFLOP/s beside an fp32 GEMM peak measured in
-the same run, and the node's end-to-end time from image receipt to Prediction published (the node measures it and
-reports p50/p99 on /diagnostics; this script also times publish → Prediction received over DDS). Writes
-docs/results/predictor_latency.json. Timings on a shared machine are noisy: compare the ratios within one run.
-"""
+For a model card (default: the shipped models/prom_net_paper): p50/p99 of one prediction with ONNX Runtime and torch
+eager at 1 and 2 threads, the achieved GFLOP/s beside an fp32 GEMM peak measured in the same run, and the node's time
+from image receipt to Prediction published. Writes docs/results/predictor_latency.json. Timings on a shared machine
+are noisy: compare the ratios within one run."""
 from __future__ import annotations
 
 import argparse
@@ -247,7 +244,7 @@ def _main(argv: list[str]) -> int:
         'settings': {'omp_wait_policy': args.omp_wait_policy, 'onnxruntime_spinning': False,
                      'seconds_per_case': args.seconds, 'timing': 'cases interleaved in blocks of 5 runs'},
         'node': node,
-        'goal': 'p50 ≤ 10 ms for one prediction on 2 threads (issue 6)',
+        'goal': 'p50 ≤ 10 ms for one prediction on 2 threads',
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + '\n')

@@ -3,13 +3,10 @@
 
     source scripts/env.sh && python scripts/bench/predictor_profile.py      # about 1 min
 
-For a model card (default: the shipped models/prom_net_paper): ONNX Runtime's own profile of `--runs` predictions
-at 1 thread, summed per operator type and, for convolutions, per input shape; then the model's convolutions quantised
-to int8 (static QDQ: per-channel int8 weights, uint8 activations, calibrated on `--calibration` windows of random
-frames) timed against the float32 model, interleaved, with the largest output difference on those windows.
-Exploratory: the int8 model is written to a temporary folder, never shipped. Writes
-docs/results/predictor_profile.json.
-"""
+ONNX Runtime's own profile of `--runs` predictions at 1 thread, summed per operator type (convolutions per input
+shape); then the convolutions quantised to int8 (static QDQ, calibrated on random frames) timed against float32,
+interleaved, with the largest output difference. Exploratory: the int8 model is never shipped. Writes
+docs/results/predictor_profile.json."""
 from __future__ import annotations
 
 import argparse

@@ -1,14 +1,9 @@
 """Pacing: when each frame goes out and what time it carries.
 
 The schedule is absolute: frame k is due at `wall_start + play_time_k / rate` on the monotonic clock, however long
-decoding and publishing took, so a long replay does not drift. `play_time` is media time that runs on across loops:
-pass n+1 starts one frame period after the last frame of pass n, so stamps and /clock never go backwards.
-
-Stamps: frames of videos and image folders are stamped `start_stamp + play_time` (start time + index / fps, in media
-time: at rate 2 stamps advance twice as fast as the wall clock, as `ros2 bag play --rate 2 --clock` does); frames of
-bags keep their recorded header stamp, shifted by the loop offset on later passes. The clock is the stamp for videos and
-the recorded receive time (same shift) for bags.
-"""
+decoding and publishing took, so a long replay does not drift; `play_time` runs on across loops, so stamps and /clock
+never go backwards. Videos and image folders are stamped `start_stamp + play_time`; bags keep their recorded stamps,
+shifted by the loop offset on later passes. docs/camera_replay.md ("Time") has the details."""
 from __future__ import annotations
 
 import queue

@@ -61,8 +61,8 @@ def resolve_model_path(model: str, share_dir: Path | None = None, search_from: P
         if card.is_file():
             return card
     raise ModelCardError(f'no shipped model found ({DEFAULT_MODEL} under {share or "the package share dir"} or any '
-                         f'folder above {start.parent}); train and export one (issue 5) or set the parameter '
-                         "model:=<path to card.json>")
+                         f'folder above {start.parent}); train and export one (`ros2 run prom_predictor train`, then '
+                         "`export`) or set the parameter model:=<path to card.json>")
 
 
 def _share_dir() -> Path | None:

@@ -1,21 +1,11 @@
 """`evaluate`: score predictors per horizon on a test split — MSE, PSNR, SSIM and foreground-position error.
 
-    evaluate --data /work/data/paper --split trajectory \
-             --model prom_net=/work/runs/prom_net_traj/checkpoint.pt \
-             --model fc_lstm=/work/runs/fc_lstm_traj/checkpoint.pt \
-             --out docs/results/prom_net_trajectory
+    evaluate --data /work/data/paper --split trajectory --model prom_net=/work/runs/prom_net_traj/checkpoint.pt \
+             --model fc_lstm=/work/runs/fc_lstm_traj/checkpoint.pt --out docs/results/prom_net_trajectory
 
-writes `<out>.json` (every number), `<out>.md` (the tables), `<out>_ssim.png` and `<out>_psnr.png` (against horizon,
-as the paper's Fig. 8/9), `<out>_position.png` and `<out>_filmstrip.png` (ground truth / each model, paper Fig. 6).
-Copy-last is always scored as the floor.
-
-Position error: the camera is static, so each test video's background is the per-pixel median of its frames; the
-mover's position in a frame (true or predicted) is the centroid of the pixels that differ from the background by more
-than `--fg-threshold`, weighted by the difference. The same estimator runs on the true and the predicted frame, so its
-own bias cancels; the JSON also reports how far it lies from the manifest's projected poses on true frames. A
-predicted frame in which no foreground is found counts as a miss (its rate is reported); the error is averaged over
-the windows where both positions are found.
-"""
+writes `<out>.json` (every number), `<out>.md` (the tables) and the plots (SSIM, PSNR, position against horizon, a
+filmstrip). Copy-last is always scored as the floor. The position estimator (centroid of the foreground against each
+video's median background, on true and predicted frames alike) is described in docs/prom_net.md ("Evaluation")."""
 from __future__ import annotations
 
 import argparse

@@ -1,7 +1,7 @@
 """Inference backends: run one model card's prediction on a window of frames. Plain Python (no rclpy).
 
 A backend takes `frames` float32 (1, n_in, C, H, W) in [0, 1] and returns `predicted` float32 (1, n_out, C, H, W)
-and `latent` float32 (1, *latent_shape), the ONNX contract of issue 5. Backends are registered by name; the
+and `latent` float32 (1, *latent_shape), the ONNX contract of the model card. Backends are registered by name; the
 ONNX Runtime one never imports torch. `load_backend` checks at start-up, with one prediction on a blank window, that
 the model serves exactly what its card promises, so a mismatch is a clear error before the first camera frame.
 """
@@ -39,8 +39,8 @@ class OnnxRuntimeBackend:
         import onnxruntime as ort
 
         if not card.onnx:
-            raise ModelCardError(f'model card {card.root / "card.json"} has no ONNX file: run the export tool '
-                                 '(issue 5) or use backend:=torch')
+            raise ModelCardError(f'model card {card.root / "card.json"} has no ONNX file: run '
+                                 '`ros2 run prom_predictor export` or use backend:=torch')
         options = ort.SessionOptions()
         options.intra_op_num_threads = threads
         options.inter_op_num_threads = 1

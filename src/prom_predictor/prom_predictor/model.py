@@ -1,30 +1,11 @@
 """PROM-Net: the paper's ConvLSTM encoder–forecaster that predicts the next frames of a camera stream.
 
-Per input frame the encoder runs two convolutions (8 filters 3×3 + ReLU, max-pool /2, 16 filters 5×5 stride 2 + ReLU:
-64×64 → 16×16×16) and two ConvLSTM layers with 5×5 kernels: E1 at 16×16 (16 channels), a max-pool /2, E2 at 8×8 with
-32 channels. E2's state after the last input frame is the latent handed to the controller (32×8×8).
-
-The paper does not say how the decoder unrolls, so it follows the encoder–forecaster of Shi et al. (2015): three
-ConvLSTM layers whose states start from the encoder's (D1 ← E2 at 8×8, D2 ← E1 at 16×16, D3 from zero at 32×32,
-where the encoder has no recurrent layer), unrolled n_out steps with no frame fed back, so errors of one predicted
-frame are not re-read as input. Each decoder ConvLSTM is followed by batch normalisation and a transposed
-convolution (kernel 4, stride 2) that doubles the size and reduces the channels: 32×8×8 → 16×16×16 → 8×32×32 →
-C×64×64, ReLU on the first two, a sigmoid on the last (output in [0, 1]). Skip connections bring the encoder's
-features of the last input frame at matching sizes into the decoder: E1's hidden state (16×16) into D2 and the pooled
-first-convolution features (32×32) into D3, and (`skip64`, our addition where the paper is silent on the output
-layer) the full-size first-convolution features into a final 3×3 convolution after the last transposed convolution,
-so fine detail of the static scene need not pass through the 8×8 bottleneck; see docs/prom_net.md.
-
-The output layer (`output`, where the paper only says "a final output in [0,1]") is by default a composite: it gives,
-per pixel, a drawn value and a mask, both through a sigmoid, and the predicted frame is mask · (last input frame) +
-(1 − mask) · (drawn value), still in [0, 1]. Where nothing moves the network need only open the mask, so the static
-scene is copied exactly instead of being redrawn through the bottleneck; `output='frame'` is the paper's direct
-sigmoid output. docs/prom_net.md has the measurement behind the choice.
-
-`PromNetConfig`'s defaults are the paper's values except those two additions (`skip64=False, output='frame'` is the
-paper's text); `width_mult` multiplies every channel count, `channels=3` makes it RGB. Everything here is plain torch,
-no ROS.
-"""
+Per input frame two convolutions and two ConvLSTM layers encode 64×64 down to the 32×8×8 latent handed to the
+controller; an encoder–forecaster decoder (Shi et al. 2015: three ConvLSTMs whose states start from the encoder's,
+unrolled n_out steps with no frame fed back) and transposed convolutions draw the frames, with skip connections from
+the encoder. Two additions where the paper is silent, both measured in docs/prom_net.md: a full-size skip (`skip64`)
+and a composite output (a mask chooses per pixel between the last input frame and a drawn value); `skip64=False,
+output='frame'` is the paper's text. `width_mult` scales every channel count, `channels=3` makes it RGB. Plain torch."""
 from __future__ import annotations
 
 import json

@@ -107,10 +107,10 @@ class PredictorNode(Node):
         frame_id = self.core.frame_id
         self.prediction_pub.publish(prediction_message(window, predicted, latent, self.period_ns, self.card.id,
                                                        frame_id))
+        self.core.published(window, predicted, self._now())
         if self.core.config.publish_filmstrip:
             strip = filmstrip(window.frames[0], predicted[0])
             self.filmstrip_pub.publish(image_message(strip, window.stamp_ns, frame_id))
-        self.core.published(window, predicted, self._now())
 
     # --- diagnostics -----------------------------------------------------------------------------------------------
     def _publish_diagnostics(self) -> None:

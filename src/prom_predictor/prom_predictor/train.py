@@ -2,17 +2,11 @@
 
     train --data /work/data/paper --split trajectory --arch prom_net --epochs 4 --out /work/runs/prom_net_traj
 
-Reads top to bottom as one loop: data → model → RMSProp (lr 1e-3, batch 64, MSE, as the paper) → for each epoch, for
-each batch: forward, loss, step. The checkpoint (`<out>/checkpoint.pt`, a plain dict of tensors and numbers loaded with
-`weights_only=True`) carries the architecture config, so evaluation and export rebuild the model from it. It is written
-atomically at the end of every epoch and when SIGINT/SIGTERM arrives (at the next batch boundary; under DDP at the next
-log interval); `--resume` continues from it at the exact batch, with the same data order.
-
-Multi-GPU / multi-node: launch with `torchrun --nproc_per_node N -m prom_predictor.train ...`; each process takes
-`batch / N` windows of a DistributedSampler's share (the global batch stays `--batch`), DDP averages the gradients,
-rank 0 writes the checkpoint and logs. Backend nccl on CUDA, gloo on CPU. As in nanoGPT, the loss stays on the device
-and is synchronised (across processes too) once per log interval, not with `.item()` every step.
-"""
+One loop, top to bottom: data → model → RMSProp (lr 1e-3, batch 64, MSE, as the paper) → forward, loss, step. The
+checkpoint carries the architecture config, is written atomically at every epoch end and on SIGINT/SIGTERM, and
+`--resume` continues at the exact batch. Multi-GPU: `torchrun --nproc_per_node N -m prom_predictor.train ...`
+(DistributedSampler, DDP, rank 0 writes and logs; nccl on CUDA, gloo on CPU); as in nanoGPT the loss stays on the
+device and is synchronised once per log interval, which is also when a stop request reaches every process."""
 from __future__ import annotations
 
 import argparse

@@ -1,6 +1,6 @@
-"""What the integration tests use to run the real node executables and watch them over real Fast DDS.
+"""What the integration tests and benchmarks use to run the real node executables and watch them over real Fast DDS.
 
-`NodeProcess` starts an installed executable (ros2_ws/install/<pkg>/lib/<pkg>/<name>, what `ros2 run` would start)
+`NodeProcess` starts an installed executable (<prefix>/lib/<pkg>/<name>, what `ros2 run` would start)
 in its own process; `Probe` is an rclpy node in this test process, in its own context, spun by a background thread,
 that subscribes, publishes and waits for conditions. Nothing here mocks ROS or DDS.
 """
@@ -22,13 +22,15 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
-REPO = Path(__file__).resolve().parents[1]
-INSTALL = REPO / 'ros2_ws' / 'install'
-
 
 def executable(package: str, name: str = 'node') -> Path:
     """The installed executable `ros2 run <package> <name>` would start."""
-    path = INSTALL / package / 'lib' / package / name
+    from ament_index_python.packages import PackageNotFoundError, get_package_prefix
+
+    try:
+        path = Path(get_package_prefix(package)) / 'lib' / package / name
+    except PackageNotFoundError:
+        raise FileNotFoundError(f'package {package} is not built: run `make setup` first') from None
     if not path.is_file():
         raise FileNotFoundError(f'{path} is not built: run `make setup` first')
     return path
