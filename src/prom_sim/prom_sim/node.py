@@ -39,12 +39,6 @@ class SimNode(Node):
         super().__init__('prom_sim')
         self.params = bind_parameters(self, SimNodeConfig)
         cfg = self.params.config
-        try:
-            self.env = SimEnv(SimEnvConfig(environment=cfg.environment, width=cfg.width, height=cfg.height,
-                                           control_period=1.0 / cfg.step_rate, max_steps=cfg.max_steps,
-                                           crossers=cfg.crossers, goal_distance=cfg.goal_distance))
-        except Exception as e:  # noqa: BLE001 - MuJoCo/GL start-up failures become one clear line
-            raise ConfigError(f'cannot start the simulator: {e}') from None
         self.episode = 0
         self.sim_offset = 0.0  # simulated time of earlier episodes, so stamps and /clock never go back
         self.command = (0.0, 0.0)
@@ -58,6 +52,13 @@ class SimNode(Node):
         self.goal_pub = self.create_publisher(PoseStamped, 'prom_sim/goal', 10)
         self.episode_pub = self.create_publisher(String, 'prom_sim/episode', 10)
         self.create_subscription(Twist, 'cmd_vel', self._on_cmd_vel, qos_profile_sensor_data)
+        # heavy work last: the MuJoCo world and its renderer
+        try:
+            self.env = SimEnv(SimEnvConfig(environment=cfg.environment, width=cfg.width, height=cfg.height,
+                                           control_period=1.0 / cfg.step_rate, max_steps=cfg.max_steps,
+                                           crossers=cfg.crossers, goal_distance=cfg.goal_distance))
+        except Exception as e:  # noqa: BLE001 - MuJoCo/GL start-up failures become one clear line
+            raise ConfigError(f'cannot start the simulator: {e}') from None
         self.camera_info = self._camera_info()
         obs, info = self.env.reset(seed=cfg.seed)
         self._publish(obs, info)
