@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
-from mpc_planner.synthetic import camera_64, render
 from nav_msgs.msg import Odometry, Path
-from ros_harness import NodeProcess, Probe
+from prom_testing.boxes import camera_64, render
+from prom_testing.harness import NodeProcess, Probe
 from sensor_msgs.msg import CameraInfo, Image
 
 from prom_msgs.msg import Prediction
@@ -27,7 +27,7 @@ def camera_info(probe: Probe) -> CameraInfo:
     info.header.stamp = probe.node.get_clock().now().to_msg()
     info.header.frame_id = 'camera_optical_frame'
     info.width, info.height = CAMERA.width, CAMERA.height
-    info.k = CAMERA.K.ravel().tolist()
+    info.k = list(CAMERA.K)
     return info
 
 

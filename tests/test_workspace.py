@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import os
 import subprocess
+from pathlib import Path
 
 import pytest
-from ros_harness import REPO, NodeProcess, executable
+from prom_testing.harness import NodeProcess, executable
+
+REPO = Path(__file__).resolve().parents[1]
 
 PACKAGES = {
     'prom_msgs': 'ros.ament_cmake',
@@ -16,6 +19,8 @@ PACKAGES = {
     'mpc_planner': 'ros.ament_python',
     'prom_sim': 'ros.ament_python',
     'prom_bench': 'ros.ament_python',
+    'prom_bringup': 'ros.ament_python',
+    'prom_testing': 'ros.ament_python',
 }
 
 # package -> (node name in the graph, parameters it needs to start)

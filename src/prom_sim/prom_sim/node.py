@@ -12,12 +12,12 @@ import json
 import math
 
 import numpy as np
-from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped, Twist
 from nav_msgs.msg import Odometry
 from prom_common.errors import ConfigError
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
+from prom_common.stamps import ns_from_seconds, to_time
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from rosgraph_msgs.msg import Clock
@@ -27,11 +27,6 @@ from std_msgs.msg import String
 from .config import SimNodeConfig
 from .env import SimEnv, SimEnvConfig
 from .scenarios import family
-
-
-def _stamp(seconds: float) -> Time:
-    ns = int(round(seconds * 1e9))
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
 
 
 def _pose(x: float, y: float, yaw: float) -> Pose:
@@ -48,14 +43,6 @@ class SimNode(Node):
         cfg = self.params.config
         self.family = family(cfg.family) if cfg.family else None
         self.hold_until = 0.0   # simulated time (this episode's) until which the family holds the ego still
-        try:
-            self.env = SimEnv(SimEnvConfig(environment=cfg.environment, width=cfg.width, height=cfg.height,
-                                           control_period=1.0 / cfg.step_rate, max_steps=cfg.max_steps,
-                                           crossers=self.family.crossers if self.family else cfg.crossers,
-                                           goal_distance=cfg.goal_distance,
-                                           odometry=cfg.odometry_noise()))
-        except Exception as e:  # noqa: BLE001 - MuJoCo/GL start-up failures become one clear line
-            raise ConfigError(f'cannot start the simulator: {e}') from None
         self.episode = 0
         self.sim_offset = 0.0  # simulated time of earlier episodes, so stamps and /clock never go back
         self.command = (0.0, 0.0)
@@ -70,6 +57,14 @@ class SimNode(Node):
         self.goal_pub = self.create_publisher(PoseStamped, 'prom_sim/goal', 10)
         self.episode_pub = self.create_publisher(String, 'prom_sim/episode', 10)
         self.create_subscription(Twist, 'cmd_vel', self._on_cmd_vel, qos_profile_sensor_data)
+        # heavy work last: the MuJoCo world and its renderer
+        try:
+            self.env = SimEnv(SimEnvConfig(environment=cfg.environment, width=cfg.width, height=cfg.height,
+                                           control_period=1.0 / cfg.step_rate, max_steps=cfg.max_steps,
+                                           crossers=self.family.crossers if self.family else cfg.crossers,
+                                           goal_distance=cfg.goal_distance, odometry=cfg.odometry_noise()))
+        except Exception as e:  # noqa: BLE001 - MuJoCo/GL start-up failures become one clear line
+            raise ConfigError(f'cannot start the simulator: {e}') from None
         self.camera_info = self._camera_info()
         obs, info = self._reset(cfg.seed)
         self._publish(obs, info)
@@ -115,7 +110,7 @@ class SimNode(Node):
 
     def _publish(self, obs: np.ndarray, info: dict) -> None:
         cfg = self.params.config
-        stamp = _stamp(self._now())
+        stamp = to_time(ns_from_seconds(self._now()))
         if cfg.publish_clock:
             self.clock_pub.publish(Clock(clock=stamp))
         image = Image(height=obs.shape[0], width=obs.shape[1], encoding='rgb8', is_bigendian=0,
@@ -145,12 +140,10 @@ class SimNode(Node):
 
     def _camera_info(self) -> CameraInfo:
         cam = self.env.camera
-        info = CameraInfo(width=cam.width, height=cam.height, distortion_model='plumb_bob')
+        info = CameraInfo(width=cam.width, height=cam.height, distortion_model=cam.distortion_model)
         info.header.frame_id = self.params.config.frame_id
-        info.k = [float(v) for v in cam.K.reshape(-1)]
-        info.d = [0.0] * 5
+        info.k, info.d, info.p = list(cam.K), list(cam.D), list(cam.projection())
         info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
-        info.p = [cam.fx, 0.0, cam.cx, 0.0, 0.0, cam.fy, cam.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
         return info
 
     def destroy_node(self) -> None:
