@@ -101,7 +101,7 @@ class MpcPlanner:
                                   pitch=config.camera_pitch)
 
     # --- inputs
-    def set_camera(self, k: list[float] | np.ndarray, width: int, height: int) -> None:
+    def set_camera(self, k: list[float] | tuple[float, ...] | np.ndarray, width: int, height: int) -> None:
         c = self.config
         self.camera = CameraModel.from_camera_info(k, width, height, position=(c.camera_x_offset, 0.0, c.camera_height),
                                                    pitch=c.camera_pitch)

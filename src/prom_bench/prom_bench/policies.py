@@ -99,7 +99,7 @@ class MpcPolicy:
         gx, gy = info['goal']   # world frame = the ego's start frame (it starts at the origin facing +x)
         cam = env.camera        # the planner's camera mounting is the simulated one (0.3 m high, 8° down)
         config = replace(self.settings, goal_x=float(gx), goal_y=float(gy), camera_height=cam.position[2],
-                         camera_pitch=math.radians(cam.pitch_deg), camera_x_offset=cam.position[0])
+                         camera_pitch=cam.pitch, camera_x_offset=cam.position[0])
         predictor: ObstaclePredictor
         if self.obstacles in ORACLES + ('blind',):
             predictor = OraclePredictor(config)
@@ -108,7 +108,7 @@ class MpcPolicy:
         else:
             predictor = make_predictor(self.obstacles, config)
         self.planner = MpcPlanner(config, predictor)
-        self.planner.set_camera(cam.K.ravel(), cam.width, cam.height)
+        self.planner.set_camera(cam.K, cam.width, cam.height)
         self.stream.reset()
         self.forecast_log = []
 
