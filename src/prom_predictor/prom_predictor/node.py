@@ -1,6 +1,6 @@
 """prom_predictor node: camera/image_raw → PROM-Net → prom/prediction, prom/prediction_image, /diagnostics.
 
-Wiring only: images and parameters become calls on the plain-Python core (`predictor.Predictor`), its results
+Wiring only: images and parameters become calls on the plain-Python core (`predictor.OnlinePredictor`), its results
 become messages. Inference runs on its own thread fed by a single-slot mailbox, so the subscription keeps receiving
 while the model runs and the newest window always wins. The constructor declares everything first (parameters,
 topics, timers); loading the model and starting the thread come last.
@@ -30,7 +30,7 @@ from prom_predictor.filmstrip import filmstrip
 from prom_predictor.inference import Backend, load_backend
 from prom_predictor.messages import diagnostic_status, image_message, prediction_message
 from prom_predictor.model_card import load_card
-from prom_predictor.predictor import Predictor, Problem, gap_problem
+from prom_predictor.predictor import OnlinePredictor, Problem, gap_problem
 from prom_predictor.stream import Window
 
 WARN_EVERY = 5.0  # seconds between two warnings of the same kind
@@ -58,7 +58,7 @@ class PredictorNode(Node):
         self._rate_timer: Any = None
         # heavy work last: the model, then the inference thread
         self.card = load_card(resolve_model_path(cfg.model))
-        self.core = Predictor(cfg, self.card, load_backend(cfg.backend, self.card, cfg.threads))
+        self.core = OnlinePredictor(cfg, self.card, load_backend(cfg.backend, self.card, cfg.threads))
         self.period_ns = self.core.stream.period_ns
         self._rate_timer = self._make_rate_timer(cfg.predict_rate)
         self._worker: threading.Thread | None = threading.Thread(target=self._predict_loop, name='inference',

@@ -36,7 +36,7 @@ class Problem:
     text: str
 
 
-class Predictor:
+class OnlinePredictor:
     def __init__(self, config: PredictorConfig, card: ModelCard, backend: Backend) -> None:
         if config.max_gap < card.frame_period:
             raise ConfigError(gap_problem(config.max_gap, card))

@@ -8,7 +8,7 @@ from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConfigError
 from prom_predictor.inference import load_backend
 from prom_predictor.model_card import load_card
-from prom_predictor.predictor import Predictor, Problem
+from prom_predictor.predictor import OnlinePredictor, Problem
 from prom_predictor.self_eval import ERROR, OK, WARN
 from prom_testing.fixture_model import write_fixture_model
 
@@ -20,12 +20,12 @@ def card(tmp_path_factory):
     return load_card(write_fixture_model(tmp_path_factory.mktemp('fixture'), n_in=3, n_out=2, height=16, width=16))
 
 
-def _core(card, **changes) -> Predictor:
+def _core(card, **changes) -> OnlinePredictor:
     config = PredictorConfig(**changes)
-    return Predictor(config, card, load_backend('onnxruntime', card, 1))
+    return OnlinePredictor(config, card, load_backend('onnxruntime', card, 1))
 
 
-def _feed(core: Predictor, count: int, start: int = 0) -> list[Problem | None]:
+def _feed(core: OnlinePredictor, count: int, start: int = 0) -> list[Problem | None]:
     out = []
     for i in range(start, start + count):
         image = np.full((16, 16), 10 * i, np.uint8)
