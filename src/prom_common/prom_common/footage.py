@@ -149,7 +149,7 @@ def camera_to_manifest(camera: CameraModel) -> dict[str, Any]:
         'D': [float(v) for v in camera.D],
         'distortion_model': camera.distortion_model,
         'frame_id': camera.frame_id,
-        'hfov_deg': camera.hfov_deg,
+        'hfov_deg': round(camera.hfov_deg, 9),
         'extrinsics': {
             'position': [float(v) for v in camera.position],
             'rpy': [0.0, camera.pitch, 0.0],

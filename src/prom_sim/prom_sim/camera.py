@@ -28,4 +28,4 @@ def mujoco_xyaxes(camera: CameraModel) -> str:
     """MuJoCo's camera looks along its -z with +y up: xyaxes = (right, up) in the base frame."""
     rotation = camera.rotation_base_optical()
     right, up = rotation[:, 0], -rotation[:, 1]
-    return ' '.join(f'{v:.9g}' for v in (*right, *up))
+    return ' '.join(f'{v + 0.0:.9g}' for v in (*right, *up))   # + 0.0: no '-0'

@@ -14,9 +14,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
-from prom_common.camera import CameraModel
 
-from .camera import sim_camera
+from .camera import DEFAULT_HFOV_DEG
 from .environments import ARM_ENVIRONMENTS, PAPER_ENVIRONMENT
 from .errors import PresetError
 from .robot import PIDGains
@@ -57,10 +56,9 @@ def _video_rng(seed: int, preset: int, index: int) -> tuple[np.random.Generator,
     return np.random.default_rng(ss), video_seed
 
 
-def _paper_start(rng: np.random.Generator, goal: tuple[float, float], camera: CameraModel,
-                 ) -> tuple[float, float, float]:
+def _paper_start(rng: np.random.Generator, goal: tuple[float, float]) -> tuple[float, float, float]:
     gx, gy = goal
-    half = math.tan(math.radians(camera.hfov_deg) / 2)
+    half = math.tan(math.radians(DEFAULT_HFOV_DEG) / 2)   # the simulated camera's half field of view
     for _ in range(10_000):
         dist = rng.uniform(1.0, 1.6)
         phi = rng.uniform(-math.pi, math.pi)
@@ -75,13 +73,12 @@ def _paper_start(rng: np.random.Generator, goal: tuple[float, float], camera: Ca
 
 
 def paper_preset(seed: int, fps: float, width: int, height: int) -> list[VideoSpec]:
-    camera = sim_camera(width, height)
     specs = []
     # k-major order, so the first N videos cover every goal (--limit).
     for k in range(PAPER_VIDEOS_PER_GOAL):
         for g, goal in enumerate(PAPER_GOALS):
             rng, video_seed = _video_rng(seed, 0, g * PAPER_VIDEOS_PER_GOAL + k)
-            start = _paper_start(rng, goal, camera)
+            start = _paper_start(rng, goal)
             gains = PIDGains.sample(rng)
             specs.append(VideoSpec(
                 path=f'{PAPER_ENVIRONMENT}/goal{g}/goal{g}_{k:02d}.avi', environment=PAPER_ENVIRONMENT,
@@ -115,8 +112,7 @@ def _arm_path(kind: str, depth: float, leftward: bool, half_fov: float, rng: np.
 
 
 def arm_preset(seed: int, fps: float, width: int, height: int) -> list[VideoSpec]:
-    camera = sim_camera(width, height)
-    half_fov = math.tan(math.radians(camera.hfov_deg) / 2)
+    half_fov = math.tan(math.radians(DEFAULT_HFOV_DEG) / 2)
     specs = []
     index = 0
     for k in range(ARM_VIDEOS_PER_CELL):
