@@ -16,6 +16,7 @@
   <exec_depend>python3-opencv</exec_depend>
   <!-- rosbags (pure-Python rosbag2 reader/writer) has no rosdep key: it comes from pip (requirements.txt) -->
 
+  <test_depend>prom_testing</test_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>
