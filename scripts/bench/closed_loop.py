@@ -1,16 +1,14 @@
 #!/usr/bin/env python3
 """Closed-loop benchmark: does planning on PROM-Net's predicted frames beat simpler obstacle sources?
 
-The same seeded episodes of one scenario family (prom_bench.scenarios) for every policy (prom_bench.policies), in
-prom_sim's SimEnv with the ego camera and wheel odometry the node publishes; no ROS. Each finished episode is
-appended to a log (docs/results/closed_loop/<environment>-<family>.jsonl, committed), so an interrupted run resumes
-where it stopped, in this session or a later one.
+The same seeded episodes of one scenario family (prom_sim.scenarios) for every policy (prom_bench.policies), in
+SimEnv with the camera and noisy odometry the node publishes; no ROS. Each finished episode is appended to
+docs/results/closed_loop/<environment>-<family>.jsonl (committed), so a stopped run resumes where it stopped.
 
     source scripts/env.sh && python scripts/bench/closed_loop.py --family ahead --quick      # a smoke run
     python scripts/bench/closed_loop.py --family ahead --episodes 100 --workers 2
 
-Writes docs/results/closed_loop.json (one entry per environment and family), .md and .png beside it, and the table
-into docs/closed_loop.md.
+Writes docs/results/closed_loop.json (an entry per environment and family), .md and .png, and docs/closed_loop.md.
 """
 from __future__ import annotations
 

@@ -1,14 +1,13 @@
 #!/usr/bin/env python3
 """The closed loop through the real nodes over DDS, against the in-process benchmark on the same episodes.
 
-For each seed of a family: prom_sim (that family's scenario, /clock) → prom_predictor (the shipped model, sim time) →
-mpc_planner (sim time, prom_sim's goal remapped onto goal_pose, prom_sim's odometry) → cmd_vel back, as three
-processes; the episode's end comes from prom_sim/episode. The same seeds run in process (prom_bench, mpc_prom_net;
-taken from the committed episode log when it has them), and the two outcomes are compared.
+Per seed: prom_sim (the family's scenario, /clock, odom) → prom_predictor (shipped model, sim time) → mpc_planner
+(sim time, prom_sim's goal remapped onto goal_pose) → cmd_vel back, three processes; the end comes from
+prom_sim/episode. The same seeds run in process (mpc_prom_net, from the committed log when it has them).
 
     source scripts/env.sh && python scripts/bench/closed_loop_ros.py --family ahead --seeds 5   # ~3 min
 
-Writes docs/results/closed_loop_ros.json.
+Writes docs/results/closed_loop_ros.json; the nodes' logs of the last run go to runs/closed_loop_ros/.
 """
 from __future__ import annotations
 

@@ -1,15 +1,10 @@
 """Sources of future obstacles, behind one interface so the closed-loop comparison between them is fair.
 
-- `prom_net`: the predicted frames themselves: foreground (vs a background estimate) → ground contact pixels →
-  floor plane → obstacle points per predicted frame, plus the growth of the foreground area (the paper's signal).
-- `constant_velocity`: the camera frames the network sees, foreground blob tracked over the last few, extrapolated
-  at constant velocity to the same future times.
-- `reactive`: the obstacles of the newest camera frame, held still (no prediction at all).
-- `oracle`: future obstacle positions handed over by a simulator (ground truth), for an upper bound.
-
-Each returns an `ObstacleForecast` in the robot frame at the prediction's stamp (`constant_velocity`: at its newest
-camera frame, given as the forecast's `pose`); `build_cost_map` turns it into the
-inflated per-step cost map the obstacles critic reads.
+`prom_net`: foreground of the predicted frames → ground contacts → floor points per frame, and the growth of the
+foreground area (the paper's signal); `constant_velocity`: the largest blob of the camera frames, tracked and moved
+on at constant velocity; `reactive`: that blob held still; `oracle`: a simulator's ground truth. Each returns an
+`ObstacleForecast` in the robot frame at the prediction's stamp (or at the forecast's `pose`); `build_cost_map`
+turns points per future time into the inflated cost layers the obstacles critic reads.
 """
 from __future__ import annotations
 

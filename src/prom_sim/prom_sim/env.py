@@ -1,13 +1,11 @@
-"""A closed-loop benchmark environment with a Gymnasium-style API, on the same scene code as the dataset generator.
+"""A closed-loop environment with a Gymnasium-style API, on the same scene code as the dataset generator.
 
-An ego robot (the same TurtleBot-size diff-drive robot, with the dataset's camera on it) must reach a goal while
-crossing robots drive across its path under PID, exactly as the dataset's movers do. The action is a unicycle command
-(v m/s, omega rad/s), held for one `control_period`; the observation is the ego camera's RGB frame. Collision is a
-MuJoCo contact between the ego and a crossing robot. `future_poses` gives the crossing robots' ground-truth future
-(for an oracle planner). All randomness comes from one generator seeded in `reset(seed=...)`.
+An ego robot with the dataset's camera must reach a goal while robots cross its path under PID. Action: a unicycle
+command (v m/s, omega rad/s) held for one `control_period`; observation: the ego camera's RGB frame; info: poses,
+wheel odometry (noisy), clearance. Collision is a MuJoCo contact. `future_poses` gives the crossers' true future (an
+oracle's). All randomness comes from one generator seeded in `reset(seed=...)`.
 
-    env = SimEnv(SimEnvConfig())
-    obs, info = env.reset(seed=0)
+    env = SimEnv(SimEnvConfig()); obs, info = env.reset(seed=0)
     obs, reward, terminated, truncated, info = env.step(np.array([0.2, 0.0]))
 """
 from __future__ import annotations
