@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 from prom_common.params import param
 
-ALL_CRITICS = ['goal', 'obstacles', 'area_growth', 'path_align', 'smoothness', 'prefer_forward']
+ALL_CRITICS = ['goal', 'obstacles', 'area_growth', 'path_align', 'goal_angle', 'smoothness', 'prefer_forward']
 
 
 @dataclass
@@ -81,6 +81,10 @@ class PlannerConfig:
     path_align_weight: float = field(default=10.0, metadata=param(
         'Path-align critic: cost per metre of mean lateral distance from the straight path to the goal',
         min=0.0, max=1e4))
+    goal_angle_weight: float = field(default=3.0, metadata=param(
+        'Goal-angle critic: cost per radian of mean heading error to the goal', min=0.0, max=1e4))
+    goal_angle_distance: float = field(default=0.3, metadata=param(
+        'Goal-angle critic: nearer to the goal than this (m), the heading is free', min=0.0, max=10.0))
     smoothness_weight: float = field(default=0.2, metadata=param(
         'Smoothness critic: cost per (m/s)² and (rad/s)² of change between steps', min=0.0, max=1e4))
     prefer_forward_weight: float = field(default=5.0, metadata=param(

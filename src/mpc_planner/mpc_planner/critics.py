@@ -106,6 +106,24 @@ class PathAlignCritic:
         return self.weight * lateral.mean(axis=1)
 
 
+class GoalAngleCritic:
+    """Face the goal: mean absolute angle between each rollout pose's heading and the direction to the goal, while
+    farther than `goal_angle_distance` from it. Without it, a robot turned away by an avoidance reverses slowly
+    toward the goal (every other cost is content with that) instead of turning round."""
+    name = 'goal_angle'
+
+    def __init__(self, config: PlannerConfig) -> None:
+        self.weight = config.goal_angle_weight
+        self.distance = config.goal_angle_distance
+
+    def score(self, data: CriticInput) -> np.ndarray:
+        b = data.batch
+        dx, dy = data.goal[0] - b.x, data.goal[1] - b.y
+        error = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - b.yaw))))          # (N, K) in [0, π]
+        far = np.hypot(dx, dy) > self.distance
+        return self.weight * (error * far).mean(axis=1)
+
+
 class SmoothnessCritic:
     """Control smoothness: squared change of v and w between steps, starting from the current velocity."""
     name = 'smoothness'
@@ -138,6 +156,7 @@ CRITICS: dict[str, Callable[[PlannerConfig], Critic]] = {
     'obstacles': ObstaclesCritic,
     'area_growth': AreaGrowthCritic,
     'path_align': PathAlignCritic,
+    'goal_angle': GoalAngleCritic,
     'smoothness': SmoothnessCritic,
     'prefer_forward': PreferForwardCritic,
 }

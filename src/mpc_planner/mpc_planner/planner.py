@@ -27,6 +27,7 @@ from mpc_planner.optimizer import Optimizer, relative_pose, to_frame
 # Seconds of poses kept, so that a camera frame or a prediction can be put where the robot was at its stamp.
 TRAIL_SECONDS = 2.0
 GOAL_UNCHANGED = 0.01   # m: a goal this close to the current one is the same goal
+OBSTACLE_MARGIN = 1.5   # m beyond the cost map from which an obstacle is still followed (it may come into it)
 
 
 def compose(pose: np.ndarray, v: float, w: float, dt: float) -> np.ndarray:
@@ -198,7 +199,8 @@ class MpcPlanner:
         frames, then its obstacles moved on (or held), plus the remembered ones out of view, in its frame."""
         c = self.config
         layers = int(np.ceil((c.time_steps * c.model_dt + c.prediction_timeout) / forecast.frame_period)) + 1
-        current = obstacles_of(forecast)
+        reach = 0.5 * c.costmap_size + OBSTACLE_MARGIN   # farther obstacles cannot reach the plan's cost map
+        current = [o for o in obstacles_of(forecast) if np.hypot(*o.points.mean(axis=0)) <= reach]
         to_world, from_world = self.forecast_pose, relative_pose(np.zeros(3), self.forecast_pose)
         self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(
             [o.moved(to_world) for o in current], forecast.stamp, self._sees_from(self.forecast_pose))
