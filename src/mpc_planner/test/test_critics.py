@@ -90,3 +90,19 @@ def test_prefer_forward_critic_charges_reversing_only():
     data, names = critic_input({'forward': (0.4, 0.0), 'still': (0.0, 0.5), 'reverse': (-0.1, 0.0)})
     s = scores('prefer_forward', data, names)
     assert s['forward'] == 0.0 and s['still'] == 0.0 and s['reverse'] > 0.0
+
+
+def test_path_align_critic_prefers_staying_on_the_line_to_the_goal():
+    data, names = critic_input({'along': (0.3, 0.0), 'veer': (0.3, 1.0), 'stop': (0.0, 0.0)})
+    s = scores('path_align', data, names)
+    assert s['along'] == pytest.approx(0.0, abs=1e-6) and s['stop'] == pytest.approx(0.0, abs=1e-6)
+    assert s['veer'] > 0.1
+
+
+def test_goal_angle_critic_prefers_turning_toward_a_goal_behind_to_reversing_onto_it():
+    data, names = critic_input({'turn_round': (0.0, 1.5), 'reverse': (-0.1, 0.0), 'away': (0.3, 0.0)},
+                               goal=(-2.0, 0.0))
+    s = scores('goal_angle', data, names)
+    assert s['turn_round'] < s['reverse'] and s['turn_round'] < s['away']
+    near, names = critic_input({'any': (0.0, 1.0)}, goal=(0.1, 0.0))
+    assert scores('goal_angle', near, names)['any'] == pytest.approx(0.0), 'at the goal the heading is free'
