@@ -23,7 +23,7 @@ from pathlib import Path
 from mpc_planner.config import ALL_CRITICS
 from prom_bench.episodes import BenchConfig, Episode, run
 from prom_bench.policies import POLICIES
-from prom_bench.report import entry, markdown, merge, plot, update_doc
+from prom_bench.report import entry, markdown, merge, plot, readme_table, update_doc
 from prom_common.cli import run_cli
 from prom_common.errors import ConfigError
 from prom_predictor.model_card import load_card
@@ -33,6 +33,7 @@ REPO = Path(__file__).resolve().parents[2]
 SHIPPED_MODEL = REPO / 'models' / 'prom_net_paper' / 'card.json'
 DEFAULT_OUT = REPO / 'docs' / 'results' / 'closed_loop.json'
 DOC = REPO / 'docs' / 'closed_loop.md'
+README = REPO / 'README.md'
 
 
 def names(text: str, allowed: tuple[str, ...] | list[str], what: str) -> list[str]:
@@ -100,6 +101,7 @@ def main(argv: list[str]) -> int:
     plot(results, out.with_suffix('.png'))
     if out.resolve() == DEFAULT_OUT.resolve():
         update_doc(DOC, table)
+        update_doc(README, readme_table(results) + '\n')
     return 0
 
 

@@ -39,23 +39,37 @@ def _cell(summary: dict[str, Any], key: str) -> str:
     return f"{summary[f'{key}_rate']:.0%} [{low:.0%}, {high:.0%}]"
 
 
+def success_table(results: dict[str, Any], environment: str) -> list[str]:
+    """Policies × families of one environment: success [95 % interval] / collision rate."""
+    runs = [r for r in results['runs'] if r['environment'] == environment]
+    policies = list(dict.fromkeys(p for r in runs for p in r['policies']))
+    counts = ', '.join(f"{r['family']}: {r['episodes']} episodes" for r in runs)
+    lines = [f'**{environment}** — success [95 % interval] / collisions, per family ({counts}):', '',
+             '| policy | ' + ' | '.join(f"`{r['family']}`" for r in runs) + ' |', '|---|' + '---|' * len(runs)]
+    for name in policies:
+        cells = []
+        for r in runs:
+            s = r['policies'].get(name, {}).get('summary')
+            cells.append('–' if s is None else f"{_cell(s, 'success')} / {s['collision_rate']:.0%}")
+        lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
+    return lines + ['']
+
+
+def readme_table(results: dict[str, Any]) -> str:
+    """The success tables alone, for the README."""
+    lines: list[str] = []
+    for environment in sorted({r['environment'] for r in results['runs']}):
+        lines += success_table(results, environment)
+    return '\n'.join(lines)
+
+
 def markdown(results: dict[str, Any]) -> str:
     """One table per environment: policies × families, success and collision rates with Wilson 95 % intervals."""
     lines: list[str] = []
     for environment in sorted({r['environment'] for r in results['runs']}):
         runs = [r for r in results['runs'] if r['environment'] == environment]
         policies = list(dict.fromkeys(p for r in runs for p in r['policies']))
-        counts = ', '.join(f"{r['family']}: {r['episodes']} episodes" for r in runs)
-        lines += [f'**{environment}** — success [95 % interval] / collisions, per family ({counts}):', '',
-                  '| policy | ' + ' | '.join(f"`{r['family']}`" for r in runs) + ' |',
-                  '|---|' + '---|' * len(runs)]
-        for name in policies:
-            cells = []
-            for r in runs:
-                s = r['policies'].get(name, {}).get('summary')
-                cells.append('–' if s is None else f"{_cell(s, 'success')} / {s['collision_rate']:.0%}")
-            lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
-        lines.append('')
+        lines += success_table(results, environment)
         lines += ['Mean time to goal (s, successful episodes) / mean minimum clearance (m):', '',
                   '| policy | ' + ' | '.join(f"`{r['family']}`" for r in runs) + ' |', '|---|' + '---|' * len(runs)]
         for name in policies:
