@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 from mpc_planner.config import ALL_CRITICS
-from prom_bench.episodes import BenchConfig, Episode, run
+from prom_bench.episodes import BenchConfig, Episode, read_log, run
 from prom_bench.policies import POLICIES
 from prom_bench.report import entry, markdown, merge, plot, readme_table, update_doc
 from prom_common.cli import run_cli
@@ -59,6 +59,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--without-critics', default='', metavar='A,B',
                         help='leave these mpc_planner critics out of every MPC policy (an ablation)')
     parser.add_argument('--quick', action='store_true', help='a smoke run: 3 episodes, 150 steps, not recorded')
+    parser.add_argument('--report-only', action='store_true',
+                        help='run nothing: report the episodes the log already has (each policy with its own count)')
     parser.add_argument('--log', default=None, help='per-episode log to resume from (default docs/results/'
                         'closed_loop/<environment>-<family>.jsonl; --quick: none)')
     parser.add_argument('--out', default=str(DEFAULT_OUT), help='results JSON (.md and .png beside it)')
@@ -83,7 +85,17 @@ def main(argv: list[str]) -> int:
 
     started = time.perf_counter()
     print(f'{config.family} ({FAMILIES[config.family].description}), model {card.id}', flush=True)
-    episodes = run(config, card, policies, args.workers, log, progress)
+    if args.report_only:
+        if log is None or not log.is_file():
+            raise ConfigError(f'--report-only: no episode log at {log}')
+        logged = [e for e in read_log(log) if e.family == config.family and e.seed >= config.seed]
+        episodes = {p: sorted((e for e in logged if e.policy == p), key=lambda e: e.seed)[:config.episodes]
+                    for p in policies}
+        episodes = {p: rows for p, rows in episodes.items() if rows}
+        if not episodes:
+            raise ConfigError(f'--report-only: the log {log} has no episodes of these policies')
+    else:
+        episodes = run(config, card, policies, args.workers, log, progress)
     new = entry(config, episodes, shlex.join(['python', 'scripts/bench/closed_loop.py', *argv]),
                 datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
                 round(time.perf_counter() - started, 1),

@@ -17,8 +17,9 @@ RESULTS_BEGIN, RESULTS_END = '<!-- closed_loop results -->', '<!-- /closed_loop 
 
 def entry(config: BenchConfig, episodes: dict[str, list[Episode]], command: str, date: str, wall_s: float,
           model: dict[str, Any]) -> dict[str, Any]:
-    return {'family': config.family, 'environment': config.environment, 'episodes': config.episodes,
-            'seeds': f'{config.seed}..{config.seed + config.episodes - 1}', 'max_steps': config.max_steps,
+    most = max(len(rows) for rows in episodes.values())
+    return {'family': config.family, 'environment': config.environment, 'episodes': most,
+            'seeds': f'{config.seed}..{config.seed + most - 1}', 'max_steps': config.max_steps,
             'without_critics': list(config.without_critics), 'command': command, 'date': date, 'wall_s': wall_s,
             'model': model,
             'policies': {name: {'summary': summarise(rows),
@@ -50,7 +51,8 @@ def success_table(results: dict[str, Any], environment: str) -> list[str]:
         cells = []
         for r in runs:
             s = r['policies'].get(name, {}).get('summary')
-            cells.append('–' if s is None else f"{_cell(s, 'success')} / {s['collision_rate']:.0%}")
+            fewer = '' if s is None or s['episodes'] == r['episodes'] else f" (n = {s['episodes']})"
+            cells.append('–' if s is None else f"{_cell(s, 'success')} / {s['collision_rate']:.0%}{fewer}")
         lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
     return lines + ['']
 
