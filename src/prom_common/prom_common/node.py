@@ -1,10 +1,10 @@
-"""The Jazzy way to run a node, once for every node of the stack.
+"""The Jazzy way to run a node, once for every node of the stack, with a clean stop on SIGINT and SIGTERM.
 
-`main(args)` of each node file is `return run_node(MyNode, args)`: rclpy.init, construct, spin inside try, catch
-KeyboardInterrupt / ExternalShutdownException, finally destroy_node and try_shutdown. A PromError while constructing
-(a bad parameter, a missing model file) becomes one clear FATAL line and exit code 1 instead of a traceback. A node
-with a `done` future (e.g. a replay that reaches the end of its source) spins until the future completes and exits
-with its result.
+`main(args)` of each node file is `return run_node(MyNode, args)`. A PromError while constructing becomes one FATAL
+line and exit code 1. A node with a `done` future (a replay reaching the end of its source) exits with its result.
+The first SIGINT or SIGTERM only asks the spin loop to end (within POLL_S): the node is destroyed while its context
+is still valid, so no timer or thread publishes into a shut-down context, and the exit code is 0 whenever the signal
+comes (a construction under way finishes first). See prom_common.signals and docs/reliability.md.
 """
 from __future__ import annotations
 
@@ -13,39 +13,46 @@ from collections.abc import Callable
 import rclpy
 from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from prom_common.errors import PromError
+from prom_common.signals import stop_on_signals
+
+POLL_S = 0.1  # longest wait between a signal and the end of the spin loop
 
 
 def run_node(node_cls: Callable[[], Node], args: list[str] | None = None,
              executor: Callable[[], Executor] | None = None) -> int:
-    rclpy.init(args=args)
-    node: Node | None = None
-    code = 0
-    try:
-        node = node_cls()
-        spinner = executor() if executor is not None else SingleThreadedExecutor()
-        spinner.add_node(node)
-        done = getattr(node, 'done', None)
-        if done is None:
-            spinner.spin()
-        else:
-            spinner.spin_until_future_complete(done)
-            if done.done():
-                code = int(done.result() or 0)
-    except PromError as e:
-        # before the node exists, log under its package's name (what `ros2 run <package> node` shows)
-        package = getattr(node_cls, '__module__', 'node').split('.')[0]
-        logger = node.get_logger() if node is not None else rclpy.logging.get_logger(package)
-        logger.fatal(str(e))
-        code = 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
+    with stop_on_signals() as stop:
+        if stop.is_set():   # stopped while importing: do not start at all
+            return 0
+        # rclpy's own handlers would shut the context down under running callbacks and threads: ours only ask
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+        node: Node | None = None
+        code = 0
         try:
-            if node is not None:
-                node.destroy_node()
-            rclpy.try_shutdown()
-        except KeyboardInterrupt:  # a second Ctrl-C while shutting down: we are already on the way out
+            node = node_cls()
+            spinner = executor() if executor is not None else SingleThreadedExecutor()
+            spinner.add_node(node)
+            done = getattr(node, 'done', None)
+            while not stop.is_set():
+                spinner.spin_once(timeout_sec=POLL_S)
+                if done is not None and done.done():
+                    code = int(done.result() or 0)
+                    break
+        except PromError as e:
+            # before the node exists, log under its package's name (what `ros2 run <package> node` shows)
+            package = getattr(node_cls, '__module__', 'node').split('.')[0]
+            logger = node.get_logger() if node is not None else rclpy.logging.get_logger(package)
+            logger.fatal(str(e))
+            code = 1
+        except (KeyboardInterrupt, ExternalShutdownException):
             pass
+        finally:
+            try:
+                if node is not None:
+                    node.destroy_node()
+                rclpy.try_shutdown()
+            except KeyboardInterrupt:  # a second signal while shutting down: we are already on the way out
+                pass
     return code

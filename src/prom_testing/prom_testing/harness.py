@@ -58,6 +58,7 @@ class NodeProcess:
             cmd += ros_args(params, remaps)
         self.cmd = cmd
         self._log = tempfile.NamedTemporaryFile(prefix=f'{package}-{name}-', suffix='.log', delete=False)
+        self.started = time.monotonic()
         self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                      env={**os.environ, 'PYTHONUNBUFFERED': '1', **(env or {})})
 

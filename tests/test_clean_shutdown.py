@@ -1,0 +1,19 @@
+"""Every node exits 0, with no traceback, on SIGINT and on SIGTERM at a random moment of its start-up or its work
+(5 stops per node and signal; scripts/bench/stop_stress.py runs 50 for docs/reliability.md)."""
+from __future__ import annotations
+
+import random
+
+import pytest
+from stop_stress import NODES, stress
+
+STOPS = 5
+MAX_DELAY = 3.0   # s after the start: imports, construction (the predictor loads its model) and running
+
+
+@pytest.mark.parametrize('name', NODES)
+def test_node_stops_cleanly_on_sigint_and_sigterm_at_any_moment(name, tmp_path):
+    series = stress(name, STOPS, MAX_DELAY, random.Random(), tmp_path)
+    unclean = [s for run in series for s in run.stops if not s.clean]
+    assert not unclean, '\n\n'.join(f'{s.signal} {s.delay:.2f} s after the start: exit code {s.code}'
+                                    f'{" (still running)" if s.code is None else ""}\n{s.log_tail}' for s in unclean)
