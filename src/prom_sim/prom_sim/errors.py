@@ -14,3 +14,7 @@ class PresetError(SimError):
 
 class OutputError(SimError):
     """The output folder cannot be created or written."""
+
+
+class RenderError(SimError):
+    """MuJoCo cannot render: no usable OpenGL backend (see prom_sim.gl)."""

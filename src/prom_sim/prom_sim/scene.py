@@ -17,6 +17,8 @@ from prom_common.camera import CameraModel
 
 from .camera import mujoco_xyaxes, sim_camera
 from .environments import EnvironmentStyle, Light
+from .errors import RenderError
+from .gl import render_failure_hint
 from .robot import BASE_RADIUS, actuators_xml, robot_xml, wheel_speeds
 
 PHYSICS_TIMESTEP = 0.002  # s
@@ -227,7 +229,10 @@ class Scene:
         """The camera's current image, (H, W, 3) uint8 RGB."""
         cam = self.spec.camera
         if self._renderer is None:
-            self._renderer = mujoco.Renderer(self.model, height=cam.height, width=cam.width)
+            try:
+                self._renderer = mujoco.Renderer(self.model, height=cam.height, width=cam.width)
+            except mujoco.FatalError as e:
+                raise RenderError(f'MuJoCo cannot create its renderer: {e}{render_failure_hint()}') from None
             self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = int(self.spec.style.shadows)
         mujoco.mj_forward(self.model, self.data)
         self._renderer.update_scene(self.data, camera='camera', scene_option=self._vopt)
