@@ -89,7 +89,9 @@ def test_every_frame_of_a_lossless_video_arrives_byte_exact_in_order_with_stamps
     # decides, not the node) is measured by scripts/bench/camera_replay_bench.py, not asserted here
     span = images[-1][1] - images[0][1]
     assert 0.5 * 29 / 30 < span < 3 * 29 / 30, span
-    assert {stamp_ns(m) for m in infos.messages()} <= set(stamps) and infos
+    # wait_for_subscribers counts camera_info subscribers too: not even the first one is lost
+    settle(probe, infos, len(frames))
+    assert [stamp_ns(m) for m in infos.messages()] == stamps
     assert all(m.width == 32 and m.height == 24 for m in infos.messages())
 
 
@@ -123,6 +125,7 @@ def test_looped_replay_publishes_monotonic_clock_and_stamps_across_loops(probe, 
     ticks = [m.clock.sec * 1_000_000_000 + m.clock.nanosec for m in clock.messages()]
     stamps = [stamp_ns(m) for m in images.messages()]
     assert len(stamps) >= 14 and len(ticks) >= 14
+    assert ticks[0] <= stamps[0], 'the first /clock was lost: wait_for_subscribers counts /clock subscribers too'
     assert all(b > a for a, b in zip(ticks, ticks[1:], strict=False)), 'clock went backwards or stood still'
     assert [s - stamps[0] for s in stamps] == [i * 10_000_000 for i in range(len(stamps))]   # 3 loops, no jump
     assert set(stamps) <= set(ticks) | {stamps[-1]}

@@ -64,7 +64,8 @@ class ReplayConfig:
         'decoding one frame takes near a frame period, e.g. big videos at high rates)', min=0, max=64,
         read_only=True))
     wait_for_subscribers: int = field(default=0, metadata=param(
-        'Hold the first frame until this many subscribers match /camera/image_raw (so none miss the start)',
+        'Hold the first frame until this many subscribers match /camera/image_raw, then up to 2 s more until as many '
+        '(or all the graph shows) match camera_info and /clock (so none miss the start)',
         min=0, max=1000, read_only=True))
 
     def validate(self) -> None:

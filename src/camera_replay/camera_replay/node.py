@@ -13,6 +13,7 @@ import time
 from collections import deque
 
 from builtin_interfaces.msg import Time
+from prom_common.diagnostics import OK, WARN, Diagnostics, RateMeter, Report
 from prom_common.errors import PromError
 from prom_common.image_encoding import encode
 from prom_common.node import run_node
@@ -28,6 +29,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from camera_replay.config import ReplayConfig
 from camera_replay.playback import ScheduledFrame
 from camera_replay.replay import OutputFrame, Replay
+
+MATCH_OTHERS_S = 2.0   # longest wait for camera_info and /clock subscribers once the image subscribers are there
 
 
 def image_msg(out: OutputFrame, stamp: Time) -> Image:
@@ -72,6 +75,8 @@ class ReplayNode(Node):
         self._late = 0
         self._sent = 0
         self._lateness: deque[float] = deque(maxlen=10_000)    # seconds after its due time each frame was handed out
+        self._state, self._late_reported, self._rate = 'starting', 0, RateMeter()
+        self.diagnostics = Diagnostics(self, 'replay', self.replay.source.description, self._report)
         self.get_logger().info(f'playing {self.replay.source.description} at rate {cfg.rate:g}'
                                + (' (looped)' if cfg.loop else ''))
         self._thread = threading.Thread(target=self._play, name='camera_replay', daemon=True)
@@ -81,8 +86,10 @@ class ReplayNode(Node):
         try:
             self._wait_for_subscribers()
             player = self.replay.player(self.get_clock().now().nanoseconds, self._stop)
+            self._state = 'playing'
             for scheduled in player:
                 self._publish(scheduled)
+            self._state = 'end of source'
             self._wait_for_acks(timeout=5.0)
             if not self._stop.is_set():
                 self.get_logger().info(f'end of source: {self._summary()}')
@@ -97,13 +104,22 @@ class ReplayNode(Node):
             self._finished.trigger()
 
     def _wait_for_subscribers(self) -> None:
+        """`wait_for_subscribers` image subscribers, then every camera_info and /clock subscriber the graph shows
+        matched as well, so that none misses the first frames (bounded: an incompatible QoS never matches)."""
         wanted = self.params.config.wait_for_subscribers
-        if wanted and self.image_pub.get_subscription_count() < wanted:
+        if not wanted:
+            return
+        self._state = f'waiting for {wanted} subscriber(s)'
+        if self.image_pub.get_subscription_count() < wanted:
             self.get_logger().info(f'waiting for {wanted} subscriber(s) on {self.image_pub.topic_name}')
         while self.image_pub.get_subscription_count() < wanted and not self._stop.wait(0.02):
             pass
-        if wanted:
-            time.sleep(0.1)   # matched on our side; give the subscriber's side a moment to match us too
+        others = [pub for pub in (self.info_pub, self.clock_pub) if pub is not None]
+        deadline = time.monotonic() + MATCH_OTHERS_S
+        while any(pub.get_subscription_count() < max(wanted, self.count_subscribers(pub.topic_name))
+                  for pub in others) and time.monotonic() < deadline and not self._stop.wait(0.02):
+            pass
+        time.sleep(0.1)   # matched on our side; give the subscriber's side a moment to match us too
 
     def _wait_for_acks(self, timeout: float) -> None:
         """Reliable subscribers get the last frames before the process exits (Fast DDS acknowledges on its
@@ -122,11 +138,29 @@ class ReplayNode(Node):
         self.info_pub.publish(camera_info_msg(out, stamp))
         self.image_pub.publish(image_msg(out, stamp))
         self._sent += 1
+        self._rate.tick(time.monotonic())
         self._lateness.append(scheduled.lateness)
         if scheduled.lateness > self.replay.wall_period:
             self._late += 1
             self.get_logger().warning(f'{self._late} frame(s) published more than a frame period late: the source '
                                       'decodes slower than the rate asks', throttle_duration_sec=5.0)
+
+    def _report(self) -> Report:
+        """/diagnostics: state, rates and pacing; WARN while frames go out more than a period late."""
+        late_recently, self._late_reported = self._late - self._late_reported, self._late
+        ordered = sorted(self._lateness)
+        values = {
+            'state': self._state, 'frames_sent': self._sent, 'publish_rate_hz': self._rate.rate(time.monotonic()),
+            'target_rate_hz': 1.0 / self.replay.wall_period, 'late_frames': self._late,
+            'pacing_lateness_p99_ms': ordered[int(0.99 * (len(ordered) - 1))] * 1e3 if ordered else 0.0,
+            'image_subscribers': self.image_pub.get_subscription_count(),
+            'camera_info_subscribers': self.info_pub.get_subscription_count(),
+            'parameters_rejected': self.params.rejected}
+        if self.clock_pub is not None:
+            values['clock_subscribers'] = self.clock_pub.get_subscription_count()
+        if late_recently:
+            return Report(WARN, f'{late_recently} frame(s) more than a frame period late', values)
+        return Report(OK, self._state, values)
 
     def _summary(self) -> str:
         text = f'sent {self._sent} frames'

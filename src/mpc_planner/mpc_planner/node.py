@@ -7,9 +7,11 @@ from __future__ import annotations
 
 import math
 import time
+from collections import Counter
 
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry, Path
+from prom_common.diagnostics import OK, WARN, Diagnostics, RateMeter, Report
 from prom_common.errors import PromError
 from prom_common.image_encoding import grey_image
 from prom_common.node import run_node
@@ -57,6 +59,9 @@ class MpcPlannerNode(Node):
         if config.obstacle_predictor in ('constant_velocity', 'reactive'):
             self.create_subscription(Image, 'camera/image_raw', self._on_image, qos_profile_sensor_data)
         self.create_timer(1.0 / config.control_rate, self._on_timer)
+        self.rejected_input = Counter[str]()       # camera_info, camera images and goals the node refused
+        self.control_rate, self.command = RateMeter(), (0.0, 0.0)
+        self.diagnostics = Diagnostics(self, 'planning', config.obstacle_predictor, self._report)
         self.get_logger().info(f'planning with {config.obstacle_predictor} obstacles, {config.samples} samples, '
                                f"critics {', '.join(config.critics)}; goal ({config.goal_x}, {config.goal_y})")
 
@@ -88,12 +93,14 @@ class MpcPlannerNode(Node):
         try:
             self.planner.set_camera(list(msg.k), msg.width, msg.height)
         except PromError as e:   # MpcError, or the CameraModelError of unusable intrinsics
+            self.rejected_input['camera_info'] += 1
             self.get_logger().warning(str(e), throttle_duration_sec=THROTTLE_S)
 
     def _on_image(self, msg: Image) -> None:
         try:
             self.planner.observe(CameraFrame(seconds(msg.header.stamp), grey_image(msg)))
         except ValueError as e:
+            self.rejected_input['image'] += 1
             self.get_logger().warning(f'camera image dropped: {e}', throttle_duration_sec=THROTTLE_S)
 
     def _on_odometry(self, msg: Odometry) -> None:
@@ -115,6 +122,7 @@ class MpcPlannerNode(Node):
         elif frame == config.odom_frame:
             new = self.planner.set_goal_in_odometry_frame(x, y)
         else:
+            self.rejected_input['goal'] += 1
             self.get_logger().warning(f"goal in frame '{frame}' ignored: send it in '{config.robot_frame}' or "
                                       f"'{config.odom_frame}' (the planner has no tf)",
                                       throttle_duration_sec=THROTTLE_S)
@@ -137,6 +145,8 @@ class MpcPlannerNode(Node):
             self.cmd_publisher.publish(stamped)
         else:
             self.cmd_publisher.publish(twist)
+        self.control_rate.tick(time.monotonic())
+        self.command = (v, w)
         source = self.planner.pose_source(now)
         if source != self.pose_source:
             self.get_logger().info('pose from odometry' if source == 'odometry' else
@@ -152,6 +162,24 @@ class MpcPlannerNode(Node):
             else:
                 self.get_logger().warning(line)
             self.status = plan.status
+
+    def _report(self) -> Report:
+        """/diagnostics: every field in this one dict, so that adding one is one line."""
+        planner = self.planner
+        fields = {
+            'status': self.status or 'starting',
+            'control_rate_hz': self.control_rate.rate(time.monotonic()),
+            'linear_x': self.command[0], 'angular_z': self.command[1],
+            'predictions_accepted': planner.accepted,
+            'predictions_rejected': sum(n for kind, n in planner.rejected.items() if kind != 'odometry'),
+            **{f'rejected_{kind}': n for kind, n in sorted(planner.rejected.items())},
+            'restarts': planner.restarts,
+            'pose_source': self.pose_source or 'none yet',
+            **{f'{kind}_rejected': self.rejected_input[kind] for kind in ('camera_info', 'image', 'goal')},
+            'parameters_rejected': self.params.rejected,
+        }
+        level = OK if self.status in ('ok', 'goal_reached') else WARN
+        return Report(level, STATUS_LINES.get(self.status, self.status or 'starting'), fields)
 
     def _say_restart(self) -> None:
         if self.planner.restarts != self.restarts:

@@ -145,6 +145,7 @@ class ParameterBinding(Generic[C]):
         self._fields = {f.name: f for f in param_fields(cls)}
         self._on_change = on_change
         self._pending: C | None = None
+        self.rejected = 0   # parameter changes refused (out of range, wrong type): nodes report it in diagnostics
         self._result = SetParametersResult
         self._types = {'bool': Parameter.Type.BOOL, 'int': Parameter.Type.INTEGER, 'float': Parameter.Type.DOUBLE,
                        'str': Parameter.Type.STRING, 'list[int]': Parameter.Type.INTEGER_ARRAY,
@@ -208,6 +209,7 @@ class ParameterBinding(Generic[C]):
             self._pending = with_values(self.config, ours)
         except ConfigError as e:
             self._pending = None
+            self.rejected += 1
             return self._result(successful=False, reason=str(e))
         return self._result(successful=True)
 

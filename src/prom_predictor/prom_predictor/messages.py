@@ -1,10 +1,10 @@
-"""Message conversion at the ROS edge: core results → prom_msgs/Prediction, sensor_msgs/Image, DiagnosticStatus.
+"""Message conversion at the ROS edge: core results → prom_msgs/Prediction, sensor_msgs/Image.
 Uses only the message classes (no rclpy node), so it is tested with plain pytest."""
 from __future__ import annotations
 
 import numpy as np
 from builtin_interfaces.msg import Duration
-from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from prom_common.diagnostics import diagnostic_status  # noqa: F401 - the node's import
 from prom_common.stamps import to_time
 from sensor_msgs.msg import Image
 from std_msgs.msg import Header
@@ -41,10 +41,3 @@ def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray
         latent_shape=list(latent.shape[1:]),
         model_id=model_id,
         input_stamps=[to_time(s) for s in window.stamps_ns])
-
-
-def diagnostic_status(name: str, hardware_id: str, level: int, message: str,
-                      values: list[tuple[str, str]]) -> DiagnosticStatus:
-    """As diagnostic_updater publishes it: name '<node>: <task>', hardware_id, level, message, key/values."""
-    return DiagnosticStatus(level=bytes([level]), name=name, message=message, hardware_id=hardware_id,
-                            values=[KeyValue(key=k, value=v) for k, v in values])

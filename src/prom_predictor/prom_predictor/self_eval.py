@@ -12,11 +12,11 @@ from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
+from prom_common.diagnostics import ERROR, OK, WARN, RateMeter  # noqa: F401 - RateMeter: the node's import
 
 from prom_predictor.metrics import psnr, ssim
 
 PSNR_CAP = 99.0  # dB: a perfect prediction has infinite PSNR; capped so that running means stay finite
-OK, WARN, ERROR = 0, 1, 2
 
 
 class SelfEvaluator:
@@ -97,28 +97,6 @@ class LatencyStats:
 
     def __len__(self) -> int:
         return len(self._values)
-
-
-class RateMeter:
-    """Events per second over the last `span` seconds of a clock the caller supplies (the node's clock, so that
-    rates follow simulated time during bag playback)."""
-
-    def __init__(self, span: float = 5.0) -> None:
-        self.span = span
-        self._times: deque[float] = deque()
-        self._lock = threading.Lock()
-
-    def tick(self, now: float) -> None:
-        with self._lock:
-            self._times.append(now)
-
-    def rate(self, now: float) -> float:
-        with self._lock:
-            while self._times and (self._times[0] < now - self.span or self._times[0] > now):
-                self._times.popleft()  # too old, or from before a clock that jumped back
-            if len(self._times) < 2:
-                return 0.0
-            return (len(self._times) - 1) / max(now - self._times[0], 1e-9)
 
 
 @dataclass

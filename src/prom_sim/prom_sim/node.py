@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import json
 import math
+import time
+from collections import Counter
 
 import numpy as np
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped, Twist
 from nav_msgs.msg import Odometry
+from prom_common.diagnostics import OK, WARN, Diagnostics, RateMeter, Report
 from prom_common.errors import ConfigError
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
@@ -69,6 +72,9 @@ class SimNode(Node):
         obs, info = self._reset(cfg.seed)
         self._publish(obs, info)
         self.create_timer(1.0 / (cfg.step_rate * cfg.real_time_factor), self._on_timer)
+        self.cmd_received, self.cmd_rejected, self._rejected_reported = 0, 0, 0
+        self.outcomes, self.step_rate = Counter[str](), RateMeter()
+        self.diagnostics = Diagnostics(self, 'simulation', cfg.environment, self._report)
         scenarios = f"family '{cfg.family}'" if self.family else f'{cfg.crossers} crossing robot(s)'
         self.get_logger().info(f'{cfg.environment}: {scenarios}, {cfg.width}x{cfg.height} '
                                f'camera at {cfg.step_rate:g} Hz sim, real-time factor {cfg.real_time_factor:g}')
@@ -78,7 +84,9 @@ class SimNode(Node):
 
     def _on_cmd_vel(self, msg: Twist) -> None:
         v, w = float(msg.linear.x), float(msg.angular.z)
+        self.cmd_received += 1
         if not (math.isfinite(v) and math.isfinite(w)):
+            self.cmd_rejected += 1
             self.get_logger().warning('cmd_vel with NaN/inf dropped', throttle_duration_sec=5.0)
             return
         self.command = (v, w)
@@ -90,12 +98,14 @@ class SimNode(Node):
         held = self.env.scene.time < self.hold_until - 1e-9
         action = np.array(self.command if fresh and not held else (0.0, 0.0))
         obs, reward, terminated, truncated, info = self.env.step(action)
+        self.step_rate.tick(time.monotonic())
         self._publish(obs, info)
         if terminated or truncated:
             outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
             result = {'episode': self.episode, 'seed': cfg.seed + self.episode, 'outcome': outcome,
                       'time': round(info['time'], 3), 'distance_to_goal': round(info['distance_to_goal'], 3)}
             self.episode_pub.publish(String(data=json.dumps(result)))
+            self.outcomes[outcome] += 1
             self.get_logger().info(f'episode {self.episode} ended: {outcome} after {info["time"]:.1f} s')
             if cfg.auto_reset:
                 self.sim_offset += self.env.scene.time
@@ -137,6 +147,21 @@ class SimNode(Node):
             msg = PoseArray(poses=[_pose(*p) for p in future.reshape(-1, 3)])
             msg.header.stamp, msg.header.frame_id = stamp, cfg.world_frame
             self.future_pub.publish(msg)
+
+    def _report(self) -> Report:
+        """/diagnostics: step rate against the asked one, commands taken and rejected, episode outcomes."""
+        cfg = self.params.config
+        fresh = self._now() - self.command_time <= cfg.cmd_timeout
+        recently, self._rejected_reported = self.cmd_rejected - self._rejected_reported, self.cmd_rejected
+        values = {'episode': self.episode, 'sim_time_s': self._now(),
+                  'step_rate_hz': self.step_rate.rate(time.monotonic()),
+                  'target_step_rate_hz': cfg.step_rate * cfg.real_time_factor, 'cmd_vel_received': self.cmd_received,
+                  'cmd_vel_rejected': self.cmd_rejected, 'command_fresh': fresh,
+                  'parameters_rejected': self.params.rejected,
+                  **{f'episodes_{k}': self.outcomes[k] for k in ('goal', 'collision', 'timeout')}}
+        if recently:
+            return Report(WARN, f'{recently} cmd_vel message(s) with NaN/inf rejected since the last report', values)
+        return Report(OK, 'stepping' if fresh else 'stepping, no fresh cmd_vel: the ego stands still', values)
 
     def _camera_info(self) -> CameraInfo:
         cam = self.env.camera
