@@ -104,16 +104,16 @@ def stop_once(name: str, sig: str, delay: float, params: dict[str, Any], exit_ti
 
 
 def stress(name: str, count: int, max_delay: float, rng: random.Random, folder: Path,
-           on_stop: Callable[[Stop], None] = lambda s: None) -> list[Series]:
-    """`count` stops per signal of node `name`, each at a uniform random moment in [0, max_delay] s after its start,
-    the two signals interleaved."""
+           on_stop: Callable[[Stop], None] = lambda s: None, min_delay: float = 0.0) -> list[Series]:
+    """`count` stops per signal of node `name`, each at a uniform random moment in [min_delay, max_delay] s after
+    its start, the two signals interleaved."""
     series = {sig: Series(name, sig) for sig in SIGNALS}
     params = node_params(name, folder)
     with feeders(name, folder) as upstream:
         time.sleep(2.0 if upstream else 0.0)   # the feeders up and publishing before the first stop
         for _ in range(count):
             for sig in SIGNALS:
-                stop = stop_once(name, sig, rng.uniform(0.0, max_delay), params)
+                stop = stop_once(name, sig, rng.uniform(min_delay, max_delay), params)
                 series[sig].stops.append(stop)
                 on_stop(stop)
         for proc in upstream:

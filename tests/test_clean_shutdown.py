@@ -8,12 +8,14 @@ import pytest
 from stop_stress import NODES, stress
 
 STOPS = 5
-MAX_DELAY = 3.0   # s after the start: imports, construction (the predictor loads its model) and running
+# s after the start: imports, construction (the predictor loads its model) and running. Before ~0.15 s the Python
+# interpreter has not run any of the node's code yet and a signal has its default effect (docs/reliability.md).
+MIN_DELAY, MAX_DELAY = 0.3, 3.0
 
 
 @pytest.mark.parametrize('name', NODES)
 def test_node_stops_cleanly_on_sigint_and_sigterm_at_any_moment(name, tmp_path):
-    series = stress(name, STOPS, MAX_DELAY, random.Random(), tmp_path)
+    series = stress(name, STOPS, MAX_DELAY, random.Random(), tmp_path, min_delay=MIN_DELAY)
     unclean = [s for run in series for s in run.stops if not s.clean]
     assert not unclean, '\n\n'.join(f'{s.signal} {s.delay:.2f} s after the start: exit code {s.code}'
                                     f'{" (still running)" if s.code is None else ""}\n{s.log_tail}' for s in unclean)

@@ -30,6 +30,7 @@ from stop_stress import NODES, Stop, stress  # noqa: E402
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--count', type=int, default=50, help='stops per node and signal')
+    parser.add_argument('--min-delay', type=float, default=0.0, help='earliest moment of a stop after the start, s')
     parser.add_argument('--max-delay', type=float, default=4.0, help='latest moment of a stop after the start, s')
     parser.add_argument('--nodes', nargs='+', default=list(NODES), choices=NODES)
     parser.add_argument('--seed', type=int, default=0)
@@ -46,13 +47,15 @@ def main() -> int:
 
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.nodes:
-            for series in stress(name, args.count, args.max_delay, rng, Path(tmp), report):
+            for series in stress(name, args.count, args.max_delay, rng, Path(tmp), report, args.min_delay):
                 results.append(series.summary())
                 print(json.dumps(results[-1]), flush=True)
-    out = {'command': f'python scripts/bench/stop_stress.py --count {args.count} --max-delay {args.max_delay} '
+    out = {'command': f'python scripts/bench/stop_stress.py --count {args.count} --min-delay {args.min_delay} '
+                      f'--max-delay {args.max_delay} '
                       f'--seed {args.seed}', 'load_average_after': os.getloadavg(), 'host': platform.node(),
            'minutes': round((time.time() - started) / 60, 1), 'series': results,
            'unclean': [{'node': s.node, 'signal': s.signal, 'delay_s': round(s.delay, 3), 'code': s.code,
+                        'traceback': s.traceback,
                         'log_tail': s.log_tail} for s in unclean]}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(out, indent=1) + '\n')

@@ -164,6 +164,7 @@ class ParameterBinding(Generic[C]):
                 value = f.default
             values[name] = value
         self.config: C = from_values(cls, values)
+        node.add_pre_set_parameters_callback(self._count_refusal)
         node.add_on_set_parameters_callback(self._validate)
         node.add_post_set_parameters_callback(self._apply)
 
@@ -201,6 +202,19 @@ class ParameterBinding(Generic[C]):
             elif f.kind == 'list[float]' and p.type_ == Parameter.Type.INTEGER_ARRAY:
                 overrides[name] = Parameter(name, Parameter.Type.DOUBLE_ARRAY, [float(v) for v in p.value])
 
+    def _count_refusal(self, params: list[Any]) -> list[Any]:
+        """Before rclpy's own checks (read-only, type, range), which refuse without calling `_validate`: count a
+        change that will be refused, for the node's diagnostics. The parameters go on unchanged."""
+        ours = {p.name: p.value for p in params if p.name in self._fields}
+        try:
+            if any(self._fields[name].spec.read_only for name in ours):
+                raise ConfigError('read-only')
+            if ours:
+                with_values(self.config, ours)
+        except Exception:  # noqa: BLE001 - whatever makes the value unusable (wrong type too) is a refusal
+            self.rejected += 1
+        return params
+
     def _validate(self, params: list[Any]) -> Any:
         ours = {p.name: p.value for p in params if p.name in self._fields}
         if not ours:
@@ -209,7 +223,6 @@ class ParameterBinding(Generic[C]):
             self._pending = with_values(self.config, ours)
         except ConfigError as e:
             self._pending = None
-            self.rejected += 1
             return self._result(successful=False, reason=str(e))
         return self._result(successful=True)
 

@@ -58,6 +58,9 @@ class NodeProcess:
             cmd += ros_args(params, remaps)
         self.cmd = cmd
         self._log = tempfile.NamedTemporaryFile(prefix=f'{package}-{name}-', suffix='.log', delete=False)
+        if signal.getsignal(signal.SIGINT) is signal.SIG_IGN and threading.current_thread() is threading.main_thread():
+            # a shell that starts us in the background ignores SIGINT, and the node would inherit that: not a user's
+            signal.signal(signal.SIGINT, signal.default_int_handler)
         self.started = time.monotonic()
         self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                      env={**os.environ, 'PYTHONUNBUFFERED': '1', **(env or {})})
@@ -139,3 +142,33 @@ class Probe:
         self.node.destroy_node()
         rclpy.try_shutdown(context=self.context)
         self._thread.join(timeout=2.0)
+
+
+def last_status(diagnostics: list[Any], name: str) -> dict[str, str] | None:
+    """The newest DiagnosticStatus called `name` among received DiagnosticArrays: its key/values, plus '_level' and
+    '_message'; None if none came yet."""
+    found = [s for a in list(diagnostics) for s in a.status if s.name == name]
+    if not found:
+        return None
+    s = found[-1]
+    return {kv.key: kv.value for kv in s.values} | {'_message': s.message, '_level': str(s.level[0])}
+
+
+def set_parameters(probe: Probe, node: str, **values: Any) -> list[Any]:
+    """Set parameters of a running node through its set_parameters service; the SetParametersResults."""
+    from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+
+    client = probe.node.create_client(SetParameters, f'/{node}/set_parameters')
+    assert client.wait_for_service(timeout_sec=20), f'/{node}/set_parameters never came up'
+    kinds = {bool: (ParameterType.PARAMETER_BOOL, 'bool_value'),
+             float: (ParameterType.PARAMETER_DOUBLE, 'double_value'),
+             int: (ParameterType.PARAMETER_INTEGER, 'integer_value'),
+             str: (ParameterType.PARAMETER_STRING, 'string_value')}
+    params = []
+    for key, value in values.items():
+        kind, attr = kinds[type(value)]
+        params.append(Parameter(name=key, value=ParameterValue(type=kind, **{attr: value})))
+    future = client.call_async(SetParameters.Request(parameters=params))
+    assert probe.wait_until(future.done, 20), f'/{node}/set_parameters did not answer'
+    return list(future.result().results)

@@ -1,0 +1,109 @@
+"""Every node publishes /diagnostics (status, rates, rejected-input counts), and bad input is refused with a warning,
+counted there, while the node goes on serving good input. The installed nodes over real Fast DDS.
+(prom_predictor's own cases are in test_prom_predictor.py.)"""
+from __future__ import annotations
+
+import math
+import time
+
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from ros_harness import NodeProcess, last_status, set_parameters
+from test_mpc_planner_node import PARAMS as PLANNER
+from test_mpc_planner_node import Feeder, camera_info, moving, prediction
+
+from camera_replay import synthetic
+
+SIM = {'width': 64, 'height': 48, 'step_rate': 20.0, 'real_time_factor': 2.0, 'crossers': 0, 'oracle_steps': 0}
+
+
+def test_camera_replay_reports_state_rate_and_subscribers(probe, tmp_path):
+    folder = synthetic.write_image_folder(tmp_path / 'pngs', synthetic.frames(10, 16, 12, 1))
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    params = {'source': folder, 'loop': True, 'fps': 30.0, 'publish_clock': True}
+    with NodeProcess('camera_replay', params=params) as node:
+        def playing() -> bool:
+            s = last_status(diagnostics, 'camera_replay: replay')
+            return s is not None and s['state'] == 'playing' and float(s['publish_rate_hz']) > 0
+        assert probe.wait_until(playing, 30), node.output()
+        assert set_parameters(probe, 'camera_replay', rate=-1.0)[0].successful is False
+        assert probe.wait_until(lambda: last_status(diagnostics, 'camera_replay: replay')['parameters_rejected']
+                                == '1', 5)
+        status = last_status(diagnostics, 'camera_replay: replay')
+        assert node.interrupt() == 0, node.output()
+    assert float(status['target_rate_hz']) == 30.0 and int(status['frames_sent']) > 0
+    assert {'image_subscribers', 'camera_info_subscribers', 'clock_subscribers', 'late_frames'} <= set(status)
+
+
+def test_prom_sim_rejects_nan_cmd_vel_counts_it_and_still_drives(probe):
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    odom = probe.collect(Odometry, '/odom')
+    cmd = probe.publisher(Twist, '/cmd_vel')
+    with NodeProcess('prom_sim', params=SIM) as node:
+        assert probe.wait_until(lambda: last_status(diagnostics, 'prom_sim: simulation') is not None, 40), \
+            node.output()
+        bad = Twist()
+        bad.linear.x, bad.angular.z = math.nan, math.inf
+
+        def rejected() -> bool:
+            cmd.publish(bad)
+            return last_status(diagnostics, 'prom_sim: simulation')['cmd_vel_rejected'] != '0'
+        assert probe.wait_until(rejected, 10, interval=0.1), node.output()
+        assert last_status(diagnostics, 'prom_sim: simulation')['_level'] in ('0', '1')
+        good = Twist()
+        good.linear.x = 0.3
+        start_x = odom[-1].pose.pose.position.x
+
+        def drives() -> bool:
+            cmd.publish(good)
+            return odom[-1].pose.pose.position.x > start_x + 0.05
+        assert probe.wait_until(drives, 20, interval=0.05), node.output()
+
+        def counted_good() -> bool:
+            s = last_status(diagnostics, 'prom_sim: simulation')
+            return int(s['cmd_vel_received']) > int(s['cmd_vel_rejected']) and s['command_fresh'] == 'true' \
+                and s['_level'] == '0'   # WARN lasts one report after the last rejection
+        assert probe.wait_until(lambda: drives() and counted_good(), 5, interval=0.05)
+        status = last_status(diagnostics, 'prom_sim: simulation')
+        assert node.interrupt() == 0, node.output()
+        assert 'cmd_vel with NaN/inf dropped' in node.output()
+    assert float(status['step_rate_hz']) > 0
+
+
+def test_mpc_planner_counts_every_kind_of_bad_input_and_still_plans(probe):
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    twists: list = []
+    probe.node.create_subscription(Twist, '/cmd_vel', lambda m: twists.append((time.monotonic(), m)), 10)
+    goal = probe.publisher(PoseStamped, '/goal_pose')
+    with NodeProcess('mpc_planner', params=PLANNER) as node:
+        feeder = Feeder(probe)
+        try:
+            def status() -> dict[str, str]:
+                return last_status(diagnostics, 'mpc_planner: planning') or {}
+
+            assert probe.wait_until(lambda: moving(twists) and status().get('status') == 'ok', 30), node.output()
+            assert status()['_level'] == '0'
+            # a zero focal length, a prediction of the wrong size, a goal in a frame the planner cannot use,
+            # an out-of-range parameter
+            zero = camera_info(probe)
+            zero.k = [0.0] * 9
+            feeder.info.publish(zero)
+            feeder.predictions.publish(prediction(probe, frames=4))
+            wrong = PoseStamped()
+            wrong.header.frame_id = 'map'
+            goal.publish(wrong)
+            assert set_parameters(probe, 'mpc_planner', prediction_timeout=-1.0)[0].successful is False
+
+            def counted() -> bool:
+                s = status()
+                return (s.get('camera_info_rejected') == '1' and s.get('rejected_frames') == '1'
+                        and s.get('goal_rejected') == '1' and s.get('parameters_rejected') == '1')
+            assert probe.wait_until(counted, 10), f'{status()}\n{node.output()}'
+            since = time.monotonic()
+            assert probe.wait_until(lambda: moving(twists, since) and status().get('status') == 'ok', 10), \
+                node.output()
+            assert node.running()
+        finally:
+            feeder.close()
+        assert node.interrupt() == 0, node.output()
