@@ -1,0 +1,170 @@
+"""Fuzzing every subscriber over real Fast DDS: hypothesis draws messages (bogus and real encodings, zero and huge
+sizes, wrong steps, truncated data, NaN/inf, stamps from 1970 to the far future, predictions of any shape), a probe
+publishes them to the installed node, and afterwards the node must still be running, have written no traceback, and
+serve good input as before. Bounded: MAX_EXAMPLES messages per subscriber, a few seconds each.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+from builtin_interfaces.msg import Duration, Time
+from geometry_msgs.msg import PoseStamped, Twist
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from nav_msgs.msg import Odometry
+from prom_predictor.fixture_model import write_fixture_model
+from prom_predictor.model_card import load_card
+from rclpy.qos import qos_profile_sensor_data
+from ros_harness import NodeProcess
+from sensor_msgs.msg import CameraInfo, Image
+from test_mpc_planner_node import PARAMS as PLANNER
+from test_mpc_planner_node import Feeder, moving
+from test_prom_predictor import BASE_NS, PERIOD_NS, image
+
+from prom_msgs.msg import Prediction
+
+MAX_EXAMPLES = 150
+FUZZ = settings(max_examples=MAX_EXAMPLES, deadline=None, database=None,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+ENCODINGS = st.sampled_from(['mono8', 'mono16', '32FC1', 'rgb8', 'bgr8', 'rgba8', 'bgra8', '16UC1', 'yuv422',
+                             'bayer_rggb8', '', 'mono8\0', 'ünïcode'])
+FLOATS = st.floats(allow_nan=True, allow_infinity=True, width=64)
+
+
+def stamps() -> st.SearchStrategy[Time]:
+    return st.builds(Time, sec=st.integers(-2**31, 2**31 - 1), nanosec=st.integers(0, 2**32 - 1))
+
+
+@st.composite
+def images(draw: st.DrawFn) -> Image:
+    width, height = draw(st.sampled_from([0, 1, 7, 64, 128, 2**31 - 1, 2**32 - 1])), draw(
+        st.sampled_from([0, 1, 5, 64, 96, 2**32 - 1]))
+    data = draw(st.one_of(st.binary(max_size=512), st.just(bytes(min(width * height * 4, 200_000)))))
+    if draw(st.booleans()):   # NaN/inf pixels in a float image
+        data = np.full(min(width * height, 50_000), draw(st.sampled_from([np.nan, np.inf, -np.inf])),
+                       np.float32).tobytes()
+    msg = Image(height=height, width=width, encoding=draw(ENCODINGS), is_bigendian=draw(st.integers(0, 1)),
+                step=draw(st.integers(0, 2**32 - 1)) if draw(st.booleans()) else width * draw(st.integers(0, 4)),
+                data=data)
+    msg.header.stamp, msg.header.frame_id = draw(stamps()), draw(st.text(max_size=8))
+    return msg
+
+
+@st.composite
+def predictions(draw: st.DrawFn) -> Prediction:
+    msg = Prediction()
+    msg.header.stamp = draw(stamps())
+    msg.header.frame_id = draw(st.sampled_from(['camera_optical_frame', '', 'map']))
+    msg.frame_period = Duration(sec=draw(st.integers(-5, 5)), nanosec=draw(st.integers(0, 999_999_999)))
+    for _ in range(draw(st.integers(0, 12))):
+        msg.frames.append(draw(images()))
+    shape = draw(st.lists(st.integers(0, 40), max_size=4))
+    msg.latent_shape = shape
+    msg.latent = draw(st.lists(st.floats(width=32), max_size=300))
+    msg.model_id = draw(st.text(max_size=10))
+    return msg
+
+
+@st.composite
+def camera_infos(draw: st.DrawFn) -> CameraInfo:
+    info = CameraInfo(width=draw(st.integers(0, 2**32 - 1)), height=draw(st.integers(0, 2**32 - 1)))
+    info.k = draw(st.lists(FLOATS, min_size=9, max_size=9))
+    return info
+
+
+@st.composite
+def twists(draw: st.DrawFn) -> Twist:
+    t = Twist()
+    t.linear.x, t.linear.y, t.angular.z = draw(FLOATS), draw(FLOATS), draw(FLOATS)
+    return t
+
+
+@st.composite
+def goals(draw: st.DrawFn) -> PoseStamped:
+    goal = PoseStamped()
+    goal.header.frame_id = draw(st.sampled_from(['', 'base_link', 'map', 'odom']))
+    goal.pose.position.x, goal.pose.position.y = draw(FLOATS), draw(FLOATS)
+    return goal
+
+
+def fuzz(publisher, strategy: st.SearchStrategy) -> None:
+    @FUZZ
+    @given(strategy)
+    def send(msg) -> None:
+        publisher.publish(msg)
+        time.sleep(0.003)
+    send()
+
+
+def no_traceback(node: NodeProcess) -> None:
+    assert node.running(), node.output()
+    assert 'Traceback' not in node.output(), node.output()
+
+
+def test_fuzzed_images_never_stop_the_predictor(probe, tmp_path):
+    card = load_card(write_fixture_model(tmp_path / 'model', latent_shape=(4, 8, 8)))
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    with NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json')}) as node:
+        publisher = probe.publisher(Image, '/camera/image_raw', 100)
+        assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
+        fuzz(publisher, images())
+        no_traceback(node)
+        assert probe.wait_until(lambda: 'dropped an image' in node.output(), 5), 'the fuzzed images never arrived'
+        start = len(predictions)
+        base = BASE_NS * 2   # newer than any fuzzed stamp the buffer may hold: a fresh stream
+
+        def served() -> bool:
+            served.i += 1
+            publisher.publish(image(served.i, base + served.i * PERIOD_NS))
+            return len(predictions) > start
+        served.i = 0
+        assert probe.wait_until(served, 20, interval=0.03), node.output()
+        no_traceback(node)
+        assert node.interrupt() == 0, node.output()
+
+
+@pytest.mark.parametrize('topic, kind, strategy, warned', [
+    ('/prom/prediction', Prediction, predictions(), 'rejected prediction'),
+    ('/camera/camera_info', CameraInfo, camera_infos(), 'camera_info'),
+    ('/goal_pose', PoseStamped, goals(), 'goal'),
+], ids=['prediction', 'camera_info', 'goal_pose'])
+def test_fuzzed_input_never_stops_the_planner(probe, topic, kind, strategy, warned):
+    twists_seen: list = []
+    probe.node.create_subscription(Twist, '/cmd_vel', lambda m: twists_seen.append((time.monotonic(), m)), 10)
+    with NodeProcess('mpc_planner', params=PLANNER) as node:
+        publisher = probe.publisher(kind, topic, 10)
+        assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
+        fuzz(publisher, strategy)
+        no_traceback(node)
+        assert probe.wait_until(lambda: warned in node.output(), 5), f'the fuzzed {topic} never arrived'
+        if kind is PoseStamped:   # a fuzzed goal may have been taken: give a reachable one back
+            goal = PoseStamped()
+            goal.pose.position.x = 2.0
+            publisher.publish(goal)
+        feeder = Feeder(probe)
+        try:
+            since = time.monotonic()
+            assert probe.wait_until(lambda: moving(twists_seen, since), 30), node.output()
+        finally:
+            feeder.close()
+        no_traceback(node)
+        assert node.interrupt() == 0, node.output()
+
+
+def test_fuzzed_cmd_vel_never_stops_the_simulator(probe):
+    odom = probe.collect(Odometry, '/odom')
+    params = {'width': 64, 'height': 48, 'step_rate': 20.0, 'real_time_factor': 2.0, 'crossers': 0}
+    with NodeProcess('prom_sim', params=params) as node:
+        publisher = probe.publisher(Twist, '/cmd_vel', qos_profile_sensor_data)
+        assert probe.wait_until(lambda: len(odom) >= 3 or not node.running(), 40), node.output()
+        fuzz(publisher, twists())
+        no_traceback(node)
+        assert probe.wait_until(lambda: 'cmd_vel with NaN/inf dropped' in node.output(), 5), node.output()
+        count = len(odom)
+        assert probe.wait_until(lambda: len(odom) > count + 5, 10), node.output()
+        pose = odom[-1].pose.pose.position
+        assert np.isfinite([pose.x, pose.y]).all(), 'a fuzzed command made the simulated world non-finite'
+        no_traceback(node)
+        assert node.interrupt() == 0, node.output()
