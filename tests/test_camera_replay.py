@@ -1,6 +1,7 @@
 """camera_replay over real Fast DDS: the installed node and converter in their own processes, watched by a probe."""
 from __future__ import annotations
 
+import re
 import subprocess
 import time
 from pathlib import Path
@@ -162,7 +163,7 @@ def _bad_inputs(tmp: Path) -> dict[str, tuple[dict, str]]:
     truncated = tmp / 'truncated'
     truncated.mkdir()
     (truncated / 'metadata.yaml').write_bytes((bag / 'metadata.yaml').read_bytes())
-    (truncated / 'bag.mcap').write_bytes((bag / 'bag.mcap').read_bytes()[:2000])
+    (truncated / 'bag.mcap').write_bytes((bag / 'bag.mcap').read_bytes()[:60])   # not one message left
     mixed = footage.write_image_folder(tmp / 'mixed', footage.frames(3, 8, 8, 1))
     footage.write_image_folder(tmp / 'odd', footage.frames(1, 4, 4, 1))
     (tmp / 'odd' / 'frame_00000.png').rename(mixed / 'frame_00001b.png')
@@ -190,17 +191,38 @@ def test_each_bad_input_is_one_clear_error_line_and_a_non_zero_exit(tmp_path):
         assert len(errors) == 1 and message in errors[0], f'{case}: expected one line with {message!r}:\n{log}'
 
 
-def test_converter_rejects_a_truncated_bag_with_one_line(tmp_path):
+def _cut_bag(tmp_path: Path, keep: float) -> Path:
+    """A 10-frame mcap bag cut off after a fraction `keep` of its bytes, as a recorder killed mid-write leaves it."""
     bag = tmp_path / 'bag'
-    convert = str(executable('camera_replay', 'convert'))
     folder = footage.write_image_folder(tmp_path / 'pngs', footage.frames(10, 8, 8, 1))
-    subprocess.run([convert, str(folder), str(bag)], check=True, capture_output=True, timeout=60)
+    subprocess.run([str(executable('camera_replay', 'convert')), str(folder), str(bag)], check=True,
+                   capture_output=True, timeout=60)
     data = bag / 'bag.mcap'
-    data.write_bytes(data.read_bytes()[:1500])
-    done = subprocess.run([convert, str(bag), str(tmp_path / 'out.avi')], capture_output=True, text=True, timeout=60)
-    assert done.returncode == 1
-    assert done.stderr.count('\n') == 1 and 'truncated or corrupt' in done.stderr, done.stderr
-    assert not (tmp_path / 'out.avi').exists()
+    data.write_bytes(data.read_bytes()[:int(keep * data.stat().st_size)])
+    return bag
+
+
+# Changed on purpose (issue 12): a bag cut off mid-write was refused; it is now read up to the damage, with a warning.
+def test_converter_reads_a_bag_cut_off_mid_write_up_to_the_damage_with_a_one_line_warning(tmp_path):
+    bag = _cut_bag(tmp_path, 0.35)
+    done = subprocess.run([str(executable('camera_replay', 'convert')), str(bag), str(tmp_path / 'out.avi')],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.count('\n') == 1 and 'warning' in done.stderr and 'truncated' in done.stderr, done.stderr
+    frames = int(re.search(r'wrote (\d+) frames', done.stdout).group(1))
+    assert 0 < frames < 10 and f'the {frames} frame(s)' in done.stderr
+
+
+def test_replay_of_a_bag_cut_off_mid_write_plays_the_frames_before_the_damage(probe, tmp_path):
+    bag = _cut_bag(tmp_path, 0.35)
+    images = listen(probe, Image, '/camera/image_raw')
+    code, log = run_to_end({'source': bag})
+    assert code == 0, log
+    warned = [line for line in log.splitlines() if 'WARN' in line and 'truncated' in line]
+    assert len(warned) == 1, log
+    sent = int(re.search(r'sent (\d+) frames', log).group(1))
+    settle(probe, images, sent)
+    assert 0 < sent < 10 and len(images) == sent
 
 
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])

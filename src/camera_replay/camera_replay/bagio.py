@@ -50,26 +50,20 @@ def _camera_from_info(msg: Any) -> CameraModel:
 class BagSource:
     """The sensor_msgs/Image messages of one topic of a rosbag2 (a bag folder, or a single .mcap / .db3 file).
 
-    The whole bag is read once on opening, so a truncated or corrupt bag fails at start-up, not mid-replay.
+    The whole bag is read once on opening, so a corrupt bag fails at start-up, not mid-replay. An MCAP bag cut off
+    mid-write (no summary: rosbags cannot open it) is read up to the damage instead, and `warning` says so.
     """
 
     def __init__(self, path: Path, topic: str = '', fps: float | None = None) -> None:
         from rosbags.rosbag2 import Reader
 
         self.path = path
+        self.warning = ''
+        self._salvaged: list[tuple[str, str, int, bytes]] | None = None
         try:
             with Reader(path) as reader:
                 images = [c for c in reader.connections if c.msgtype == IMAGE_TYPE]
-                names = sorted({c.topic for c in images})
-                if topic:
-                    if topic not in names:
-                        raise BagError(f"bag {path} has no sensor_msgs/Image topic '{topic}' "
-                                       f"(its image topics: {', '.join(names) or 'none'}): set the topic parameter")
-                elif len(names) != 1:
-                    raise BagError(f"bag {path} has {len(names)} image topics ({', '.join(names) or 'none'}): "
-                                   'set the topic parameter to one of them' if names else
-                                   f'bag {path} has no sensor_msgs/Image topic: nothing to play')
-                self.topic = topic or names[0]
+                self.topic = _pick_topic(path, sorted({c.topic for c in images}), topic)
                 self._connections = [c for c in images if c.topic == self.topic]
                 info = [c for c in reader.connections
                         if c.msgtype == CAMERA_INFO_TYPE and c.topic == camera_info_topic(self.topic)]
@@ -88,8 +82,9 @@ class BagSource:
         except FileNotFoundError:
             raise BagError(f'bag {path} does not exist (or lacks metadata.yaml): check the source path') from None
         except Exception as e:  # noqa: BLE001 - rosbags and its storage libraries raise many kinds on a broken bag
-            raise BagError(f'bag {path} is truncated or corrupt ({type(e).__name__}: {e}): '
-                           're-record or re-convert it') from None
+            if not self._salvage(topic):
+                raise BagError(f'bag {path} is truncated or corrupt ({type(e).__name__}: {e}): '
+                               're-record or re-convert it') from None
         if not self.timestamps:
             raise BagError(f"bag {path} has no messages on '{self.topic}': nothing to play")
         self.t0 = self.timestamps[0]
@@ -98,22 +93,65 @@ class BagSource:
         self.fps = fps or (1.0 / median if median > 0 else 30.0)
         self.description = f"bag {path} ('{self.topic}', {len(self.timestamps)} frames, ~{self.fps:.3g} fps)"
 
-    def frames(self) -> Iterator[Frame]:
+    def _salvage(self, topic: str) -> bool:
+        """Read an MCAP cut off mid-write up to the damage; False if nothing of the topic can be read that way."""
+        from camera_replay.mcap_salvage import salvage
+
+        files = sorted(self.path.glob('*.mcap')) if self.path.is_dir() else [self.path]
+        salvaged = [salvage(f) for f in files if f.suffix == '.mcap']
+        if all(s.complete for s in salvaged):   # the data is whole: what is broken is something else
+            return False
+        messages = [m for s in salvaged for m in s.messages]
+        names = sorted({t for t, kind, _, _ in messages if kind == IMAGE_TYPE})
+        if not names:
+            return False
+        self.topic = _pick_topic(self.path, names, topic)
+        self._salvaged = [m for m in messages if m[0] == self.topic and m[1] == IMAGE_TYPE]
+        self.timestamps = [t for _, _, t, _ in self._salvaged]
+        info = [m for m in messages if m[0] == camera_info_topic(self.topic) and m[1] == CAMERA_INFO_TYPE]
+        self.camera = _camera_from_info(typestore().deserialize_cdr(info[0][3], CAMERA_INFO_TYPE)) if info else None
+        self.warning = (f'bag {self.path} is truncated (cut off mid-write?): playing the {len(self.timestamps)} '
+                        f"frame(s) on '{self.topic}' before the damage")
+        return True
+
+    def _messages(self) -> Iterator[tuple[str, int, bytes]]:
+        """(message type, log time, CDR) of the topic's images, in order."""
+        if self._salvaged is not None:
+            yield from ((kind, t, raw) for _, kind, t, raw in self._salvaged)
+            return
         from rosbags.rosbag2 import Reader
 
+        with Reader(self.path) as reader:
+            for connection, timestamp, raw in reader.messages(connections=self._connections):
+                yield connection.msgtype, timestamp, raw
+
+    def frames(self) -> Iterator[Frame]:
         store = typestore()
         try:
-            with Reader(self.path) as reader:
-                for index, (connection, timestamp, raw) in enumerate(reader.messages(connections=self._connections)):
-                    msg = store.deserialize_cdr(raw, connection.msgtype)
-                    image = decode(msg.data, msg.width, msg.height, msg.step, msg.encoding, bool(msg.is_bigendian))
-                    stamp = ns_of(msg.header.stamp)
-                    yield Frame(image, msg.encoding, (timestamp - self.t0) / 1e9, self.topic, index, stamp,
-                                msg.header.frame_id)
+            for index, (msgtype, timestamp, raw) in enumerate(self._messages()):
+                msg = store.deserialize_cdr(raw, msgtype)
+                image = decode(msg.data, msg.width, msg.height, msg.step, msg.encoding, bool(msg.is_bigendian))
+                stamp = ns_of(msg.header.stamp)
+                yield Frame(image, msg.encoding, (timestamp - self.t0) / 1e9, self.topic, index, stamp,
+                            msg.header.frame_id)
         except ValueError as e:
             raise BagError(f"bag {self.path}: a message on '{self.topic}' is not a valid image ({e})") from None
         except _CORRUPT as e:
             raise BagError(f'bag {self.path} became unreadable while playing ({type(e).__name__}: {e})') from None
+
+
+def _pick_topic(path: Path, names: list[str], topic: str) -> str:
+    """The image topic to play: `topic` if the bag has it, else the bag's only one; BagError otherwise."""
+    if topic:
+        if topic not in names:
+            raise BagError(f"bag {path} has no sensor_msgs/Image topic '{topic}' "
+                           f"(its image topics: {', '.join(names) or 'none'}): set the topic parameter")
+        return topic
+    if len(names) != 1:
+        raise BagError(f"bag {path} has {len(names)} image topics ({', '.join(names) or 'none'}): "
+                       'set the topic parameter to one of them' if names else
+                       f'bag {path} has no sensor_msgs/Image topic: nothing to play')
+    return names[0]
 
 
 def _qos() -> Any:

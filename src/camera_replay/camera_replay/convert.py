@@ -3,6 +3,7 @@ or rosbag2 → video (FFV1 .avi/.mkv lossless, mp4v .mp4)."""
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from collections.abc import Iterable, Iterator
 from dataclasses import replace
@@ -87,6 +88,8 @@ def main(argv: list[str]) -> int:
     kind = detect_kind(args.input) if args.kind == 'auto' else args.kind
     source = open_source(args.input, kind, SourceOptions(topic=args.topic if kind == 'bag' else '',
                                                          select=args.select), args.fps)
+    if warning := getattr(source, 'warning', ''):   # e.g. a bag cut off mid-write, read up to the damage
+        print(f'convert: warning: {warning}', file=sys.stderr)
     frames = _converted(source.frames(), args.encoding)
     started = time.monotonic()
     if kind == 'bag':

@@ -79,6 +79,8 @@ class ReplayNode(Node):
         self.diagnostics = Diagnostics(self, 'replay', self.replay.source.description, self._report)
         self.get_logger().info(f'playing {self.replay.source.description} at rate {cfg.rate:g}'
                                + (' (looped)' if cfg.loop else ''))
+        if warning := getattr(self.replay.source, 'warning', ''):   # e.g. a bag cut off mid-write
+            self.get_logger().warning(warning)
         self._thread = threading.Thread(target=self._play, name='camera_replay', daemon=True)
         self._thread.start()
 

@@ -85,12 +85,31 @@ def test_bag_with_two_image_topics_needs_the_topic_parameter(tmp_path):
         open_source(tmp_path / 'bag')
 
 
-@pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
-@pytest.mark.parametrize('keep', [0.1, 0.6])
-def test_truncated_bag_is_an_error(tmp_path, storage, keep):
-    write_bag(mono_frames(10), tmp_path / 'bag', storage=storage)
-    data_file = next(p for p in (tmp_path / 'bag').iterdir() if p.name != 'metadata.yaml')
+def _cut(bag, keep):
+    data_file = next(p for p in bag.iterdir() if p.name != 'metadata.yaml')
     data_file.write_bytes(data_file.read_bytes()[:int(data_file.stat().st_size * keep)])
+
+
+# Changed on purpose (issue 12): an MCAP bag cut off mid-write used to be refused; it is now read up to the damage.
+@pytest.mark.parametrize('keep', [0.3, 0.6])
+def test_an_mcap_bag_cut_off_mid_write_is_read_up_to_the_damage_with_a_warning(tmp_path, keep):
+    frames = mono_frames(10)
+    camera = CameraModel(32, 24, K, (0.0,) * 5)
+    write_bag(frames, tmp_path / 'bag', start_ns=START, camera=camera)
+    _cut(tmp_path / 'bag', keep)
+    source = open_source(tmp_path / 'bag')
+    played = list(source.frames())
+    assert 0 < len(played) < len(frames)
+    assert all(np.array_equal(p.image, f.image) for p, f in zip(played, frames, strict=False))
+    assert [p.recorded_stamp_ns for p in played] == [START + i * 50_000_000 for i in range(len(played))]
+    assert source.camera is not None and source.camera.K == K
+    assert 'truncated' in source.warning and f'the {len(played)} frame(s)' in source.warning
+
+
+@pytest.mark.parametrize(('storage', 'keep'), [('mcap', 0.05), ('sqlite3', 0.1), ('sqlite3', 0.6)])
+def test_a_truncated_bag_with_nothing_readable_is_an_error(tmp_path, storage, keep):
+    write_bag(mono_frames(10), tmp_path / 'bag', storage=storage)
+    _cut(tmp_path / 'bag', keep)
     with pytest.raises(BagError, match='truncated or corrupt'):
         open_source(tmp_path / 'bag')
 
