@@ -86,14 +86,30 @@ def test_every_frame_of_a_lossless_video_arrives_byte_exact_in_order_with_stamps
     assert [s - stamps[0] for s in stamps] == [round(i * 1e9 / 30) for i in range(30)]
     assert abs(stamps[0] - time.time_ns()) < 30e9      # start time is now, not 1970
     assert {m.header.frame_id for m in got} == {'camera_optical_frame'}
-    # paced, not dumped: the whole clip takes about its 29 periods of 33 ms; arrival jitter (which a loaded machine
-    # decides, not the node) is measured by scripts/bench/camera_replay_bench.py, not asserted here
-    span = images[-1][1] - images[0][1]
-    assert 0.5 * 29 / 30 < span < 3 * 29 / 30, span
+    # paced, not dumped: test_replay_keeps_30_hz_within_3_percent holds the rate to a few percent
     # wait_for_subscribers counts camera_info subscribers too: not even the first one is lost
     settle(probe, infos, len(frames))
     assert [stamp_ns(m) for m in infos.messages()] == stamps
     assert all(m.width == 32 and m.height == 24 for m in infos.messages())
+
+
+RATE_TOLERANCE = 0.03   # of the 30 Hz a user asks for, as a subscriber in another process measures it
+
+
+def test_replay_keeps_30_hz_within_3_percent(probe, tmp_path):
+    """3 s of a 30 fps video: the rate fitted to the arrival times (least squares over all 90, so one late
+    delivery on a loaded machine moves it little) is 30 Hz within RATE_TOLERANCE, and the node's own pacing is
+    never a period late."""
+    path = synthetic.write_video(tmp_path / 'clip.avi', synthetic.frames(90, 32, 24, 3, seed=3), fps=30.0)
+    images = listen(probe, Image, '/camera/image_raw')
+    code, log = run_to_end({'source': path})
+    settle(probe, images, 90)
+    assert code == 0 and len(images) == 90, log
+    arrivals = np.array([t for _, t in images])
+    period = np.polyfit(np.arange(90), arrivals - arrivals[0], 1)[0]
+    print(f'replay rate {1.0 / period:.3f} Hz as a subscriber sees it (30 Hz asked)')
+    assert abs(1.0 / period - 30.0) <= 30.0 * RATE_TOLERANCE, f'{1.0 / period:.2f} Hz'
+    assert 'more than a frame period late' not in log, log
 
 
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from mpc_planner.config import PlannerConfig
 from nav_msgs.msg import Odometry, Path
 from prom_testing.boxes import camera_64, render
 from prom_testing.harness import NodeProcess, Probe
@@ -20,6 +21,7 @@ from prom_msgs.msg import Prediction
 CAMERA = camera_64()
 TIMEOUT = 0.5
 PARAMS = {'goal_x': 2.0, 'goal_y': 0.0, 'prediction_timeout': TIMEOUT, 'samples': 500}
+WATCHDOG_BOUND = TIMEOUT + 1.0 / PlannerConfig().control_rate + 0.05   # what issue 12 promises a user
 
 
 def camera_info(probe: Probe) -> CameraInfo:
@@ -115,10 +117,14 @@ def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(pla
     logged_before = len(node.output())   # at start-up the same line may come once (camera_info before predictions)
     feeder.make = lambda: None
     stopped_at = time.monotonic()
-    # zero velocity once the newest prediction is older than the timeout (plus a control period and DDS latency)
-    settle = stopped_at + TIMEOUT + 1.0  # 1 s: a loaded 2-core CI machine may deliver a cycle late
-    assert probe.wait_until(lambda: all_stopped_after(twists, settle) and time.monotonic() > settle + 0.5,
-                            timeout=10), f'kept driving without predictions:\n{node.output()}'
+    # zero velocity once the newest prediction is older than the timeout: within the timeout, one control period and
+    # 50 ms of the last prediction sent (which is at most stopped_at), and from then on
+    bound = stopped_at + WATCHDOG_BOUND
+    assert probe.wait_until(lambda: time.monotonic() > bound + 0.5, timeout=10)
+    first_zero = next((t for t, m in twists if t >= stopped_at and m.linear.x == 0.0 and m.angular.z == 0.0), None)
+    assert first_zero is not None, f'kept driving without predictions:\n{node.output()}'
+    assert first_zero <= bound, f'zero velocity {first_zero - stopped_at:.3f} s after the last prediction'
+    assert all_stopped_after(twists, first_zero), f'drove again without predictions:\n{node.output()}'
     said = node.output()[logged_before:].count('no prediction newer than prediction_timeout')
     assert said == 1, f'say it once, not every cycle:\n{node.output()}'
 
