@@ -9,11 +9,17 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
+from prom_predictor.fixture_model import write_fixture_model
+from prom_predictor.model_card import load_card
+from prom_predictor.stream import ENCODINGS
 from ros_harness import NodeProcess, last_status, set_parameters
+from sensor_msgs.msg import Image
 from test_mpc_planner_node import PARAMS as PLANNER
 from test_mpc_planner_node import Feeder, camera_info, moving, prediction
+from test_prom_predictor import BASE_NS, PERIOD_NS, RELIABLE, image, publish, stamp, start
 
 from camera_replay import synthetic
+from prom_msgs.msg import Prediction
 
 SIM = {'width': 64, 'height': 48, 'step_rate': 20.0, 'real_time_factor': 2.0, 'crossers': 0, 'oracle_steps': 0}
 
@@ -107,3 +113,43 @@ def test_mpc_planner_counts_every_kind_of_bad_input_and_still_plans(probe):
         finally:
             feeder.close()
         assert node.interrupt() == 0, node.output()
+
+
+# the sensor_msgs/image_encodings names the predictor does not take, and names that are no encoding at all
+UNSUPPORTED = sorted({'rgb16', 'rgba16', 'bgr16', 'bgra16', '8UC1', '8UC3', '16UC1', '16SC1', '32SC1', '32FC3',
+                      '64FC1', 'bayer_rggb8', 'bayer_bggr16', 'yuv422', 'yuv422_yuy2', 'nv21', 'nv24', 'jpeg', '',
+                      'MONO8'} - set(ENCODINGS))
+
+
+def test_prom_predictor_drops_each_bad_image_counts_it_and_still_predicts(probe, tmp_path):
+    """Every unsupported encoding, a zero and a huge size, a stamp out of order and a repeated one, between good
+    frames of one stream: each dropped and counted by kind, and the good frames still give predictions."""
+    card = load_card(write_fixture_model(tmp_path / 'model', latent_shape=(4, 8, 8)))
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
+    node, publisher = start(card, probe, **RELIABLE)
+    with node:
+        def at(i: int) -> int:
+            return BASE_NS + i * PERIOD_NS
+
+        good = [image(i, at(i)) for i in range(30)]
+        half = PERIOD_NS // 2
+        bad = [image(0, at(11) + half, encoding=e) for e in UNSUPPORTED] + [
+            image(0, at(12) + half, data=b''), image(0, at(12) + half, data=b'\0' * 64),   # truncated data
+            Image(height=0, width=0, encoding='mono8', step=0),                             # zero size
+            Image(height=2**31, width=2**31, encoding='mono8', step=2**31, data=b'\0' * 64),  # huge size
+            image(0, at(12) - half), image(0, at(12))]                                       # out of order, repeated
+        publish(publisher, good[:13] + bad + good[13:])
+        newest = at(29)
+        done = probe.wait_until(lambda: (last_status(diagnostics, 'prom_predictor: prediction') or {}).get(
+            'images_received') == str(30 + len(bad)) and bool(predictions)
+            and stamp(predictions[-1].header.stamp) == newest, 15)
+        assert done and node.running(), node.output()
+        status = last_status(diagnostics, 'prom_predictor: prediction')
+        assert node.interrupt() == 0
+        log = node.output()
+    assert status['dropped_encoding'] == str(len(UNSUPPORTED)), status
+    assert status['dropped_size'] == '4' and status['dropped_out_of_order'] == '1', status
+    assert status['dropped_duplicate'] == '1' and status['images_accepted'] == '30', status
+    assert 'Traceback' not in log
+    assert log.count("dropped an image (encoding)") == 1, 'the warning is throttled: one per kind per 5 s'
