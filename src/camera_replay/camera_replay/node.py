@@ -93,8 +93,7 @@ class ReplayNode(Node):
                 self._publish(scheduled)
             self._state = 'end of source'
             self._wait_for_acks(timeout=5.0)
-            if not self._stop.is_set():
-                self.get_logger().info(f'end of source: {self._summary()}')
+            self.get_logger().info(f"{'stopped' if self._stop.is_set() else 'end of source'}: {self._summary()}")
         except PromError as e:
             self.get_logger().error(f'{e}')
             self._result = 1
