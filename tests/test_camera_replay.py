@@ -100,7 +100,7 @@ def test_replay_keeps_30_hz_within_3_percent(probe, tmp_path):
     """3 s of a 30 fps video: the rate fitted to the arrival times (least squares over all 90, so one late
     delivery on a loaded machine moves it little) is 30 Hz within RATE_TOLERANCE, and the node's own pacing is
     never a period late."""
-    path = synthetic.write_video(tmp_path / 'clip.avi', synthetic.frames(90, 32, 24, 3, seed=3), fps=30.0)
+    path = footage.write_video(tmp_path / 'clip.avi', footage.frames(90, 32, 24, 3, seed=3), fps=30.0)
     images = listen(probe, Image, '/camera/image_raw')
     code, log = run_to_end({'source': path})
     settle(probe, images, 90)

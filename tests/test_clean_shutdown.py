@@ -5,7 +5,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from stop_stress import NODES, stress
+from prom_testing.stop_stress import NODES, stress
 
 STOPS = 5
 # s after the start: imports, construction (the predictor loads its model) and running. Before ~0.15 s the Python

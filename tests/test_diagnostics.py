@@ -9,23 +9,23 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
-from prom_predictor.fixture_model import write_fixture_model
+from prom_common.image_encoding import ENCODINGS
 from prom_predictor.model_card import load_card
-from prom_predictor.stream import ENCODINGS
-from ros_harness import NodeProcess, last_status, set_parameters
+from prom_testing.fixture_model import write_fixture_model
+from prom_testing.harness import NodeProcess, last_status, set_parameters
 from sensor_msgs.msg import Image
 from test_mpc_planner_node import PARAMS as PLANNER
 from test_mpc_planner_node import Feeder, camera_info, moving, prediction
 from test_prom_predictor import BASE_NS, PERIOD_NS, RELIABLE, image, publish, stamp, start
 
-from camera_replay import synthetic
 from prom_msgs.msg import Prediction
+from prom_testing import footage
 
 SIM = {'width': 64, 'height': 48, 'step_rate': 20.0, 'real_time_factor': 2.0, 'crossers': 0, 'oracle_steps': 0}
 
 
 def test_camera_replay_reports_state_rate_and_subscribers(probe, tmp_path):
-    folder = synthetic.write_image_folder(tmp_path / 'pngs', synthetic.frames(10, 16, 12, 1))
+    folder = footage.write_image_folder(tmp_path / 'pngs', footage.frames(10, 16, 12, 1))
     diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
     params = {'source': folder, 'loop': True, 'fps': 30.0, 'publish_clock': True}
     with NodeProcess('camera_replay', params=params) as node:

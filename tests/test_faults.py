@@ -11,11 +11,11 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
 from mpc_planner.config import PlannerConfig
-from ros_harness import NodeProcess, last_status
+from prom_testing.harness import NodeProcess, last_status
 from test_mpc_planner_node import PARAMS as PLANNER
 
-from camera_replay import synthetic
 from prom_msgs.msg import Prediction
+from prom_testing import footage
 
 CONTROL_PERIOD = 1.0 / PlannerConfig().control_rate
 STOP_BOUND = PLANNER['prediction_timeout'] + CONTROL_PERIOD + 0.05   # what the issue asks of the watchdog
@@ -27,7 +27,7 @@ K = [120.0, 0.0, 79.5, 0.0, 120.0, 59.5, 0.0, 0.0, 1.0]
 def still_scene(folder):
     frame = np.full((120, 160, 3), 110, np.uint8)
     frame[80:, :] = 70   # a floor
-    return synthetic.write_image_folder(folder, [frame] * 10)
+    return footage.write_image_folder(folder, [frame] * 10)
 
 
 def zero(m: Twist) -> bool:

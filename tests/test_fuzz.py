@@ -14,10 +14,10 @@ from geometry_msgs.msg import PoseStamped, Twist
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from nav_msgs.msg import Odometry
-from prom_predictor.fixture_model import write_fixture_model
 from prom_predictor.model_card import load_card
+from prom_testing.fixture_model import write_fixture_model
+from prom_testing.harness import NodeProcess
 from rclpy.qos import qos_profile_sensor_data
-from ros_harness import NodeProcess
 from sensor_msgs.msg import CameraInfo, Image
 from test_mpc_planner_node import PARAMS as PLANNER
 from test_mpc_planner_node import Feeder, moving

@@ -4,7 +4,7 @@ default; a loaded 2-core machine lost 1.2 % in a one-minute bench run), and pred
 and the probe for the whole run."""
 from __future__ import annotations
 
-from soak import soak
+from prom_testing.soak import soak
 
 SECONDS = 60.0
 

@@ -2,7 +2,7 @@
 """Soak: camera_replay (looping 30 Hz video) → prom_predictor (shipped model) → mpc_planner for --minutes, watched
 over DDS: loss per hop, latency p99 per minute, RSS of each process every 10 s and its slope, crashes.
 
-The work is tests/soak.py; tests/test_soak.py runs a short version. Writes docs/results/soak.json.
+The work is prom_testing/soak.py; tests/test_soak.py runs a short version. Writes docs/results/soak.json.
 
     source scripts/env.sh && python scripts/bench/soak.py --minutes 30
 """
@@ -13,20 +13,19 @@ import json
 import os
 import platform
 import random
-import sys
 import tempfile
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / 'tests'))
-os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(101, 200)))
-os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+from prom_testing.harness import Probe
+from prom_testing.soak import soak
 
-from ros_harness import Probe  # noqa: E402
-from soak import soak  # noqa: E402
+REPO = Path(__file__).resolve().parents[2]
 
 
 def main() -> int:
+    # a DDS domain of our own and discovery on this machine (make sets these for the tests), before rclpy starts
+    os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(101, 200)))
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--minutes', type=float, default=30.0)
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'soak.json')

@@ -2,7 +2,7 @@
 """Stop every node of the stack N times per signal (SIGINT, SIGTERM) at random moments 0–max_delay s after its start
 (start-up, mid-callback, mid-inference), and count the clean stops (exit 0, no traceback, within 10 s).
 
-The work is tests/stop_stress.py; tests/test_clean_shutdown.py runs 5 stops per node and signal. Writes
+The work is prom_testing/stop_stress.py; tests/test_clean_shutdown.py runs 5 stops per node and signal. Writes
 docs/results/stop_stress.json.
 
     source scripts/env.sh && python scripts/bench/stop_stress.py --count 50      # about 20 min
@@ -14,20 +14,19 @@ import json
 import os
 import platform
 import random
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / 'tests'))
-os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(101, 200)))
-os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+from prom_testing.stop_stress import NODES, Stop, stress
 
-from stop_stress import NODES, Stop, stress  # noqa: E402
+REPO = Path(__file__).resolve().parents[2]
 
 
 def main() -> int:
+    # a DDS domain of our own and discovery on this machine (make sets these for the tests), before rclpy starts
+    os.environ.setdefault('ROS_DOMAIN_ID', str(random.randint(101, 200)))
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--count', type=int, default=50, help='stops per node and signal')
     parser.add_argument('--min-delay', type=float, default=0.0, help='earliest moment of a stop after the start, s')

@@ -18,10 +18,10 @@ from typing import Any
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
-from ros_harness import NodeProcess, Probe, last_status
-from stop_stress import video
 
 from prom_msgs.msg import Prediction
+from prom_testing.harness import NodeProcess, Probe, last_status
+from prom_testing.stop_stress import video
 
 K = [120.0, 0.0, 79.5, 0.0, 120.0, 59.5, 0.0, 0.0, 1.0]
 STATUS = {'camera_replay': 'camera_replay: replay', 'prom_predictor': 'prom_predictor: prediction',
@@ -91,9 +91,8 @@ def soak(probe: Probe, folder: Path, duration: float, rss_every: float = 10.0) -
 
 
 def hops(final: dict[str, dict[str, str]]) -> dict[str, Any]:
-    def count(name: str, key: str) -> int | None:
-        value = final[name].get(key)
-        return int(value) if value is not None else None
+    def count(name: str, key: str) -> int:   # -1: the node never reported it
+        return int(final[name].get(key, -1))
 
     sent, received = count('camera_replay', 'frames_sent'), count('prom_predictor', 'images_received')
     published = count('prom_predictor', 'predictions')
@@ -101,9 +100,9 @@ def hops(final: dict[str, dict[str, str]]) -> dict[str, Any]:
     refused = count('mpc_planner', 'predictions_rejected')
     return {
         'camera_to_predictor': {'sent': sent, 'received': received,
-                                'lost': sent - received if None not in (sent, received) else None},
+                                'lost': sent - received if min(sent, received) >= 0 else None},
         'predictor_to_planner': {'published': published, 'accepted': taken, 'rejected': refused,
-                                 'lost': published - taken - refused if None not in (published, taken, refused)
+                                 'lost': published - taken - refused if min(published, taken, refused) >= 0
                                  else None},
         'predictor_skipped_windows': count('prom_predictor', 'skipped_windows'),
         'predictor_status': final['prom_predictor'].get('_message'),

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ros_harness import NodeProcess
+from prom_testing.harness import NodeProcess
 
 NODES = ('camera_replay', 'prom_predictor', 'mpc_planner', 'prom_sim')
 SIGNALS = {'SIGINT': signal.SIGINT, 'SIGTERM': signal.SIGTERM}
@@ -58,9 +58,9 @@ class Series:
 
 
 def video(folder: Path) -> Path:
-    from camera_replay import synthetic
+    from prom_testing import footage
 
-    return synthetic.write_video(folder / 'loop.avi', synthetic.frames(60, 160, 120, 3, seed=1), fps=30.0)
+    return footage.write_video(folder / 'loop.avi', footage.frames(60, 160, 120, 3, seed=1), fps=30.0)
 
 
 def node_params(name: str, folder: Path) -> dict[str, Any]:
