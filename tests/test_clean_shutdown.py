@@ -5,7 +5,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from prom_testing.stop_stress import NODES, stress
+from prom_testing.stop_stress import NODES, RUNNER, stress
 
 STOPS = 5
 # s after the start: imports, construction (the predictor loads its model) and running. Before ~0.15 s the Python
@@ -19,3 +19,12 @@ def test_node_stops_cleanly_on_sigint_and_sigterm_at_any_moment(name, tmp_path):
     unclean = [s for run in series for s in run.stops if not s.clean]
     assert not unclean, '\n\n'.join(f'{s.signal} {s.delay:.2f} s after the start: exit code {s.code}'
                                     f'{" (still running)" if s.code is None else ""}\n{s.log_tail}' for s in unclean)
+
+
+def test_the_stack_runner_stops_cleanly_on_sigint_and_sigterm(tmp_path):
+    """Through `ros2 run prom_bringup stack` (exit 0 only when every node exited 0). From 1 s: its nodes start
+    after the runner's own imports, and each node's first ~0.1 s is the interpreter's (docs/reliability.md)."""
+    series = stress(RUNNER, 3, 4.0, random.Random(), tmp_path, min_delay=1.0)
+    unclean = [s for run in series for s in run.stops if not s.clean]
+    assert not unclean, '\n\n'.join(f'{s.signal} {s.delay:.2f} s after the start: exit code {s.code}\n{s.log_tail}'
+                                    for s in unclean)

@@ -18,7 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from prom_testing.stop_stress import NODES, Stop, stress
+from prom_testing.stop_stress import NODES, RUNNER, Stop, stress
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -31,7 +31,8 @@ def main() -> int:
     parser.add_argument('--count', type=int, default=50, help='stops per node and signal')
     parser.add_argument('--min-delay', type=float, default=0.0, help='earliest moment of a stop after the start, s')
     parser.add_argument('--max-delay', type=float, default=4.0, help='latest moment of a stop after the start, s')
-    parser.add_argument('--nodes', nargs='+', default=list(NODES), choices=NODES)
+    parser.add_argument('--nodes', nargs='+', default=list(NODES), choices=(*NODES, RUNNER),
+                        help=f'{RUNNER}: through prom_bringup\'s runner')
     parser.add_argument('--seed', type=int, default=0)
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'stop_stress.json')
     args = parser.parse_args()

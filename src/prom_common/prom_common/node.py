@@ -29,6 +29,7 @@ def run_node(node_cls: Callable[[], Node], args: list[str] | None = None,
         # rclpy's own handlers would shut the context down under running callbacks and threads: ours only ask
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
         node: Node | None = None
+        spinner: Executor | None = None
         code = 0
         try:
             node = node_cls()
@@ -50,6 +51,8 @@ def run_node(node_cls: Callable[[], Node], args: list[str] | None = None,
             pass
         finally:
             try:
+                if spinner is not None:   # its guard conditions go now, not in a __del__ after the context is gone
+                    spinner.shutdown(timeout_sec=0)
                 if node is not None:
                     node.destroy_node()
                 rclpy.try_shutdown()

@@ -21,6 +21,7 @@ from typing import Any
 from prom_testing.harness import NodeProcess
 
 NODES = ('camera_replay', 'prom_predictor', 'mpc_planner', 'prom_sim')
+RUNNER = 'stack'   # prom_bringup's runner (`ros2 run prom_bringup stack`): the three nodes of the stack on a replay
 SIGNALS = {'SIGINT': signal.SIGINT, 'SIGTERM': signal.SIGTERM}
 SIM = {'width': 64, 'height': 48, 'step_rate': 20.0, 'real_time_factor': 2.0, 'crossers': 1}
 
@@ -71,6 +72,8 @@ def node_params(name: str, folder: Path) -> dict[str, Any]:
         return {'predict_rate': 10.0}
     if name == 'mpc_planner':
         return {'goal_x': 3.0, 'samples': 500}
+    if name == RUNNER:
+        return {'source': str(video(folder))}
     return dict(SIM)
 
 
@@ -88,8 +91,15 @@ def feeders(name: str, folder: Path) -> Iterator[list[NodeProcess]]:
         yield procs
 
 
-def stop_once(name: str, sig: str, delay: float, params: dict[str, Any], exit_timeout: float = 10.0) -> Stop:
-    with NodeProcess(name, params=params) as proc:
+def launch(name: str, params: dict[str, Any]) -> NodeProcess:
+    if name == RUNNER:   # it takes the launch file's name:=value arguments, not --ros-args
+        return NodeProcess('prom_bringup', 'stack', args=[f'{k}:={v}' for k, v in params.items()])
+    return NodeProcess(name, params=params)
+
+
+def stop_once(name: str, sig: str, delay: float, params: dict[str, Any], exit_timeout: float = 15.0) -> Stop:
+    """The runner gives its nodes 10 s after its SIGINT before it terminates one: `exit_timeout` is longer."""
+    with launch(name, params) as proc:
         time.sleep(max(0.0, delay - (time.monotonic() - proc.started)))
         sent = time.monotonic()
         if proc.running():
