@@ -50,9 +50,10 @@ def main() -> int:
             for series in stress(name, args.count, args.max_delay, rng, Path(tmp), report, args.min_delay):
                 results.append(series.summary())
                 print(json.dumps(results[-1]), flush=True)
-    out = {'command': f'python scripts/bench/stop_stress.py --count {args.count} --min-delay {args.min_delay} '
-                      f'--max-delay {args.max_delay} '
-                      f'--seed {args.seed}', 'load_average_after': os.getloadavg(), 'host': platform.node(),
+    nodes = '' if args.nodes == list(NODES) else f" --nodes {' '.join(args.nodes)}"
+    out = {'command': f'python scripts/bench/stop_stress.py{nodes} --count {args.count} --min-delay {args.min_delay} '
+                      f'--max-delay {args.max_delay} --seed {args.seed}',
+           'load_average_after': os.getloadavg(), 'host': platform.node(),
            'minutes': round((time.time() - started) / 60, 1), 'series': results,
            'unclean': [{'node': s.node, 'signal': s.signal, 'delay_s': round(s.delay, 3), 'code': s.code,
                         'traceback': s.traceback,

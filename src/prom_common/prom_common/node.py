@@ -16,13 +16,20 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from prom_common.errors import PromError
-from prom_common.signals import stop_on_signals
+from prom_common.signals import ignore_late_stops, stop_on_signals
 
 POLL_S = 0.1  # longest wait between a signal and the end of the spin loop
 
 
 def run_node(node_cls: Callable[[], Node], args: list[str] | None = None,
              executor: Callable[[], Executor] | None = None) -> int:
+    try:
+        return _run(node_cls, args, executor)
+    finally:
+        ignore_late_stops()
+
+
+def _run(node_cls: Callable[[], Node], args: list[str] | None, executor: Callable[[], Executor] | None) -> int:
     with stop_on_signals() as stop:
         if stop.is_set():   # stopped while importing: do not start at all
             return 0

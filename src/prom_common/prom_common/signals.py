@@ -2,7 +2,8 @@
 
 `stop_on_signals` is what run_node spins under. `keep_early_stops`, called on importing prom_common, covers the
 imports of a node's executable before run_node (0.3–0.8 s): a signal then is kept and the node exits 0 without
-starting. A second signal raises KeyboardInterrupt at once, for a node that does not stop.
+starting. A second signal raises KeyboardInterrupt at once, for a node that does not stop; once the node has
+been cleaned up, `ignore_late_stops` keeps a late signal from turning the exit into -2/-15.
 """
 from __future__ import annotations
 
@@ -34,6 +35,14 @@ def keep_early_stops() -> None:
     if threading.current_thread() is threading.main_thread() and is_node_executable(sys.argv[0]):
         for s in STOP_SIGNALS:
             signal.signal(s, _on_signal)
+
+
+def ignore_late_stops() -> None:
+    """A node executable that has cleaned up is on its way out: a SIGINT/SIGTERM now (Python's finalisation puts
+    back the default handlers, which would end a clean exit as -2/-15) is ignored."""
+    if threading.current_thread() is threading.main_thread() and is_node_executable(sys.argv[0]):
+        for s in STOP_SIGNALS:
+            signal.signal(s, signal.SIG_IGN)
 
 
 @contextmanager
