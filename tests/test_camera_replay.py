@@ -1,6 +1,7 @@
 """camera_replay over real Fast DDS: the installed node and converter in their own processes, watched by a probe."""
 from __future__ import annotations
 
+import re
 import subprocess
 import time
 from pathlib import Path
@@ -85,12 +86,30 @@ def test_every_frame_of_a_lossless_video_arrives_byte_exact_in_order_with_stamps
     assert [s - stamps[0] for s in stamps] == [round(i * 1e9 / 30) for i in range(30)]
     assert abs(stamps[0] - time.time_ns()) < 30e9      # start time is now, not 1970
     assert {m.header.frame_id for m in got} == {'camera_optical_frame'}
-    # paced, not dumped: the whole clip takes about its 29 periods of 33 ms; arrival jitter (which a loaded machine
-    # decides, not the node) is measured by scripts/bench/camera_replay_bench.py, not asserted here
-    span = images[-1][1] - images[0][1]
-    assert 0.5 * 29 / 30 < span < 3 * 29 / 30, span
-    assert {stamp_ns(m) for m in infos.messages()} <= set(stamps) and infos
+    # paced, not dumped: test_replay_keeps_30_hz_within_3_percent holds the rate to a few percent
+    # wait_for_subscribers counts camera_info subscribers too: not even the first one is lost
+    settle(probe, infos, len(frames))
+    assert [stamp_ns(m) for m in infos.messages()] == stamps
     assert all(m.width == 32 and m.height == 24 for m in infos.messages())
+
+
+RATE_TOLERANCE = 0.03   # of the 30 Hz a user asks for, as a subscriber in another process measures it
+
+
+def test_replay_keeps_30_hz_within_3_percent(probe, tmp_path):
+    """3 s of a 30 fps video: the rate fitted to the arrival times (least squares over all 90, so one late
+    delivery on a loaded machine moves it little) is 30 Hz within RATE_TOLERANCE, and the node's own pacing is
+    never a period late."""
+    path = footage.write_video(tmp_path / 'clip.avi', footage.frames(90, 32, 24, 3, seed=3), fps=30.0)
+    images = listen(probe, Image, '/camera/image_raw')
+    code, log = run_to_end({'source': path})
+    settle(probe, images, 90)
+    assert code == 0 and len(images) == 90, log
+    arrivals = np.array([t for _, t in images])
+    period = np.polyfit(np.arange(90), arrivals - arrivals[0], 1)[0]
+    print(f'replay rate {1.0 / period:.3f} Hz as a subscriber sees it (30 Hz asked)')
+    assert abs(1.0 / period - 30.0) <= 30.0 * RATE_TOLERANCE, f'{1.0 / period:.2f} Hz'
+    assert 'more than a frame period late' not in log, log
 
 
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
@@ -123,6 +142,7 @@ def test_looped_replay_publishes_monotonic_clock_and_stamps_across_loops(probe, 
     ticks = [m.clock.sec * 1_000_000_000 + m.clock.nanosec for m in clock.messages()]
     stamps = [stamp_ns(m) for m in images.messages()]
     assert len(stamps) >= 14 and len(ticks) >= 14
+    assert ticks[0] <= stamps[0], 'the first /clock was lost: wait_for_subscribers counts /clock subscribers too'
     assert all(b > a for a, b in zip(ticks, ticks[1:], strict=False)), 'clock went backwards or stood still'
     assert [s - stamps[0] for s in stamps] == [i * 10_000_000 for i in range(len(stamps))]   # 3 loops, no jump
     assert set(stamps) <= set(ticks) | {stamps[-1]}
@@ -159,7 +179,7 @@ def _bad_inputs(tmp: Path) -> dict[str, tuple[dict, str]]:
     truncated = tmp / 'truncated'
     truncated.mkdir()
     (truncated / 'metadata.yaml').write_bytes((bag / 'metadata.yaml').read_bytes())
-    (truncated / 'bag.mcap').write_bytes((bag / 'bag.mcap').read_bytes()[:2000])
+    (truncated / 'bag.mcap').write_bytes((bag / 'bag.mcap').read_bytes()[:60])   # not one message left
     mixed = footage.write_image_folder(tmp / 'mixed', footage.frames(3, 8, 8, 1))
     footage.write_image_folder(tmp / 'odd', footage.frames(1, 4, 4, 1))
     (tmp / 'odd' / 'frame_00000.png').rename(mixed / 'frame_00001b.png')
@@ -187,17 +207,38 @@ def test_each_bad_input_is_one_clear_error_line_and_a_non_zero_exit(tmp_path):
         assert len(errors) == 1 and message in errors[0], f'{case}: expected one line with {message!r}:\n{log}'
 
 
-def test_converter_rejects_a_truncated_bag_with_one_line(tmp_path):
+def _cut_bag(tmp_path: Path, keep: float) -> Path:
+    """A 10-frame mcap bag cut off after a fraction `keep` of its bytes, as a recorder killed mid-write leaves it."""
     bag = tmp_path / 'bag'
-    convert = str(executable('camera_replay', 'convert'))
     folder = footage.write_image_folder(tmp_path / 'pngs', footage.frames(10, 8, 8, 1))
-    subprocess.run([convert, str(folder), str(bag)], check=True, capture_output=True, timeout=60)
+    subprocess.run([str(executable('camera_replay', 'convert')), str(folder), str(bag)], check=True,
+                   capture_output=True, timeout=60)
     data = bag / 'bag.mcap'
-    data.write_bytes(data.read_bytes()[:1500])
-    done = subprocess.run([convert, str(bag), str(tmp_path / 'out.avi')], capture_output=True, text=True, timeout=60)
-    assert done.returncode == 1
-    assert done.stderr.count('\n') == 1 and 'truncated or corrupt' in done.stderr, done.stderr
-    assert not (tmp_path / 'out.avi').exists()
+    data.write_bytes(data.read_bytes()[:int(keep * data.stat().st_size)])
+    return bag
+
+
+# Changed on purpose (issue 12): a bag cut off mid-write was refused; it is now read up to the damage, with a warning.
+def test_converter_reads_a_bag_cut_off_mid_write_up_to_the_damage_with_a_one_line_warning(tmp_path):
+    bag = _cut_bag(tmp_path, 0.35)
+    done = subprocess.run([str(executable('camera_replay', 'convert')), str(bag), str(tmp_path / 'out.avi')],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.count('\n') == 1 and 'warning' in done.stderr and 'truncated' in done.stderr, done.stderr
+    frames = int(re.search(r'wrote (\d+) frames', done.stdout).group(1))
+    assert 0 < frames < 10 and f'the {frames} frame(s)' in done.stderr
+
+
+def test_replay_of_a_bag_cut_off_mid_write_plays_the_frames_before_the_damage(probe, tmp_path):
+    bag = _cut_bag(tmp_path, 0.35)
+    images = listen(probe, Image, '/camera/image_raw')
+    code, log = run_to_end({'source': bag})
+    assert code == 0, log
+    warned = [line for line in log.splitlines() if 'WARN' in line and 'truncated' in line]
+    assert len(warned) == 1, log
+    sent = int(re.search(r'sent (\d+) frames', log).group(1))
+    settle(probe, images, sent)
+    assert 0 < sent < 10 and len(images) == sent
 
 
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
