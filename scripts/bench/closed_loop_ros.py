@@ -106,6 +106,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--real-time-factor', type=float, default=0.5,
                         help='simulated seconds per wall second (below 1 leaves the nodes headroom on a busy CPU)')
     parser.add_argument('--max-steps', type=int, default=BenchConfig.max_steps)
+    parser.add_argument('--log', default=None, help='in-process episode log (default: the benchmark\'s, '
+                        'docs/results/closed_loop/<environment>-<family>.jsonl)')
     parser.add_argument('--out', default=str(REPO / 'docs' / 'results' / 'closed_loop_ros.json'))
     args = parser.parse_args(argv)
     if args.seeds < 1:
@@ -113,7 +115,7 @@ def main(argv: list[str]) -> int:
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     card = load_card(args.model)
     config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps)
-    log = REPO / 'docs' / 'results' / 'closed_loop' / f'{config.environment}-{config.family}.jsonl'
+    log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / f'{config.environment}-{config.family}.jsonl')
     log.parent.mkdir(parents=True, exist_ok=True)
     in_process = run(config, card, ['mpc_prom_net'], log=log)['mpc_prom_net']
     rows = []
