@@ -12,7 +12,8 @@ from prom_bringup.stack import ARGUMENTS, nodes
 def _nodes(context, *args, **kwargs):
     values = {name: LaunchConfiguration(name).perform(context) for name in ARGUMENTS}
     return [Node(package=n.package, executable=n.executable, name=n.name, output='screen',
-                 parameters=[str(n.params_file), n.overrides]) for n in nodes(values)]
+                 parameters=[str(n.params_file), n.overrides],
+                 remappings=list(n.remaps.items())) for n in nodes(values)]
 
 
 def generate_launch_description() -> LaunchDescription:

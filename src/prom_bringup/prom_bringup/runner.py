@@ -50,6 +50,8 @@ def command(spec: NodeSpec) -> list[str]:
     cmd = [str(exe), '--ros-args', '-r', f'__node:={spec.name}', '--params-file', str(spec.params_file)]
     for name, value in spec.overrides.items():
         cmd += ['-p', f'{name}:={_value(value)}']
+    for old, new in spec.remaps.items():
+        cmd += ['-r', f'{old}:={new}']
     return cmd
 
 

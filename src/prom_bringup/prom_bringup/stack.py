@@ -2,7 +2,8 @@
 
 camera_replay (or a camera driver, with use_camera:=false) → prom_predictor → mpc_planner, each with its parameter
 file from this package's config/. `sim:=true` replaces the replay by the prom_sim closed loop (camera, /clock, takes
-/cmd_vel); the planner then follows simulated time and gets the simulator's speed limit and goal distance.
+/cmd_vel); the planner then follows simulated time, gets the simulator's speed limit and goal distance, and takes
+each episode's goal from prom_sim/goal (in the odometry frame) on its goal_pose.
 """
 from __future__ import annotations
 
@@ -37,13 +38,15 @@ ARGUMENTS: dict[str, Argument] = {
 
 @dataclass(frozen=True)
 class NodeSpec:
-    """One node of the stack: `ros2 run <package> <executable>` named `name`, its YAML, then `overrides` on top."""
+    """One node of the stack: `ros2 run <package> <executable>` named `name`, its YAML, then `overrides` on top,
+    and topic remappings (from → to)."""
 
     package: str
     executable: str
     name: str
     params_file: Path
     overrides: dict[str, Any] = field(default_factory=dict)
+    remaps: dict[str, str] = field(default_factory=dict)
 
 
 def config_dir() -> Path:
@@ -90,8 +93,9 @@ def nodes(values: Mapping[str, str], config: Path | None = None) -> list[NodeSpe
     config = config or config_dir()
     sim = args['sim'] == 'true'
 
-    def spec(package: str, overrides: dict[str, Any] | None = None) -> NodeSpec:
-        return NodeSpec(package, 'node', package, config / f'{package}.yaml', overrides or {})
+    def spec(package: str, overrides: dict[str, Any] | None = None, remaps: dict[str, str] | None = None
+             ) -> NodeSpec:
+        return NodeSpec(package, 'node', package, config / f'{package}.yaml', overrides or {}, remaps or {})
 
     out = []
     if sim:
@@ -101,5 +105,9 @@ def nodes(values: Mapping[str, str], config: Path | None = None) -> list[NodeSpe
         out.append(spec('camera_replay', {**replay, 'wait_for_subscribers': int(args['wait_for_subscribers'])}))
     predictor: dict[str, Any] = {'model': args['model']} if args['model'] else {}
     out.append(spec('prom_predictor', {**predictor, **({'use_sim_time': True} if sim else {})}))
-    out.append(spec('mpc_planner', {'use_sim_time': True, **sim_planner_overrides(config)} if sim else {}))
+    if sim:   # each episode's goal, in the odometry frame, as prom_sim sets it
+        out.append(spec('mpc_planner', {'use_sim_time': True, **sim_planner_overrides(config)},
+                        {'goal_pose': '/prom_sim/goal'}))
+    else:
+        out.append(spec('mpc_planner'))
     return out

@@ -50,6 +50,8 @@ def test_sim_planner_follows_sim_time_and_drives_no_faster_than_the_simulated_ro
     assert planner.overrides == {'use_sim_time': True, 'vx_max': MAX_SPEED, 'goal_x': SimNodeConfig().goal_distance}
     from prom_common.params import from_values as check
     check(PlannerConfig, {k: v for k, v in planner.overrides.items() if k != 'use_sim_time'})
+    assert planner.remaps == {'goal_pose': '/prom_sim/goal'}, "each episode's goal, in the odometry frame"
+    assert nodes({}, CONFIG)[2].remaps == {}
 
 
 def test_a_changed_sim_goal_distance_reaches_the_planner(tmp_path):
