@@ -3,8 +3,9 @@
     train --data /work/data/paper --split trajectory --arch prom_net --epochs 4 --out /work/runs/prom_net_traj
 
 One loop, top to bottom: data → model → RMSProp (lr 1e-3, batch 64, MSE, as the paper) → forward, loss, step. The
-checkpoint carries the architecture config, is written atomically at every epoch end and on SIGINT/SIGTERM, and
-`--resume` continues at the exact batch. Multi-GPU: `torchrun --nproc_per_node N -m prom_predictor.train ...`
+checkpoint carries the architecture config, is written atomically every --checkpoint-every steps, at every epoch end
+and on SIGINT/SIGTERM, and `--resume` continues at the exact batch.
+Multi-GPU: `torchrun --nproc_per_node N -m prom_predictor.train ...`
 (DistributedSampler, DDP, rank 0 writes and logs; nccl on CUDA, gloo on CPU); as in nanoGPT the loss stays on the
 device and is synchronised once per log interval, which is also when a stop request reaches every process."""
 from __future__ import annotations
@@ -85,6 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--threads', type=int, default=2, help='CPU threads for torch')
     p.add_argument('--cache-dir', default='', help='where the footage reader caches decoded, resized frames')
     p.add_argument('--log-every', type=int, default=10, help='steps between log lines')
+    p.add_argument('--checkpoint-every', type=int, default=100,
+                   help='steps between checkpoints besides epoch ends and stops (0: those only), so a killed run '
+                   'loses at most this many')
     return p
 
 
@@ -133,13 +137,27 @@ def save_checkpoint(path: Path, state: dict[str, Any]) -> None:
     os.replace(tmp, path)
 
 
+def trim_metrics(path: Path, step: int) -> None:
+    """Drop the rows of metrics.csv after `step` (a run killed after its last checkpoint had logged them)."""
+    if not path.is_file():
+        return
+    lines = path.read_text().splitlines(keepends=True)
+    def logged(line: str) -> int:
+        first = line.split(',', 1)[0]
+        return int(first) if first.isdigit() else -1
+    kept = lines[:1] + [line for line in lines[1:] if 0 <= logged(line) <= step]
+    path.write_text(''.join(kept))
+
+
 def load_checkpoint(path: Path, missing_hint: str = "pass a train run's checkpoint.pt") -> dict[str, Any]:
     try:
         state: dict[str, Any] = torch.load(path, map_location='cpu', weights_only=True)
     except FileNotFoundError:
         raise ConfigError(f'no checkpoint at {path}: {missing_hint}') from None
     except Exception as e:  # a truncated or foreign file: say which, never unpickle arbitrary objects
-        raise ConfigError(f'cannot read checkpoint {path}: {e}') from None
+        first = (str(e).strip().splitlines() or [''])[0][:200]
+        raise ConfigError(f'cannot read checkpoint {path} (truncated, or not a train checkpoint): '
+                          f'{type(e).__name__}: {first}') from None
     return state
 
 
@@ -248,6 +266,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         from torch.utils.tensorboard import SummaryWriter
 
         writer = SummaryWriter(str(out / 'tb'), purge_step=step or None)
+        if state is not None:
+            trim_metrics(out / 'metrics.csv', step)   # rows logged after the checkpoint are logged again
         new_csv = not (out / 'metrics.csv').exists()
         csv_file = open(out / 'metrics.csv', 'a', newline='')
         if new_csv:
@@ -308,6 +328,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
                 elif world == 1 and stop.requested:   # alone, stopping needs no sync: at the next batch
                     interrupted = True
                     break
+                if args.checkpoint_every > 0 and step % args.checkpoint_every == 0 and step < total_steps:
+                    checkpoint()   # mid-epoch too: a SIGKILL or a power cut loses at most checkpoint_every steps
             if not interrupted and batch_in_epoch >= batches_per_epoch:
                 epoch, batch_in_epoch = epoch + 1, 0
             checkpoint()

@@ -121,3 +121,40 @@ def _keep_torch_threads():
     n = torch.get_num_threads()
     yield
     torch.set_num_threads(n)
+
+
+def test_sigkill_mid_epoch_then_resume_gives_the_same_weights_as_an_uninterrupted_run(tmp_path):
+    """Exactly the same (atol 0) on this CPU: the data order is (seed, epoch) and the checkpoint holds the batch."""
+    straight, killed = tmp_path / 'straight', tmp_path / 'killed'
+    steps = ['--epochs', '9', '--steps', '8', '--checkpoint-every', '2']
+    assert main([*TINY, *steps, '--out', str(straight)]) == 0
+    proc = subprocess.Popen([sys.executable, '-m', 'prom_predictor.train', *TINY, *steps, '--out', str(killed)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:   # SIGKILL as soon as a mid-run checkpoint is there: no handler runs, nothing is saved on the way out
+        deadline = time.monotonic() + 120
+        while not (killed / 'checkpoint.pt').exists():
+            assert proc.poll() is None and time.monotonic() < deadline, 'ended before its first checkpoint'
+            time.sleep(0.02)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+    finally:
+        proc.kill()
+    at = _state(killed)['step']
+    assert 2 <= at < 8, f'killed at step {at}'
+    assert main([*TINY, *steps, '--out', str(killed), '--resume']) == 0
+    a, b = _state(straight), _state(killed)
+    assert a['step'] == b['step'] == 8
+    for name, tensor in a['model'].items():
+        torch.testing.assert_close(tensor, b['model'][name], rtol=0, atol=0, msg=name)
+    steps_logged = [line.split(',')[0] for line in (killed / 'metrics.csv').read_text().splitlines()[1:]]
+    assert steps_logged == [str(s) for s in range(1, 9)], 'each step logged once'
+
+
+def test_a_corrupt_checkpoint_is_refused_with_one_line(tmp_path, capsys):
+    run = tmp_path / 'run'
+    assert main([*TINY, '--steps', '1', '--out', str(run)]) == 0
+    (run / 'checkpoint.pt').write_bytes(b'not a checkpoint' * 10)
+    capsys.readouterr()
+    assert main([*TINY, '--steps', '2', '--out', str(run), '--resume']) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'cannot read checkpoint' in err[0], err
