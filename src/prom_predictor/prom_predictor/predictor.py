@@ -36,6 +36,9 @@ class Problem:
     text: str
 
 
+FUTURE_TOLERANCE = 1.0   # s an image's stamp may run ahead of the node's clock (unsynchronised clocks)
+
+
 class OnlinePredictor:
     def __init__(self, config: PredictorConfig, card: ModelCard, backend: Backend) -> None:
         if config.max_gap < card.frame_period:
@@ -64,6 +67,10 @@ class OnlinePredictor:
         self.last_image = now
         card, cfg = self.card, self.config
         try:
+            ahead = stamp_ns / 1e9 - now
+            if ahead > FUTURE_TOLERANCE:   # it would look like every later image came from the past
+                raise BadFrame('future', f'stamped {ahead:.3f} s ahead of this node\'s clock: do the camera and '
+                               'this node use the same clock (use_sim_time)?')
             image = decode_image(encoding, height, width, step, data, is_bigendian, cfg.float_max)
             result = self.stream.push(stamp_ns, to_model_input(image, card.channels, card.height, card.width))
         except BadFrame as e:

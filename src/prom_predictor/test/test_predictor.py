@@ -87,3 +87,12 @@ def test_reconfigure_applies_gap_rate_and_a_new_stats_window(card):
     assert core.stream.max_gap == 1.0 and core.scheduler.rate == 5.0 and core.evaluator is evaluator
     core.reconfigure(PredictorConfig(stats_window=50), {'stats_window'})
     assert core.evaluator is not evaluator
+
+
+def test_an_image_stamped_in_the_future_is_dropped_and_the_stream_goes_on(card):
+    core = _core(card)
+    image = np.zeros((16, 16), np.uint8).tobytes()
+    problem = core.on_image('mono8', 16, 16, 16, image, False, 50 * 10**9, 'cam', 0.0)   # 50 s ahead
+    assert problem is not None and problem.kind == 'future' and 'use_sim_time' in problem.text
+    assert _feed(core, 3) == [None] * 3, 'later images on the real clock are not taken for the past'
+    assert dict(core.health(now=0.3)[2])['dropped_future'] == '1'
