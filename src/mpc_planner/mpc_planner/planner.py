@@ -204,14 +204,13 @@ class MpcPlanner:
         to_world, from_world = self.forecast_pose, relative_pose(np.zeros(3), self.forecast_pose)
         self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(
             [o.moved(to_world) for o in current], forecast.stamp, self._sees_from(self.forecast_pose))
-        extra = current + [o.moved(from_world) for o in self.remembered]
+        remembered = [o.moved(from_world) for o in self.remembered]   # in the forecast's frame
         extrapolate = c.obstacle_extrapolation == 'constant_velocity'
         points = []
         for k in range(max(layers, forecast.horizon)):
             t = forecast.stamp + (k + 1) * forecast.frame_period
             own = [forecast.points[k]] if k < forecast.horizon else [o.at(t, extrapolate) for o in current]
-            remembered = [o.at(t, extrapolate) for o in extra[len(current):]]
-            points.append(np.concatenate([np.zeros((0, 2)), *own, *remembered]))
+            points.append(np.concatenate([np.zeros((0, 2)), *own, *(o.at(t, extrapolate) for o in remembered)]))
         return build_cost_map(points, forecast.stamp, forecast.frame_period, c)
 
     def _sees_from(self, pose: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
