@@ -6,10 +6,10 @@ from __future__ import annotations
 
 from prom_testing.soak import soak
 
-SECONDS = 60.0
+SECONDS = 120.0   # the CI length
 
 
-def test_the_stack_runs_for_a_minute_without_crash_loss_or_stall(probe, tmp_path):
+def test_the_stack_runs_for_two_minutes_without_crash_loss_or_stall(probe, tmp_path):
     result = soak(probe, tmp_path, SECONDS, rss_every=5.0)
     assert not result['crashed'] and not result['tracebacks'], result
     assert set(result['exit_codes'].values()) == {0}, result
