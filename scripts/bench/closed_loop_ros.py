@@ -121,16 +121,15 @@ def main(argv: list[str]) -> int:
     rows = []
     logs = REPO / 'runs' / 'closed_loop_ros'   # the nodes' logs of the last run, for a look when they disagree
     logs.mkdir(parents=True, exist_ok=True)
-    if True:
-        for seed in range(args.seeds):
-            timeout = args.max_steps * 0.1 / args.real_time_factor + 60.0
-            ros = ros_episode(args.family, seed, Path(args.model), args.real_time_factor, args.max_steps, timeout,
-                              logs)
-            local = in_process[seed]
-            rows.append({'seed': seed, 'ros': ros, 'in_process': {'outcome': local.outcome, 'time': local.time_s},
-                         'same_end': ros['outcome'] == local.outcome})
-            print(f"seed {seed}: over DDS {ros['outcome']} ({ros.get('time', '–')} s), in process {local.outcome} "
-                  f'({local.time_s} s)', flush=True)
+    for seed in range(args.seeds):
+        timeout = args.max_steps * 0.1 / args.real_time_factor + 60.0
+        ros = ros_episode(args.family, seed, Path(args.model), args.real_time_factor, args.max_steps, timeout,
+                          logs)
+        local = in_process[seed]
+        rows.append({'seed': seed, 'ros': ros, 'in_process': {'outcome': local.outcome, 'time': local.time_s},
+                     'same_end': ros['outcome'] == local.outcome})
+        print(f"seed {seed}: over DDS {ros['outcome']} ({ros.get('time', '–')} s), in process {local.outcome} "
+              f'({local.time_s} s)', flush=True)
     same = sum(r['same_end'] for r in rows)
     result = {'benchmark': 'closed_loop_ros', 'family': args.family, 'model': card.id,
               'command': ' '.join(['python', 'scripts/bench/closed_loop_ros.py', *argv]),
