@@ -1,12 +1,13 @@
 """Cost terms of the MPPI optimiser, each a small class with its weight, scoring the whole batch at once.
 
 As in nav2_mppi_controller, critics are chosen by name from a registry (`critics` parameter) and their costs add.
-Every `score` is vectorised over the N samples: (N, K, ...) arrays in, (N,) costs out, no loop over samples.
+Every `score` is vectorised over the N samples: (K, N) arrays in (time-major), (N,) costs out, no loop over samples.
 """
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Protocol
 
 import numpy as np
@@ -25,11 +26,17 @@ class CriticInput:
     goal: np.ndarray                  # (2,) robot frame now
     forecast: ObstacleForecast | None
     cost_map: ObstacleCostMap | None
-    forecast_x: np.ndarray            # (N, K) the rollouts in the robot frame at the forecast's stamp
+    forecast_x: np.ndarray            # (K, N) the rollouts in the robot frame at the forecast's stamp
     forecast_y: np.ndarray
     forecast_yaw: np.ndarray
     forecast_steps: np.ndarray        # (K,) intp: the cost-map layer (forecast step) matching each plan step's time
     path_start: np.ndarray            # (2,) robot frame now: where the straight path to the goal starts
+
+    @cached_property
+    def to_goal(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(K, N) x and y offsets from each rollout pose to the goal, and their length (shared by two critics)."""
+        dx, dy = self.goal[0] - self.batch.x, self.goal[1] - self.batch.y
+        return dx, dy, np.hypot(dx, dy)
 
 
 class Critic(Protocol):
@@ -47,8 +54,7 @@ class GoalCritic:
         self.weight = config.goal_weight
 
     def score(self, data: CriticInput) -> np.ndarray:
-        b = data.batch
-        return self.weight * np.hypot(b.x - data.goal[0], b.y - data.goal[1]).mean(axis=1)
+        return self.weight * data.to_goal[2].mean(axis=0)
 
 
 class ObstaclesCritic:
@@ -62,10 +68,10 @@ class ObstaclesCritic:
 
     def score(self, data: CriticInput) -> np.ndarray:
         if data.cost_map is None:
-            return np.zeros(len(data.batch.x))
-        cost = data.cost_map.lookup(data.forecast_x, data.forecast_y, data.forecast_steps)   # (N, K)
-        collides = (cost >= 1.0).any(axis=1)
-        return self.weight * cost.sum(axis=1) + self.collision_cost * collides
+            return np.zeros(data.batch.x.shape[1])
+        cost = data.cost_map.lookup(data.forecast_x, data.forecast_y, data.forecast_steps)   # (K, N)
+        collides = (cost >= 1.0).any(axis=0)
+        return self.weight * cost.sum(axis=0) + self.collision_cost * collides
 
 
 class AreaGrowthCritic:
@@ -79,13 +85,13 @@ class AreaGrowthCritic:
 
     def score(self, data: CriticInput) -> np.ndarray:
         if data.forecast is None or not data.forecast.area_growth.any():
-            return np.zeros(len(data.batch.x))
+            return np.zeros(data.batch.x.shape[1])
         steps = np.minimum(data.forecast_steps, data.forecast.horizon - 1)         # past the forecast: its last
-        growth = data.forecast.area_growth[steps].astype(np.float32)               # (K,)
-        bearing = data.forecast.bearing[steps].astype(np.float32)                  # (K,)
-        toward = np.maximum(np.cos(data.forecast_yaw - bearing), 0.0)              # (N, K)
-        forward = np.maximum(data.batch.vx, 0.0)                                    # (N, K)
-        return self.weight * (growth * toward * forward).sum(axis=1) * data.model_dt
+        growth = data.forecast.area_growth[steps].astype(np.float32)[:, None]      # (K, 1)
+        bearing = data.forecast.bearing[steps].astype(np.float32)[:, None]         # (K, 1)
+        toward = np.maximum(np.cos(data.forecast_yaw - bearing), 0.0)              # (K, N)
+        forward = np.maximum(data.batch.vx, 0.0)                                    # (K, N)
+        return self.weight * (growth * toward * forward).sum(axis=0) * data.model_dt
 
 
 class PathAlignCritic:
@@ -100,10 +106,10 @@ class PathAlignCritic:
         direction = data.goal - data.path_start
         length = float(np.hypot(*direction))
         if length < 1e-6:
-            return np.zeros(len(data.batch.x), dtype=np.float32)
+            return np.zeros(data.batch.x.shape[1], dtype=np.float32)
         ux, uy = direction / length
         lateral = np.abs((data.batch.x - data.path_start[0]) * uy - (data.batch.y - data.path_start[1]) * ux)
-        return self.weight * lateral.mean(axis=1)
+        return self.weight * lateral.mean(axis=0)
 
 
 class GoalAngleCritic:
@@ -118,10 +124,13 @@ class GoalAngleCritic:
 
     def score(self, data: CriticInput) -> np.ndarray:
         b = data.batch
-        dx, dy = data.goal[0] - b.x, data.goal[1] - b.y
-        error = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - b.yaw))))          # (N, K) in [0, π]
-        far = np.hypot(dx, dy) > self.distance
-        return self.weight * (error * far).mean(axis=1)
+        dx, dy, distance = data.to_goal                                                   # (K, N) each
+        far = distance > self.distance
+        # the angle between heading and goal direction from their dot product: cos, sin and arccos vectorise
+        # (SIMD), arctan2 and a complex exp do not, and were 4 of the cycle's 9 ms
+        cosine = (np.cos(b.yaw) * dx + np.sin(b.yaw) * dy) / np.maximum(distance, np.float32(1e-6))
+        error = np.arccos(np.clip(cosine, -1.0, 1.0))                                     # (K, N) in [0, π]
+        return self.weight * (error * far).mean(axis=0)
 
 
 class SmoothnessCritic:
@@ -132,10 +141,10 @@ class SmoothnessCritic:
         self.weight = config.smoothness_weight
 
     def score(self, data: CriticInput) -> np.ndarray:
-        total = np.zeros(len(data.batch.vx), dtype=np.float32)
+        total = np.zeros(data.batch.vx.shape[1], dtype=np.float32)
         for u, now in ((data.batch.vx, data.state.v), (data.batch.wz, data.state.w)):
-            change = np.diff(u, axis=1, prepend=np.full((len(u), 1), now, dtype=u.dtype))   # (N, K)
-            total += np.einsum('nk,nk->n', change, change)
+            change = np.diff(u, axis=0, prepend=np.full((1, u.shape[1]), now, dtype=u.dtype))   # (K, N)
+            total += np.einsum('kn,kn->n', change, change)
         return self.weight * total
 
 
@@ -147,8 +156,8 @@ class PreferForwardCritic:
         self.weight = config.prefer_forward_weight
 
     def score(self, data: CriticInput) -> np.ndarray:
-        backwards = np.maximum(-data.batch.vx, 0.0)                      # (N, K)
-        return self.weight * backwards.sum(axis=1) * data.model_dt
+        backwards = np.maximum(-data.batch.vx, 0.0)                      # (K, N)
+        return self.weight * backwards.sum(axis=0) * data.model_dt
 
 
 CRITICS: dict[str, Callable[[PlannerConfig], Critic]] = {

@@ -69,24 +69,25 @@ class ObstacleCostMap:
     resolution: float             # m per cell
 
     def lookup(self, x: np.ndarray, y: np.ndarray, steps: np.ndarray) -> np.ndarray:
-        """(N, K) positions and the (K,) cost-map step of each horizon step → (N, K) cost."""
+        """(K, N) positions and the (K,) cost-map step of each horizon step → (K, N) cost."""
         K, G, _ = self.cost.shape
-        col = np.floor((x - self.origin) * (1.0 / self.resolution)).astype(np.intp)   # (N, K)
+        col = np.floor((x - self.origin) * (1.0 / self.resolution)).astype(np.intp)   # (K, N)
         row = np.floor((y - self.origin) * (1.0 / self.resolution)).astype(np.intp)
         inside = (col >= 0) & (col < G) & (row >= 0) & (row < G)
-        flat = np.where(inside, (steps * G + row) * G + col, 0)   # flat index into cost; 0 where off the grid
+        flat = np.where(inside, (steps[:, None] * G + row) * G + col, 0)   # flat index into cost; 0 where off the grid
         return np.where(inside, self.cost.reshape(-1)[flat], np.float32(0.0))
 
 
 @dataclass
 class Trajectories:
-    """A batch of candidate control sequences and their rollouts, one (N, K) array per quantity (as Nav2's
-    `models::Trajectories`; contiguous per quantity, so each vector operation streams through memory)."""
-    vx: np.ndarray                # (N, K) m/s applied over each step
-    wz: np.ndarray                # (N, K) rad/s
-    x: np.ndarray                 # (N, K) m, pose after each step
-    y: np.ndarray                 # (N, K)
-    yaw: np.ndarray               # (N, K) rad
+    """A batch of candidate control sequences and their rollouts, one (K, N) array per quantity, as Nav2's
+    `models::Trajectories` but time-major: each step's N values are contiguous, so the per-step operations (clipping,
+    integrating) and the sums over steps run as vector operations over all samples."""
+    vx: np.ndarray                # (K, N) m/s applied over each step
+    wz: np.ndarray                # (K, N) rad/s
+    x: np.ndarray                 # (K, N) m, pose after each step
+    y: np.ndarray                 # (K, N)
+    yaw: np.ndarray               # (K, N) rad
 
 
 @dataclass

@@ -14,13 +14,19 @@ from mpc_planner.data import ObstacleCostMap, ObstacleForecast, Plan, RobotState
 
 
 def rollout(vx: np.ndarray, wz: np.ndarray, model_dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(N, K) controls → (N, K) x, y, yaw after each step, starting from the origin."""
-    yaw = np.cumsum(wz * model_dt, axis=-1)                              # after each step
+    """(K, N) controls → (K, N) x, y, yaw after each step, starting from the origin."""
+    yaw = accumulate(wz * model_dt)                                      # after each step
     yaw_start = yaw - wz * model_dt                                      # at the start of each step
     step = vx * model_dt
-    x = np.cumsum(step * np.cos(yaw_start), axis=-1)
-    y = np.cumsum(step * np.sin(yaw_start), axis=-1)
-    return x, y, yaw
+    return accumulate(step * np.cos(yaw_start)), accumulate(step * np.sin(yaw_start)), yaw
+
+
+def accumulate(u: np.ndarray) -> np.ndarray:
+    """Cumulative sum over the steps (axis 0, in place): one vector add per step over all samples, 3× faster than
+    np.cumsum, which does not vectorise."""
+    for k in range(1, len(u)):
+        np.add(u[k - 1], u[k], out=u[k])
+    return u
 
 
 def to_frame(x: np.ndarray, y: np.ndarray, yaw: np.ndarray, frame: np.ndarray
@@ -61,10 +67,9 @@ class Optimizer:
         self.wz = np.interp(t + elapsed, t, self.wz).astype(np.float32)
 
     def sample(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
-        """(N, K) vx and wz around the warm start, within the velocity and acceleration limits. Sample 0 is the warm
+        """(K, N) vx and wz around the warm start, within the velocity and acceleration limits. Sample 0 is the warm
         start itself and sample 1 is "brake as hard as allowed", so both are always on the table."""
         c, N, K = self.config, self.config.samples, self.horizon
-        # (2, K, N): time-major while clipping, so each step's N values are contiguous
         noise = self.rng.standard_normal((2, K, N), dtype=np.float32)
         vx, wz = noise[0], noise[1]
         vx *= np.float32(c.vx_std)
@@ -75,16 +80,17 @@ class Optimizer:
         vx[:, 1], wz[:, 1] = 0.0, 0.0
         self.clip(vx, state.v, c.vx_min, c.vx_max, c.ax_max * self.model_dt)
         self.clip(wz, state.w, -c.wz_max, c.wz_max, c.az_max * self.model_dt)
-        return np.ascontiguousarray(vx.T), np.ascontiguousarray(wz.T)
+        return vx, wz
 
     @staticmethod
     def clip(u: np.ndarray, now: float, low: float, high: float, max_change: float) -> np.ndarray:
         """(K, N) controls within [low, high] and changing by at most max_change per step, from `now` (in place)."""
         previous = np.full(u.shape[1], min(max(now, low), high), dtype=np.float32)
-        for step in u:   # K steps, each over all samples at once
+        for step in u:   # K steps, each over all samples at once (ufuncs: np.clip's wrapper costs more than the work)
             np.minimum(step, previous + max_change, out=step)
             np.maximum(step, previous - max_change, out=step)
-            np.clip(step, low, high, out=step)
+            np.minimum(step, high, out=step)
+            np.maximum(step, low, out=step)
             previous = step
         return u
 
@@ -93,17 +99,17 @@ class Optimizer:
                  path_start: np.ndarray | None = None) -> Plan:
         """One MPPI cycle. `forecast_frame`: the robot's pose at the forecast's stamp, in the current robot frame;
         `forecast_steps`: (K,) forecast step matching each horizon step's time."""
-        vx, wz = self.sample(state)                                      # (N, K) each
+        vx, wz = self.sample(state)                                      # (K, N) each
         x, y, yaw = rollout(vx, wz, self.model_dt)
         data = CriticInput(Trajectories(vx, wz, x, y, yaw), state, self.model_dt, goal.astype(np.float32), forecast,
                            cost_map, *to_frame(x, y, yaw, forecast_frame.astype(np.float32)), forecast_steps,
                            np.zeros(2, np.float32) if path_start is None else path_start.astype(np.float32))
-        costs = np.zeros(len(vx))
+        costs = np.zeros(vx.shape[1])
         for critic in self.critics:
             costs += critic.score(data)
         weights = np.exp(-(costs - costs.min()) / self.config.temperature)   # (N,)
         weights = (weights / weights.sum()).astype(np.float32)
-        self.vx, self.wz = weights @ vx, weights @ wz                    # (K,) each
+        self.vx, self.wz = vx @ weights, wz @ weights                    # (K,) each
         controls = np.stack([self.vx, self.wz], axis=-1).astype(np.float64)   # (K, 2)
-        px, py, pyaw = rollout(controls[None, :, 0], controls[None, :, 1], self.model_dt)
-        return Plan(controls, np.stack([px[0], py[0], pyaw[0]], axis=-1), self.model_dt)
+        px, py, pyaw = rollout(controls[:, :1], controls[:, 1:], self.model_dt)
+        return Plan(controls, np.concatenate([px, py, pyaw], axis=-1), self.model_dt)

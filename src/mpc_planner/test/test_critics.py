@@ -19,10 +19,10 @@ def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), fore
     """Samples with constant (v, w) each (plus an optional alternating wobble of v), named for the assertions."""
     names = list(controls)
     state = state or RobotState()
-    vx = np.array([[controls[n][0]] * K for n in names], dtype=np.float32)
-    wz = np.array([[controls[n][1]] * K for n in names], dtype=np.float32)
+    vx = np.array([[controls[n][0]] * K for n in names], dtype=np.float32).T    # (K, N), time-major
+    wz = np.array([[controls[n][1]] * K for n in names], dtype=np.float32).T
     for name, amount in (jitter or {}).items():
-        vx[names.index(name)] += amount * np.array([(-1) ** k for k in range(K)], dtype=np.float32)
+        vx[:, names.index(name)] += amount * np.array([(-1) ** k for k in range(K)], dtype=np.float32)
     x, y, yaw = rollout(vx, wz, DT)
     cost_map = None if forecast is None else build_cost_map(forecast.points, forecast.stamp, forecast.frame_period,
                                                             CONFIG)
