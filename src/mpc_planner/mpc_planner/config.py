@@ -62,6 +62,9 @@ class PlannerConfig:
     wz_max: float = field(default=1.5, metadata=param('Turn rate limit (rad/s)', min=0.0, max=10.0))
     ax_max: float = field(default=1.0, metadata=param('Linear acceleration limit (m/s²)', min=0.01, max=20.0))
     az_max: float = field(default=3.0, metadata=param('Angular acceleration limit (rad/s²)', min=0.01, max=50.0))
+    turn_primitives: bool = field(default=True, metadata=param(
+        'Add six fixed samples to every batch: turn at the limit left or right for 0.5, 1 or 1.5 s, then drive '
+        'on at vx_max (a way out of local minima that Gaussian noise around the last plan does not find)'))
     seed: int = field(default=0, metadata=param('Seed of the sampling noise (runs are repeatable)', min=0,
                                                 max=2**31 - 1))
 
@@ -75,6 +78,9 @@ class PlannerConfig:
     collision_cost: float = field(default=1000.0, metadata=param(
         'Obstacles critic: cost of a rollout that enters an obstacle (robot radius) at the matching time',
         min=0.0, max=1e7))
+    obstacle_near_goal_distance: float = field(default=0.5, metadata=param(
+        'Obstacles critic: within this distance of the goal only collisions cost, not the inflation (m; 0: off)',
+        min=0.0, max=10.0))
     area_growth_weight: float = field(default=20.0, metadata=param(
         'Area-growth critic: cost of driving toward an obstacle whose area grows in the predicted frames',
         min=0.0, max=1e4))
@@ -89,6 +95,15 @@ class PlannerConfig:
         'Smoothness critic: cost per (m/s)² and (rad/s)² of change between steps', min=0.0, max=1e4))
     prefer_forward_weight: float = field(default=5.0, metadata=param(
         'Prefer-forward critic: cost per metre driven backwards', min=0.0, max=1e4))
+
+    # --- the way round what blocks the straight path (mpc_planner/route.py)
+    path_max_occupancy: float = field(default=0.07, metadata=param(
+        'The straight path to the goal is blocked when more than this share of it is in collision, now and at '
+        "the plan's end; then the critics follow a route round (Nav2's max_path_occupancy_ratio; 1: never)",
+        min=0.0, max=1.0))
+    detour_lookahead: float = field(default=1.0, metadata=param(
+        'While the path is blocked, the critics steer for the point this far along the route round (m)',
+        min=0.1, max=10.0))
 
     # --- obstacles past the forecast, and out of view
     obstacle_extrapolation: str = field(default='constant_velocity', metadata=param(

@@ -59,18 +59,22 @@ class GoalCritic:
 
 class ObstaclesCritic:
     """Inflated obstacle cost at the matching future time, summed over the rollout; a rollout that enters an
-    obstacle (inside the robot radius) also pays `collision_cost`."""
+    obstacle (inside the robot radius) also pays `collision_cost`. Within `near_goal_distance` of the goal only
+    collisions count (as in Nav2), so a goal beside an obstacle can still be reached."""
     name = 'obstacles'
 
     def __init__(self, config: PlannerConfig) -> None:
         self.weight = config.obstacle_weight
         self.collision_cost = config.collision_cost
+        self.near_goal_distance = config.obstacle_near_goal_distance
 
     def score(self, data: CriticInput) -> np.ndarray:
         if data.cost_map is None:
             return np.zeros(data.batch.x.shape[1])
         cost = data.cost_map.lookup(data.forecast_x, data.forecast_y, data.forecast_steps)   # (K, N)
         collides = (cost >= 1.0).any(axis=0)
+        if self.near_goal_distance > 0:
+            cost = np.where((data.to_goal[2] > self.near_goal_distance) | (cost >= 1.0), cost, np.float32(0.0))
         return self.weight * cost.sum(axis=0) + self.collision_cost * collides
 
 

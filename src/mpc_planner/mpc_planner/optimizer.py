@@ -42,6 +42,9 @@ def relative_pose(pose: np.ndarray, frame: np.ndarray) -> np.ndarray:
     return np.array(to_frame(pose[0], pose[1], pose[2], frame))
 
 
+PRIMITIVE_TURNS = (0.5, 1.0, 1.5)   # s of turning at the limit before driving on, in the turn primitives
+
+
 class Optimizer:
     """Samples in float32 (enough for metres and seconds over a 1 s horizon, half the memory traffic)."""
 
@@ -68,7 +71,9 @@ class Optimizer:
 
     def sample(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
         """(K, N) vx and wz around the warm start, within the velocity and acceleration limits. Sample 0 is the warm
-        start itself and sample 1 is "brake as hard as allowed", so both are always on the table."""
+        start itself and sample 1 is "brake as hard as allowed", so both are always on the table; with
+        `turn_primitives`, so are six "turn hard left or right, then go" manoeuvres. Noise around the warm start
+        almost never draws those, and they are the way out when something comes at the robot or blocks its way."""
         c, N, K = self.config, self.config.samples, self.horizon
         noise = self.rng.standard_normal((2, K, N), dtype=np.float32)
         vx, wz = noise[0], noise[1]
@@ -78,6 +83,11 @@ class Optimizer:
         wz += self.wz[:, None]
         vx[:, 0], wz[:, 0] = self.vx, self.wz
         vx[:, 1], wz[:, 1] = 0.0, 0.0
+        if c.turn_primitives and N >= 2 + 2 * len(PRIMITIVE_TURNS):   # turn hard one way, then drive on at full speed
+            for j, (side, turn_s) in enumerate((s, d) for s in (1.0, -1.0) for d in PRIMITIVE_TURNS):
+                turning = int(round(turn_s / self.model_dt))
+                wz[:turning, 2 + j], wz[turning:, 2 + j] = side * c.wz_max, 0.0
+                vx[:turning, 2 + j], vx[turning:, 2 + j] = 0.0, c.vx_max
         self.clip(vx, state.v, c.vx_min, c.vx_max, c.ax_max * self.model_dt)
         self.clip(wz, state.w, -c.wz_max, c.wz_max, c.az_max * self.model_dt)
         return vx, wz

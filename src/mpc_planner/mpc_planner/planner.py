@@ -23,6 +23,7 @@ from mpc_planner.inputs import decode_prediction
 from mpc_planner.memory import Obstacle, ObstacleMemory, obstacles_of
 from mpc_planner.obstacles import ObstaclePredictor, build_cost_map, make_predictor
 from mpc_planner.optimizer import Optimizer, relative_pose, to_frame
+from mpc_planner.route import RoutePlanner
 
 # Seconds of poses kept, so that a camera frame or a prediction can be put where the robot was at its stamp.
 TRAIL_SECONDS = 2.0
@@ -80,6 +81,8 @@ class MpcPlanner:
         self.remembered: list[Obstacle] = []  # out-of-view obstacles added to the newest forecast (world frame)
         self.memory = ObstacleMemory(config.memory_timeout)
         self.cost_map: ObstacleCostMap | None = None
+        self.route = RoutePlanner(config.path_max_occupancy, config.detour_lookahead, config.robot_radius)
+        self.detour: tuple[int, np.ndarray | None] | None = None   # (id of the cost map, world carrot or None)
         self.forecast_pose = np.zeros(3)      # world pose of the frame the forecast is in
         self.accepted = 0
         self.rejected: dict[str, int] = {}     # per kind of check that failed
@@ -93,6 +96,8 @@ class MpcPlanner:
         self.config = config
         self.critics = make_critics(config.critics, config)
         self.memory.timeout = config.memory_timeout
+        self.route = RoutePlanner(config.path_max_occupancy, config.detour_lookahead, config.robot_radius)
+        self.detour = None
         if hasattr(self.predictor, 'config'):
             self.predictor.config = config
         if self.optimizer is not None:
@@ -267,8 +272,24 @@ class MpcPlanner:
         steps = np.clip(np.rint(times / self.forecast.frame_period).astype(np.intp) - 1, 0,
                         self.cost_map.cost.shape[0] - 1)
         path_start = relative_pose(np.array([*self.path_start, 0.0]), self.pose)[:2]
+        carrot = self._detour(goal, forecast_frame, (int(steps[0]), int(steps[-1])))
+        if carrot is not None:   # steer along the route round what blocks the path: to its carrot, aligned with it
+            goal, path_start = carrot, np.zeros(2)
         return self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps,
                                        path_start)
+
+    def _detour(self, goal: np.ndarray, forecast_frame: np.ndarray, layers: tuple[int, int]) -> np.ndarray | None:
+        """The carrot of the route round, robot frame now, while the straight path to the goal is blocked; else
+        None. The route is planned once per cost map and kept in the world frame."""
+        assert self.cost_map is not None
+        if not self.route.blocked(self.cost_map, forecast_frame, np.zeros(2), goal, layers):
+            self.detour = None
+            return None
+        if self.detour is None or self.detour[0] != id(self.cost_map):
+            carrot = self.route.carrot(self.cost_map, forecast_frame, goal, layers)
+            self.detour = (id(self.cost_map), None if carrot is None else self._world(carrot))
+        world = self.detour[1]
+        return None if world is None else relative_pose(np.array([*world, 0.0]), self.pose)[:2]
 
     def restart(self, reason: str) -> None:
         """Take a new stream (a replay or bag restarted, the clock went back): forget what was stamped on the old

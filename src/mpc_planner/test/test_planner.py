@@ -2,11 +2,13 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame
+from mpc_planner.obstacles import OraclePredictor
 from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner
 from prom_testing.boxes import Box, camera_64, drive, prediction, render
@@ -208,3 +210,54 @@ def test_the_plan_reaches_past_the_forecast_and_obstacles_move_on_in_it():
         rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
         return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
     assert centre(9) - centre(29) == pytest.approx(0.3 * 2.0, abs=0.1), 'moved on at its velocity past the forecast'
+
+
+
+def drive_with_oracle(config: PlannerConfig, obstacle_at, radius=0.2, cycles=160) -> tuple[np.ndarray, float, str]:
+    """The planner with a perfect forecast of one round obstacle at obstacle_at(t) (world frame); the robot
+    executes its commands exactly. → the poses, the smallest centre distance to the obstacle, the last status."""
+    oracle = OraclePredictor(config)
+    p = MpcPlanner(config, oracle)
+    p.set_camera(CAMERA.K, CAMERA.width, CAMERA.height)
+    poses, gaps, status = [], [], ''
+    for i in range(cycles):
+        t = 0.1 * i
+        future = [relative_pose(np.array([*obstacle_at(t + 0.1 * (k + 1)), 0.0]), p.pose_at(t))[:2]
+                  for k in range(config.horizon)]
+        oracle.set_future(np.array(future)[:, None, :], np.array([radius]))
+        p.on_prediction(prediction(CAMERA, [[] for _ in range(config.horizon)], stamp=t), t)
+        status = p.step(t).status
+        poses.append(p.pose.copy())
+        gaps.append(np.hypot(*(p.pose[:2] - obstacle_at(t + 0.1))))
+    return np.array(poses), float(min(gaps)), status
+
+
+def test_an_obstacle_parked_on_the_path_is_driven_round_and_the_goal_reached():
+    config = PlannerConfig(goal_x=3.0, goal_y=0.0, samples=1000)
+    parked = lambda t: (1.5, 0.0)   # noqa: E731
+    poses, closest, status = drive_with_oracle(config, parked)
+    assert closest > config.robot_radius + 0.2 and status == 'goal_reached'
+    # without the route round (the path never counts as blocked) it waits behind the obstacle: a local minimum
+    poses, closest, status = drive_with_oracle(replace(config, path_max_occupancy=1.0), parked)
+    assert poses[:, 0].max() < 1.5 and status == 'ok'
+
+
+def test_a_goal_beside_an_obstacle_is_reached():
+    """The goal 0.45 m from a parked obstacle's centre, inside its inflation: only collisions count there."""
+    config = PlannerConfig(goal_x=2.0, goal_y=0.0, samples=1000)
+    beside = lambda t: (2.3, 0.33)   # noqa: E731
+    _, closest, status = drive_with_oracle(config, beside)
+    assert status == 'goal_reached' and closest > config.robot_radius + 0.2
+    _, _, status = drive_with_oracle(replace(config, obstacle_near_goal_distance=0.0), beside)
+    assert status == 'ok'
+
+
+def test_an_obstacle_driving_at_the_robot_is_escaped_by_turning_away():
+    """Head on at 0.25 m/s from 1.2 m, faster than the robot can reverse: only turning away and driving off saves it,
+    and noise around the last plan does not find that; the turn primitives do."""
+    config = PlannerConfig(goal_x=3.0, goal_y=0.0, samples=1000)
+    oncoming = lambda t: (max(1.2 - 0.25 * t, -2.0), 0.0)   # noqa: E731
+    _, closest, _ = drive_with_oracle(config, oncoming, cycles=100)
+    assert closest > config.robot_radius + 0.2
+    _, closest, _ = drive_with_oracle(replace(config, turn_primitives=False), oncoming, cycles=100)
+    assert closest <= config.robot_radius + 0.2                      # without them: it is run into
