@@ -1,10 +1,12 @@
 """One configuration path: a dataclass holds the defaults, ROS parameters are declared from it.
 
 A component's settings are a dataclass whose fields carry `param(...)` metadata (description, range, choices,
-read-only). `bind_parameters(node, Cls)` declares one ROS parameter per field with a full descriptor, reads the
-overrides (command line, YAML), validates, and keeps the node's config in step with `ros2 param set`: a bad value is
-rejected in the on-set callback with the reason, a good one is applied in the post-set callback. `markdown_table(Cls)`
-renders the README table from the same dataclass, so there is no second list of defaults anywhere.
+read-only); a field whose type is itself such a dataclass is a group, its fields named `<field>.<name>` (as a Nav2
+critic's `GoalCritic.cost_weight`). `bind_parameters(node, Cls)` declares one ROS parameter per field with a full
+descriptor, reads the overrides (command line, YAML), validates, and keeps the node's config in step with
+`ros2 param set`: a bad value is rejected in the on-set callback with the reason, a good one is applied in the post-set
+callback. `markdown_table(Cls)` renders the README table from the same dataclass, so there is no second list of
+defaults anywhere.
 """
 from __future__ import annotations
 
@@ -46,21 +48,63 @@ class ParamField:
 
 
 def param_fields(cls: type) -> list[ParamField]:
-    """The parameters a config dataclass declares, in field order."""
+    """The parameters a config dataclass declares, in field order; a group's (a field whose type is a config
+    dataclass) in its place, named `<group>.<name>`."""
+    return _fields(cls, '', None)
+
+
+def _fields(cls: type, prefix: str, defaults: Any) -> list[ParamField]:
+    """`defaults`: the group's default instance (its enclosing field's default), None at the top."""
     hints = typing.get_type_hints(cls)
     out = []
     for f in dataclasses.fields(cls):
-        spec = f.metadata.get('param')
-        if spec is None:
-            raise TypeError(f'{cls.__name__}.{f.name} has no param(...) metadata')
-        kind = _kind(hints[f.name], f'{cls.__name__}.{f.name}')
-        if f.default is not dataclasses.MISSING:
+        where = f'{cls.__name__}.{f.name}'
+        if defaults is not None:
+            default = getattr(defaults, f.name)
+        elif f.default is not dataclasses.MISSING:
             default = f.default
         elif f.default_factory is not dataclasses.MISSING:
             default = f.default_factory()
         else:
-            raise TypeError(f'{cls.__name__}.{f.name} needs a default')
-        out.append(ParamField(f.name, kind, default, spec))
+            raise TypeError(f'{where} needs a default')
+        hint = hints[f.name]
+        if dataclasses.is_dataclass(hint):
+            out += _fields(hint, f'{prefix}{f.name}.', default)
+            continue
+        spec = f.metadata.get('param')
+        if spec is None:
+            raise TypeError(f'{where} has no param(...) metadata')
+        out.append(ParamField(prefix + f.name, _kind(hint, where), default, spec))
+    return out
+
+
+def _value(config: Any, name: str) -> Any:
+    """The value of parameter `name` (`group.field` reaches into a group)."""
+    for part in name.split('.'):
+        config = getattr(config, part)
+    return config
+
+
+def _replace(config: C, values: dict[str, Any]) -> C:
+    """A copy of `config` with parameters replaced; a group with a replaced parameter is copied, not changed."""
+    own: dict[str, Any] = {k: v for k, v in values.items() if '.' not in k}
+    groups: dict[str, dict[str, Any]] = {}
+    for name, value in values.items():
+        if '.' in name:
+            group, rest = name.split('.', 1)
+            groups.setdefault(group, {})[rest] = value
+    own.update({group: _replace(getattr(config, group), sub) for group, sub in groups.items()})
+    return dataclasses.replace(config, **own)  # type: ignore[type-var]
+
+
+def flatten(values: dict[str, Any], prefix: str = '') -> dict[str, Any]:
+    """Nested mappings as a YAML file writes groups (`goal: {cost_weight: 5.0}`) → dotted names, as rclpy reads them."""
+    out: dict[str, Any] = {}
+    for name, value in values.items():
+        if isinstance(value, dict):
+            out.update(flatten(value, f'{prefix}{name}.'))
+        else:
+            out[prefix + name] = value
     return out
 
 
@@ -94,10 +138,10 @@ def _coerce(field: ParamField, value: Any) -> Any:
 
 
 def check(config: Any, cross_field: bool = True) -> None:
-    """Ranges, choices, then (unless `cross_field` is False) the dataclass's own `validate()` for cross-field
-    rules such as a required value. Raises ConfigError."""
+    """Ranges, choices, then (unless `cross_field` is False) the `validate()` of each group and of the dataclass
+    itself, for cross-field rules such as a required value. Raises ConfigError."""
     for f in param_fields(type(config)):
-        value = getattr(config, f.name)
+        value = _value(config, f.name)
         for v in value if f.kind.startswith('list[') else [value]:
             if isinstance(v, float) and not math.isfinite(v):
                 raise ConfigError(f"parameter '{f.name}': {v} is not a finite number")
@@ -108,7 +152,17 @@ def check(config: Any, cross_field: bool = True) -> None:
             if f.spec.choices is not None and v not in f.spec.choices:
                 allowed = ', '.join(repr(c) for c in f.spec.choices)
                 raise ConfigError(f"parameter '{f.name}': {v!r} is not one of {allowed}")
-    validate = getattr(config, 'validate', None) if cross_field else None
+    if cross_field:
+        _validate(config)
+
+
+def _validate(config: Any) -> None:
+    """Each group's `validate()`, then the config's own."""
+    for f in dataclasses.fields(config):
+        value = getattr(config, f.name)
+        if dataclasses.is_dataclass(value) and not isinstance(value, type):
+            _validate(value)
+    validate = getattr(config, 'validate', None)
     if validate is not None:
         try:
             validate()
@@ -117,13 +171,15 @@ def check(config: Any, cross_field: bool = True) -> None:
 
 
 def with_values(config: C, values: dict[str, Any], cross_field: bool = True) -> C:
-    """A checked copy of `config` with some fields replaced (values as ROS/YAML give them)."""
+    """A checked copy of `config` with some parameters replaced (values as ROS/YAML give them: a group's by dotted
+    name, or nested as in YAML)."""
     fields = {f.name: f for f in param_fields(type(config))}
+    values = flatten(values)
     unknown = sorted(set(values) - set(fields))
     if unknown:
         raise ConfigError(f"unknown parameter(s) {', '.join(unknown)} for {type(config).__name__}; "
                           f"known: {', '.join(fields)}")
-    new = dataclasses.replace(config, **{k: _coerce(fields[k], v) for k, v in values.items()})  # type: ignore[type-var]
+    new = _replace(config, {k: _coerce(fields[k], v) for k, v in values.items()})
     check(new, cross_field)
     return new
 

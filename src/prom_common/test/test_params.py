@@ -25,6 +25,39 @@ class ReplaySettings:
             raise ValueError(f'size must be [width, height] or empty, got {self.size}')
 
 
+@dataclass
+class Smoothing:
+    enabled: bool = field(default=True, metadata=param('Smooth the output'))
+    window: int = field(default=3, metadata=param('Frames averaged', min=1, max=50))
+
+    def validate(self) -> None:
+        if self.window % 2 == 0:
+            raise ValueError(f'smoothing.window: {self.window} is even; use an odd number')
+
+
+@dataclass
+class Pipeline:
+    rate: float = field(default=1.0, metadata=param('Speed multiplier', min=0.01, max=100.0))
+    smoothing: Smoothing = field(default_factory=lambda: Smoothing(window=5))   # a group: smoothing.*
+    gain: float = field(default=1.0, metadata=param('Output gain', min=0.0))
+
+
+def test_a_group_is_named_group_dot_field_in_place_with_its_default_from_the_enclosing_field():
+    from prom_common.params import param_fields
+    assert [(f.name, f.default) for f in param_fields(Pipeline)] == [
+        ('rate', 1.0), ('smoothing.enabled', True), ('smoothing.window', 5), ('gain', 1.0)]
+    cfg = from_values(Pipeline, {'smoothing.window': 7})
+    assert cfg.smoothing == Smoothing(window=7) and Pipeline().smoothing.window == 5, 'copied, not changed'
+    assert from_values(Pipeline, {'smoothing': {'enabled': False}}).smoothing == Smoothing(False, 5), 'as YAML nests'
+    with pytest.raises(ConfigError, match="'smoothing.window'.*above the maximum"):
+        from_values(Pipeline, {'smoothing.window': 51})
+    with pytest.raises(ConfigError, match='smoothing.window: 4 is even'):
+        from_values(Pipeline, {'smoothing.window': 4})
+    with pytest.raises(ConfigError, match='unknown parameter.*smoothing.size'):
+        from_values(Pipeline, {'smoothing': {'size': 2}})
+    assert '| `smoothing.window` | int | `5` | 1 … 50 | Frames averaged |' in markdown_table(Pipeline)
+
+
 def test_from_values_applies_and_checks_ranges_choices_and_cross_field_rules():
     cfg = from_values(ReplaySettings, {'rate': 2, 'size': [64, 48]})
     assert cfg.rate == 2.0 and isinstance(cfg.rate, float) and cfg.size == [64, 48]
@@ -83,4 +116,18 @@ def test_runtime_set_takes_effect_or_is_rejected_with_a_reason(ros):
     assert not cross.successful and 'size must be' in cross.reason
     frozen = node.set_parameters([Parameter('source', value='/other')])[0]
     assert not frozen.successful and binding.config.source == ''
+    node.destroy_node()
+
+
+def test_a_group_binds_as_dotted_ros_parameters_from_a_yaml_file_and_at_run_time(ros, tmp_path):
+    params = tmp_path / 'grouped.yaml'
+    params.write_text('grouped:\n  ros__parameters:\n    smoothing:\n      window: 9\n')
+    node = rclpy.create_node('grouped', cli_args=['--ros-args', '--params-file', str(params)])
+    binding = bind_parameters(node, Pipeline)
+    assert binding.config.smoothing.window == 9
+    assert node.describe_parameter('smoothing.window').integer_range[0].to_value == 50
+    assert node.set_parameters([Parameter('smoothing.enabled', value=False)])[0].successful
+    assert binding.config.smoothing == Smoothing(False, 9)
+    rejected = node.set_parameters([Parameter('smoothing.window', value=8)])[0]
+    assert not rejected.successful and 'is even' in rejected.reason and binding.config.smoothing.window == 9
     node.destroy_node()
