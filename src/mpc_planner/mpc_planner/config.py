@@ -8,7 +8,24 @@ from dataclasses import dataclass, field
 
 from prom_common.params import param
 
-ALL_CRITICS = ['goal', 'obstacles', 'area_growth', 'path_align', 'goal_angle', 'smoothness', 'prefer_forward']
+from mpc_planner.critics import (
+    AreaGrowthConfig,
+    AreaGrowthCritic,
+    GoalAngleConfig,
+    GoalAngleCritic,
+    GoalConfig,
+    GoalCritic,
+    ObstaclesConfig,
+    ObstaclesCritic,
+    PathAlignConfig,
+    PathAlignCritic,
+    PreferForwardConfig,
+    PreferForwardCritic,
+    SmoothnessConfig,
+    SmoothnessCritic,
+    critic,
+    registered,
+)
 
 
 @dataclass
@@ -65,30 +82,20 @@ class PlannerConfig:
     seed: int = field(default=0, metadata=param('Seed of the sampling noise (runs are repeatable)', min=0,
                                                 max=2**31 - 1))
 
-    # --- critics (selected by name, as Nav2 loads them)
+    # --- critics, as Nav2 MPPI's: `critics` chooses those that score (at start-up, as Nav2 loads its critics) and
+    # each owns its parameters `<name>.enabled` (on/off at run time), `<name>.cost_weight`, ... (its CriticConfig in
+    # critics.py). The `critic(...)` fields below are the registry: a new critic is its class and config in
+    # critics.py, and one line here (and its import).
     critics: list[str] = field(default_factory=lambda: list(ALL_CRITICS), metadata=param(
-        'Critics scoring the samples, by name: ' + ', '.join(ALL_CRITICS)))
-    goal_weight: float = field(default=20.0, metadata=param('Goal critic: cost per metre of mean distance to the goal',
-                                                           min=0.0, max=1e4))
-    obstacle_weight: float = field(default=20.0, metadata=param(
-        'Obstacles critic: cost per unit of inflated obstacle cost summed over the horizon', min=0.0, max=1e4))
-    collision_cost: float = field(default=1000.0, metadata=param(
-        'Obstacles critic: cost of a rollout that enters an obstacle (robot radius) at the matching time',
-        min=0.0, max=1e7))
-    area_growth_weight: float = field(default=20.0, metadata=param(
-        'Area-growth critic: cost of driving toward an obstacle whose area grows in the predicted frames',
-        min=0.0, max=1e4))
-    path_align_weight: float = field(default=10.0, metadata=param(
-        'Path-align critic: cost per metre of mean lateral distance from the straight path to the goal',
-        min=0.0, max=1e4))
-    goal_angle_weight: float = field(default=3.0, metadata=param(
-        'Goal-angle critic: cost per radian of mean heading error to the goal', min=0.0, max=1e4))
-    goal_angle_distance: float = field(default=0.3, metadata=param(
-        'Goal-angle critic: nearer to the goal than this (m), the heading is free', min=0.0, max=10.0))
-    smoothness_weight: float = field(default=0.2, metadata=param(
-        'Smoothness critic: cost per (m/s)² and (rad/s)² of change between steps', min=0.0, max=1e4))
-    prefer_forward_weight: float = field(default=5.0, metadata=param(
-        'Prefer-forward critic: cost per metre driven backwards', min=0.0, max=1e4))
+        'Critics loaded at start-up (as Nav2 loads its critics), by name; each then scores while <name>.enabled',
+        read_only=True))
+    goal: GoalConfig = critic(GoalCritic, GoalConfig)
+    obstacles: ObstaclesConfig = critic(ObstaclesCritic, ObstaclesConfig)
+    area_growth: AreaGrowthConfig = critic(AreaGrowthCritic, AreaGrowthConfig)
+    path_align: PathAlignConfig = critic(PathAlignCritic, PathAlignConfig)
+    goal_angle: GoalAngleConfig = critic(GoalAngleCritic, GoalAngleConfig)
+    smoothness: SmoothnessConfig = critic(SmoothnessCritic, SmoothnessConfig)
+    prefer_forward: PreferForwardConfig = critic(PreferForwardCritic, PreferForwardConfig)
 
     # --- obstacles past the forecast, and out of view
     obstacle_extrapolation: str = field(default='constant_velocity', metadata=param(
@@ -134,3 +141,6 @@ class PlannerConfig:
             raise ValueError(f'latent_shape: {self.latent_shape} has a non-positive dimension')
         if self.costmap_resolution * 4 > self.costmap_size:
             raise ValueError('costmap_resolution: too coarse for costmap_size (fewer than 4 cells a side)')
+
+
+ALL_CRITICS: list[str] = list(registered(PlannerConfig))   # in field order: the default `critics`

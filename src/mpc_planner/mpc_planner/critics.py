@@ -1,25 +1,28 @@
-"""Cost terms of the MPPI optimiser, each a small class with its weight, scoring the whole batch at once.
+"""Cost terms of the MPPI optimiser, as in nav2_mppi_controller: each critic a small class that owns its settings and
+adds a weighted cost for the whole batch at once.
 
-As in nav2_mppi_controller, critics are chosen by name from a registry (`critics` parameter) and their costs add.
-Every `score` is vectorised over the N samples: (K, N) arrays in (time-major), (N,) costs out, no loop over samples.
+A critic's settings are a `CriticConfig` next to its class; the planner's config registers the critic with one field
+named after it (`goal: GoalConfig = critic(GoalCritic, GoalConfig)`), so its ROS parameters are `goal.enabled`,
+`goal.cost_weight` and its own. A critic scores when it is named in `critics` and its `enabled` is true. Every
+`score` is vectorised over the N samples: (K, N) arrays in (time-major), (N,) costs out, no loop over samples.
 """
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 from functools import cached_property
-from typing import Protocol
+from typing import Any, Protocol, TypeVar
 
 import numpy as np
+from prom_common.params import param
 
-from mpc_planner.config import PlannerConfig
 from mpc_planner.data import ObstacleCostMap, ObstacleForecast, RobotState, Trajectories
 from mpc_planner.errors import UnknownComponentError
 
 
 @dataclass
-class CriticInput:
-    """What the critics see in one cycle."""
+class CriticData:
+    """What the critics see in one cycle (Nav2's CriticData)."""
     batch: Trajectories               # rollouts in the robot frame now
     state: RobotState
     model_dt: float
@@ -40,50 +43,95 @@ class CriticInput:
 
 
 class Critic(Protocol):
-    name: str
-
-    def score(self, data: CriticInput) -> np.ndarray:
+    def score(self, data: CriticData) -> np.ndarray:
         """(N,) weighted cost of each sample."""
+
+
+@dataclass
+class CriticConfig:
+    """What every critic has, named as in Nav2: a run-time switch and the weight of its cost (each critic sets its
+    own default)."""
+    enabled: bool = field(default=True, metadata=param('The critic scores while true (if named in critics)'))
+    cost_weight: float = field(default=1.0, metadata=param('Weight of the cost', min=0.0, max=1e4))
+
+
+Settings = TypeVar('Settings', bound=CriticConfig)
+
+
+def critic(cls: Callable[[Settings], Critic], config: Callable[[], Settings]) -> Settings:
+    """A field of the planner's config that registers critic `cls` under the field's name, with its settings."""
+    return field(default_factory=config, metadata={'critic': cls})
+
+
+def registered(config_class: type) -> dict[str, Callable[[Any], Critic]]:
+    """name → critic class, from the `critic(...)` fields of a config dataclass, in field order."""
+    return {f.name: f.metadata['critic'] for f in fields(config_class) if 'critic' in f.metadata}
+
+
+def make_critics(config: Any) -> dict[str, Critic]:
+    """name → critic, for those that score: named in `config.critics` (in that order) and `enabled`, each built from
+    its own settings (`config.<name>`)."""
+    registry = registered(type(config))
+    unknown = [n for n in config.critics if n not in registry]
+    if unknown:
+        raise UnknownComponentError(f"critic(s) {', '.join(unknown)} not registered; choose from {', '.join(registry)}")
+    return {n: registry[n](getattr(config, n)) for n in config.critics if getattr(config, n).enabled}
+
+
+@dataclass
+class GoalConfig(CriticConfig):
+    cost_weight: float = field(default=20.0, metadata=param('Cost per metre of mean distance to the goal',
+                                                            min=0.0, max=1e4))
 
 
 class GoalCritic:
     """Goal progress: mean distance to the goal over the rollout (getting closer sooner costs less)."""
-    name = 'goal'
 
-    def __init__(self, config: PlannerConfig) -> None:
-        self.weight = config.goal_weight
+    def __init__(self, config: GoalConfig) -> None:
+        self.config = config
 
-    def score(self, data: CriticInput) -> np.ndarray:
-        return self.weight * data.to_goal[2].mean(axis=0)
+    def score(self, data: CriticData) -> np.ndarray:
+        return self.config.cost_weight * data.to_goal[2].mean(axis=0)
+
+
+@dataclass
+class ObstaclesConfig(CriticConfig):
+    cost_weight: float = field(default=20.0, metadata=param(
+        'Cost per unit of inflated obstacle cost summed over the horizon', min=0.0, max=1e4))
+    collision_cost: float = field(default=1000.0, metadata=param(
+        'Cost of a rollout that enters an obstacle (robot radius) at the matching time', min=0.0, max=1e7))
 
 
 class ObstaclesCritic:
     """Inflated obstacle cost at the matching future time, summed over the rollout; a rollout that enters an
     obstacle (inside the robot radius) also pays `collision_cost`."""
-    name = 'obstacles'
 
-    def __init__(self, config: PlannerConfig) -> None:
-        self.weight = config.obstacle_weight
-        self.collision_cost = config.collision_cost
+    def __init__(self, config: ObstaclesConfig) -> None:
+        self.config = config
 
-    def score(self, data: CriticInput) -> np.ndarray:
+    def score(self, data: CriticData) -> np.ndarray:
         if data.cost_map is None:
             return np.zeros(data.batch.x.shape[1])
         cost = data.cost_map.lookup(data.forecast_x, data.forecast_y, data.forecast_steps)   # (K, N)
         collides = (cost >= 1.0).any(axis=0)
-        return self.weight * cost.sum(axis=0) + self.collision_cost * collides
+        return self.config.cost_weight * cost.sum(axis=0) + self.config.collision_cost * collides
+
+
+@dataclass
+class AreaGrowthConfig(CriticConfig):
+    cost_weight: float = field(default=20.0, metadata=param(
+        'Cost of driving toward an obstacle whose area grows in the predicted frames', min=0.0, max=1e4))
 
 
 class AreaGrowthCritic:
     """The paper's reward, made to depend on the action: where the obstacles' area grows in the predicted frames,
     driving toward them (forward speed along their bearing) costs in proportion to the growth, so slowing down or
     turning away from a looming obstacle is what scores well."""
-    name = 'area_growth'
 
-    def __init__(self, config: PlannerConfig) -> None:
-        self.weight = config.area_growth_weight
+    def __init__(self, config: AreaGrowthConfig) -> None:
+        self.config = config
 
-    def score(self, data: CriticInput) -> np.ndarray:
+    def score(self, data: CriticData) -> np.ndarray:
         if data.forecast is None or not data.forecast.area_growth.any():
             return np.zeros(data.batch.x.shape[1])
         steps = np.minimum(data.forecast_steps, data.forecast.horizon - 1)         # past the forecast: its last
@@ -91,88 +139,91 @@ class AreaGrowthCritic:
         bearing = data.forecast.bearing[steps].astype(np.float32)[:, None]         # (K, 1)
         toward = np.maximum(np.cos(data.forecast_yaw - bearing), 0.0)              # (K, N)
         forward = np.maximum(data.batch.vx, 0.0)                                    # (K, N)
-        return self.weight * (growth * toward * forward).sum(axis=0) * data.model_dt
+        return self.config.cost_weight * (growth * toward * forward).sum(axis=0) * data.model_dt
+
+
+@dataclass
+class PathAlignConfig(CriticConfig):
+    cost_weight: float = field(default=10.0, metadata=param(
+        'Cost per metre of mean lateral distance from the straight path to the goal', min=0.0, max=1e4))
 
 
 class PathAlignCritic:
     """Stay near the straight path from where the goal was given to the goal: mean lateral distance from it. A
     detour costs, so yielding to a crosser (slowing, waiting) beats racing it sideways."""
-    name = 'path_align'
 
-    def __init__(self, config: PlannerConfig) -> None:
-        self.weight = config.path_align_weight
+    def __init__(self, config: PathAlignConfig) -> None:
+        self.config = config
 
-    def score(self, data: CriticInput) -> np.ndarray:
+    def score(self, data: CriticData) -> np.ndarray:
         direction = data.goal - data.path_start
         length = float(np.hypot(*direction))
         if length < 1e-6:
             return np.zeros(data.batch.x.shape[1], dtype=np.float32)
         ux, uy = direction / length
         lateral = np.abs((data.batch.x - data.path_start[0]) * uy - (data.batch.y - data.path_start[1]) * ux)
-        return self.weight * lateral.mean(axis=0)
+        return self.config.cost_weight * lateral.mean(axis=0)
+
+
+@dataclass
+class GoalAngleConfig(CriticConfig):
+    cost_weight: float = field(default=3.0, metadata=param('Cost per radian of mean heading error to the goal',
+                                                           min=0.0, max=1e4))
+    threshold_to_consider: float = field(default=0.3, metadata=param(
+        'Nearer to the goal than this (m), the heading is free', min=0.0, max=10.0))
 
 
 class GoalAngleCritic:
     """Face the goal: mean absolute angle between each rollout pose's heading and the direction to the goal, while
-    farther than `goal_angle_distance` from it. Without it, a robot turned away by an avoidance reverses slowly
+    farther than `threshold_to_consider` from it. Without it, a robot turned away by an avoidance reverses slowly
     toward the goal (every other cost is content with that) instead of turning round."""
-    name = 'goal_angle'
 
-    def __init__(self, config: PlannerConfig) -> None:
-        self.weight = config.goal_angle_weight
-        self.distance = config.goal_angle_distance
+    def __init__(self, config: GoalAngleConfig) -> None:
+        self.config = config
 
-    def score(self, data: CriticInput) -> np.ndarray:
+    def score(self, data: CriticData) -> np.ndarray:
         b = data.batch
         dx, dy, distance = data.to_goal                                                   # (K, N) each
-        far = distance > self.distance
+        far = distance > self.config.threshold_to_consider
         # the angle between heading and goal direction from their dot product: cos, sin and arccos vectorise
         # (SIMD), arctan2 and a complex exp do not, and were 4 of the cycle's 9 ms
         cosine = (np.cos(b.yaw) * dx + np.sin(b.yaw) * dy) / np.maximum(distance, np.float32(1e-6))
         error = np.arccos(np.clip(cosine, -1.0, 1.0))                                     # (K, N) in [0, π]
-        return self.weight * (error * far).mean(axis=0)
+        return self.config.cost_weight * (error * far).mean(axis=0)
+
+
+@dataclass
+class SmoothnessConfig(CriticConfig):
+    cost_weight: float = field(default=0.2, metadata=param(
+        'Cost per (m/s)² and (rad/s)² of change between steps', min=0.0, max=1e4))
 
 
 class SmoothnessCritic:
     """Control smoothness: squared change of v and w between steps, starting from the current velocity."""
-    name = 'smoothness'
 
-    def __init__(self, config: PlannerConfig) -> None:
-        self.weight = config.smoothness_weight
+    def __init__(self, config: SmoothnessConfig) -> None:
+        self.config = config
 
-    def score(self, data: CriticInput) -> np.ndarray:
+    def score(self, data: CriticData) -> np.ndarray:
         total = np.zeros(data.batch.vx.shape[1], dtype=np.float32)
         for u, now in ((data.batch.vx, data.state.v), (data.batch.wz, data.state.w)):
             change = np.diff(u, axis=0, prepend=np.full((1, u.shape[1]), now, dtype=u.dtype))   # (K, N)
             total += np.einsum('kn,kn->n', change, change)
-        return self.weight * total
+        return self.config.cost_weight * total
+
+
+@dataclass
+class PreferForwardConfig(CriticConfig):
+    cost_weight: float = field(default=5.0, metadata=param('Cost per metre driven backwards', min=0.0, max=1e4))
 
 
 class PreferForwardCritic:
     """Prefer forward: metres driven backwards cost (the camera looks forward; reversing is blind)."""
-    name = 'prefer_forward'
 
-    def __init__(self, config: PlannerConfig) -> None:
-        self.weight = config.prefer_forward_weight
+    def __init__(self, config: PreferForwardConfig) -> None:
+        self.config = config
 
-    def score(self, data: CriticInput) -> np.ndarray:
+    def score(self, data: CriticData) -> np.ndarray:
         backwards = np.maximum(-data.batch.vx, 0.0)                      # (K, N)
-        return self.weight * backwards.sum(axis=0) * data.model_dt
+        return self.config.cost_weight * backwards.sum(axis=0) * data.model_dt
 
-
-CRITICS: dict[str, Callable[[PlannerConfig], Critic]] = {
-    'goal': GoalCritic,
-    'obstacles': ObstaclesCritic,
-    'area_growth': AreaGrowthCritic,
-    'path_align': PathAlignCritic,
-    'goal_angle': GoalAngleCritic,
-    'smoothness': SmoothnessCritic,
-    'prefer_forward': PreferForwardCritic,
-}
-
-
-def make_critics(names: list[str], config: PlannerConfig) -> list[Critic]:
-    unknown = [n for n in names if n not in CRITICS]
-    if unknown:
-        raise UnknownComponentError(f"critic(s) {', '.join(unknown)} not registered; choose from {', '.join(CRITICS)}")
-    return [CRITICS[n](config) for n in names]

@@ -62,8 +62,9 @@ class MpcPlannerNode(Node):
         self.rejected_input = Counter[str]()       # camera_info, camera images and goals the node refused
         self.control_rate, self.command = RateMeter(), (0.0, 0.0)
         self.diagnostics = Diagnostics(self, 'planning', config.obstacle_predictor, self._report)
+        critics = ', '.join(self.planner.critics) or 'none'
         self.get_logger().info(f'planning with {config.obstacle_predictor} obstacles, {config.samples} samples, '
-                               f"critics {', '.join(config.critics)}; goal ({config.goal_x}, {config.goal_y})")
+                               f'critics {critics}; goal ({config.goal_x}, {config.goal_y})')
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9

@@ -6,10 +6,12 @@ v·dt along the yaw at the start of the step.
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 import numpy as np
 
 from mpc_planner.config import PlannerConfig
-from mpc_planner.critics import Critic, CriticInput
+from mpc_planner.critics import Critic, CriticData
 from mpc_planner.data import ObstacleCostMap, ObstacleForecast, Plan, RobotState, Trajectories
 
 
@@ -45,9 +47,9 @@ def relative_pose(pose: np.ndarray, frame: np.ndarray) -> np.ndarray:
 class Optimizer:
     """Samples in float32 (enough for metres and seconds over a 1 s horizon, half the memory traffic)."""
 
-    def __init__(self, config: PlannerConfig, critics: list[Critic], horizon: int, model_dt: float) -> None:
+    def __init__(self, config: PlannerConfig, critics: Iterable[Critic], horizon: int, model_dt: float) -> None:
         self.config = config
-        self.critics = critics
+        self.critics = list(critics)
         self.horizon = horizon
         self.model_dt = model_dt
         self.rng = np.random.default_rng(config.seed)
@@ -101,9 +103,11 @@ class Optimizer:
         `forecast_steps`: (K,) forecast step matching each horizon step's time."""
         vx, wz = self.sample(state)                                      # (K, N) each
         x, y, yaw = rollout(vx, wz, self.model_dt)
-        data = CriticInput(Trajectories(vx, wz, x, y, yaw), state, self.model_dt, goal.astype(np.float32), forecast,
-                           cost_map, *to_frame(x, y, yaw, forecast_frame.astype(np.float32)), forecast_steps,
-                           np.zeros(2, np.float32) if path_start is None else path_start.astype(np.float32))
+        forecast_x, forecast_y, forecast_yaw = to_frame(x, y, yaw, forecast_frame.astype(np.float32))
+        data = CriticData(batch=Trajectories(vx, wz, x, y, yaw), state=state, model_dt=self.model_dt,
+                          goal=goal.astype(np.float32), forecast=forecast, cost_map=cost_map, forecast_x=forecast_x,
+                          forecast_y=forecast_y, forecast_yaw=forecast_yaw, forecast_steps=forecast_steps,
+                          path_start=np.zeros(2, np.float32) if path_start is None else path_start.astype(np.float32))
         costs = np.zeros(vx.shape[1])
         for critic in self.critics:
             costs += critic.score(data)

@@ -59,7 +59,7 @@ class MpcPlanner:
     def __init__(self, config: PlannerConfig, predictor: ObstaclePredictor | None = None) -> None:
         self.config = config
         self.predictor = predictor or make_predictor(config.obstacle_predictor, config)
-        self.critics = make_critics(config.critics, config)
+        self.critics = make_critics(config)
         self.camera: CameraModel | None = None
         self.optimizer: Optimizer | None = None
         self.state = RobotState()             # the last command (open loop, as Nav2's velocity smoother)
@@ -91,12 +91,12 @@ class MpcPlanner:
         """New settings (from `ros2 param set`): critics and the optimiser are rebuilt, goal, camera and forecast
         kept. The predictor's own settings are read each call; those fixed at construction are read-only."""
         self.config = config
-        self.critics = make_critics(config.critics, config)
+        self.critics = make_critics(config)
         self.memory.timeout = config.memory_timeout
         if hasattr(self.predictor, 'config'):
             self.predictor.config = config
         if self.optimizer is not None:
-            self.optimizer = Optimizer(config, self.critics, config.time_steps, config.model_dt)
+            self.optimizer = Optimizer(config, self.critics.values(), config.time_steps, config.model_dt)
         if self.camera is not None:
             self.camera = replace(self.camera, position=(config.camera_x_offset, 0.0, config.camera_height),
                                   pitch=config.camera_pitch)
@@ -185,7 +185,8 @@ class MpcPlanner:
         self.accepted += 1
         self.prediction_stamp = prediction.stamp
         if self.optimizer is None:
-            self.optimizer = Optimizer(self.config, self.critics, self.config.time_steps, self.config.model_dt)
+            c = self.config
+            self.optimizer = Optimizer(c, self.critics.values(), c.time_steps, c.model_dt)
         self.forecast = self.predictor.forecast(prediction, self.camera)
         if self.forecast is None:
             self.cost_map = None

@@ -1,21 +1,26 @@
-"""One test per critic: each must prefer, among hand-made samples, the one a driver would choose."""
+"""One test per critic: each must prefer, among hand-made samples, the one a driver would choose; and which
+critics score."""
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from mpc_planner.config import ALL_CRITICS, PlannerConfig
-from mpc_planner.critics import CRITICS, CriticInput, make_critics
+from mpc_planner.critics import CriticConfig, CriticData, GoalCritic, SmoothnessCritic, make_critics
 from mpc_planner.data import ObstacleForecast, RobotState, Trajectories
 from mpc_planner.errors import UnknownComponentError
 from mpc_planner.obstacles import build_cost_map
 from mpc_planner.optimizer import rollout
+from prom_common.errors import ConfigError
+from prom_common.params import from_values, param_fields
 
 K, DT = 10, 0.1
 CONFIG = PlannerConfig()
 
 
 def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), forecast=None, state=None,
-                 jitter: dict[str, float] | None = None) -> tuple[CriticInput, list[str]]:
+                 jitter: dict[str, float] | None = None) -> tuple[CriticData, list[str]]:
     """Samples with constant (v, w) each (plus an optional alternating wobble of v), named for the assertions."""
     names = list(controls)
     state = state or RobotState()
@@ -26,13 +31,14 @@ def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), fore
     x, y, yaw = rollout(vx, wz, DT)
     cost_map = None if forecast is None else build_cost_map(forecast.points, forecast.stamp, forecast.frame_period,
                                                             CONFIG)
-    data = CriticInput(Trajectories(vx, wz, x, y, yaw), state, DT, np.array(goal, dtype=np.float32), forecast,
-                       cost_map, x, y, yaw, np.arange(K), np.zeros(2, np.float32))
+    data = CriticData(batch=Trajectories(vx, wz, x, y, yaw), state=state, model_dt=DT,
+                      goal=np.array(goal, dtype=np.float32), forecast=forecast, cost_map=cost_map, forecast_x=x,
+                      forecast_y=y, forecast_yaw=yaw, forecast_steps=np.arange(K), path_start=np.zeros(2, np.float32))
     return data, names
 
 
-def scores(critic_name: str, data: CriticInput, names: list[str]) -> dict[str, float]:
-    (critic,) = make_critics([critic_name], CONFIG)
+def scores(critic_name: str, data: CriticData, names: list[str]) -> dict[str, float]:
+    (critic,) = make_critics(replace(CONFIG, critics=[critic_name])).values()
     cost = critic.score(data)
     assert cost.shape == (len(names),)
     return dict(zip(names, cost.tolist(), strict=True))
@@ -44,10 +50,30 @@ def wall_ahead(x: float) -> ObstacleForecast:
     return ObstacleForecast(0.0, DT, [wall] * K, np.zeros(K), np.zeros(K))
 
 
-def test_every_configured_critic_is_registered():
-    assert sorted(CRITICS) == sorted(ALL_CRITICS)
+def test_a_critic_scores_when_named_in_critics_and_enabled_with_its_own_settings():
+    assert CONFIG.critics == ALL_CRITICS and len(ALL_CRITICS) == 7
+    assert all(isinstance(getattr(CONFIG, name), CriticConfig) for name in ALL_CRITICS)
+    config = replace(CONFIG, critics=['smoothness', 'goal', 'goal_angle'],
+                     goal_angle=replace(CONFIG.goal_angle, enabled=False), goal=replace(CONFIG.goal, cost_weight=7.0))
+    critics = make_critics(config)
+    assert list(critics) == ['smoothness', 'goal'], 'in the order of critics; the disabled one left out'
+    assert isinstance(critics['smoothness'], SmoothnessCritic) and isinstance(critics['goal'], GoalCritic)
+    assert critics['goal'].config.cost_weight == 7.0
     with pytest.raises(UnknownComponentError, match='twirling'):
-        make_critics(['goal', 'twirling'], CONFIG)
+        make_critics(replace(CONFIG, critics=['goal', 'twirling']))
+
+
+def test_each_critic_owns_its_parameters_named_after_it():
+    names = {f.name: f for f in param_fields(PlannerConfig)}
+    for critic in ALL_CRITICS:
+        assert {f'{critic}.enabled', f'{critic}.cost_weight'} <= set(names)
+    assert names['critics'].spec.read_only, 'chosen at start-up; <name>.enabled switches one at run time'
+    config = from_values(PlannerConfig, {'obstacles': {'collision_cost': 500}, 'goal_angle.threshold_to_consider': 1})
+    assert config.obstacles.collision_cost == 500.0 and config.goal_angle.threshold_to_consider == 1.0
+    with pytest.raises(ConfigError, match="'path_align.cost_weight'.*below the minimum"):
+        from_values(PlannerConfig, {'path_align.cost_weight': -1.0})
+    with pytest.raises(ConfigError, match='critics: unknown twirling'):
+        from_values(PlannerConfig, {'critics': ['goal', 'twirling']})
 
 
 def test_goal_critic_prefers_driving_toward_the_goal_and_faster():
@@ -60,8 +86,8 @@ def test_obstacles_critic_charges_a_collision_and_nothing_for_a_clear_path():
     data, names = critic_input({'into': (0.5, 0.0), 'stop': (0.0, 0.0), 'short': (0.1, 0.0)},
                                forecast=wall_ahead(0.5))
     s = scores('obstacles', data, names)
-    assert s['into'] >= CONFIG.collision_cost        # reaches 0.5 m within the 1 s horizon
-    assert s['stop'] < s['short'] < CONFIG.collision_cost   # the nearer to the inflated wall, the dearer
+    assert s['into'] >= CONFIG.obstacles.collision_cost        # reaches 0.5 m within the 1 s horizon
+    assert s['stop'] < s['short'] < CONFIG.obstacles.collision_cost   # the nearer to the inflated wall, the dearer
     assert s['stop'] >= 0.0
 
 

@@ -68,7 +68,7 @@ def _fields(cls: type, prefix: str, defaults: Any) -> list[ParamField]:
         else:
             raise TypeError(f'{where} needs a default')
         hint = hints[f.name]
-        if dataclasses.is_dataclass(hint):
+        if isinstance(hint, type) and dataclasses.is_dataclass(hint):
             out += _fields(hint, f'{prefix}{f.name}.', default)
             continue
         spec = f.metadata.get('param')
