@@ -11,7 +11,7 @@ import yaml
 from prom_bringup.runner import command, parse
 from prom_bringup.stack import ARGUMENTS, nodes, resolve
 from prom_common.errors import ConfigError
-from prom_common.params import from_values, param_fields
+from prom_common.params import flatten, from_values, param_fields
 
 HERE = Path(__file__).resolve().parents[1]
 CONFIG = HERE / 'config'
@@ -84,12 +84,12 @@ def test_the_runner_starts_what_ros2_run_would_with_the_file_and_overrides():
 @pytest.mark.parametrize('package', sorted(CONFIGS))
 def test_each_parameter_file_sets_valid_values_that_differ_from_the_defaults(package):
     cls = _config_class(CONFIGS[package])
-    values = yaml.safe_load((CONFIG / f'{package}.yaml').read_text())[package]['ros__parameters']
-    defaults = cls()
+    # a group's parameters (a critic's `goal.cost_weight`) nest in YAML: dotted names, as rclpy reads them
+    values = flatten(yaml.safe_load((CONFIG / f'{package}.yaml').read_text())[package]['ros__parameters'])
     fields = {f.name: f for f in param_fields(cls)}
     for name, value in values.items():
         assert name in fields, f'{package}.yaml sets {name}, which {cls.__name__} does not have'
-        default = getattr(defaults, name)
+        default = fields[name].default
         assert value != (list(default) if isinstance(default, tuple) else default), \
             f'{package}.yaml repeats the default of {name}: a changed default would be silently overridden'
     # ConfigError with the reason otherwise (camera_replay's source comes from the launch argument)
