@@ -13,7 +13,7 @@ from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from mpc_planner.config import PlannerConfig
 from nav_msgs.msg import Odometry, Path
 from prom_testing.boxes import camera_64, render
-from prom_testing.harness import NodeProcess, Probe
+from prom_testing.harness import NodeProcess, Probe, set_parameters
 from sensor_msgs.msg import CameraInfo, Image
 
 from prom_msgs.msg import Prediction
@@ -189,3 +189,19 @@ def test_odometry_places_the_robot_goals_may_be_in_the_odom_frame_and_cmd_vel_ca
             assert node.interrupt() == 0, node.output()
         finally:
             feeder.close()
+
+
+def test_critics_read_their_nested_parameters_from_yaml_and_switch_on_and_off_at_run_time(probe, tmp_path):
+    params_file = tmp_path / 'mpc_planner.yaml'
+    params_file.write_text('mpc_planner:\n  ros__parameters:\n    goal_angle:\n      enabled: false\n'
+                           '    obstacles:\n      collision_cost: 500.0\n')
+    scoring = 'critics goal, obstacles, area_growth, path_align, smoothness, prefer_forward;'   # no goal_angle
+    with NodeProcess('mpc_planner', args=['--ros-args', '--params-file', str(params_file)], params=PARAMS) as node:
+        assert probe.wait_until(lambda: scoring in node.output(), timeout=30), node.output()
+        changed = set_parameters(probe, 'mpc_planner', **{'goal_angle.enabled': True, 'goal.cost_weight': 5.0})
+        assert [r.successful for r in changed] == [True, True], [r.reason for r in changed]
+        [bad] = set_parameters(probe, 'mpc_planner', **{'obstacles.cost_weight': -1.0})
+        assert not bad.successful and 'obstacles.cost_weight' in bad.reason
+        [frozen] = set_parameters(probe, 'mpc_planner', critics=['goal'])
+        assert not frozen.successful and 'read-only' in frozen.reason, 'critics are chosen at start-up'
+        assert node.running() and node.interrupt() == 0, node.output()

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -45,6 +46,17 @@ def test_an_obstacle_crossing_in_front_makes_the_robot_yield_and_not_collide():
     assert slower or steered
     # and then carries on to the goal once it has passed
     assert crossing.poses[-1, 0] > 1.2
+
+
+def test_obstacle_critics_switched_off_at_run_time_stop_the_robot_keeping_its_distance():
+    seeing = drive(planner(), CAMERA, crossing_box, cycles=55)
+    p = planner()
+    c = p.config
+    p.reconfigure(replace(c, obstacles=replace(c.obstacles, enabled=False),
+                          area_growth=replace(c.area_growth, enabled=False)))   # as `ros2 param set` does
+    assert list(p.critics) == ['goal', 'path_align', 'goal_angle', 'smoothness', 'prefer_forward']
+    blind = drive(p, CAMERA, crossing_box, cycles=55)
+    assert blind.clearance.min() < 0.5 * seeing.clearance.min()
 
 
 def test_goal_to_the_left_turns_left():

@@ -164,9 +164,10 @@ def set_parameters(probe: Probe, node: str, **values: Any) -> list[Any]:
     kinds = {bool: (ParameterType.PARAMETER_BOOL, 'bool_value'),
              float: (ParameterType.PARAMETER_DOUBLE, 'double_value'),
              int: (ParameterType.PARAMETER_INTEGER, 'integer_value'),
-             str: (ParameterType.PARAMETER_STRING, 'string_value')}
+             str: (ParameterType.PARAMETER_STRING, 'string_value'),
+             list: (ParameterType.PARAMETER_STRING_ARRAY, 'string_array_value')}   # a list of str
     params = []
-    for key, value in values.items():
+    for key, value in values.items():   # a group's parameter by its dotted name: **{'goal.enabled': False}
         kind, attr = kinds[type(value)]
         params.append(Parameter(name=key, value=ParameterValue(type=kind, **{attr: value})))
     future = client.call_async(SetParameters.Request(parameters=params))
