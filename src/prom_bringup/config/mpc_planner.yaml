@@ -1,3 +1,4 @@
 # mpc_planner in the stack: only what differs from its config dataclass's defaults (every parameter: docs/mpc_planner.md).
+# A critic's parameters nest under its name, e.g. `goal_angle: {enabled: false}`.
 mpc_planner:
   ros__parameters: {}
