@@ -137,6 +137,9 @@ class PlannerConfig:
         unknown = [c for c in self.critics if c not in ALL_CRITICS]
         if unknown:
             raise ValueError(f"critics: unknown {', '.join(unknown)}; choose from {', '.join(ALL_CRITICS)}")
+        twice = sorted({c for c in self.critics if self.critics.count(c) > 1})
+        if twice:
+            raise ValueError(f"critics: {', '.join(twice)} named more than once")
         if any(d <= 0 for d in self.latent_shape):
             raise ValueError(f'latent_shape: {self.latent_shape} has a non-positive dimension')
         if self.costmap_resolution * 4 > self.costmap_size:

@@ -11,13 +11,16 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field, fields
 from functools import cached_property
-from typing import Any, Protocol, TypeVar
+from typing import TYPE_CHECKING, Any, Protocol, TypeVar
 
 import numpy as np
 from prom_common.params import param
 
 from mpc_planner.data import ObstacleCostMap, ObstacleForecast, RobotState, Trajectories
 from mpc_planner.errors import UnknownComponentError
+
+if TYPE_CHECKING:
+    from mpc_planner.config import PlannerConfig
 
 
 @dataclass
@@ -68,7 +71,7 @@ def registered(config_class: type) -> dict[str, Callable[[Any], Critic]]:
     return {f.name: f.metadata['critic'] for f in fields(config_class) if 'critic' in f.metadata}
 
 
-def make_critics(config: Any) -> dict[str, Critic]:
+def make_critics(config: PlannerConfig) -> dict[str, Critic]:
     """name → critic, for those that score: named in `config.critics` (in that order) and `enabled`, each built from
     its own settings (`config.<name>`)."""
     registry = registered(type(config))

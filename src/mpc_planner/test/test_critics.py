@@ -74,6 +74,8 @@ def test_each_critic_owns_its_parameters_named_after_it():
         from_values(PlannerConfig, {'path_align.cost_weight': -1.0})
     with pytest.raises(ConfigError, match='critics: unknown twirling'):
         from_values(PlannerConfig, {'critics': ['goal', 'twirling']})
+    with pytest.raises(ConfigError, match='critics: goal named more than once'):
+        from_values(PlannerConfig, {'critics': ['goal', 'smoothness', 'goal']})
 
 
 def test_goal_critic_prefers_driving_toward_the_goal_and_faster():
