@@ -49,6 +49,17 @@ def test_an_obstacle_crossing_in_front_makes_the_robot_yield_and_not_collide():
     assert crossing.poses[-1, 0] > 1.2
 
 
+def test_obstacle_critics_switched_off_at_run_time_stop_the_robot_keeping_its_distance():
+    seeing = drive(planner(), CAMERA, crossing_box, cycles=55)
+    p = planner()
+    c = p.config
+    p.reconfigure(replace(c, obstacles=replace(c.obstacles, enabled=False),
+                          area_growth=replace(c.area_growth, enabled=False)))   # as `ros2 param set` does
+    assert list(p.critics) == ['goal', 'path_align', 'goal_angle', 'smoothness', 'prefer_forward']
+    blind = drive(p, CAMERA, crossing_box, cycles=55)
+    assert blind.clearance.min() < 0.5 * seeing.clearance.min()
+
+
 def test_goal_to_the_left_turns_left():
     p = planner(goal_x=1.0, goal_y=1.5)
     run = drive(p, CAMERA, lambda t: [], cycles=20)
@@ -248,7 +259,8 @@ def test_a_goal_beside_an_obstacle_is_reached():
     beside = lambda t: (2.3, 0.33)   # noqa: E731
     _, closest, status = drive_with_oracle(config, beside)
     assert status == 'goal_reached' and closest > config.robot_radius + 0.2
-    _, _, status = drive_with_oracle(replace(config, obstacle_near_goal_distance=0.0), beside)
+    inflation_everywhere = replace(config, obstacles=replace(config.obstacles, near_goal_distance=0.0))
+    _, _, status = drive_with_oracle(inflation_everywhere, beside)
     assert status == 'ok'
 
 
