@@ -26,7 +26,8 @@ VIDEO_SUFFIXES = ('.avi', '.mp4', '.mkv', '.mov', '.webm', '.m4v', '.mpg', '.mpe
 IMAGE_SUFFIXES = ('.png', '.jpg', '.jpeg', '.bmp', '.tif', '.tiff', '.pgm', '.ppm', '.webp')
 BAG_SUFFIXES = ('.mcap', '.db3')
 MANIFEST_NAME = 'manifest.json'
-MANIFEST_FORMAT = 'prom-arm-manifest/1'
+MANIFEST_FORMAT = 'prom-arm-manifest/2'   # what prom_sim writes: 1, plus moving-camera videos (`ego`, `crossers`)
+MANIFEST_FORMATS = ('prom-arm-manifest/1', MANIFEST_FORMAT)   # what the readers accept
 IMAGE_FOLDER_FPS = 30.0  # image folders carry no frame rate
 CACHE_VERSION = 1  # bump when preprocessing changes, so old caches are not reused
 
@@ -133,15 +134,15 @@ def read_manifest(root: Path) -> dict[str, dict[str, Any]]:
         return {}
     try:
         manifest = json.loads(path.read_text())
-        if manifest.get('format') != MANIFEST_FORMAT:
-            raise ValueError(f'format is {manifest.get("format")!r}, expected {MANIFEST_FORMAT!r}')
+        if manifest.get('format') not in MANIFEST_FORMATS:
+            raise ValueError(f'format is {manifest.get("format")!r}, expected one of {", ".join(MANIFEST_FORMATS)}')
         return {str(v['path']): v for v in manifest['videos']}
     except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
         raise DatasetLayoutError(f'{path} is not a valid ARM manifest ({e}): fix or remove it') from None
 
 
-def camera_to_manifest(camera: CameraModel) -> dict[str, Any]:
-    """A manifest's `camera` entry: CameraInfo's fields plus the mounting on the observer's base_link."""
+def camera_to_manifest(camera: CameraModel, frame: str = 'observer base_link') -> dict[str, Any]:
+    """A manifest's `camera` entry: CameraInfo's fields plus the mounting on the observer's (or ego's) base_link."""
     return {
         'width': camera.width,
         'height': camera.height,
@@ -153,7 +154,7 @@ def camera_to_manifest(camera: CameraModel) -> dict[str, Any]:
         'extrinsics': {
             'position': [float(v) for v in camera.position],
             'rpy': [0.0, camera.pitch, 0.0],
-            'frame': 'observer base_link',
+            'frame': frame,
         },
     }
 
@@ -226,10 +227,13 @@ class Video:
 
 def mover_pixels(meta: dict[str, Any], n_frames: int, size: tuple[int, int]) -> np.ndarray:
     """(T, 2) pixel of the mover's centre (ground point raised to half its height) in a frame resized to `size`,
-    projected from the manifest's ground-truth poses through its camera; NaN when unknown or out of view."""
+    projected from the manifest's ground-truth poses through its camera; NaN when unknown or out of view. A moving
+    camera's video (format 2, `ego` and `crossers`): the first crosser, seen from where the ego was at each frame."""
     out = np.full((n_frames, 2), np.nan)
     poses = meta.get('poses')
     camera = meta.get('camera')
+    if 'ego' in meta and meta.get('crossers'):
+        poses = ego_relative(meta['ego']['frames'], meta['crossers'][0]['poses'])
     if not poses or not camera:
         return out
     model = camera_from_manifest(camera)
@@ -239,6 +243,16 @@ def mover_pixels(meta: dict[str, Any], n_frames: int, size: tuple[int, int]) -> 
     px = model.project(points)
     out[:len(px)] = rescale_pixels(px, (model.width, model.height), size)
     return out
+
+
+def ego_relative(ego_frames: list[list[float]], poses: list[list[float]]) -> list[list[float]]:
+    """[t, x, y, yaw] world poses → the same in the ego's base_link at each frame (its true pose, columns 1–3)."""
+    ego = np.asarray(ego_frames, dtype=float)[:, 1:4]
+    world = np.asarray(poses, dtype=float)
+    n = min(len(ego), len(world))
+    c, s = np.cos(ego[:n, 2]), np.sin(ego[:n, 2])
+    dx, dy = world[:n, 1] - ego[:n, 0], world[:n, 2] - ego[:n, 1]
+    return np.column_stack([world[:n, 0], c * dx + s * dy, c * dy - s * dx, world[:n, 3] - ego[:n, 2]]).tolist()
 
 
 def _cache_key(path: Path, size: tuple[int, int], grey: bool) -> str:

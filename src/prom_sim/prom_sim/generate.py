@@ -3,9 +3,11 @@
     generate --preset paper --out DIR --seed 0 [--fps 30] [--size 320x240] [--workers 1]
 
 Each video is an FFV1 .avi (lossless), `DIR/<environment>/<trajectory_type>/<name>.avi`; `DIR/manifest.json`
-(format `prom-arm-manifest/1`) holds per video its goal, start, PID gains, seed, fps, frame count, camera and the
-mover's ground-truth pose at every frame. The same seed gives the same frames bit for bit: all randomness comes from
-per-video seeds derived from `--seed`, and MuJoCo and the renderer are deterministic.
+(format `prom-arm-manifest/2`) holds per video its goal, start, PID gains, seed, fps, frame count, camera and the
+mover's ground-truth pose at every frame; the `ego` preset's videos (a moving camera) hold instead the ego's pose,
+odometry and commands and every crosser's pose at every frame (prom_sim/ego_motion.py). The same seed gives the
+same frames bit for bit: all randomness comes from per-video seeds derived from `--seed`, and MuJoCo and the
+renderer are deterministic.
 """
 from __future__ import annotations
 
@@ -23,16 +25,16 @@ from typing import Any
 
 import cv2
 import numpy as np
-from prom_common.footage import camera_to_manifest
+from prom_common.footage import MANIFEST_FORMAT, camera_to_manifest
 
 from .camera import sim_camera
+from .ego_motion import EgoVideoSpec, simulate_ego
 from .environments import environment
 from .errors import OutputError, PresetError
 from .presets import PRESETS, VideoSpec, preset_specs
 from .robot import BODY_HEIGHT, PIDController
 from .scene import PHYSICS_TIMESTEP, RobotSpec, Scene, SceneSpec
 
-MANIFEST_FORMAT = 'prom-arm-manifest/1'
 MANIFEST_NAME = 'manifest.json'
 CONTROL_PERIOD = 0.02  # s: the mover's PID runs at 50 Hz
 FOURCC = 'FFV1'
@@ -95,8 +97,23 @@ def write_video(path: Path, frames: list[np.ndarray], fps: float) -> None:
     os.replace(tmp, path)
 
 
-def render_video(spec: VideoSpec, out: Path) -> dict[str, Any]:
+def render_ego_video(spec: EgoVideoSpec, out: Path) -> dict[str, Any]:
+    """Render and write one moving-camera video; its manifest entry."""
+    frames, fields = simulate_ego(spec)
+    path = out / spec.path
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_video(path, frames, spec.fps)
+    return {'path': spec.path, 'environment': spec.environment, 'trajectory_type': spec.trajectory_type,
+            'seed': spec.seed, 'fps': spec.fps, 'frames': len(frames), 'width': spec.width, 'height': spec.height,
+            'mover': {'radius': 0.17, 'height': BODY_HEIGHT,
+                      'colour_rgba': list(environment(spec.environment).mover_rgba)},
+            'camera': camera_to_manifest(sim_camera(spec.width, spec.height), frame='ego base_link'), **fields}
+
+
+def render_video(spec: VideoSpec | EgoVideoSpec, out: Path) -> dict[str, Any]:
     """Render and write one video; its manifest entry."""
+    if isinstance(spec, EgoVideoSpec):
+        return render_ego_video(spec, out)
     frames, poses, reached = simulate(spec)
     path = out / spec.path
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -125,7 +142,7 @@ def render_video(spec: VideoSpec, out: Path) -> dict[str, Any]:
     return entry
 
 
-def _render_job(job: tuple[VideoSpec, str]) -> dict[str, Any]:
+def _render_job(job: tuple[VideoSpec | EgoVideoSpec, str]) -> dict[str, Any]:
     spec, out = job
     return render_video(spec, Path(out))
 
@@ -140,7 +157,7 @@ def _prepare_output(out: Path) -> None:
         raise OutputError(f'cannot write to output folder {out}: {e.strerror or e}; choose another --out') from None
 
 
-def generate(specs: list[VideoSpec], out: Path, preset: str, seed: int, workers: int = 1,
+def generate(specs: list[VideoSpec | EgoVideoSpec], out: Path, preset: str, seed: int, workers: int = 1,
              progress: bool = True) -> dict[str, Any]:
     """Render every video of `specs` into `out` and write the manifest; returns the manifest."""
     if not specs:
@@ -187,7 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--preset', required=True, help=f'one of: {", ".join(sorted(PRESETS))}')
     p.add_argument('--out', required=True, type=Path, help='output folder (created if missing)')
     p.add_argument('--seed', type=int, default=0)
-    p.add_argument('--fps', type=float, default=30.0)
+    p.add_argument('--fps', type=float, default=None, help='frames per second (default: the preset\'s, 30; ego 10)')
     p.add_argument('--size', type=_parse_size, default=(320, 240), help='WIDTHxHEIGHT (default 320x240)')
     p.add_argument('--workers', type=int, default=1, help='processes rendering in parallel')
     p.add_argument('--limit', type=int, default=None, help='only the first N videos (they cover every cell first)')
@@ -211,7 +228,7 @@ def main_cli(argv: list[str]) -> int:
     t0 = time.monotonic()
     manifest = generate(specs, args.out, args.preset, args.seed, max(1, args.workers), progress=not args.quiet)
     frames = sum(v['frames'] for v in manifest['videos'])
-    reached = sum(bool(v['goal_reached']) for v in manifest['videos'])
+    reached = sum(bool(v.get('goal_reached')) for v in manifest['videos'])
     print(f'wrote {len(manifest["videos"])} videos ({frames} frames, goal reached in {reached}) to {args.out} '
           f'in {time.monotonic() - t0:.1f} s')
     return 0

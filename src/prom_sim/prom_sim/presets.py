@@ -6,16 +6,18 @@
   mover crosses a good part of the image and visibly corrects its heading.
 - `arm`: the ARM dataset's trajectory families (straight line, arc, incline left→right, incline right→left) at three
   depths from the camera, in four environments, 4 videos per cell.
+- `ego`: a moving camera: the observer is itself a robot driving among 0–2 crossers (prom_sim/ego_motion.py).
 """
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from .camera import DEFAULT_HFOV_DEG
+from .ego_motion import EGO_FPS, EgoVideoSpec, ego_preset
 from .environments import ARM_ENVIRONMENTS, PAPER_ENVIRONMENT
 from .errors import PresetError
 from .robot import PIDGains
@@ -132,23 +134,27 @@ def arm_preset(seed: int, fps: float, width: int, height: int) -> list[VideoSpec
     return specs
 
 
-PRESETS: dict[str, Callable[[int, float, int, int], list[VideoSpec]]] = {
+PRESETS: dict[str, Callable[[int, float, int, int], Sequence[VideoSpec | EgoVideoSpec]]] = {
     'paper': paper_preset,
     'arm': arm_preset,
+    'ego': ego_preset,
 }
+PRESET_FPS = {'ego': EGO_FPS}   # the others: 30, the ARM dataset's
 
 
-def preset_specs(name: str, seed: int, fps: float = 30.0, size: tuple[int, int] = (320, 240),
-                 limit: int | None = None, max_duration: float | None = None) -> list[VideoSpec]:
+def preset_specs(name: str, seed: int, fps: float | None = None, size: tuple[int, int] = (320, 240),
+                 limit: int | None = None, max_duration: float | None = None,
+                 ) -> list[VideoSpec | EgoVideoSpec]:
     """The videos of preset `name`; `limit` keeps the first N (they cover every cell before repeating one),
     `max_duration` shortens every video (for quick tests)."""
     try:
         make = PRESETS[name]
     except KeyError:
         raise PresetError(f'unknown preset {name!r}: choose one of {", ".join(sorted(PRESETS))}') from None
+    fps = PRESET_FPS.get(name, 30.0) if fps is None else fps
     if fps <= 0 or size[0] < 16 or size[1] < 16:
         raise PresetError(f'fps must be > 0 and the size at least 16x16 (got fps={fps}, size={size[0]}x{size[1]})')
-    specs = make(seed, fps, size[0], size[1])
+    specs: list[VideoSpec | EgoVideoSpec] = list(make(seed, fps, size[0], size[1]))
     if limit is not None:
         specs = specs[:max(limit, 0)]
     if max_duration is not None:

@@ -45,7 +45,7 @@ def test_another_seed_gives_other_trajectories():
 
 def test_output_is_in_arm_layout_with_a_manifest_entry_per_video(tiny_paper):
     manifest = json.loads((tiny_paper / 'manifest.json').read_text())
-    assert manifest['format'] == 'prom-arm-manifest/1' and manifest['preset'] == 'paper' and manifest['seed'] == 0
+    assert manifest['format'] == 'prom-arm-manifest/2' and manifest['preset'] == 'paper' and manifest['seed'] == 0
     files = sorted(p.relative_to(tiny_paper).as_posix() for p in tiny_paper.rglob('*.avi'))
     assert files == [v['path'] for v in manifest['videos']]
     for entry in manifest['videos']:
@@ -100,7 +100,7 @@ def test_arm_preset_covers_every_cell_four_times():
 
 
 def test_unknown_preset_is_a_clear_error():
-    with pytest.raises(PresetError, match="unknown preset 'gazebo'.*arm, paper"):
+    with pytest.raises(PresetError, match="unknown preset 'gazebo'.*arm, ego, paper"):
         preset_specs('gazebo', seed=0)
 
 
