@@ -32,6 +32,8 @@ class WindowSource(Protocol):
 
     def positions(self, i: int) -> np.ndarray: ...  # (n_in + n_out, 2) pixels (u, v), NaN where unknown
 
+    def motion(self, i: int) -> np.ndarray: ...  # (n_in + n_out, 2) the camera's robot (v, w): measured, then planned
+
 
 @dataclass(frozen=True)
 class DataSpec:
@@ -162,6 +164,7 @@ class WindowSampler:
         span = (n_in + n_out - 1) * frame_stride + 1  # frames one window covers
         counts = [max(0, (len(v) - span) // step + 1) for v in self.videos]
         self._offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+        self._ego: dict[int, np.ndarray] = {}   # per video: its ego_velocities, read from the manifest once
 
     def __len__(self) -> int:
         return int(self._offsets[-1])
@@ -188,10 +191,34 @@ class WindowSampler:
             return np.full((len(idx), 2), np.nan)
         return video.mover_px[idx]
 
+    def motion(self, i: int) -> np.ndarray:  # (n_in + n_out, 2) float32, m/s and rad/s
+        """The camera's robot's (v, w): its odometry at each input frame, then the command it drove on the way to
+        each predicted frame (averaged over the frames between two model frames), as the planner's nominal plan
+        would give them. A still camera (no `ego` in the manifest): zeros, which is the truth."""
+        k, _ = self.locate(i)
+        video, idx = self._indices(i)
+        if k not in self._ego:
+            self._ego[k] = ego_velocities(video)                         # (T, 4) odom v, w, command v, w
+        ego = self._ego[k]
+        future = [ego[idx[k - 1]:idx[k], 2:4].mean(axis=0) for k in range(self.n_in, len(idx))]
+        return np.concatenate([ego[idx[:self.n_in], 0:2], np.reshape(future, (-1, 2))]).astype(np.float32)
+
     def frame_period(self, i: int) -> float:
         """Seconds between the frames of window i."""
         video, _ = self._indices(i)
         return self.frame_stride / video.fps
+
+
+def ego_velocities(video: Video) -> np.ndarray:
+    """(T, 4) per frame: odometry v, w and commanded v, w of the robot carrying the camera (a moving-camera video's
+    manifest `ego.frames`); zeros for a still camera."""
+    ego = video.meta.get('ego')
+    out = np.zeros((len(video), 4), np.float32)
+    if ego:
+        rows, columns = np.asarray(ego['frames'], dtype=np.float32), list(ego['columns'])
+        n = min(len(rows), len(video))
+        out[:n] = rows[:n, [columns.index(c) for c in ('odom_v', 'odom_w', 'cmd_v', 'cmd_w')]]
+    return out
 
 
 # ---- batches ------------------------------------------------------------------------------------------------------
@@ -207,6 +234,11 @@ def make_windows(videos: Sequence[Video], spec: DataSpec, step: int) -> WindowSa
 def batch_of(source: WindowSource, indices: Sequence[int]) -> torch.Tensor:
     """Windows `indices` stacked into a (B, n_in + n_out, C, H, W) uint8 tensor."""
     return torch.from_numpy(np.stack([source[int(i)] for i in indices]))
+
+
+def motion_of(source: WindowSource, indices: Sequence[int]) -> torch.Tensor:
+    """The windows' motion stacked into a (B, n_in + n_out, 2) float32 tensor (m/s, rad/s)."""
+    return torch.from_numpy(np.stack([source.motion(int(i)) for i in indices]))
 
 
 def to_unit(frames: torch.Tensor) -> torch.Tensor:

@@ -79,6 +79,9 @@ def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any]) -
         cfg = config_from_dict(state['arch'])
     except (KeyError, ValueError) as e:
         raise ConfigError(f'{checkpoint} is not a prom_predictor training checkpoint: {e}') from None
+    if getattr(cfg, 'motion', False):
+        raise ConfigError(f'{checkpoint} is conditioned on motion: the ONNX export and the node do not take '
+                          'motion inputs yet; evaluate it from the checkpoint')
     model = build_model(cfg)
     model.load_state_dict(state['model'])
     model.eval()

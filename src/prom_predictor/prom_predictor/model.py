@@ -5,7 +5,9 @@ controller; an encoder–forecaster decoder (Shi et al. 2015: three ConvLSTMs wh
 unrolled n_out steps with no frame fed back) and transposed convolutions draw the frames, with skip connections from
 the encoder. Two additions where the paper is silent, both measured in docs/prom_net.md: a full-size skip (`skip64`)
 and a composite output (a mask chooses per pixel between the last input frame and a drawn value); `skip64=False,
-output='frame'` is the paper's text. `width_mult` scales every channel count, `channels=3` makes it RGB. Plain torch."""
+output='frame'` is the paper's text. `width_mult` scales every channel count, `channels=3` makes it RGB. With
+`motion`, the model is told how the camera's robot moves (its measured velocity over the input frames, its planned
+velocity over the predicted ones), tiled into the 8×8 bottleneck as CDNA and SAVP tile actions. Plain torch."""
 from __future__ import annotations
 
 import json
@@ -20,6 +22,7 @@ if TYPE_CHECKING:
 
 
 OUTPUTS = ('frame', 'composite')
+MOTION_SCALE = (0.3, 1.0)   # m/s, rad/s: the robot's (v, w) divided by these is about ±1 (prom_sim's ego: 0.3, 2)
 
 
 @dataclass
@@ -39,6 +42,7 @@ class PromNetConfig:
     kernel: int = 5  # ConvLSTM kernels
     skip64: bool = True  # also skip the first convolution's full-size features into a 3×3 output convolution
     output: str = 'composite'  # 'frame': the decoder draws each frame (the paper); 'composite': see the module doc
+    motion: bool = False  # conditioned on the robot's (v, w) per frame: measured over the inputs, planned after
 
     def ch(self, n: int) -> int:
         return max(1, round(n * self.width_mult))
@@ -109,9 +113,11 @@ class PromNet(nn.Module):
         self.conv1 = nn.Conv2d(cfg.channels, c1, 3, padding=1)
         self.conv2 = nn.Conv2d(c1, c2, 5, stride=2, padding=2)
         self.enc1 = ConvLSTMCell(c2, e1, k)
-        self.enc2 = ConvLSTMCell(e1, e2, k)
-        # Forecaster: D1 has no input (Shi et al.), D2/D3 read the upsampled layer below plus the encoder skip.
-        self.dec1 = ConvLSTMCell(0, e2, k)
+        m = 2 if cfg.motion else 0  # (v, w) tiled over the 8×8 bottleneck, into E2 and D1
+        self.enc2 = ConvLSTMCell(e1 + m, e2, k)
+        # Forecaster: D1 has no input (Shi et al.) but the planned motion, D2/D3 read the upsampled layer below plus
+        # the encoder skip.
+        self.dec1 = ConvLSTMCell(m, e2, k)
         self.bn1 = nn.BatchNorm2d(e2)
         self.up1 = nn.ConvTranspose2d(e2, e1, 4, stride=2, padding=1)
         self.dec2 = ConvLSTMCell(e1 + e1, e1, k)
@@ -127,9 +133,17 @@ class PromNet(nn.Module):
             self.up3 = nn.ConvTranspose2d(d3, out_ch, 4, stride=2, padding=1)
             self.head = nn.Identity()
 
-    def forward(self, frames: Tensor) -> tuple[Tensor, Tensor]:
-        """frames (B, n_in, C, H, W) in [0, 1] → predicted (B, n_out, C, H, W) in [0, 1], latent (B, 32, H/8, W/8)."""
+    def forward(self, frames: Tensor, motion: Tensor | None = None) -> tuple[Tensor, Tensor]:
+        """frames (B, n_in, C, H, W) in [0, 1] → predicted (B, n_out, C, H, W) in [0, 1], latent (B, 32, H/8, W/8).
+        motion (B, n_in + n_out, 2): the robot's (v, w) in m/s and rad/s, measured while each input frame was taken,
+        then planned on the way to each predicted one (required with cfg.motion, else ignored)."""
         B, T, C, H, W = frames.shape
+        tiled: Tensor | None = None
+        if self.cfg.motion:
+            if motion is None or motion.shape != (B, T + self.cfg.n_out, 2):
+                raise ValueError(f'this model is conditioned on motion: pass (B, {T + self.cfg.n_out}, 2) (v, w)')
+            scale = motion.new_tensor(MOTION_SCALE)
+            tiled = (motion / scale)[..., None, None].expand(-1, -1, -1, H // 8, W // 8)   # (B, T + n_out, 2, h, w)
         # The two convolutions do not depend on time: run them on all frames at once.
         x = frames.reshape(B * T, C, H, W)
         full = torch.relu(self.conv1(x))  # (B*T, c1, H, W)
@@ -140,7 +154,8 @@ class PromNet(nn.Module):
         s2 = self._zeros(frames, self.enc2.hidden, H // 8, W // 8)
         for t in range(T):
             s1 = self.enc1(feats[:, t], s1)
-            s2 = self.enc2(nn.functional.max_pool2d(s1[0], 2), s2)
+            below = nn.functional.max_pool2d(s1[0], 2)   # (B, e1, H/8, W/8)
+            s2 = self.enc2(below if tiled is None else torch.cat([below, tiled[:, t]], dim=1), s2)
         latent = s2[0]  # (B, e2, H/8, W/8): the encoder state after the last input frame
         skip16 = s1[0]  # (B, e1, H/4, W/4)
         skip32 = pooled.reshape(B, T, *pooled.shape[1:])[:, -1]  # (B, c1, H/2, W/2)
@@ -148,8 +163,8 @@ class PromNet(nn.Module):
         d1, d2 = s2, s1  # forecaster states start from the encoder's
         d3 = self._zeros(frames, self.dec3.hidden, H // 2, W // 2)
         out = []
-        for _ in range(self.cfg.n_out):
-            d1 = self.dec1(None, d1)
+        for k in range(self.cfg.n_out):
+            d1 = self.dec1(None if tiled is None else tiled[:, T + k], d1)
             y = torch.relu(self.up1(self.bn1(d1[0])))  # (B, e1, H/4, W/4)
             d2 = self.dec2(torch.cat([y, skip16], dim=1), d2)
             y = torch.relu(self.up2(self.bn2(d2[0])))  # (B, d3, H/2, W/2)
@@ -239,7 +254,10 @@ def count_flops(model: nn.Module, n_in: int, channels: int, height: int, width: 
     model.eval()
     try:
         with torch.no_grad(), FlopCounterMode(display=False) as counter:
-            model(torch.zeros(1, n_in, channels, height, width))
+            cfg = getattr(model, 'cfg', None)
+            conditions = [torch.zeros(1, n_in + cfg.n_out, 2)] if cfg is not None and getattr(cfg, 'motion', False) \
+                else []
+            model(torch.zeros(1, n_in, channels, height, width), *conditions)
     finally:
         model.train(was_training)
     return int(counter.get_total_flops())

@@ -35,6 +35,7 @@ from prom_predictor.data import (
     batch_of,
     load_splits,
     make_windows,
+    motion_of,
     to_unit,
 )
 from prom_predictor.errors import ConfigError
@@ -65,6 +66,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--width-mult', type=float, default=1.0, help='PROM-Net channel multiplier')
     p.add_argument('--output', choices=OUTPUTS, default=PromNetConfig.output,
                    help="PROM-Net output layer: 'composite' (mask over the last frame) or 'frame' (the paper's)")
+    p.add_argument('--motion', action='store_true',
+                   help="PROM-Net conditioned on the camera robot's motion (measured, then planned; the ego preset's "
+                   'manifest has it, a still camera is zero motion)')
     p.add_argument('--hidden', type=int, default=FcLstmConfig.hidden, help='FC-LSTM hidden units')
     p.add_argument('--rgb', action='store_true', help='colour frames (3 channels) instead of grey')
     p.add_argument('--size', type=int, default=64, help='frame height = width in pixels')
@@ -112,7 +116,7 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
                                   channels=3 if args.rgb else 1)
     if args.arch == 'fc_lstm':
         return FcLstmConfig(hidden=args.hidden, **common)
-    return PromNetConfig(width_mult=args.width_mult, output=args.output, **common)
+    return PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion, **common)
 
 
 def open_sources(spec: DataSpec, synthetic: int | None) -> tuple[WindowSource, WindowSource]:
@@ -290,7 +294,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
                 t0 = time.monotonic()
                 idx = order[batch_in_epoch * per_rank:(batch_in_epoch + 1) * per_rank]
                 x = to_unit(batch_of(source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
-                pred, _ = net(x[:, :cfg.n_in])
+                conditions = [motion_of(source, idx).to(device)] if getattr(cfg, 'motion', False) else []
+                pred, _ = net(x[:, :cfg.n_in], *conditions)
                 loss = nn.functional.mse_loss(pred, x[:, cfg.n_in:])
                 opt.zero_grad(set_to_none=True)
                 loss.backward()

@@ -148,3 +148,18 @@ def test_windows_from_a_user_folder(tmp_path):
     sampler = WindowSampler(load_dataset(tmp_path, cache_dir=tmp_path / 'c'), n_in=4, n_out=4)
     assert len(sampler) == 16 - 7
     assert sampler[0].shape == (8, 1, 64, 64) and np.isnan(sampler.positions(0)).all()
+
+
+def test_motion_is_the_odometry_over_the_inputs_then_the_commands_to_each_predicted_frame():
+    video = _counting_video('moving', 40)
+    columns = ['t', 'x', 'y', 'yaw', 'odom_x', 'odom_y', 'odom_yaw', 'odom_v', 'odom_w', 'cmd_v', 'cmd_w']
+    # frame j: odometry (v, w) = (j, -j), and the command driven from frame j to j + 1 = (100 + j, -100 - j)
+    video.meta = {'ego': {'columns': columns, 'frames': [[j / 30, 0, 0, 0, 0, 0, 0, j, -j, 100 + j, -100 - j]
+                                                         for j in range(40)]}}
+    sampler = WindowSampler([video, _counting_video('still', 40)], n_in=3, n_out=2, frame_stride=2, step=1)
+    motion = sampler.motion(1)                                     # frames 1, 3, 5 in; 7, 9 predicted
+    assert motion.shape == (5, 2) and motion.dtype == np.float32
+    np.testing.assert_allclose(motion[:3], [[1, -1], [3, -3], [5, -5]])
+    np.testing.assert_allclose(motion[3:], [[105.5, -105.5], [107.5, -107.5]])   # commands of frames 5–6, 7–8
+    still = sampler.motion(len(sampler) - 1)                       # a still camera's window: no motion
+    assert np.array_equal(still, np.zeros((5, 2), np.float32))

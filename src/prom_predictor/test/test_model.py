@@ -97,3 +97,20 @@ def test_config_round_trip_and_bad_configs():
         build_model(PromNetConfig(height=60))
     with pytest.raises(ValueError, match='output must be one of'):
         build_model(PromNetConfig(output='residual'))
+
+
+def test_a_motion_conditioned_model_depends_on_the_past_and_the_planned_motion():
+    torch.manual_seed(0)
+    model = build_model(PromNetConfig(n_in=3, n_out=2, motion=True)).eval()
+    frames = torch.rand(1, 3, 1, 64, 64)
+    still = torch.zeros(1, 5, 2)
+    turning_before, turning_after = still.clone(), still.clone()
+    turning_before[:, :3, 1] = 1.0                    # it turned while the inputs were taken
+    turning_after[:, 3:, 1] = 1.0                     # it will turn on the way to the predicted frames
+    with torch.no_grad():
+        (p0, l0), (p1, l1), (p2, l2) = (model(frames, m) for m in (still, turning_before, turning_after))
+    assert l0.shape == (1, 32, 8, 8)
+    assert not torch.equal(l0, l1) and not torch.equal(p0, p1)        # the past motion reaches the latent
+    assert torch.equal(l0, l2) and not torch.equal(p0, p2)            # the plan only the forecast
+    with pytest.raises(ValueError, match='conditioned on motion'):
+        model(frames)

@@ -158,3 +158,8 @@ def test_a_corrupt_checkpoint_is_refused_with_one_line(tmp_path, capsys):
     assert main([*TINY, '--steps', '2', '--out', str(run), '--resume']) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and 'cannot read checkpoint' in err[0], err
+
+
+def test_a_motion_conditioned_model_trains_and_checkpoints_its_config(tmp_path):
+    assert main([*TINY, '--motion', '--steps', '2', '--out', str(tmp_path / 'run')]) == 0
+    assert _state(tmp_path / 'run')['arch']['motion'] is True
