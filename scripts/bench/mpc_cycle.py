@@ -16,7 +16,9 @@ from pathlib import Path
 
 import numpy as np
 from mpc_planner.config import ALL_CRITICS, PlannerConfig
+from mpc_planner.obstacles import build_cost_map
 from mpc_planner.planner import MpcPlanner
+from mpc_planner.route import RoutePlanner
 from prom_common.cli import run_cli
 from prom_testing.boxes import camera_64, crossing, prediction
 
@@ -67,6 +69,24 @@ def time_forecast(repeats: int) -> dict[str, float]:
             'repeats': repeats}
 
 
+def time_route(repeats: int) -> dict[str, float]:
+    """The route round an obstacle parked on the path: planned once per prediction while the path is blocked."""
+    config = PlannerConfig()
+    points = [np.array([[1.5 + 0.2 * np.cos(a), 0.2 * np.sin(a)] for a in np.linspace(0, 2 * np.pi, 16)])] * 36
+    cost_map = build_cost_map(points, 0.0, 0.1, config)
+    route = RoutePlanner(config.path_max_occupancy, config.detour_lookahead, config.robot_radius)
+    goal, frame, layers = np.array([3.0, 0.0]), np.zeros(3), (0, 29)
+    assert route.blocked(cost_map, frame, np.zeros(2), goal, layers)
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        route.carrot(cost_map, frame, goal, layers)
+        times.append(time.perf_counter() - start)
+    ms = np.array(times) * 1e3
+    return {'p50_ms': round(float(np.percentile(ms, 50)), 3), 'p99_ms': round(float(np.percentile(ms, 99)), 3),
+            'repeats': repeats}
+
+
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--samples', type=int, nargs='+', default=[250, 500, 1000, 2000, 4000])
@@ -79,6 +99,8 @@ def main(argv: list[str]) -> int:
               f"p99 {row['p99_ms']:.2f} ms")
     forecast = time_forecast(100)
     print(f"forecast (10 frames 64x64 → cost maps over the plan), once per prediction: p50 {forecast['p50_ms']:.2f} ms")
+    route = time_route(50)
+    print(f"route round a parked obstacle, once per prediction while the path is blocked: p50 {route['p50_ms']:.2f} ms")
     result = {
         'what': 'one MPPI cycle of mpc_planner (MpcPlanner.step), all critics, crossing-obstacle forecast',
         'command': 'python scripts/bench/mpc_cycle.py',
@@ -88,6 +110,7 @@ def main(argv: list[str]) -> int:
         'load_average_1min': round(os.getloadavg()[0], 2),
         'scaling': scaling,
         'forecast_per_prediction': forecast,
+        'route_per_prediction_while_blocked': route,
         'machine': {'cpu_count': os.cpu_count(), 'processor': platform.processor() or platform.machine(),
                     'python': platform.python_version(), 'numpy': np.__version__},
     }
