@@ -16,7 +16,7 @@ from prom_testing.boxes import camera_64, render
 from prom_testing.harness import NodeProcess, Probe, set_parameters
 from sensor_msgs.msg import CameraInfo, Image
 
-from prom_msgs.msg import Prediction
+from prom_msgs.msg import Prediction, VelocityPlan
 
 CAMERA = camera_64()
 TIMEOUT = 0.5
@@ -88,10 +88,11 @@ def planner(probe: Probe) -> Iterator[tuple[NodeProcess, Feeder, list, list]]:
     twists: list[tuple[float, Twist]] = []
     probe.node.create_subscription(Twist, '/cmd_vel', lambda m: twists.append((time.monotonic(), m)), 10)
     plans = probe.collect(Path, '/mpc/plan')
+    velocity_plans = probe.collect(VelocityPlan, '/mpc/velocity_plan')
     with NodeProcess('mpc_planner', params=PARAMS) as node:
         feeder = Feeder(probe)
         try:
-            yield node, feeder, twists, plans
+            yield node, feeder, twists, (plans, velocity_plans)
             assert node.interrupt() == 0, node.output()
         finally:
             feeder.close()
@@ -107,12 +108,19 @@ def all_stopped_after(twists: list, since: float) -> bool:
 
 
 def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(planner, probe):
-    node, feeder, twists, plans = planner
+    node, feeder, twists, (plans, velocity_plans) = planner
     assert probe.wait_until(lambda: moving(twists), timeout=30), f'never drove:\n{node.output()}'
     forward = [m for _, m in twists if m.linear.x > 0.05]
     assert all(abs(m.angular.z) < 0.3 for m in forward), 'the goal is straight ahead: no turning away'
     assert probe.wait_until(lambda: bool(plans) and plans[-1].poses[-1].pose.position.x > 0.05, timeout=5)
     assert plans[-1].header.frame_id == 'base_link'
+    # the nominal velocity plan (what an ego-motion-aware predictor reads): every step, forward, the command first
+    assert probe.wait_until(lambda: bool(velocity_plans) and velocity_plans[-1].linear_x[0] > 0.05, timeout=5)
+    latest = velocity_plans[-1]
+    steps = PlannerConfig().time_steps
+    assert len(latest.linear_x) == len(latest.angular_z) == steps and latest.header.frame_id == 'base_link'
+    assert latest.step.sec == 0 and abs(latest.step.nanosec - PlannerConfig().model_dt * 1e9) < 1
+    assert min(latest.linear_x) >= PlannerConfig().vx_min - 1e-6 and max(latest.linear_x) <= PlannerConfig().vx_max
 
     logged_before = len(node.output())   # at start-up the same line may come once (camera_info before predictions)
     feeder.make = lambda: None

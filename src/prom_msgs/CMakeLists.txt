@@ -9,6 +9,7 @@ find_package(sensor_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Prediction.msg"
+  "msg/VelocityPlan.msg"
   DEPENDENCIES builtin_interfaces std_msgs sensor_msgs
 )
 

@@ -17,6 +17,7 @@ from prom_common.image_encoding import grey_image
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
 from prom_common.stamps import seconds
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
@@ -25,7 +26,7 @@ from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame, Plan
 from mpc_planner.errors import PredictionRejected
 from mpc_planner.planner import MpcPlanner
-from prom_msgs.msg import Prediction
+from prom_msgs.msg import Prediction, VelocityPlan
 
 THROTTLE_S = 5.0
 STATUS_LINES = {
@@ -50,6 +51,7 @@ class MpcPlannerNode(Node):
         self.cmd_publisher = self.create_publisher(TwistStamped if config.enable_stamped_cmd_vel else Twist,
                                                    'cmd_vel', 10)
         self.plan_publisher = self.create_publisher(Path, 'mpc/plan', 10)
+        self.velocity_plan_publisher = self.create_publisher(VelocityPlan, 'mpc/velocity_plan', 10)
         # Subscribers take the sensor-data QoS (REP-2003): best effort matches both reliable and best-effort
         # publishers, and only the newest prediction matters.
         self.create_subscription(Prediction, 'prom/prediction', self._on_prediction, qos_profile_sensor_data)
@@ -154,6 +156,7 @@ class MpcPlannerNode(Node):
                                    'no fresh odometry: dead-reckoning the commands')
             self.pose_source = source
         self.plan_publisher.publish(self._path(plan))
+        self.velocity_plan_publisher.publish(self._velocity_plan(plan))
         if plan.status != self.status:   # say each change of state once, not every cycle
             rejected = sum(self.planner.rejected.values())
             line = (f'{STATUS_LINES.get(plan.status, plan.status)} (predictions accepted {self.planner.accepted}, '
@@ -199,6 +202,16 @@ class MpcPlannerNode(Node):
             pose.pose.orientation.z, pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
             path.poses.append(pose)
         return path
+
+
+    def _velocity_plan(self, plan: Plan) -> VelocityPlan:
+        msg = VelocityPlan()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.frame_id = self.params.config.robot_frame
+        msg.step = Duration(seconds=plan.model_dt).to_msg()
+        msg.linear_x = [float(v) for v in plan.controls[:, 0]]
+        msg.angular_z = [float(w) for w in plan.controls[:, 1]]
+        return msg
 
 
 def main(args: list[str] | None = None) -> int:
