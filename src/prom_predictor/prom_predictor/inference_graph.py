@@ -1,0 +1,105 @@
+"""PromNet rearranged for inference: the same function as `model.PromNet.forward`, with a fifth fewer FLOPs.
+
+A ConvLSTM gate convolution over concatenated inputs is a sum of one convolution per input (convolution is linear),
+so the parts that do not change between steps are computed once: the decoder's skip inputs (the encoder's last E1
+state, the last frame's 32×32 and 64×64 features) are constant over the n_out steps, and the encoder's inputs are
+known for all frames up front, so E1's input half runs as one batched convolution. The zero initial states' halves
+are left out. 1.46 → 1.18 GFLOP for the shipped model; equal to PromNet to float32 rounding (test_inference_graph).
+`export` writes this graph to ONNX; training and the torch backend keep the plain PromNet. Plain torch.
+"""
+from __future__ import annotations
+
+from typing import cast
+
+import torch
+from torch import Tensor, nn
+from torch.nn import functional as F  # noqa: N812 - torch's own convention
+
+from prom_predictor.model import ConvLSTMCell, PromNet
+
+
+def _gates(z: Tensor, c: Tensor, hidden: int) -> tuple[Tensor, Tensor]:
+    """The ConvLSTM update from its gate pre-activations z (B, 4·hidden, H, W), as ConvLSTMCell does it."""
+    sig, g = torch.split(z, [3 * hidden, hidden], dim=1)
+    i, f, o = torch.split(torch.sigmoid(sig), hidden, dim=1)
+    c = f * c + i * torch.tanh(g)
+    return o * torch.tanh(c), c
+
+
+def _split(cell: ConvLSTMCell | nn.Conv2d, sizes: list[int]) -> tuple[Tensor, ...]:
+    """A convolution's weight split along its input channels, in the order torch.cat put them."""
+    conv = cell.gates if isinstance(cell, ConvLSTMCell) else cell
+    return tuple(torch.split(conv.weight, sizes, dim=1))
+
+
+class PromNetInference(nn.Module):
+    def __init__(self, model: PromNet) -> None:
+        super().__init__()
+        if not model.cfg.skip64 or model.cfg.output != 'composite':
+            raise ValueError('the inference graph is written for skip64=True, output=composite (the shipped model)')
+        self.model = model.eval()
+        self.cfg = model.cfg
+
+    def forward(self, frames: Tensor) -> tuple[Tensor, Tensor]:
+        """frames (B, n_in, C, H, W) in [0, 1] → predicted (B, n_out, C, H, W), latent (B, e2, H/8, W/8)."""
+        m, cfg = self.model, self.cfg
+        B, T, C, H, W = frames.shape
+        pad = cfg.kernel // 2
+        e1, e2, d3h = m.enc1.hidden, m.enc2.hidden, m.dec3.hidden
+        x = frames.reshape(B * T, C, H, W)
+        full = torch.relu(m.conv1(x))  # (B*T, c1, H, W)
+        pooled = F.max_pool2d(full, 2)  # (B*T, c1, H/2, W/2)
+        feats = torch.relu(m.conv2(pooled))  # (B*T, c2, H/4, W/4)
+        c1, c2 = full.shape[1], feats.shape[1]
+
+        # encoder: E1's input half for every frame at once; no state half while the state is still zero
+        w1x, w1h = _split(m.enc1, [c2, e1])
+        z1 = F.conv2d(feats, w1x, m.enc1.gates.bias, padding=pad).reshape(B, T, 4 * e1, H // 4, W // 4)
+        w2x, w2h = _split(m.enc2, [e1, e2])
+        h1 = cell1 = frames.new_zeros(B, e1, H // 4, W // 4)
+        h2 = cell2 = frames.new_zeros(B, e2, H // 8, W // 8)
+        for t in range(T):
+            h1, cell1 = _gates(z1[:, t] if t == 0 else z1[:, t] + F.conv2d(h1, w1h, padding=pad), cell1, e1)
+            below = F.max_pool2d(h1, 2)
+            z2 = (F.conv2d(below, w2x, m.enc2.gates.bias, padding=pad) if t == 0
+                  else m.enc2.gates(torch.cat([below, h2], dim=1)))
+            h2, cell2 = _gates(z2, cell2, e2)
+        latent = h2  # (B, e2, H/8, W/8)
+
+        # decoder: the skips' halves of D2, D3 and the head are the same at every step
+        skip16 = h1  # (B, e1, H/4, W/4)
+        skip32 = pooled.reshape(B, T, c1, H // 2, W // 2)[:, -1]
+        skip64 = full.reshape(B, T, c1, H, W)[:, -1]
+        wy2, ws2, wh2 = _split(m.dec2, [e1, e1, e1])
+        const2 = F.conv2d(skip16, ws2, m.dec2.gates.bias, padding=pad)
+        w2 = torch.cat([wy2, wh2], dim=1)
+        wy3, ws3, wh3 = _split(m.dec3, [d3h, c1, d3h])
+        const3 = F.conv2d(skip32, ws3, m.dec3.gates.bias, padding=pad)
+        w3 = torch.cat([wy3, wh3], dim=1)
+        head = cast(nn.Conv2d, m.head)  # skip64=True: a Conv2d (checked in __init__)
+        wyh, wsh = _split(head, [c1, c1])
+        const_head = F.conv2d(skip64, wsh, head.bias, padding=1)
+        last = frames[:, -1]
+        d1 = (h2, cell2)
+        hd2, cd2 = h1, cell1
+        hd3 = cd3 = frames.new_zeros(B, d3h, H // 2, W // 2)
+        out = []
+        for step in range(cfg.n_out):
+            d1 = m.dec1(None, d1)
+            y = torch.relu(m.up1(m.bn1(d1[0])))  # (B, e1, H/4, W/4)
+            hd2, cd2 = _gates(const2 + F.conv2d(torch.cat([y, hd2], dim=1), w2, padding=pad), cd2, e1)
+            y = torch.relu(m.up2(m.bn2(hd2)))  # (B, d3, H/2, W/2)
+            z3 = (const3 + F.conv2d(y, wy3, padding=pad) if step == 0
+                  else const3 + F.conv2d(torch.cat([y, hd3], dim=1), w3, padding=pad))
+            hd3, cd3 = _gates(z3, cd3, d3h)
+            y = const_head + F.conv2d(torch.relu(m.up3(m.bn3(hd3))), wyh, padding=1)  # (B, C + 1, H, W)
+            mask = torch.sigmoid(y[:, C:])
+            out.append(mask * last + (1 - mask) * torch.sigmoid(y[:, :C]))
+        return torch.stack(out, dim=1), latent
+
+
+def inference_graph(model: nn.Module) -> nn.Module:
+    """What `export` writes to ONNX for `model`: the rearranged graph where it applies, else the model itself."""
+    if isinstance(model, PromNet) and model.cfg.skip64 and model.cfg.output == 'composite':
+        return PromNetInference(model)
+    return model

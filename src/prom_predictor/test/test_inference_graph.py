@@ -1,0 +1,31 @@
+"""The graph `export` writes is PromNet's function with fewer FLOPs, for any weights and batch size."""
+from __future__ import annotations
+
+import pytest
+import torch
+from prom_predictor.inference_graph import PromNetInference, inference_graph
+from prom_predictor.model import PromNetConfig, build_model, count_flops
+
+
+@pytest.mark.parametrize('cfg', [PromNetConfig(), PromNetConfig(n_in=3, n_out=4, width_mult=0.5, channels=3,
+                                                                  height=32, width=48)])
+def test_the_rearranged_graph_computes_what_promnet_computes(cfg):
+    torch.manual_seed(0)
+    model = build_model(cfg).eval()
+    for bn in (model.bn1, model.bn2, model.bn3):  # trained-looking statistics, so that the batch norms matter
+        bn.running_mean.uniform_(-0.5, 0.5)
+        bn.running_var.uniform_(0.5, 2.0)
+    graph = inference_graph(model)
+    assert isinstance(graph, PromNetInference)
+    frames = torch.rand(2, cfg.n_in, cfg.channels, cfg.height, cfg.width)
+    with torch.no_grad():
+        for want, got in zip(model(frames), graph(frames), strict=True):
+            assert want.shape == got.shape
+            assert (want - got).abs().max() < 1e-5
+    flops = count_flops(graph, cfg.n_in, cfg.channels, cfg.height, cfg.width)
+    assert flops < 0.85 * count_flops(model, cfg.n_in, cfg.channels, cfg.height, cfg.width)
+
+
+def test_the_paper_variant_is_exported_as_it_is():
+    model = build_model(PromNetConfig(skip64=False, output='frame'))
+    assert inference_graph(model) is model
