@@ -1,16 +1,21 @@
 """Inference backends: run one model card's prediction on a window of frames. Plain Python (no rclpy).
 
 A backend takes `frames` float32 (1, n_in, C, H, W) in [0, 1] and returns `predicted` float32 (1, n_out, C, H, W)
-and `latent` float32 (1, *latent_shape), the ONNX contract of the model card. Backends are registered by name; the
-ONNX Runtime one never imports torch. `load_backend` checks at start-up, with one prediction on a blank window, that
-the model serves exactly what its card promises, so a mismatch is a clear error before the first camera frame.
+and `latent` float32 (1, *latent_shape), the ONNX contract of the model card. Backends are registered by name; none
+but `torch` imports torch. `load_backend` checks at start-up, with one prediction on a blank window, that the model
+serves exactly what its card promises, so a mismatch is a clear error before the first camera frame.
+`choose_backend` is `backend:=auto`: it times the backends whose accuracy the card vouches for on this CPU and keeps
+the fastest. Which backend wins depends on the CPU (vector width, int8 dot-product instructions), so it is measured
+where the node runs instead of being fixed here; docs/prom_predictor.md has the figures for this project's machine.
 """
 from __future__ import annotations
 
 import importlib
 import math
 import os
+import time
 from collections.abc import Callable
+from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 import numpy as np
@@ -32,34 +37,95 @@ class Backend(Protocol):
         ...
 
 
+REFERENCE = 'onnxruntime'  # float32 ONNX Runtime: every other backend's accuracy is measured against it
+AUTO = 'auto'
+# The accuracy gate (evaluate.accuracy_gate): at every horizon, mean SSIM and PSNR on the held-out split this close to
+# REFERENCE's, or `auto` never picks the backend.
+SSIM_TOLERANCE, PSNR_TOLERANCE_DB = 0.002, 0.3
+
+
 class OnnxRuntimeBackend:
     name = 'onnxruntime'
 
-    def __init__(self, card: ModelCard, threads: int) -> None:
-        import onnxruntime as ort
-
-        if not card.onnx:
+    def __init__(self, card: ModelCard, threads: int, spinning: bool = False, path: Any = None) -> None:
+        """`spinning` and `path` (another ONNX file of the same contract) are for benchmarks."""
+        if not card.onnx and path is None:
             raise ModelCardError(f'model card {card.root / "card.json"} has no ONNX file: run '
                                  '`ros2 run prom_predictor export` or use backend:=torch')
-        options = ort.SessionOptions()
-        options.intra_op_num_threads = threads
-        options.inter_op_num_threads = 1
-        options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-        options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
-        # Idle worker threads sleep instead of spinning: on a robot's small CPU the other nodes need those cycles.
-        options.add_session_config_entry('session.intra_op.allow_spinning', '0')
-        try:
-            self._session = ort.InferenceSession(str(card.onnx_path), options, providers=['CPUExecutionProvider'])
-        except Exception as e:  # noqa: BLE001 - onnxruntime raises its own untyped errors for a bad file
-            raise ModelCardError(f'ONNX Runtime cannot load {card.onnx_path}: {e}') from None
-        inputs = [i.name for i in self._session.get_inputs()]
-        outputs = [o.name for o in self._session.get_outputs()]
-        if inputs != [INPUT] or not set(OUTPUTS) <= set(outputs):
-            raise ModelCardError(f'{card.onnx_path} takes {inputs} and returns {outputs}; the node needs input '
-                                 f"'{INPUT}' and outputs {list(OUTPUTS)} (re-export the model)")
+        self._session = _ort_session(path or card.onnx_path, threads, spinning)
 
     def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         predicted, latent = self._session.run(list(OUTPUTS), {INPUT: frames})
+        return predicted, latent
+
+
+class OnnxRuntimeInt8Backend(OnnxRuntimeBackend):
+    """The convolutions in int8 (static QDQ quantisation calibrated on training windows, written by `export`)."""
+    name = 'onnxruntime_int8'
+
+    def __init__(self, card: ModelCard, threads: int, spinning: bool = False, path: Any = None) -> None:
+        self._session = _ort_session(path or card.path(_backend_file(card, self.name, '.onnx')), threads, spinning)
+
+
+def _ort_session(path: Any, threads: int, spinning: bool = False) -> Any:
+    import onnxruntime as ort
+
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = threads
+    options.inter_op_num_threads = 1
+    options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+    # Idle worker threads sleep instead of spinning: on a robot's small CPU the other nodes need those cycles
+    # (scripts/bench/predictor_latency.py measures both; `spinning` is there for it).
+    options.add_session_config_entry('session.intra_op.allow_spinning', '1' if spinning else '0')
+    try:
+        session = ort.InferenceSession(str(path), options, providers=['CPUExecutionProvider'])
+    except Exception as e:  # noqa: BLE001 - onnxruntime raises its own untyped errors for a bad file
+        raise ModelCardError(f'ONNX Runtime cannot load {path}: {e}') from None
+    _check_names(path, [i.name for i in session.get_inputs()], [o.name for o in session.get_outputs()])
+    return session
+
+
+def _check_names(path: Any, inputs: list[str], outputs: list[str]) -> None:
+    if inputs != [INPUT] or not set(OUTPUTS) <= set(outputs):
+        raise ModelCardError(f'{path} takes {inputs} and returns {outputs}; the node needs input '
+                             f"'{INPUT}' and outputs {list(OUTPUTS)} (re-export the model)")
+
+
+def _backend_file(card: ModelCard, backend: str, suffix: str) -> str:
+    """The card's file for `backend` ending in `suffix`; ModelCardError saying how to make it when there is none."""
+    for rel in card.backend_files(backend):
+        if rel.endswith(suffix):
+            return rel
+    raise ModelCardError(f'model card {card.root / "card.json"} has no {suffix} file for backend {backend}: '
+                         'run `ros2 run prom_predictor export` with --data, or choose another backend')
+
+
+class OpenVinoBackend:
+    """OpenVINO's CPU plugin on the IR `export` converts from the float32 ONNX (model.xml + model.bin), float32."""
+    name = 'openvino'
+
+    def __init__(self, card: ModelCard, threads: int) -> None:
+        xml = card.path(_backend_file(card, self.name, '.xml'))
+        try:
+            import openvino as ov
+        except ImportError as e:
+            raise ModelCardError(f'backend openvino: {e} (pip install openvino, pinned in requirements.txt)') from None
+        try:
+            compiled = ov.Core().compile_model(str(xml), 'CPU', {
+                'INFERENCE_NUM_THREADS': threads, 'PERFORMANCE_HINT': 'LATENCY',
+                # float32 everywhere: on CPUs with bf16 or fp16 units OpenVINO would otherwise lower the precision
+                'INFERENCE_PRECISION_HINT': 'f32'})
+        except Exception as e:  # noqa: BLE001 - OpenVINO raises RuntimeError subclasses of its own
+            raise ModelCardError(f'OpenVINO cannot load {xml}: {e}') from None
+        _check_names(xml, [i.any_name for i in compiled.inputs], [o.any_name for o in compiled.outputs])
+        self._request = compiled.create_infer_request()
+        self._outputs = [compiled.output(name) for name in OUTPUTS]
+
+    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        out = self._request.infer({INPUT: frames})
+        # copies: the request reuses its output buffers on the next call, and callers keep predictions around
+        predicted, latent = (np.array(out[port]) for port in self._outputs)
         return predicted, latent
 
 
@@ -93,8 +159,13 @@ class TorchBackend:
 
 BACKENDS: dict[str, Callable[[ModelCard, int], Backend]] = {
     OnnxRuntimeBackend.name: OnnxRuntimeBackend,
+    OnnxRuntimeInt8Backend.name: OnnxRuntimeInt8Backend,
+    OpenVinoBackend.name: OpenVinoBackend,
     TorchBackend.name: TorchBackend,
 }
+# What `auto` may time: not torch, which runs the same float32 graph as the reference, eagerly, about twice as slowly
+# wherever it was measured, and whose import alone costs seconds and hundreds of MB.
+AUTO_CANDIDATES = (OnnxRuntimeBackend.name, OnnxRuntimeInt8Backend.name, OpenVinoBackend.name)
 
 
 def window_shape(card: ModelCard) -> tuple[int, int, int, int, int]:
@@ -105,7 +176,7 @@ def load_backend(name: str, card: ModelCard, threads: int) -> Backend:
     """The named backend for `card`, checked by one prediction on a blank window; ModelCardError if it does not
     serve what the card says (frame size, channels, horizon, latent shape) or produces non-finite values."""
     if name not in BACKENDS:
-        raise ModelCardError(f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)}")
+        raise ModelCardError(f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)} (or {AUTO})")
     backend = BACKENDS[name](card, threads)
     where = f'{name} backend for {card.root / "card.json"}'
     try:
@@ -122,3 +193,72 @@ def load_backend(name: str, card: ModelCard, threads: int) -> Backend:
     if not (np.isfinite(predicted).all() and np.isfinite(latent).all()):
         raise ModelCardError(f'{where}: the model returns non-finite values on a blank window')
     return backend
+
+
+def accuracy_verdict(card: ModelCard, name: str) -> str:
+    """'' when `auto` may choose backend `name` for this card, else why not. The reference is the model itself; any
+    other backend needs the card's record that it passed the accuracy gate on held-out data (written by `export`)."""
+    if name == REFERENCE:
+        return ''
+    accuracy = card.backends.get(name, {}).get('accuracy')
+    if not accuracy:
+        return 'no accuracy measured on held-out data (export with --data)'
+    if not accuracy.get('passed'):
+        return (f"outside the accuracy gate (SSIM {accuracy.get('worst_ssim_delta')}, PSNR "
+                f"{accuracy.get('worst_psnr_delta_db')} dB from float32 at its worst horizon)")
+    return ''
+
+
+@dataclass
+class Selection:
+    """What `choose_backend` found: the winner, every candidate's p50 in ms, and why the others were left out."""
+    backend: Backend
+    timings_ms: dict[str, float] = field(default_factory=dict)
+    skipped: dict[str, str] = field(default_factory=dict)
+
+    def summary(self) -> str:
+        timed = ', '.join(f'{n} {t:.1f} ms' for n, t in sorted(self.timings_ms.items(), key=lambda kv: kv[1]))
+        left = '; '.join(f'{n}: {why}' for n, why in self.skipped.items())
+        return f'auto chose {self.backend.name} (p50 {timed})' + (f'; not timed: {left}' if left else '')
+
+
+def open_backend(name: str, card: ModelCard, threads: int) -> tuple[Backend, str]:
+    """The backend a `backend` parameter names (AUTO: chosen by `choose_backend`) and a line for the log: what auto
+    measured, or why a backend named outright is not one the card's accuracy check vouches for ('' when it is)."""
+    if name == AUTO:
+        selection = choose_backend(card, threads)
+        return selection.backend, selection.summary()
+    backend = load_backend(name, card, threads)
+    why = accuracy_verdict(card, name) if name in AUTO_CANDIDATES else ''
+    return backend, f'{name} is not accuracy-checked for this model: {why}' if why else ''
+
+
+def choose_backend(card: ModelCard, threads: int, rounds: int = 15, warmup: int = 3,
+                   candidates: tuple[str, ...] = AUTO_CANDIDATES) -> Selection:
+    """`backend:=auto`: load every candidate the card vouches for, time them on this CPU (interleaved, one run each
+    per round, so a burst of load falls on all alike) and keep the fastest by median. The reference always loads, so
+    there is always a choice; about rounds × candidates predictions, 1-2 s for the shipped model."""
+    loaded: dict[str, Backend] = {}
+    skipped: dict[str, str] = {}
+    for name in candidates:
+        why = accuracy_verdict(card, name)
+        if why:
+            skipped[name] = why
+            continue
+        try:
+            loaded[name] = load_backend(name, card, threads)
+        except ModelCardError as e:
+            if name == REFERENCE:
+                raise
+            skipped[name] = str(e)
+    frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
+    times: dict[str, list[float]] = {name: [] for name in loaded}
+    for round_ in range(warmup + rounds):
+        for name, backend in loaded.items():
+            start = time.perf_counter()
+            backend.predict(frames)
+            if round_ >= warmup:
+                times[name].append(time.perf_counter() - start)
+    timings = {name: round(float(np.median(t)) * 1000, 3) for name, t in times.items()}
+    best = min(timings, key=lambda n: timings[n])
+    return Selection(loaded[best], timings, skipped)

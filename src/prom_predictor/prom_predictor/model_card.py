@@ -1,9 +1,11 @@
 """The model card: everything needed to run, trust and reproduce a shipped model, in one JSON file.
 
-A card sits beside its files (`models/<name>/card.json`, `weights.safetensors`, `model.onnx`) and names them by
-relative path with their sha256, so a node can refuse a card whose weights were swapped or truncated. The tensor specs
-say what the ONNX file takes and returns, so the model runs with ONNX Runtime alone. Cards are plain JSON: loading one
-never unpickles anything.
+A card sits beside its files (`models/<name>/card.json`, `weights.safetensors`, `model.onnx`, and what other
+inference backends need, e.g. an int8 ONNX or an OpenVINO IR) and names them by relative path with their sha256, so a
+node can refuse a card whose files were swapped or truncated. `backends` says which files each extra backend runs and
+how its accuracy compared with float32 ONNX Runtime on held-out data. The tensor specs say what the ONNX file takes
+and returns, so the model runs with ONNX Runtime alone. Cards and every file they name are data (JSON, safetensors,
+ONNX protobuf, OpenVINO XML and raw weights): loading them never unpickles anything.
 """
 from __future__ import annotations
 
@@ -50,6 +52,8 @@ class ModelCard:
     params: int = 0
     flops: int = 0  # per full n_in -> n_out prediction, batch 1 (multiply-adds counted as 2)
     evaluation: dict[str, Any] = field(default_factory=dict)
+    # backend name -> {'files': [relative paths], 'accuracy': evaluate.accuracy_gate's verdict on held-out data}
+    backends: dict[str, dict[str, Any]] = field(default_factory=dict)
     format: str = CARD_FORMAT
     root: Path = field(default=Path('.'), compare=False, repr=False)  # the card's folder; not serialised
 
@@ -64,14 +68,19 @@ class ModelCard:
     def onnx_path(self) -> Path:
         return self.path(self.onnx)
 
+    def backend_files(self, backend: str) -> list[str]:
+        """The relative paths a backend runs from ([] when the card has none for it)."""
+        return list(self.backends.get(backend, {}).get('files', []))
+
     def record_files(self) -> None:
-        """Hash the weight and ONNX files into `files` and derive `id` from the weights' hash."""
-        self.files = {rel: sha256_file(self.path(rel)) for rel in (self.weights, self.onnx) if rel}
+        """Hash the weights, the ONNX file and every backend's files into `files`; derive `id` from the weights."""
+        named = [self.weights, self.onnx, *(rel for b in self.backends for rel in self.backend_files(b))]
+        self.files = {rel: sha256_file(self.path(rel)) for rel in named if rel}
         self.id = f'{self.name}-{self.files[self.weights][:12]}'
 
     def verify(self) -> None:
         """Every listed file exists and matches its hash; raises ModelCardError naming the first that does not."""
-        for required in (self.weights, self.onnx):
+        for required in (self.weights, self.onnx, *(rel for b in self.backends for rel in self.backend_files(b))):
             if required and required not in self.files:
                 raise ModelCardError(f'model card {self.root / "card.json"}: {required} has no sha256 in "files"')
         for rel, digest in self.files.items():
@@ -154,3 +163,11 @@ def _check_values(card: ModelCard, path: Path) -> None:
         raise ModelCardError(f'model card {path}: frame_period must be a positive number of seconds, got {fp!r}')
     if not card.latent_shape or not all(isinstance(d, int) and d > 0 for d in card.latent_shape):
         raise ModelCardError(f'model card {path}: latent_shape must be positive integers, got {card.latent_shape!r}')
+    if not isinstance(card.backends, dict) or not all(
+            isinstance(b, dict) and isinstance(b.get('files', []), list) for b in card.backends.values()):
+        raise ModelCardError(f'model card {path}: "backends" must map backend names to {{"files": [...], ...}}')
+    for name in card.backends:
+        for rel in card.backend_files(name):
+            if not isinstance(rel, str) or Path(rel).is_absolute() or '..' in Path(rel).parts:
+                raise ModelCardError(f'model card {path}: backend {name} names {rel!r}; files must be relative '
+                                     'paths inside the model folder')

@@ -1,4 +1,5 @@
-"""Both backends serve the card's contract; a card the node cannot serve is refused at start-up."""
+"""Every backend serves the card's contract; a card the node cannot serve is refused at start-up; `auto` times only
+the backends whose accuracy the card vouches for and keeps the fastest."""
 from __future__ import annotations
 
 import json
@@ -8,7 +9,16 @@ import numpy as np
 import onnx
 import pytest
 from prom_predictor.errors import ModelCardError
-from prom_predictor.inference import BACKENDS, load_backend, window_shape
+from prom_predictor.inference import (
+    AUTO_CANDIDATES,
+    BACKENDS,
+    REFERENCE,
+    accuracy_verdict,
+    choose_backend,
+    load_backend,
+    open_backend,
+    window_shape,
+)
 from prom_predictor.model_card import load_card
 from prom_testing.fixture_model import write_fixture_model
 
@@ -16,7 +26,7 @@ from prom_testing.fixture_model import write_fixture_model
 @pytest.fixture(scope='module')
 def card(tmp_path_factory):
     return load_card(write_fixture_model(tmp_path_factory.mktemp('fixture'), height=32, width=48,
-                                         latent_shape=(4, 8, 8)))
+                                         latent_shape=(4, 8, 8), backends=True))
 
 
 def _window(card, seed=0):
@@ -31,15 +41,34 @@ def test_backend_returns_the_cards_shapes(card, name, threads):
     predicted, latent = backend.predict(frames)
     assert predicted.shape == (1, 10, 1, 32, 48) and predicted.dtype == np.float32
     assert latent.shape == (1, 4, 8, 8) and latent.dtype == np.float32
-    np.testing.assert_allclose(predicted[0, 3], frames[0, -1], atol=1e-6)  # the fixture copies the newest frame
+    # the fixture copies the newest frame; int8 holds it as uint8 (the latent's convolution reads the same tensor)
+    np.testing.assert_allclose(predicted[0, 3], frames[0, -1], atol=1 / 255 if name == 'onnxruntime_int8' else 1e-6)
 
 
-def test_onnx_runtime_and_torch_agree(card):
+@pytest.mark.parametrize('name', ['torch', 'openvino'])
+def test_float32_backends_agree_with_onnx_runtime(card, name):
     frames = _window(card, seed=1)
     ort_out = load_backend('onnxruntime', card, 2).predict(frames)
-    torch_out = load_backend('torch', card, 2).predict(frames)
-    for a, b in zip(ort_out, torch_out, strict=True):
+    other = load_backend(name, card, 2).predict(frames)
+    for a, b in zip(ort_out, other, strict=True):
         np.testing.assert_allclose(a, b, atol=1e-5)
+
+
+def test_int8_runs_in_int8_and_stays_near_float32(card):
+    frames = _window(card, seed=2)
+    (f_predicted, f_latent), (q_predicted, q_latent) = (load_backend(n, card, 1).predict(frames)
+                                                        for n in ('onnxruntime', 'onnxruntime_int8'))
+    assert 0 < np.abs(q_predicted - f_predicted).max() <= 0.5 / 255 + 1e-6  # rounded to the uint8 grid
+    assert 0 < np.abs(q_latent - f_latent).max() < 0.05  # the latent's convolution ran in int8
+
+
+def test_openvino_predictions_survive_the_next_call(card):
+    """The request reuses its output buffers; a prediction kept for self-evaluation must not change under it."""
+    backend = load_backend('openvino', card, 1)
+    first = backend.predict(_window(card, seed=3))[0]
+    kept = first.copy()
+    backend.predict(_window(card, seed=4))
+    np.testing.assert_array_equal(first, kept)
 
 
 def test_the_onnx_path_does_not_import_torch(card):
@@ -73,7 +102,7 @@ def test_a_card_that_disagrees_with_its_model_is_refused(card, tmp_path, name, c
 
 
 def test_a_card_without_onnx_needs_the_torch_backend(card, tmp_path):
-    bare = _copy(card, tmp_path, onnx='', files={card.weights: card.files[card.weights]})
+    bare = _copy(card, tmp_path, onnx='', files={card.weights: card.files[card.weights]}, backends={})
     with pytest.raises(ModelCardError, match='no ONNX file.*backend:=torch'):
         load_backend('onnxruntime', bare, 1)
     assert load_backend('torch', bare, 1).predict(_window(bare))[0].shape == (1, 10, 1, 32, 48)
@@ -94,5 +123,57 @@ def test_an_onnx_file_with_other_tensor_names_is_refused(card, tmp_path):
 
 
 def test_unknown_backend_is_named(card):
-    with pytest.raises(ModelCardError, match="unknown backend 'tensorrt'; choose one of onnxruntime, torch"):
+    with pytest.raises(ModelCardError, match="unknown backend 'tensorrt'; choose one of onnxruntime, "
+                       r'onnxruntime_int8, openvino, torch \(or auto\)'):
         load_backend('tensorrt', card, 1)
+
+
+def test_a_backend_file_that_does_not_match_its_hash_is_refused_in_one_line(card, tmp_path):
+    _copy(card, tmp_path)
+    (tmp_path / 'model_int8.onnx').write_bytes((tmp_path / 'model.onnx').read_bytes())  # swapped for another model
+    with pytest.raises(ModelCardError) as refused:
+        load_card(tmp_path)
+    assert 'model_int8.onnx does not match the sha256 in its model card' in str(refused.value)
+    assert '\n' not in str(refused.value)
+
+
+def test_a_card_missing_a_backends_file_names_the_backend(card, tmp_path):
+    no_int8 = _copy(card, tmp_path, backends={})
+    with pytest.raises(ModelCardError, match='no .onnx file for backend onnxruntime_int8.*export.*--data'):
+        load_backend('onnxruntime_int8', no_int8, 1)
+
+
+def _gated(card, tmp_path, **passed):
+    """The fixture with an accuracy verdict per backend (True: within the gate, False: outside it)."""
+    backends = {name: dict(entry) for name, entry in card.backends.items()}
+    for name, ok in passed.items():
+        backends[name]['accuracy'] = {'passed': ok, 'worst_ssim_delta': 0.0 if ok else -0.01,
+                                      'worst_psnr_delta_db': 0.0 if ok else -1.2}
+    return _copy(card, tmp_path, backends=backends)
+
+
+def test_auto_times_only_the_backends_the_card_vouches_for(card, tmp_path):
+    selection = choose_backend(_gated(card, tmp_path, openvino=False), 1, rounds=2)
+    assert set(selection.timings_ms) == {REFERENCE}  # int8 unmeasured, openvino failed the gate
+    assert selection.backend.name == REFERENCE
+    assert 'no accuracy measured' in selection.skipped['onnxruntime_int8']
+    assert 'outside the accuracy gate' in selection.skipped['openvino']
+    assert 'torch' not in selection.timings_ms and 'torch' not in selection.skipped  # never a candidate
+
+
+def test_auto_keeps_the_fastest_of_the_checked_backends(card, tmp_path):
+    selection = choose_backend(_gated(card, tmp_path, openvino=True, onnxruntime_int8=True), 1, rounds=3)
+    assert set(selection.timings_ms) == set(AUTO_CANDIDATES)
+    assert selection.backend.name == min(selection.timings_ms, key=selection.timings_ms.__getitem__)
+    assert selection.summary().startswith(f'auto chose {selection.backend.name} (p50 ')
+
+
+def test_a_backend_named_outright_loads_with_a_warning_when_unchecked(card, tmp_path):
+    unchecked = _gated(card, tmp_path, openvino=False)
+    backend, warning = open_backend('openvino', unchecked, 1)
+    assert backend.name == 'openvino' and warning.startswith('openvino is not accuracy-checked for this model')
+    assert open_backend(REFERENCE, unchecked, 1)[1] == ''
+    assert open_backend('torch', unchecked, 1)[1] == ''  # the model as trained
+    assert accuracy_verdict(unchecked, REFERENCE) == ''
+    backend, line = open_backend('auto', unchecked, 1)
+    assert backend.name == REFERENCE and line.startswith('auto chose onnxruntime')

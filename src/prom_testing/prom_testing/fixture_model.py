@@ -53,8 +53,10 @@ def load_model(card: ModelCard) -> Any:
 
 def write_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n_out: int = 10, height: int = 64,
                         width: int = 64, channels: int = 1, frame_period: float = 0.1,
-                        latent_shape: tuple[int, ...] = (4, 8, 8), name: str = 'fixture_copy_last') -> Path:
-    """Export the fixture into `folder` (card.json, weights.safetensors, model.onnx); the card's path."""
+                        latent_shape: tuple[int, ...] = (4, 8, 8), name: str = 'fixture_copy_last',
+                        backends: bool = False) -> Path:
+    """Export the fixture into `folder` (card.json, weights.safetensors, model.onnx; with `backends` also the
+    OpenVINO IR and an int8 ONNX calibrated on random frames, as `export` writes them); the card's path."""
     import torch
     from safetensors.torch import save_file
 
@@ -77,6 +79,15 @@ def write_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n_out
                  TensorSpec('latent', [1, *latent_shape], 'float32', [0.0, math.inf])],
         training={'note': 'untrained test fixture: predicts the newest input frame for every horizon'},
         params=sum(p.numel() for p in module.parameters()), flops=conv_flops, root=folder)
+    if backends:
+        import numpy as np
+        from prom_predictor.export import INT8_ONNX, OPENVINO_IR, WEIGHTS, export_int8, export_openvino
+
+        export_openvino(folder / 'model.onnx', folder / OPENVINO_IR[0])
+        calibration = np.random.default_rng(0).random((4, n_in, channels, height, width), dtype=np.float32)
+        export_int8(folder / 'model.onnx', folder / INT8_ONNX, calibration)
+        card.backends = {'openvino': {'files': list(OPENVINO_IR)}, 'onnxruntime_int8': {'files': [INT8_ONNX]},
+                         'torch': {'files': [WEIGHTS]}}
     card.record_files()
     card.save(folder / 'card.json')
     return load_card(folder).root / 'card.json'
