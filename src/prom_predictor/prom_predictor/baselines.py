@@ -76,6 +76,18 @@ class TorchPredictor:
         return predicted.numpy()
 
 
+class BackendPredictor:
+    """A model card run by one inference backend (prom_predictor.inference), window by window at batch 1 as the node
+    runs it, so that evaluation scores exactly what the node would publish."""
+
+    def __init__(self, backend: Any, n_out: int, name: str) -> None:
+        self.backend, self.n_out, self.name = backend, n_out, name
+
+    def predict(self, frames: np.ndarray) -> np.ndarray:
+        frames = np.ascontiguousarray(frames, np.float32)
+        return np.concatenate([self.backend.predict(frames[b:b + 1])[0] for b in range(len(frames))])
+
+
 BASELINES: dict[str, Callable[[int], Predictor]] = {
     'copy_last': lambda n_out: CopyLast(n_out),
     'optical_flow': lambda n_out: OpticalFlow(n_out),

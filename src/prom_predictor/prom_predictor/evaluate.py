@@ -4,8 +4,11 @@
              --model fc_lstm=/work/runs/fc_lstm_traj/checkpoint.pt --out docs/results/prom_net_trajectory
 
 writes `<out>.json` (every number), `<out>.md` (the tables) and the plots (SSIM, PSNR, position against horizon, a
-filmstrip). Copy-last is always scored as the floor. The position estimator (centroid of the foreground against each
-video's median background, on true and predicted frames alike) is described in docs/prom_net.md ("Evaluation")."""
+filmstrip). Copy-last is always scored as the floor. With `--backend NAME` (repeat, or `all`) each model card runs
+through that inference backend as the node would, and each backend's per-horizon SSIM and PSNR are compared with
+float32 ONNX Runtime's (`accuracy_gate`: the bound a backend must keep for `backend:=auto` to choose it). The
+position estimator (centroid of the foreground against each video's median background, on true and predicted frames
+alike) is described in docs/prom_net.md ("Evaluation")."""
 from __future__ import annotations
 
 import argparse
@@ -13,15 +16,17 @@ import json
 import shlex
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from prom_common.cli import run_cli
 
 from prom_predictor import metrics
-from prom_predictor.baselines import BASELINES, Predictor, load_predictor
+from prom_predictor.baselines import BASELINES, BackendPredictor, Predictor, load_predictor
 from prom_predictor.data import DEFAULT_HELD_OUT_GOAL, SPLITS, DataSpec, load_splits, make_windows
 from prom_predictor.errors import ConfigError
+from prom_predictor.inference import BACKENDS, PSNR_TOLERANCE_DB, REFERENCE, SSIM_TOLERANCE, load_backend
+from prom_predictor.model_card import ModelCard, load_card
 
 FG_THRESHOLD = 0.1  # of the [0, 1] grey range
 FG_MIN_PIXELS = 3
@@ -123,6 +128,55 @@ def _mean(per_window: np.ndarray) -> list[float | None]:
     return out
 
 
+# ---- backends -----------------------------------------------------------------------------------------------------
+
+def backend_predictors(name: str, card: ModelCard, backends: list[str], threads: int) -> list[Predictor]:
+    """One predictor `<name>@<backend>` per backend, the reference first (every other one is compared with it)."""
+    names = [REFERENCE, *(b for b in backends if b != REFERENCE)]
+    return [BackendPredictor(load_backend(b, card, threads), card.n_out, f'{name}@{b}') for b in names]
+
+
+def accuracy_gate(reference: dict[str, Any], candidate: dict[str, Any]) -> dict[str, Any]:
+    """A backend's per-horizon mean SSIM and PSNR minus the reference's (score()'s per-model results), and whether
+    every difference is within SSIM_TOLERANCE and PSNR_TOLERANCE_DB. A horizon where one has a PSNR and the other
+    none (all frames identical to the truth) fails."""
+    def deltas(key: str) -> list[float | None]:
+        return [None if (c is None) != (r is None) else 0.0 if c is None else round(c - r, 4)
+                for c, r in zip(candidate[key], reference[key], strict=True)]
+
+    ssim, psnr = deltas('ssim'), deltas('psnr')
+    known_ssim, known_psnr = [d for d in ssim if d is not None], [d for d in psnr if d is not None]
+    passed = (len(known_ssim) == len(ssim) and len(known_psnr) == len(psnr)
+              and all(abs(d) <= SSIM_TOLERANCE for d in known_ssim)
+              and all(abs(d) <= PSNR_TOLERANCE_DB for d in known_psnr))
+    return {'ssim_delta': ssim, 'psnr_delta_db': psnr,
+            'worst_ssim_delta': max(known_ssim, key=abs, default=None),
+            'worst_psnr_delta_db': max(known_psnr, key=abs, default=None),
+            'tolerance': {'ssim': SSIM_TOLERANCE, 'psnr_db': PSNR_TOLERANCE_DB}, 'passed': passed}
+
+
+def backend_report(result: dict[str, Any], model: str) -> dict[str, dict[str, Any]]:
+    """The accuracy gate of every `<model>@<backend>` in score()'s result against `<model>@<REFERENCE>`."""
+    scored = {key.partition('@')[2]: m for key, m in result['models'].items() if key.partition('@')[0] == model}
+    return {name: accuracy_gate(scored[REFERENCE], m) | {'split': result.get('split', '')}
+            for name, m in scored.items() if name != REFERENCE}
+
+
+def backend_markdown(result: dict[str, Any]) -> str:
+    """The backends' accuracy against float32 ONNX Runtime, as a table per backend."""
+    lines = [f'Backends against float32 {REFERENCE} on the **{result["split"]}** split ({result["n_windows"]} '
+             f'held-out windows), per horizon; gate: |ΔSSIM| ≤ {SSIM_TOLERANCE}, |ΔPSNR| ≤ {PSNR_TOLERANCE_DB} dB '
+             'at every horizon.', '',
+             '| backend | ΔSSIM per horizon | ΔPSNR dB per horizon | worst ΔSSIM / ΔPSNR | gate |',
+             '|---|---|---|---|---|']
+    for name, g in result['backends'].items():
+        cell = ' '.join('—' if d is None else f'{d:+.4f}' for d in g['ssim_delta'])
+        cell_p = ' '.join('—' if d is None else f'{d:+.2f}' for d in g['psnr_delta_db'])
+        lines.append(f"| {name} | {cell} | {cell_p} | {g['worst_ssim_delta']:+.4f} / {g['worst_psnr_delta_db']:+.2f} "
+                     f"| {'passed' if g['passed'] else 'failed'} |")
+    return '\n'.join(lines) + '\n'
+
+
 # ---- reports ------------------------------------------------------------------------------------------------------
 
 METRICS = (('ssim', 'SSIM ↑', '{:.3f}'), ('psnr', 'PSNR dB ↑', '{:.2f}'), ('mse', 'MSE ↓', '{:.4f}'),
@@ -213,6 +267,9 @@ def _main(argv: list[str]) -> int:
                    help='a trained model: checkpoint.pt or model card (repeat)')
     p.add_argument('--test-step', type=int, default=DataSpec.test_step, help='source frames between test windows')
     p.add_argument('--fg-threshold', type=float, default=FG_THRESHOLD)
+    p.add_argument('--backend', action='append', default=[], choices=[*BACKENDS, 'all'],
+                   help="run each model card through this inference backend (repeat; 'all': every backend its card "
+                   'has files for) and compare it with float32 onnxruntime')
     p.add_argument('--threads', type=int, default=2)
     p.add_argument('--out', required=True, help='output prefix: <out>.json, <out>.md, <out>_*.png')
     args = p.parse_args(argv)
@@ -223,15 +280,25 @@ def _main(argv: list[str]) -> int:
 
     torch.set_num_threads(args.threads)
     predictors: list[Predictor] = []
+    shapes: list[tuple[int, int, int, int]] = []  # (n_in, n_out, size, channels) of each model
     for item in args.model:
         name, sep, path = item.partition('=')
         if not sep or not name or not path:
             raise ConfigError(f'--model takes NAME=PATH, got {item!r}')
-        predictors.append(load_predictor(name, path))
-    models = [p for p in predictors if hasattr(p, 'model')]
-    cfg = models[0].model.cfg if models else None
-    n_in, n_out = (cfg.n_in, cfg.n_out) if cfg else (10, 10)
-    size, channels = (cfg.height, cfg.channels) if cfg else (64, 1)
+        if args.backend:
+            if not (Path(path).is_dir() or path.endswith('.json')):
+                raise ConfigError(f'--backend runs model cards: {path} is not a card (export the checkpoint first)')
+            card = load_card(path)
+            wanted = [b for b in BACKENDS if b == REFERENCE or b in card.backends] if 'all' in args.backend \
+                else args.backend
+            predictors += backend_predictors(name, card, wanted, args.threads)
+            shapes.append((card.n_in, card.n_out, card.height, card.channels))
+        else:
+            predictor = load_predictor(name, path)
+            predictors.append(predictor)
+            cfg = cast(Any, predictor.model).cfg
+            shapes.append((cfg.n_in, cfg.n_out, cfg.height, cfg.channels))
+    n_in, n_out, size, channels = shapes[0] if shapes else (10, 10, 64, 1)
     predictors.append(BASELINES['copy_last'](n_out))
     spec = DataSpec(root=args.data or f'synthetic:{args.synthetic}', split=args.split,
                     held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed, height=size, width=size,
@@ -241,10 +308,14 @@ def _main(argv: list[str]) -> int:
     result = {'split': args.split, 'data': spec.to_json(), 'test_videos': [v.name for v in test_videos],
               'models_from': {item.partition('=')[0]: item.partition('=')[2] for item in args.model},
               'command': shlex.join(['evaluate', *argv]), **result}
+    if args.backend:
+        result['backends'] = {name: report for item in args.model
+                              if (report := backend_report(result, name := item.partition('=')[0]))}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix('.json').write_text(json.dumps(result, indent=2) + '\n')
-    out.with_suffix('.md').write_text(markdown(result))
+    out.with_suffix('.md').write_text(markdown(result) + ''.join(
+        '\n' + backend_markdown(dict(result, backends=r)) for r in result.get('backends', {}).values()))
     plot_curves(result, 'ssim', 'SSIM', out.with_name(out.name + '_ssim.png'))
     plot_curves(result, 'psnr', 'PSNR (dB)', out.with_name(out.name + '_psnr.png'))
     plot_curves(result, 'position_error_px', 'position error (px)', out.with_name(out.name + '_position.png'))
@@ -253,7 +324,7 @@ def _main(argv: list[str]) -> int:
     preds = {p.name: p.predict(window[:, :n_in])[0] for p in predictors}
     plot_filmstrip(window[0, :n_in], window[0, n_in:], preds, spec.frame_period,
                    out.with_name(out.name + '_filmstrip.png'))
-    print(markdown(result))
+    print(out.with_suffix('.md').read_text())
     return 0
 
 

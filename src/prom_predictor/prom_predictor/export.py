@@ -1,17 +1,23 @@
-"""`export`: turn a training checkpoint into a shipped model folder — safetensors weights, ONNX, and the model card.
+"""`export`: turn a training checkpoint into a shipped model folder — safetensors weights, ONNX, what the other
+inference backends run (OpenVINO IR; with --data an int8 ONNX), and the model card.
 
     export --checkpoint /work/runs/prom_net_traj/checkpoint.pt --out models/prom_net_paper \
-           --evaluation docs/results/prom_net_trajectory.json
+           --evaluation docs/results/prom_net_trajectory.json --data /work/data/paper
+    export --checkpoint models/prom_net_paper --out models/prom_net_paper --data /work/data/paper   # from a card
 
 The ONNX graph takes `frames` float32 (batch, n_in, C, H, W) in [0, 1] and returns `predicted` float32
 (batch, n_out, C, H, W) in [0, 1] and `latent` float32 (batch, *latent_shape), the encoder state after the last input
-frame; the batch axis is dynamic. The card records shapes, dtypes, value ranges, the sha256 of both files, the
-parameter and FLOP counts, how the model was trained and (with --evaluation) its evaluation table.
+frame; the batch axis is dynamic. With --data (the dataset the model was trained on, checked against the card's
+manifest hash) the int8 model is calibrated on training windows, and every backend is scored on the held-out split
+against float32 ONNX Runtime (evaluate.accuracy_gate); `backend:=auto` only picks one that passed. The card records
+shapes, dtypes, value ranges, the sha256 of every file, the parameter and FLOP counts, how the model was trained,
+(with --evaluation) its evaluation table, and each backend's files and accuracy.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import shutil
 import sys
 import tempfile
@@ -19,22 +25,35 @@ import warnings
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 from prom_common.cli import run_cli
 from safetensors.torch import save_file
 
 from prom_predictor.errors import ConfigError
-from prom_predictor.model import build_model, config_from_dict, count_flops, count_params
+from prom_predictor.inference_graph import inference_graph
+from prom_predictor.model import build_model, config_from_dict, count_flops, count_params, load_model
 from prom_predictor.model_card import ModelCard, TensorSpec, load_card, sha256_file
 from prom_predictor.train import load_checkpoint
 
 WEIGHTS = 'weights.safetensors'
 ONNX = 'model.onnx'
+INT8_ONNX = 'model_int8.onnx'
+OPENVINO_IR = ('model.xml', 'model.bin')
 OPSET = 17
+CALIBRATION_WINDOWS = 128  # training windows the int8 ranges are taken from, evenly spaced over the training split
+# Static QDQ quantisation of the convolutions only (the gate arithmetic stays float32): activations uint8, weights
+# int8 per output channel with 7-bit range. reduce_range because on AVX2 without VNNI the u8×s8 products are summed in
+# 16-bit pairs (vpmaddubsw) that saturate on full-range weights (ONNX Runtime's quantization docs).
+INT8_SETTINGS: dict[str, Any] = {
+    'format': 'QDQ', 'activation_type': 'QUInt8', 'weight_type': 'QInt8', 'per_channel': True, 'reduce_range': True,
+    'op_types': ['Conv'], 'calibration': 'MinMax', 'calibration_windows': CALIBRATION_WINDOWS}
 
 
-def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, height: int, width: int) -> None:
-    model.eval()
+def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, height: int, width: int,
+                rearranged: bool = True) -> None:
+    """`model` as ONNX; PROM-Net as inference_graph rearranges it (same function, fewer FLOPs) unless told not to."""
+    model = inference_graph(model.eval()) if rearranged else model.eval()
     example = torch.rand(1, n_in, channels, height, width)
     # The TorchScript-based exporter: the recurrences unroll into a static graph (n_in + n_out steps), which ONNX
     # Runtime runs without loops; only the batch axis stays symbolic. torch calls this exporter legacy; it is used
@@ -46,25 +65,111 @@ def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, he
                           opset_version=OPSET, dynamo=False)
 
 
-def build_card(name: str, state: dict[str, Any], model: torch.nn.Module, evaluation: dict[str, Any]) -> ModelCard:
-    arch = state['arch']
+def export_openvino(onnx_path: Path, xml_path: Path) -> None:
+    """The float32 ONNX converted to OpenVINO IR (xml_path and its .bin beside it), weights kept float32."""
+    import openvino as ov
+
+    ov.save_model(ov.convert_model(str(onnx_path)), str(xml_path), compress_to_fp16=False)
+
+
+def export_int8(onnx_path: Path, out: Path, calibration: np.ndarray) -> None:
+    """Static int8 quantisation of `onnx_path` (INT8_SETTINGS), its activation ranges taken from `calibration`
+    (N, n_in, C, H, W) float32 windows of training data."""
+    from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_static
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+
+    class Windows(CalibrationDataReader):
+        def __init__(self) -> None:
+            self._windows = iter(calibration)
+
+        def get_next(self) -> dict[str, np.ndarray] | None:
+            window = next(self._windows, None)
+            return None if window is None else {'frames': window[None]}
+
+    with tempfile.TemporaryDirectory() as scratch:
+        prepared = Path(scratch) / 'prepared.onnx'
+        quant_pre_process(str(onnx_path), str(prepared))  # shape inference and graph clean-up before quantising
+        quantize_static(str(prepared), str(out), Windows(), quant_format=QuantFormat.QDQ,
+                        activation_type=getattr(QuantType, INT8_SETTINGS['activation_type']),
+                        weight_type=getattr(QuantType, INT8_SETTINGS['weight_type']),
+                        op_types_to_quantize=INT8_SETTINGS['op_types'], per_channel=INT8_SETTINGS['per_channel'],
+                        reduce_range=INT8_SETTINGS['reduce_range'])
+
+
+def data_spec(training: dict[str, Any], root: Path) -> Any:
+    """The DataSpec a model was trained with, on the dataset folder `root`, which must be the same dataset (the
+    card's manifest sha256) so that calibration and the accuracy gate see the model's own training and test split."""
+    from prom_predictor.data import DataSpec
+
+    data = dict(training['data'])
+    want = data.pop('manifest_sha256', None)
+    manifest = root / 'manifest.json'
+    if str(root).startswith('synthetic:') and str(root) != data['root']:
+        raise ConfigError(f'--data {root}: this model was trained on {data["root"]}')
+    if want and (not manifest.is_file() or sha256_file(manifest) != want):
+        raise ConfigError(f'--data {root}: its manifest.json is not the dataset this model was trained on '
+                          f'(sha256 {want[:12]}…); regenerate it with the command in the model card')
+    data['root'], data['held_out_goal'] = str(root), tuple(data['held_out_goal'])
+    return DataSpec(**{k: v for k, v in data.items() if k in DataSpec.__dataclass_fields__})
+
+
+def splits(spec: Any) -> tuple[list[Any], list[Any]]:
+    """(train, test) videos of `spec`; a root 'synthetic:N' is train's moving-squares clips (tests)."""
+    from prom_predictor.data import load_splits
+
+    synthetic = int(spec.root.partition(':')[2]) if spec.root.startswith('synthetic:') else None
+    return load_splits(spec, synthetic)
+
+
+def calibration_windows(spec: Any, count: int = CALIBRATION_WINDOWS) -> np.ndarray:
+    """`count` input windows (N, n_in, C, H, W) float32 in [0, 1], evenly spaced over the training split."""
+    from prom_predictor.data import make_windows
+
+    train_videos, _ = splits(spec)
+    source = make_windows(train_videos, spec, spec.train_step)
+    picks = np.linspace(0, len(source) - 1, min(count, len(source))).round().astype(int)
+    return np.stack([source[int(i)][:spec.n_in] for i in picks]).astype(np.float32) / 255.0
+
+
+def gate_backends(card: ModelCard, spec: Any, threads: int = 2) -> dict[str, Any]:
+    """Every backend of `card` scored on the held-out split of `spec` against float32 ONNX Runtime; the verdicts are
+    written into card.backends[name]['accuracy'] and the whole evaluation (evaluate's result) is returned."""
+    from prom_predictor.evaluate import backend_predictors, backend_report, score
+    from prom_predictor.inference import REFERENCE
+
+    _, test_videos = splits(spec)
+    predictors = backend_predictors('model', card, [REFERENCE, *card.backends], threads)
+    result = {'split': spec.split, **score(predictors, spec, test_videos)}
+    report = backend_report(result, 'model')
+    for name, verdict in report.items():
+        if name in card.backends:
+            card.backends[name]['accuracy'] = verdict
+    return {'data': spec.to_json(), 'test_videos': [v.name for v in test_videos], 'backends': report, **result}
+
+
+def training_record(state: dict[str, Any]) -> dict[str, Any]:
+    """The card's `training` section from a train checkpoint."""
     data = dict(state['data'])
     manifest = Path(data['root']) / 'manifest.json'
     if manifest.is_file():  # pins the exact dataset the weights came from
         data['manifest_sha256'] = sha256_file(manifest)
+    return {'data': data, 'seed': state['seed'], 'epochs': state['epoch'], 'steps': state['step'],
+            'batch': state['batch'], 'lr': state['lr'], 'optimizer': 'RMSprop', 'loss': 'mse',
+            'train_windows': state.get('train_windows'), 'world_size': state.get('world_size', 1),
+            'wall_time_s': round(state['wall_s'], 1), 'commands': state.get('commands', [])}
+
+
+def build_card(name: str, arch: dict[str, Any], training: dict[str, Any], model: torch.nn.Module,
+               evaluation: dict[str, Any]) -> ModelCard:
     latent_shape = _latent_shape(model, arch)
     n_in, n_out, c, h, w = arch['n_in'], arch['n_out'], arch['channels'], arch['height'], arch['width']
     return ModelCard(
         id=name, name=name, arch=arch, n_in=n_in, n_out=n_out, height=h, width=w, channels=c,
-        frame_period=float(data['frame_period']), latent_shape=latent_shape, weights=WEIGHTS, onnx=ONNX,
+        frame_period=float(training['data']['frame_period']), latent_shape=latent_shape, weights=WEIGHTS, onnx=ONNX,
         inputs=[TensorSpec('frames', ['batch', n_in, c, h, w], 'float32', [0.0, 1.0])],
         outputs=[TensorSpec('predicted', ['batch', n_out, c, h, w], 'float32', [0.0, 1.0]),
                  TensorSpec('latent', ['batch', *latent_shape], 'float32', [-1.0, 1.0])],
-        training={'data': data, 'seed': state['seed'], 'epochs': state['epoch'], 'steps': state['step'],
-                  'batch': state['batch'], 'lr': state['lr'], 'optimizer': 'RMSprop', 'loss': 'mse',
-                  'train_windows': state.get('train_windows'), 'world_size': state.get('world_size', 1),
-                  'wall_time_s': round(state['wall_s'], 1), 'commands': state.get('commands', [])},
-        params=count_params(model), flops=count_flops(model, n_in, c, h, w), evaluation=evaluation)
+        training=training, params=count_params(model), flops=count_flops(model, n_in, c, h, w), evaluation=evaluation)
 
 
 def _latent_shape(model: torch.nn.Module, arch: dict[str, Any]) -> list[int]:
@@ -73,26 +178,48 @@ def _latent_shape(model: torch.nn.Module, arch: dict[str, Any]) -> list[int]:
     return list(latent.shape[1:])
 
 
-def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any]) -> ModelCard:
-    state = load_checkpoint(checkpoint)
+def load_source(source: Path) -> tuple[torch.nn.Module, dict[str, Any], dict[str, Any], dict[str, Any]]:
+    """(model in eval mode, arch, training record, evaluation so far) from a train checkpoint or a model card."""
+    if source.is_dir() or source.suffix == '.json':  # re-export a shipped model from its own (hash-checked) weights
+        card = load_card(source)
+        return load_model(card), dict(card.arch), dict(card.training), dict(card.evaluation)
+    state = load_checkpoint(source)
     try:
         cfg = config_from_dict(state['arch'])
     except (KeyError, ValueError) as e:
-        raise ConfigError(f'{checkpoint} is not a prom_predictor training checkpoint: {e}') from None
+        raise ConfigError(f'{source} is not a prom_predictor training checkpoint: {e}') from None
     model = build_model(cfg)
     model.load_state_dict(state['model'])
-    model.eval()
+    return model.eval(), state['arch'], training_record(state), {}
+
+
+def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any], data: Path | None = None,
+           threads: int = 2) -> tuple[ModelCard, dict[str, Any] | None]:
+    """Write the model folder `out`; with `data`, also the int8 model and every backend's accuracy. Returns the
+    card as loaded back from `out` and (with `data`) the backends' evaluation on the held-out split."""
+    model, arch, training, previous = load_source(checkpoint)
+    cfg = config_from_dict(arch)
+    spec = data_spec(training, data) if data is not None else None
     # Build the whole model folder beside its destination and swap it in at the end, so a crash mid-export never
     # leaves weights and a card that disagree (the node would refuse them).
     out.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f'.{out.name}.', dir=out.parent))
+    gate = None
     try:
         save_file({k: v.contiguous() for k, v in model.state_dict().items()}, str(staging / WEIGHTS),
-                  metadata={'arch': json.dumps(state['arch'])})
+                  metadata={'arch': json.dumps(arch)})
         export_onnx(model, staging / ONNX, cfg.n_in, cfg.channels, cfg.height, cfg.width)
-        card = build_card(name, state, model, evaluation)
+        card = build_card(name, arch, training, model, previous | evaluation)
+        export_openvino(staging / ONNX, staging / OPENVINO_IR[0])
+        card.backends['openvino'] = {'files': list(OPENVINO_IR), 'precision': 'f32'}
+        card.backends['torch'] = {'files': [WEIGHTS]}  # eager PromNet: its accuracy is recorded with the others
+        if spec is not None:
+            export_int8(staging / ONNX, staging / INT8_ONNX, calibration_windows(spec))
+            card.backends['onnxruntime_int8'] = {'files': [INT8_ONNX], 'quantisation': INT8_SETTINGS}
         card.root = staging
         card.record_files()
+        if spec is not None:
+            gate = gate_backends(card, spec, threads)
         card.save(staging / 'card.json')
         load_card(staging)  # read back: the card on disk is valid and its hashes match
         for f in staging.iterdir():
@@ -108,7 +235,7 @@ def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any]) -
     finally:
         if staging.exists():
             shutil.rmtree(staging)
-    return load_card(out)
+    return load_card(out), gate
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -117,8 +244,14 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog='export', description=__doc__.split('\n')[0])
-    p.add_argument('--checkpoint', required=True, help='a train run\'s checkpoint.pt')
-    p.add_argument('--out', required=True, help='model folder to write (card.json, weights, ONNX)')
+    p.add_argument('--checkpoint', required=True,
+                   help="a train run's checkpoint.pt, or a model card (folder) to re-export from its weights")
+    p.add_argument('--out', required=True, help='model folder to write (card.json, weights, ONNX, backend files)')
+    p.add_argument('--data', type=Path, help='the dataset the model was trained on: calibrate int8 on its training '
+                   'windows and score every backend on its held-out split')
+    p.add_argument('--backend-report', type=Path, metavar='PREFIX',
+                   help='with --data: write the backends\' evaluation to PREFIX.json and PREFIX.md')
+    p.add_argument('--threads', type=int, default=2, help='inference threads while scoring the backends')
     p.add_argument('--name', default='', help='model name (default: the folder name)')
     p.add_argument('--evaluation', action='append', default=[], metavar='JSON',
                    help='evaluate output to record in the card (repeat for several splits)')
@@ -130,9 +263,20 @@ def _main(argv: list[str]) -> int:
         except (OSError, json.JSONDecodeError) as e:
             raise ConfigError(f'cannot read evaluation {path}: {e}') from None
         evaluation[result.get('split', Path(path).stem)] = result
+    if args.backend_report and not args.data:
+        raise ConfigError('--backend-report needs --data (the backends are scored on its held-out split)')
     out = Path(args.out)
-    card = export(Path(args.checkpoint), out, args.name or out.name, evaluation)
+    card, gate = export(Path(args.checkpoint), out, args.name or out.name, evaluation, args.data, args.threads)
     print(f'{card.id}: {card.params:,} parameters, {card.flops / 1e9:.2f} GFLOP per prediction → {out}')
+    if gate is not None:
+        from prom_predictor.evaluate import backend_markdown
+
+        gate['command'] = shlex.join(['export', *argv])
+        print(backend_markdown(gate))
+        if args.backend_report:
+            args.backend_report.parent.mkdir(parents=True, exist_ok=True)
+            args.backend_report.with_suffix('.json').write_text(json.dumps(gate, indent=2) + '\n')
+            args.backend_report.with_suffix('.md').write_text(backend_markdown(gate))
     return 0
 
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 import json
 
 import numpy as np
-from prom_predictor.evaluate import foreground_position, main, position_error
+import pytest
+from prom_predictor.evaluate import accuracy_gate, foreground_position, main, position_error
 
 
 def _frame_with_square(u0, v0, size=32, side=4):
@@ -40,3 +41,24 @@ def test_evaluate_writes_tables_plots_and_json(tmp_path):
     assert '| copy_last |' in out.with_suffix('.md').read_text()
     for suffix in ('ssim', 'psnr', 'position', 'filmstrip'):
         assert (tmp_path / 'res' / f'syn_{suffix}.png').stat().st_size > 1000
+
+
+REFERENCE = {'ssim': [0.980, 0.970, 0.960], 'psnr': [33.0, 32.0, None]}
+
+
+@pytest.mark.parametrize('ssim, psnr, passed, worst', [
+    ([0.9785, 0.9718, 0.960], [32.75, 32.29, None], True, (0.0018, 0.29)),   # inside at every horizon
+    ([0.980, 0.9679, 0.960], [33.0, 32.0, None], False, (-0.0021, 0.0)),     # SSIM 0.0021 off at one horizon
+    ([0.980, 0.970, 0.960], [32.69, 32.0, None], False, (0.0, -0.31)),        # PSNR 0.31 dB off at one horizon
+    ([0.983, 0.970, 0.960], [33.0, 32.0, None], False, (0.003, 0.0)),         # better by more: not the same
+])
+def test_the_accuracy_gate_holds_every_horizon_to_the_bound(ssim, psnr, passed, worst):
+    verdict = accuracy_gate(REFERENCE, {'ssim': ssim, 'psnr': psnr})
+    assert verdict['passed'] is passed
+    assert (verdict['worst_ssim_delta'], verdict['worst_psnr_delta_db']) == pytest.approx(worst)
+    assert len(verdict['ssim_delta']) == 3 and verdict['psnr_delta_db'][2] == 0.0  # no PSNR on either side
+
+
+def test_a_horizon_scored_on_one_side_only_fails_the_gate():
+    verdict = accuracy_gate(REFERENCE, {'ssim': REFERENCE['ssim'], 'psnr': [33.0, 32.0, 40.0]})
+    assert not verdict['passed'] and verdict['psnr_delta_db'][2] is None

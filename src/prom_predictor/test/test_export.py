@@ -2,12 +2,15 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import onnxruntime as ort
 import pytest
 import torch
-from prom_predictor.errors import ModelCardError
+from prom_predictor.errors import ConfigError, ModelCardError
+from prom_predictor.evaluate import main as evaluate_main
+from prom_predictor.export import export
 from prom_predictor.export import main as export_main
 from prom_predictor.model import load_model
 from prom_predictor.model_card import load_card
@@ -21,7 +24,8 @@ def exported(tmp_path_factory):
                        '--steps', '2', '--threads', '1', '--out', str(root / 'run')]) == 0
     (root / 'eval.json').write_text(json.dumps({'split': 'trajectory', 'models': {'prom_net': {'ssim': [0.9]}}}))
     assert export_main(['--checkpoint', str(root / 'run' / 'checkpoint.pt'), '--out', str(root / 'model'),
-                        '--evaluation', str(root / 'eval.json')]) == 0
+                        '--evaluation', str(root / 'eval.json'), '--data', 'synthetic:8', '--threads', '1',
+                        '--backend-report', str(root / 'backends')]) == 0
     return root / 'model'
 
 
@@ -32,6 +36,39 @@ def test_card_describes_the_files(exported):
     assert card.outputs[1].shape == ['batch', *card.latent_shape] and card.latent_shape == [8, 8, 8]
     assert card.params > 0 and card.flops > 0 and card.training['steps'] == 2
     assert card.evaluation['trajectory']['models']['prom_net']['ssim'] == [0.9]
+
+
+def test_every_backend_file_is_hashed_and_scored_on_the_held_out_split(exported):
+    card = load_card(exported)
+    assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
+    for name, entry in card.backends.items():
+        assert entry['files'] and all(card.files[rel] for rel in entry['files'])  # every file has its sha256
+        verdict = entry['accuracy']
+        assert len(verdict['ssim_delta']) == len(verdict['psnr_delta_db']) == card.n_out, name
+        assert isinstance(verdict['passed'], bool) and verdict['split'] == 'trajectory'
+    for name in ('openvino', 'torch'):  # float32, the same function: equal to the reference to rounding
+        assert card.backends[name]['accuracy']['passed'], name
+        assert abs(card.backends[name]['accuracy']['worst_ssim_delta']) <= 1e-4
+    report = json.loads((exported.parent / 'backends.json').read_text())
+    assert report['backends'] == {name: entry['accuracy'] for name, entry in card.backends.items()}
+    assert report['command'].startswith('export --checkpoint')
+    assert '| onnxruntime_int8 |' in (exported.parent / 'backends.md').read_text()
+
+
+def test_evaluate_scores_every_backend_of_a_card(exported, tmp_path):
+    out = tmp_path / 'backends'
+    assert evaluate_main(['--synthetic', '8', '--model', f'prom_net={exported}', '--backend', 'all', '--threads', '1',
+                          '--out', str(out)]) == 0
+    result = json.loads(out.with_suffix('.json').read_text())
+    assert set(result['models']) == {'prom_net@onnxruntime', 'prom_net@onnxruntime_int8', 'prom_net@openvino',
+                                     'prom_net@torch', 'copy_last'}
+    assert set(result['backends']['prom_net']) == {'onnxruntime_int8', 'openvino', 'torch'}
+    assert result['backends']['prom_net']['openvino']['passed']
+
+
+def test_data_other_than_the_training_data_is_refused(exported, tmp_path):
+    with pytest.raises(ConfigError, match='trained on synthetic:8'):
+        export(exported, tmp_path / 'again', 'again', {}, Path('synthetic:9'))
 
 
 @pytest.mark.parametrize('batch', [1, 3])
@@ -59,6 +96,8 @@ def test_exporting_again_replaces_the_folder_whole_and_leaves_nothing_behind(exp
     root = exported.parent
     (exported / 'stale.txt').write_text('from an older export')
     assert export_main(['--checkpoint', str(root / 'run' / 'checkpoint.pt'), '--out', str(exported)]) == 0
-    assert sorted(p.name for p in exported.iterdir()) == ['card.json', 'model.onnx', 'weights.safetensors']
+    # without --data: the OpenVINO IR (no data needed) but no int8 model, and no accuracy verdicts
+    assert sorted(p.name for p in exported.iterdir()) == ['card.json', 'model.bin', 'model.onnx', 'model.xml',
+                                                          'weights.safetensors']
     assert load_card(exported).evaluation == {}  # the new card, not the old one
     assert not [p for p in root.iterdir() if p.name.startswith('.model.')], 'staging folders left behind'
