@@ -137,6 +137,8 @@ def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, prob
     assert status['model_id'] == card.id and int(status['predictions']) == len(predictions)
     assert int(status['images_received']) == 75 and status['images_dropped'] == '0'
     assert float(status['end_to_end_p50_ms']) > 0 and status['ssim_h1'] != 'nan'
+    # backend:=auto (the default) timed what the fixture's card vouches for: float32 ONNX Runtime alone
+    assert status['backend'] == 'onnxruntime' and status['backend_choice'].startswith('auto chose onnxruntime (p50 ')
 
 
 def test_a_namespace_moves_images_and_predictions_but_not_diagnostics(card, probe):
@@ -302,6 +304,7 @@ def test_the_shipped_model_is_the_default_and_serves_a_stream(probe):
         assert predictions, node.output()
         assert i >= model.n_in, 'a prediction needs a full window of input frames'
         assert node.interrupt() == 0
+    assert '[prom_predictor]: backend auto chose ' in node.output()  # the choice and every candidate's timing
     msg = predictions[-1]
     assert msg.model_id == model.id and len(msg.frames) == model.n_out
     assert (msg.frames[0].height, msg.frames[0].width) == (model.height, model.width)

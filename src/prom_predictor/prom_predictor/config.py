@@ -8,6 +8,7 @@ from pathlib import Path
 from prom_common.params import param
 
 from prom_predictor.errors import ModelCardError
+from prom_predictor.inference import AUTO, BACKENDS
 
 DEFAULT_MODEL = Path('models') / 'prom_net_paper' / 'card.json'
 
@@ -16,8 +17,9 @@ DEFAULT_MODEL = Path('models') / 'prom_net_paper' / 'card.json'
 class PredictorConfig:
     model: str = field(default='', metadata=param(
         "Model card (card.json or its folder); '' = the shipped models/prom_net_paper", read_only=True))
-    backend: str = field(default='onnxruntime', metadata=param(
-        'Inference backend (changing it reloads the model)', choices=('onnxruntime', 'torch')))
+    backend: str = field(default=AUTO, metadata=param(
+        'Inference backend; auto = time the backends whose accuracy the model card vouches for on this CPU at '
+        'start-up and take the fastest (changing it reloads the model)', choices=(AUTO, *BACKENDS)))
     threads: int = field(default=2, metadata=param('Inference threads (changing it reloads the model)', min=1, max=64))
     reliability: str = field(default='best_effort', metadata=param(
         'Image subscription reliability (REP-2003: sensor data is best effort)', choices=('best_effort', 'reliable'),

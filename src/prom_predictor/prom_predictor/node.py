@@ -27,7 +27,7 @@ from prom_msgs.msg import Prediction
 from prom_predictor.config import PredictorConfig, resolve_model_path
 from prom_predictor.errors import PromError
 from prom_predictor.filmstrip import filmstrip
-from prom_predictor.inference import Backend, load_backend
+from prom_predictor.inference import Backend, open_backend
 from prom_predictor.messages import diagnostic_status, image_message, prediction_message
 from prom_predictor.model_card import load_card
 from prom_predictor.predictor import OnlinePredictor, Problem, gap_problem
@@ -42,7 +42,7 @@ class PredictorNode(Node):
         self.params = bind_parameters(self, PredictorConfig, on_change=self._on_params)
         self.add_on_set_parameters_callback(self._check_against_model)
         cfg = self.params.config
-        self._pending_backend: Backend | None = None
+        self._pending_backend: tuple[Backend, str] | None = None
         self._warned: dict[str, float] = {}
         self._qos_warned = False
         reliability = ReliabilityPolicy.BEST_EFFORT if cfg.reliability == 'best_effort' else ReliabilityPolicy.RELIABLE
@@ -58,7 +58,9 @@ class PredictorNode(Node):
         self._rate_timer: Any = None
         # heavy work last: the model, then the inference thread
         self.card = load_card(resolve_model_path(cfg.model))
-        self.core = OnlinePredictor(cfg, self.card, load_backend(cfg.backend, self.card, cfg.threads))
+        backend, choice = open_backend(cfg.backend, self.card, cfg.threads)
+        self._log_choice(choice)
+        self.core = OnlinePredictor(cfg, self.card, backend, choice)
         self.period_ns = self.core.stream.period_ns
         self._rate_timer = self._make_rate_timer(cfg.predict_rate)
         self._worker: threading.Thread | None = threading.Thread(target=self._predict_loop, name='inference',
@@ -66,7 +68,7 @@ class PredictorNode(Node):
         self._worker.start()
         self.get_logger().info(f'model {self.card.id} ({self.card.n_in}→{self.card.n_out} frames of '
                                f'{self.card.width}×{self.card.height}×{self.card.channels}, every '
-                               f'{self.card.frame_period:g} s) on {cfg.backend} with {cfg.threads} thread(s)')
+                               f'{self.card.frame_period:g} s) on {backend.name} with {cfg.threads} thread(s)')
 
     # --- images in -------------------------------------------------------------------------------------------------
     def _on_image(self, msg: Image) -> None:
@@ -129,18 +131,19 @@ class PredictorNode(Node):
             return SetParametersResult(successful=False, reason=gap_problem(values['max_gap'], card))
         if 'backend' in values or 'threads' in values:
             try:
-                self._pending_backend = load_backend(str(values.get('backend', cfg.backend)), card,
+                self._pending_backend = open_backend(str(values.get('backend', cfg.backend)), card,
                                                      int(values.get('threads', cfg.threads)))
             except (PromError, TypeError, ValueError) as e:
                 return SetParametersResult(successful=False, reason=f'cannot switch the backend: {e}')
         return SetParametersResult(successful=True)
 
     def _on_params(self, cfg: PredictorConfig, changed: set[str]) -> None:
-        backend = None
+        backend, choice = None, ''
         if changed & {'backend', 'threads'} and self._pending_backend is not None:
-            backend, self._pending_backend = self._pending_backend, None
-            self.get_logger().info(f'inference now on {cfg.backend} with {cfg.threads} thread(s)')
-        self.core.reconfigure(cfg, changed, backend)
+            (backend, choice), self._pending_backend = self._pending_backend, None
+            self._log_choice(choice)
+            self.get_logger().info(f'inference now on {backend.name} with {cfg.threads} thread(s)')
+        self.core.reconfigure(cfg, changed, backend, choice)
         if 'diagnostics_period' in changed:
             self.destroy_timer(self._diagnostics_timer)
             self._diagnostics_timer = self.create_timer(cfg.diagnostics_period, self._publish_diagnostics)
@@ -153,6 +156,12 @@ class PredictorNode(Node):
     # --- helpers ---------------------------------------------------------------------------------------------------
     def _make_rate_timer(self, rate: float) -> Any:
         return self.create_timer(1.0 / rate, self.core.scheduler.on_timer) if rate > 0 else None
+
+    def _log_choice(self, choice: str) -> None:
+        if choice.startswith('auto'):
+            self.get_logger().info(f'backend {choice}')
+        elif choice:
+            self.get_logger().warning(f'backend {choice}')
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds / 1e9

@@ -40,10 +40,11 @@ FUTURE_TOLERANCE = 1.0   # s an image's stamp may run ahead of the node's clock 
 
 
 class OnlinePredictor:
-    def __init__(self, config: PredictorConfig, card: ModelCard, backend: Backend) -> None:
+    def __init__(self, config: PredictorConfig, card: ModelCard, backend: Backend, backend_choice: str = '') -> None:
         if config.max_gap < card.frame_period:
             raise ConfigError(gap_problem(config.max_gap, card))
         self.config, self.card, self.backend = config, card, backend
+        self.backend_choice = backend_choice  # open_backend's line: auto's timings, or an unchecked backend's warning
         self.stream = FrameStream(card.n_in, card.frame_period, config.max_gap)
         self.counters = InputCounters()
         self.mailbox = LatestWindowMailbox()
@@ -125,10 +126,11 @@ class OnlinePredictor:
         return Problem('publish', f'publishing a prediction failed: {self.publish_error}')
 
     # --- settings --------------------------------------------------------------------------------------------------
-    def reconfigure(self, config: PredictorConfig, changed: set[str], backend: Backend | None = None) -> None:
+    def reconfigure(self, config: PredictorConfig, changed: set[str], backend: Backend | None = None,
+                    backend_choice: str = '') -> None:
         self.config = config
         if backend is not None:
-            self.backend = backend
+            self.backend, self.backend_choice = backend, backend_choice
         self.stream.max_gap = config.max_gap
         self.scheduler.rate = config.predict_rate
         if 'stats_window' in changed:
@@ -146,8 +148,9 @@ class OnlinePredictor:
         ssim, psnr = self.evaluator.means() if cfg.self_evaluation else ([], [])
         inf, e2e = self.inference_latency, self.end_to_end_latency
         status = health(HealthInputs(
-            model_id=self.card.id, backend=cfg.backend, input_rate=self.input_rate.rate(now),
-            prediction_rate=self.prediction_rate.rate(now), since_last_image=now - self.last_image,
+            model_id=self.card.id, backend=self.backend.name, backend_choice=self.backend_choice,
+            input_rate=self.input_rate.rate(now), prediction_rate=self.prediction_rate.rate(now),
+            since_last_image=now - self.last_image,
             input_timeout=cfg.input_timeout, buffered=len(self.stream.ring_buffer), n_in=self.card.n_in,
             received=c.received, accepted=c.accepted, dropped=dict(c.dropped), resets=c.resets, held=c.held,
             skipped=self.mailbox.skipped, predictions=self.predictions,

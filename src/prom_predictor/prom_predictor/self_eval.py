@@ -103,7 +103,7 @@ class LatencyStats:
 class HealthInputs:
     """Everything the diagnostic status is made from, gathered by the node once per diagnostics period."""
     model_id: str
-    backend: str
+    backend: str  # the backend running, also when backend:=auto chose it
     input_rate: float
     prediction_rate: float
     since_last_image: float  # seconds by the node clock; inf before the first image
@@ -128,6 +128,7 @@ class HealthInputs:
     publish_errors: int = 0  # predictions whose publishing failed, since start-up
     dropped_recently: int = 0  # dropped since the previous status
     held_recently: int = 0  # ticks filled by repeating a frame since the previous status
+    backend_choice: str = ''  # how the backend was chosen (auto: every candidate's start-up timing)
 
 
 def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
@@ -152,7 +153,7 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
         level, message = OK, 'predicting'
     ms = 1000.0
     values = [
-        ('model_id', h.model_id), ('backend', h.backend),
+        ('model_id', h.model_id), ('backend', h.backend), ('backend_choice', h.backend_choice),
         ('input_rate_hz', f'{h.input_rate:.2f}'), ('prediction_rate_hz', f'{h.prediction_rate:.2f}'),
         ('images_received', str(h.received)), ('images_accepted', str(h.accepted)),
         ('images_dropped', str(sum(h.dropped.values()))),

@@ -9,7 +9,7 @@ from prom_predictor.errors import ConfigError, ModelCardError
 
 def test_defaults_are_valid_and_start_up_only_settings_are_read_only():
     cfg = from_values(PredictorConfig)
-    assert cfg.backend == 'onnxruntime' and cfg.reliability == 'best_effort' and cfg.model == ''
+    assert cfg.backend == 'auto' and cfg.reliability == 'best_effort' and cfg.model == ''
     read_only = {f.name for f in param_fields(PredictorConfig) if f.spec.read_only}
     assert read_only == {'model', 'reliability', 'depth'}
 

@@ -63,6 +63,8 @@ def test_a_failing_model_and_a_failing_publication_are_errors_in_health(card):
     window = core.mailbox.take(timeout=0)
 
     class Broken:
+        name = 'broken'
+
         def predict(self, frames):
             raise RuntimeError('out of memory')
 
