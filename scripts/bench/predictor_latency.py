@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
-"""Latency of one full PROM-Net prediction (n_in → n_out frames) on this machine, and of the running node.
+"""Latency of one full PROM-Net prediction (n_in → n_out frames) with every backend on this machine, and of the node.
 
-    source scripts/env.sh && python scripts/bench/predictor_latency.py            # about 40 s
+    source scripts/env.sh && python scripts/bench/predictor_latency.py --write-docs       # about 2 min
 
-For a model card (default: the shipped models/prom_net_paper): p50/p99 of one prediction with ONNX Runtime and torch
-eager at 1 and 2 threads, the achieved GFLOP/s beside an fp32 GEMM peak measured in the same run, and the node's time
-from image receipt to Prediction published. Writes docs/results/predictor_latency.json. Timings on a shared machine
-are noisy: compare the ratios within one run."""
+For a model card (default: the shipped models/prom_net_paper): every inference backend the card has files for, at 1
+and 2 threads, interleaved in one run, plus ONNX Runtime with spinning idle threads and the PROM-Net graph before
+export's rearrangement: p50/p99 of one prediction, the achieved GFLOP/s beside an fp32 GEMM peak measured in the same
+run, CPU time per prediction, the CPU a backend burns while the node waits for frames (idle, and at 10 Hz), each
+backend's accuracy against float32 as its card records it, what `backend:=auto` chooses, the load average, and the
+node's time from image receipt to Prediction published. Writes docs/results/predictor_latency.json (with
+--write-docs also the table in docs/prom_predictor.md and the README rows). Timings on a shared machine are noisy:
+compare the ratios within one run."""
 from __future__ import annotations
 
 import argparse
@@ -14,10 +18,12 @@ import json
 import os
 import platform
 import random
+import shlex
 import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +36,14 @@ os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 from prom_common.cli import run_cli  # noqa: E402
 from prom_predictor.config import resolve_model_path  # noqa: E402
 from prom_predictor.errors import ModelCardError  # noqa: E402
-from prom_predictor.inference import load_backend, window_shape  # noqa: E402
+from prom_predictor.inference import (  # noqa: E402
+    BACKENDS,
+    REFERENCE,
+    OnnxRuntimeBackend,
+    choose_backend,
+    load_backend,
+    window_shape,
+)
 from prom_predictor.model_card import ModelCard, TensorSpec, load_card  # noqa: E402
 
 
@@ -75,28 +88,110 @@ def choose_card(args: argparse.Namespace, scratch: Path) -> tuple[ModelCard, str
     return load_card(write_fixture_model(scratch)), 'copy-last fixture (no shipped model yet)'
 
 
-def time_backends(backends: dict[str, tuple[Any, int]], frames: np.ndarray, seconds: float,
-                  block: int = 5) -> dict[str, list[float]]:
-    """Seconds per prediction of each backend, measured in interleaved blocks of `block` runs for about `seconds`
-    per backend, so that the load of a shared machine falls on every case alike."""
+@dataclass
+class Case:
+    """One way of running the model: a backend at a thread count (and, for ONNX Runtime, spinning or not)."""
+    backend: Any
+    name: str  # the backend's registry name
+    threads: int
+    note: str = ''
+
+
+def make_cases(card: ModelCard, scratch: Path, threads: tuple[int, ...], torch_compile: bool) -> dict[str, Case]:
+    """Every backend the card has files for at each thread count, plus the trade-offs the defaults were chosen on:
+    ONNX Runtime with spinning idle threads, and the PROM-Net graph before inference_graph's rearrangement."""
+    cases: dict[str, Case] = {}
+    for name in BACKENDS:
+        for t in threads:
+            try:
+                cases[f'{name} {t}t'] = Case(load_backend(name, card, t), name, t)
+            except ModelCardError as e:
+                print(f'{name}: not timed ({e})', file=sys.stderr)
+    top = max(threads)
+    cases[f'onnxruntime {top}t spinning'] = Case(OnnxRuntimeBackend(card, top, spinning=True), 'onnxruntime', top,
+                                                 'idle threads spin (allow_spinning=1)')
+    if card.arch.get('arch') == 'prom_net':
+        from prom_predictor.export import export_onnx
+        from prom_predictor.model import load_model
+
+        plain = scratch / 'plain.onnx'
+        export_onnx(load_model(card), plain, card.n_in, card.channels, card.height, card.width, rearranged=False)
+        cases[f'onnxruntime {top}t plain graph'] = Case(OnnxRuntimeBackend(card, top, path=plain), 'onnxruntime', top,
+                                                        'PromNet as trained, before inference_graph')
+        if torch_compile:
+            cases[f'torch.compile {top}t'] = Case(CompiledTorch(card, top), 'torch', top, 'inductor, default mode')
+    return cases
+
+
+class CompiledTorch:
+    """torch.compile (inductor) of the inference graph: measured, not a node backend (see docs/prom_predictor.md)."""
+    name = 'torch'
+
+    def __init__(self, card: ModelCard, threads: int) -> None:
+        import torch
+        from prom_predictor.inference_graph import inference_graph
+        from prom_predictor.model import load_model
+
+        torch.set_num_threads(threads)
+        self._torch = torch
+        self._model = torch.compile(inference_graph(load_model(card)))
+        start = time.perf_counter()
+        self.predict(np.zeros(window_shape(card), np.float32))
+        self.compile_s = time.perf_counter() - start
+
+    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        with self._torch.inference_mode():
+            predicted, latent = self._model(self._torch.from_numpy(frames))
+        return predicted.numpy(), latent.numpy()
+
+
+def time_cases(cases: dict[str, Case], frames: np.ndarray, seconds: float,
+               block: int = 5) -> tuple[dict[str, list[float]], dict[str, float]]:
+    """Seconds per prediction of each case, measured in interleaved blocks of `block` runs for about `seconds` per
+    case, so that the load of a shared machine falls on every case alike; and the process CPU seconds per prediction
+    (every thread, so a spinning pool shows)."""
     import torch
 
-    times: dict[str, list[float]] = {name: [] for name in backends}
-    spent = dict.fromkeys(backends, 0.0)
-    for backend, threads in backends.values():
-        torch.set_num_threads(threads)
+    times: dict[str, list[float]] = {name: [] for name in cases}
+    cpu = dict.fromkeys(cases, 0.0)
+    spent = dict.fromkeys(cases, 0.0)
+    for case in cases.values():
+        torch.set_num_threads(case.threads)
         for _ in range(3):
-            backend.predict(frames)  # warm-up: first runs allocate and pick kernels
+            case.backend.predict(frames)  # warm-up: first runs allocate and pick kernels
     while min(spent.values()) < seconds:
-        for name, (backend, threads) in backends.items():
-            torch.set_num_threads(threads)  # torch's pool is global; ONNX Runtime sessions have their own
-            start_block = time.perf_counter()
+        for name, case in cases.items():
+            torch.set_num_threads(case.threads)  # torch's pool is global; the other engines have their own
+            start_block, start_cpu = time.perf_counter(), time.process_time()
             for _ in range(block):
                 start = time.perf_counter()
-                backend.predict(frames)
+                case.backend.predict(frames)
                 times[name].append(time.perf_counter() - start)
+            cpu[name] += time.process_time() - start_cpu
             spent[name] += time.perf_counter() - start_block
-    return times
+    return times, {name: cpu[name] / len(times[name]) for name in cases}
+
+
+def waiting_cpu(cases: dict[str, Case], frames: np.ndarray, idle_s: float = 1.0,
+                rate: float = 10.0, duty_s: float = 2.0) -> dict[str, dict[str, float]]:
+    """CPU of each case while the node waits for frames: the process's CPU % in the `idle_s` after one prediction
+    (idle pools that spin show here), and at the node's pace, one prediction every 1/rate s for `duty_s`."""
+    import torch
+
+    out: dict[str, dict[str, float]] = {}
+    for name, case in cases.items():
+        torch.set_num_threads(case.threads)
+        case.backend.predict(frames)
+        start_wall, start_cpu = time.perf_counter(), time.process_time()
+        time.sleep(idle_s)
+        idle = (time.process_time() - start_cpu) / (time.perf_counter() - start_wall)
+        start_wall, start_cpu = time.perf_counter(), time.process_time()
+        for k in range(round(duty_s * rate)):
+            case.backend.predict(frames)
+            time.sleep(max(0.0, start_wall + (k + 1) / rate - time.perf_counter()))
+        duty = (time.process_time() - start_cpu) / (time.perf_counter() - start_wall)
+        out[name] = {'idle_cpu_percent': round(100 * idle, 1), f'cpu_percent_at_{rate:g}_hz': round(100 * duty, 1)}
+    return out
 
 
 def gemm_peak(threads: int, n: int = 1024, seconds: float = 1.0) -> float:
@@ -195,11 +290,28 @@ def node_end_to_end(card: ModelCard, seconds: float, threads: int) -> dict[str, 
     }
 
 
-def summary(times: list[float], flops: int) -> dict[str, Any]:
+def summary(times: list[float]) -> dict[str, Any]:
     ms = np.array(times) * 1000
-    p50 = float(np.percentile(ms, 50))
-    return {'p50_ms': round(p50, 3), 'p99_ms': round(float(np.percentile(ms, 99)), 3), 'runs': len(times),
-            'gflops_at_p50': round(flops / (p50 / 1000) / 1e9, 2) if flops else None}
+    return {'p50_ms': round(float(np.percentile(ms, 50)), 3), 'p99_ms': round(float(np.percentile(ms, 99)), 3),
+            'runs': len(times)}
+
+
+def accuracy(card: ModelCard, backend: str) -> dict[str, Any] | None:
+    """The backend's accuracy against float32 ONNX Runtime on held-out data, as `export --data` recorded it."""
+    if backend == REFERENCE:
+        return {'worst_ssim_delta': 0.0, 'worst_psnr_delta_db': 0.0, 'passed': True, 'reference': True}
+    gate = card.backends.get(backend, {}).get('accuracy')
+    return None if gate is None else {k: gate[k] for k in ('worst_ssim_delta', 'worst_psnr_delta_db', 'passed')}
+
+
+def graph_flops(card: ModelCard, rearranged: bool) -> int:
+    """FLOPs of the graph a case runs: the card's (the model as trained) or inference_graph's rearrangement."""
+    if not rearranged or card.arch.get('arch') != 'prom_net':
+        return card.flops
+    from prom_predictor.inference_graph import inference_graph
+    from prom_predictor.model import count_flops, load_model
+
+    return count_flops(inference_graph(load_model(card)), card.n_in, card.channels, card.height, card.width)
 
 
 def _main(argv: list[str]) -> int:
@@ -207,25 +319,49 @@ def _main(argv: list[str]) -> int:
     parser.add_argument('--model', help='model card (default: the shipped one, else a stand-in)')
     parser.add_argument('--stand-in', choices=('paper', 'fixture'), default='paper',
                         help='what to time while no model is shipped (default: untrained paper architecture)')
-    parser.add_argument('--seconds', type=float, default=3.0, help='timing budget per backend case')
+    parser.add_argument('--seconds', type=float, default=3.0, help='timing budget per case')
+    parser.add_argument('--threads', default='1,2', help='thread counts to time every backend at')
+    parser.add_argument('--torch-compile', action='store_true',
+                        help='also time torch.compile (inductor) of the inference graph; compiling takes minutes')
     parser.add_argument('--node-seconds', type=float, default=5.0, help='length of the camera stream for the node')
     parser.add_argument('--no-node', action='store_true', help='skip the node end-to-end measurement')
     parser.add_argument('--omp-wait-policy', choices=('PASSIVE', 'ACTIVE'), default='PASSIVE',
                         help="torch's OpenMP idle threads: PASSIVE (sleep) as the node's torch backend sets it")
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'predictor_latency.json')
+    parser.add_argument('--write-docs', action='store_true',
+                        help='put the figures into README.md and docs/prom_predictor.md (default results file only)')
     args = parser.parse_args(argv)
     os.environ['OMP_WAIT_POLICY'] = args.omp_wait_policy  # before torch is first imported (by the stand-in or backend)
+    load_at_start = os.getloadavg()
+    threads = tuple(int(t) for t in args.threads.split(','))
     with tempfile.TemporaryDirectory() as scratch:
         card, origin = choose_card(args, Path(scratch))
         frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
-        print(f'model {card.id} ({origin}): {card.params} parameters, {card.flops / 1e6:.1f} MFLOP per prediction')
-        backends = {f'{name}_{threads}_threads': (load_backend(name, card, threads), threads)
-                    for name in ('onnxruntime', 'torch') for threads in (1, 2)}
-        cases = {name: summary(t, card.flops) for name, t in time_backends(backends, frames, args.seconds).items()}
-        for name, result in cases.items():
-            print(f'{name:22s}: p50 {result["p50_ms"]:7.2f} ms  p99 {result["p99_ms"]:7.2f} ms  '
-                  f'{result["gflops_at_p50"]} GFLOP/s  ({result["runs"]} runs)')
-        del backends
+        flops = {True: graph_flops(card, True), False: card.flops}
+        print(f'model {card.id} ({origin}): {card.params} parameters, {card.flops / 1e6:.1f} MFLOP per prediction '
+              f'({flops[True] / 1e6:.1f} in the exported graph)')
+        cases = make_cases(card, Path(scratch), threads, args.torch_compile)
+        times, cpu = time_cases(cases, frames, args.seconds)
+        waiting = waiting_cpu(cases, frames)
+        results: dict[str, Any] = {}
+        for name, case in cases.items():
+            r = summary(times[name])
+            case_flops = flops['plain graph' not in name]
+            results[name] = {'backend': case.name, 'threads': case.threads, 'note': case.note, **r,
+                             'gflops_at_p50': round(case_flops / (r['p50_ms'] / 1000) / 1e9, 1),
+                             'cpu_ms_per_prediction': round(cpu[name] * 1000, 2), **waiting[name],
+                             'accuracy': accuracy(card, case.name)}
+            if isinstance(case.backend, CompiledTorch):
+                results[name]['compile_s'] = round(case.backend.compile_s, 1)
+            print(f"{name:30s}: p50 {r['p50_ms']:7.2f} ms  p99 {r['p99_ms']:7.2f} ms  CPU "
+                  f"{results[name]['cpu_ms_per_prediction']:6.2f} ms/prediction, idle "
+                  f"{results[name]['idle_cpu_percent']} %  ({r['runs']} runs)")
+        del cases
+        selection = choose_backend(card, max(threads))
+        auto = {'threads': max(threads), 'chose': selection.backend.name, 'timings_ms': selection.timings_ms,
+                'skipped': selection.skipped}
+        print(selection.summary())
+        del selection
         peak = {f'{t}_threads': round(gemm_peak(t), 1) for t in (1, 2)}
         print(f'fp32 GEMM 1024³ peak: {peak["1_threads"]} GFLOP/s (1 thread), {peak["2_threads"]} (2 threads)')
         node = None if args.no_node else node_end_to_end(card, args.node_seconds, threads=2)
@@ -234,44 +370,111 @@ def _main(argv: list[str]) -> int:
             print(f'node end to end (image received → Prediction published): p50 {e2e["p50"]:.2f} ms, '
                   f'p99 {e2e["p99"]:.2f} ms; {node["predictions"]} predictions, {node["skipped_windows"]} skipped')
     result = {
-        'command': 'python scripts/bench/predictor_latency.py ' + ' '.join(argv),
-        'machine': {'cpu': _cpu(), 'cores': os.cpu_count(), 'load_average_at_start': os.getloadavg(),
+        'command': shlex.join(['python', 'scripts/bench/predictor_latency.py', *argv]),
+        'machine': {'cpu': _cpu(), 'cores': os.cpu_count(), 'vector_extensions': _vector_extensions(),
+                    'load_average_at_start': load_at_start, 'load_average_at_end': os.getloadavg(),
                     'python': platform.python_version()},
         'model': {'id': card.id, 'origin': origin, 'params': card.params, 'flops_per_prediction': card.flops,
-                  'input_shape': list(window_shape(card)), 'n_out': card.n_out},
-        'prediction_latency': cases,
+                  'flops_in_exported_graph': flops[True], 'input_shape': list(window_shape(card)),
+                  'n_out': card.n_out},
+        'prediction_latency': results,
+        'auto': auto,
         'gemm_fp32_peak_gflops': peak,
-        'settings': {'omp_wait_policy': args.omp_wait_policy, 'onnxruntime_spinning': False,
-                     'seconds_per_case': args.seconds, 'timing': 'cases interleaved in blocks of 5 runs'},
+        'settings': {'omp_wait_policy': args.omp_wait_policy, 'onnxruntime_spinning': 'off unless the case says so',
+                     'seconds_per_case': args.seconds, 'timing': 'cases interleaved in blocks of 5 runs',
+                     'idle_cpu': 'process CPU % in the 1 s after a prediction',
+                     'cpu_at_10_hz': 'process CPU % predicting every 0.1 s for 2 s'},
         'node': node,
-        'goal': 'p50 ≤ 10 ms for one prediction on 2 threads',
+        'goal': 'p50 ≤ 10 ms and p99 ≤ 15 ms for one prediction with the default backend (auto) on 2 threads',
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + '\n')
-    print(f'wrote {args.out}\n\n{markdown(result)}')
+    table = markdown(result)
+    print(f'wrote {args.out}\n\n{table}')
+    if args.write_docs:
+        write_docs(result, table)
     return 0
+
+
+DOC_BEGIN, DOC_END = '<!-- predictor_latency -->', '<!-- /predictor_latency -->'
+README_ROWS = ('| PROM-Net prediction (10→10, 64×64)', '| prom_predictor node, image received → Prediction published')
 
 
 def markdown(result: dict[str, Any]) -> str:
     """The figures as the Markdown table docs/prom_predictor.md shows."""
-    model, peak = result['model'], result['gemm_fp32_peak_gflops']
+    model, peak, machine, auto = result['model'], result['gemm_fp32_peak_gflops'], result['machine'], result['auto']
+    load = machine['load_average_at_start']
     rows = [f"Model `{model['id']}` ({model['origin']}), {model['params']:,} parameters, "
-            f"{model['flops_per_prediction'] / 1e9:.2f} GFLOP per prediction, input {tuple(model['input_shape'])}; "
-            f"fp32 GEMM peak {peak['1_threads']} GFLOP/s (1 thread), {peak['2_threads']} (2 threads); load average "
-            f"{result['machine']['load_average_at_start'][0]:.1f} on {result['machine']['cores']} cores.", '',
-            '| one prediction | p50 ms | p99 ms | GFLOP/s at p50 |', '|---|---|---|---|']
+            f"{model['flops_per_prediction'] / 1e9:.2f} GFLOP per prediction as trained, "
+            f"{model['flops_in_exported_graph'] / 1e9:.2f} in the exported graph; {machine['cpu']}, "
+            f"{machine['cores']} cores, {', '.join(machine['vector_extensions'])}; fp32 GEMM peak "
+            f"{peak['1_threads']} GFLOP/s (1 thread), {peak['2_threads']} (2 threads); load average {load[0]:.2f} / "
+            f"{load[1]:.2f} / {load[2]:.2f} at the start, {machine['load_average_at_end'][0]:.2f} at the end. "
+            f"`auto` at {auto['threads']} threads chose **{auto['chose']}** (start-up p50: "
+            + ', '.join(f'{n} {t:.1f} ms' for n, t in auto['timings_ms'].items()) + ').', '',
+            '| one prediction | p50 ms | p99 ms | GFLOP/s at p50 | CPU ms per prediction | idle CPU % | CPU % at '
+            '10 Hz | worst ΔSSIM / ΔPSNR dB vs f32 (held out) |', '|---|---|---|---|---|---|---|---|']
     for name, case in result['prediction_latency'].items():
-        rows.append(f"| {name.replace('_', ' ').replace('1 threads', '1 thread')} | {case['p50_ms']:.1f} | "
-                    f"{case['p99_ms']:.1f} | {case['gflops_at_p50']} |")
+        acc = case['accuracy']
+        gate = '—' if acc is None else ('reference' if acc.get('reference') else
+                                        f"{acc['worst_ssim_delta']:+.4f} / {acc['worst_psnr_delta_db']:+.2f} "
+                                        f"({'passed' if acc['passed'] else 'failed'})")
+        label = name + (f" ({case['note']})" if case['note'] else '')
+        rows.append(f"| {label} | {case['p50_ms']:.1f} | {case['p99_ms']:.1f} | {case['gflops_at_p50']} | "
+                    f"{case['cpu_ms_per_prediction']:.1f} | {case['idle_cpu_percent']:.1f} | "
+                    f"{case['cpu_percent_at_10_hz']:.1f} | {gate} |")
     node = result['node']
     if node:
         e2e, dds = node['end_to_end_ms_in_node'], node['publish_to_receive_ms_over_dds']
-        rows.append(f"| node: image received → Prediction published ({node['camera']}) | {e2e['p50']:.1f} | "
-                    f"{e2e['p99']:.1f} | |")
+        rows.append(f"| node (auto): image received → Prediction published ({node['camera']}) | {e2e['p50']:.1f} | "
+                    f"{e2e['p99']:.1f} | | | | | |")
         if dds['p50'] is not None:
             rows.append(f"| node over DDS: image published → Prediction received | {dds['p50']:.1f} | "
-                        f"{dds['p99']:.1f} | |")
+                        f"{dds['p99']:.1f} | | | | | |")
     return '\n'.join(rows)
+
+
+def write_docs(result: dict[str, Any], table: str) -> None:
+    """The table into docs/prom_predictor.md (between its markers) and the two README rows, from `result`."""
+    doc = REPO / 'docs' / 'prom_predictor.md'
+    text = doc.read_text()
+    head, _, rest = text.partition(DOC_BEGIN)
+    _, _, tail = rest.partition(DOC_END)
+    doc.write_text(f'{head}{DOC_BEGIN}\n{table}\n{DOC_END}{tail}')
+    cases, auto, load = result['prediction_latency'], result['auto'], result['machine']['load_average_at_start'][0]
+    chosen = cases[f"{auto['chose']} {auto['threads']}t"]
+    reference = cases.get(f"onnxruntime {auto['threads']}t plain graph")
+    before = f"; the model's graph as trained on float32 ONNX Runtime: p50 {reference['p50_ms']:.1f} ms" \
+        if reference else ''
+    rows = (f"{README_ROWS[0]}, shipped model, default backend (`auto` chose {auto['chose']}, {auto['threads']} "
+            f"threads) | p50 {chosen['p50_ms']:.1f} ms, p99 {chosen['p99_ms']:.1f} ms (load {load:.2f}){before}; "
+            'every backend with its accuracy and CPU use in [docs/prom_predictor.md](docs/prom_predictor.md#speed) '
+            '| `python scripts/bench/predictor_latency.py --write-docs` |')
+    node = result['node']
+    node_row = None if not node else (
+        f"{README_ROWS[1]} | p50 {node['end_to_end_ms_in_node']['p50']:.1f} ms, p99 "
+        f"{node['end_to_end_ms_in_node']['p99']:.1f} ms (30 Hz camera, 10 Hz predictions, "
+        f"{node['skipped_windows']} skipped) | same |")
+    readme = REPO / 'README.md'
+    lines = readme.read_text().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith(README_ROWS[0]):
+            lines[i] = rows
+        elif line.startswith(README_ROWS[1]) and node_row:
+            lines[i] = node_row
+    readme.write_text('\n'.join(lines) + '\n')
+
+
+def _vector_extensions() -> list[str]:
+    """The CPU's SIMD extensions that decide which backend wins (Linux /proc/cpuinfo flags)."""
+    try:
+        flags = next(line for line in Path('/proc/cpuinfo').read_text().splitlines()
+                     if line.startswith(('flags', 'Features'))).split(':', 1)[1].split()
+    except (OSError, StopIteration):
+        return []
+    wanted = ('avx2', 'fma', 'avx512f', 'avx512_vnni', 'avx512_bf16', 'avx_vnni', 'amx_tile', 'amx_bf16', 'amx_int8',
+              'asimd', 'asimddp', 'sve', 'i8mm', 'bf16')
+    return [f for f in wanted if f in flags] or ['none of ' + ', '.join(wanted[:3])]
 
 
 def _cpu() -> str:

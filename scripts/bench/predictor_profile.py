@@ -4,16 +4,16 @@
     source scripts/env.sh && python scripts/bench/predictor_profile.py      # about 1 min
 
 ONNX Runtime's own profile of `--runs` predictions at 1 thread, summed per operator type (convolutions per input
-shape); then the convolutions quantised to int8 (static QDQ, calibrated on random frames) timed against float32,
-interleaved, with the largest output difference. Exploratory: the int8 model is never shipped. Writes
+shape), for the card's float32 ONNX and its int8 model (`onnxruntime_int8`, written by `export --data`), and the two
+timed against each other, interleaved, at 1 and 2 threads. Their accuracy on held-out data is in the card. Writes
 docs/results/predictor_profile.json."""
 from __future__ import annotations
 
 import argparse
 import collections
 import json
+import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -22,6 +22,7 @@ import numpy as np
 import onnxruntime as ort
 from prom_common.cli import run_cli
 from prom_predictor.config import resolve_model_path
+from prom_predictor.errors import ModelCardError
 from prom_predictor.model_card import load_card
 
 REPO = Path(__file__).resolve().parents[2]
@@ -63,26 +64,6 @@ def op_profile(path: Path, frames: np.ndarray, runs: int) -> dict[str, Any]:
     return {'kernel_ms_per_prediction': round(total, 3), 'by_operator': ops, 'convolutions_by_input_shape': convs}
 
 
-def quantise(path: Path, frames: np.ndarray, folder: Path) -> Path:
-    from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_static
-    from onnxruntime.quantization.shape_inference import quant_pre_process
-
-    class Windows(CalibrationDataReader):
-        def __init__(self) -> None:
-            self.i = 0
-
-        def get_next(self) -> dict[str, np.ndarray] | None:
-            self.i += 1
-            return {'frames': frames[self.i - 1:self.i]} if self.i <= len(frames) else None
-
-    pre, q8 = folder / 'pre.onnx', folder / 'int8.onnx'
-    quant_pre_process(str(path), str(pre))
-    quantize_static(str(pre), str(q8), Windows(), quant_format=QuantFormat.QDQ, per_channel=True,
-                    activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8,
-                    op_types_to_quantize=['Conv', 'ConvTranspose'])
-    return q8
-
-
 def timed(paths: dict[str, Path], frames: np.ndarray, threads: int, rounds: int) -> dict[str, float]:
     sessions = {k: session(p, threads) for k, p in paths.items()}
     times: dict[str, list[float]] = {k: [] for k in paths}
@@ -103,25 +84,23 @@ def _main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     p.add_argument('--model', default='', help='model card (default: the shipped one)')
     p.add_argument('--runs', type=int, default=50, help='predictions profiled')
-    p.add_argument('--calibration', type=int, default=16, help='random windows to calibrate int8 on')
     p.add_argument('--rounds', type=int, default=60, help='interleaved timing rounds (3 predictions per case each)')
     p.add_argument('--out', default=str(OUT))
     args = p.parse_args(argv)
     card = load_card(resolve_model_path(args.model))
-    rng = np.random.default_rng(0)
-    windows = rng.random((args.calibration, card.n_in, card.channels, card.height, card.width), np.float32)
-    one = windows[:1]
+    one = np.random.default_rng(0).random((1, card.n_in, card.channels, card.height, card.width), np.float32)
+    int8_files = card.backend_files('onnxruntime_int8')
+    if not int8_files:
+        raise ModelCardError(f'{card.root / "card.json"} has no int8 model: export it with --data first')
+    q8 = card.path(int8_files[0])
     result: dict[str, Any] = {'command': ' '.join(['python', 'scripts/bench/predictor_profile.py', *argv]),
-                              'model': card.id, 'float32_profile_1_thread': op_profile(card.onnx_path, one, args.runs)}
-    with tempfile.TemporaryDirectory(prefix='prom-int8-') as scratch:
-        q8 = quantise(card.onnx_path, windows, Path(scratch))
-        result['int8_profile_1_thread'] = op_profile(q8, one, args.runs)
-        paths = {'float32': card.onnx_path, 'int8': q8}
-        result['p50_ms'] = {f'{t}_threads': timed(paths, one, t, args.rounds) for t in (1, 2)}
-        ref = session(card.onnx_path, 2).run(['predicted'], {'frames': windows})[0]
-        got = session(q8, 2).run(['predicted'], {'frames': windows})[0]
-        result['int8_vs_float32_on_calibration_windows'] = {'max_abs': round(float(np.abs(got - ref).max()), 4),
-                                                           'mse': float(((got - ref) ** 2).mean())}
+                              'model': card.id, 'load_average_at_start': os.getloadavg(),
+                              'float32_profile_1_thread': op_profile(card.onnx_path, one, args.runs),
+                              'int8_profile_1_thread': op_profile(q8, one, args.runs)}
+    paths = {'float32': card.onnx_path, 'int8': q8}
+    result['p50_ms'] = {f'{t}_threads': timed(paths, one, t, args.rounds) for t in (1, 2)}
+    result['int8_accuracy_on_held_out_data'] = card.backends['onnxruntime_int8'].get('accuracy')
+    result['load_average_at_end'] = os.getloadavg()
     Path(args.out).write_text(json.dumps(result, indent=1) + '\n')
     f32, i8 = result['float32_profile_1_thread'], result['int8_profile_1_thread']
     print(f"model {card.id}; float32 kernels {f32['kernel_ms_per_prediction']} ms per prediction at 1 thread:")
@@ -131,7 +110,7 @@ def _main(argv: list[str]) -> int:
         print(f"  {k}: {v['ms_per_prediction']:.2f} ms over {v['calls']} calls")
     qconv = i8['by_operator'].get('QLinearConv', {}).get('ms_per_prediction')
     print(f"int8: kernels {i8['kernel_ms_per_prediction']} ms, of which QLinearConv {qconv} ms")
-    print(f"p50 float32 / int8: {result['p50_ms']}; int8 vs float32 {result['int8_vs_float32_on_calibration_windows']}")
+    print(f"p50 float32 / int8: {result['p50_ms']}; load {result['load_average_at_start']}")
     print(f'wrote {args.out}')
     return 0
 
