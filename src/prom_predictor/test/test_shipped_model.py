@@ -36,3 +36,13 @@ def test_onnx_runtime_matches_torch_on_the_shipped_model():
     assert np.abs(predicted - t_predicted.numpy()).max() < 1e-4
     assert np.abs(latent - t_latent.numpy()).max() < 1e-4
     assert 0.0 <= predicted.min() and predicted.max() <= 1.0
+
+
+def test_every_shipped_backend_passed_the_accuracy_gate_on_the_held_out_split():
+    card = load_card(SHIPPED)
+    assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
+    for name, entry in card.backends.items():
+        verdict = entry['accuracy']
+        assert verdict['passed'] and verdict['split'] == 'trajectory', name
+        assert all(abs(d) <= 0.002 for d in verdict['ssim_delta']), name
+        assert all(abs(d) <= 0.3 for d in verdict['psnr_delta_db']), name
