@@ -330,7 +330,13 @@ def _main(argv: list[str]) -> int:
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'predictor_latency.json')
     parser.add_argument('--write-docs', action='store_true',
                         help='put the figures into README.md and docs/prom_predictor.md (default results file only)')
+    parser.add_argument('--docs-from', type=Path, metavar='JSON',
+                        help='measure nothing: write the docs from an earlier run\'s results file')
     args = parser.parse_args(argv)
+    if args.docs_from:
+        result = json.loads(args.docs_from.read_text())
+        write_docs(result, markdown(result))
+        return 0
     os.environ['OMP_WAIT_POLICY'] = args.omp_wait_policy  # before torch is first imported (by the stand-in or backend)
     load_at_start = os.getloadavg()
     threads = tuple(int(t) for t in args.threads.split(','))
@@ -350,7 +356,8 @@ def _main(argv: list[str]) -> int:
             results[name] = {'backend': case.name, 'threads': case.threads, 'note': case.note, **r,
                              'gflops_at_p50': round(case_flops / (r['p50_ms'] / 1000) / 1e9, 1),
                              'cpu_ms_per_prediction': round(cpu[name] * 1000, 2), **waiting[name],
-                             'accuracy': accuracy(card, case.name)}
+                             # torch.compile's output was not scored on held-out data: no verdict to show
+                             'accuracy': None if isinstance(case.backend, CompiledTorch) else accuracy(card, case.name)}
             if isinstance(case.backend, CompiledTorch):
                 results[name]['compile_s'] = round(case.backend.compile_s, 1)
             print(f"{name:30s}: p50 {r['p50_ms']:7.2f} ms  p99 {r['p99_ms']:7.2f} ms  CPU "
@@ -446,9 +453,12 @@ def write_docs(result: dict[str, Any], table: str) -> None:
     reference = cases.get(f"onnxruntime {auto['threads']}t plain graph")
     before = f"; the model's graph as trained on float32 ONNX Runtime: p50 {reference['p50_ms']:.1f} ms" \
         if reference else ''
+    met = chosen['p50_ms'] <= 10 and chosen['p99_ms'] <= 15
     rows = (f"{README_ROWS[0]}, shipped model, default backend (`auto` chose {auto['chose']}, {auto['threads']} "
-            f"threads) | p50 {chosen['p50_ms']:.1f} ms, p99 {chosen['p99_ms']:.1f} ms (load {load:.2f}){before}; "
-            'every backend with its accuracy and CPU use in [docs/prom_predictor.md](docs/prom_predictor.md#speed) '
+            f"threads) | p50 {chosen['p50_ms']:.1f} ms, p99 {chosen['p99_ms']:.1f} ms (load {load:.2f}; `auto`'s own "
+            f"start-up timing of it, later in the run: {auto['timings_ms'][auto['chose']]:.1f} ms){before}. "
+            f"Goal p50 ≤ 10 ms, p99 ≤ 15 ms {'met' if met else 'not met'}; every backend with its accuracy and CPU "
+            'use, and the profile, in [docs/prom_predictor.md](docs/prom_predictor.md#speed) '
             '| `python scripts/bench/predictor_latency.py --write-docs` |')
     node = result['node']
     node_row = None if not node else (
