@@ -304,7 +304,7 @@ def test_the_shipped_model_is_the_default_and_serves_a_stream(probe):
         assert predictions, node.output()
         assert i >= model.n_in, 'a prediction needs a full window of input frames'
         assert node.interrupt() == 0
-    assert '[prom_predictor]: backend auto chose ' in node.output()  # the choice and every candidate's timing
+        assert '[prom_predictor]: backend auto chose ' in node.output()  # the choice and every candidate's timing
     msg = predictions[-1]
     assert msg.model_id == model.id and len(msg.frames) == model.n_out
     assert (msg.frames[0].height, msg.frames[0].width) == (model.height, model.width)
