@@ -67,7 +67,11 @@ def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, he
 
 def export_openvino(onnx_path: Path, xml_path: Path) -> None:
     """The float32 ONNX converted to OpenVINO IR (xml_path and its .bin beside it), weights kept float32."""
-    import openvino as ov
+    try:
+        import openvino as ov
+    except ImportError as e:
+        raise ConfigError(f'export writes the OpenVINO IR and needs openvino ({e}): pip install openvino, pinned in '
+                          'requirements.txt') from None
 
     ov.save_model(ov.convert_model(str(onnx_path)), str(xml_path), compress_to_fp16=False)
 
