@@ -285,6 +285,7 @@ def node_end_to_end(card: ModelCard, seconds: float, threads: int) -> dict[str, 
         'publish_to_receive_ms_over_dds': {'p50': float(np.percentile(ms, 50)) if ms else None,
                                            'p99': float(np.percentile(ms, 99)) if ms else None, 'n': len(ms),
                                            'what': 'camera image published → its Prediction received, same process'},
+        'backend': last.get('backend'), 'backend_choice': last.get('backend_choice'),
         'predictions': int(last.get('predictions', 0)), 'skipped_windows': int(last.get('skipped_windows', 0)),
         'images_dropped': int(last.get('images_dropped', 0)),
     }
@@ -433,7 +434,8 @@ def markdown(result: dict[str, Any]) -> str:
     node = result['node']
     if node:
         e2e, dds = node['end_to_end_ms_in_node'], node['publish_to_receive_ms_over_dds']
-        rows.append(f"| node (auto): image received → Prediction published ({node['camera']}) | {e2e['p50']:.1f} | "
+        rows.append(f"| node (auto: {node.get('backend') or '?'}): image received → Prediction published "
+                    f"({node['camera']}) | {e2e['p50']:.1f} | "
                     f"{e2e['p99']:.1f} | | | | | |")
         if dds['p50'] is not None:
             rows.append(f"| node over DDS: image published → Prediction received | {dds['p50']:.1f} | "
