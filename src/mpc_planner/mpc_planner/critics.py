@@ -121,9 +121,9 @@ class ObstaclesCritic:
             return np.zeros(data.batch.x.shape[1])
         cost = data.cost_map.lookup(data.forecast_x, data.forecast_y, data.forecast_steps)   # (K, N)
         collides = (cost >= 1.0).any(axis=0)
-        if self.config.near_goal_distance > 0:
-            near = (data.to_goal[2] <= self.config.near_goal_distance) & (cost < 1.0)
-            cost = np.where(near, np.float32(0.0), cost)
+        distance = data.to_goal[2]
+        if self.config.near_goal_distance > 0 and distance.min() <= self.config.near_goal_distance:
+            cost = np.where((distance <= self.config.near_goal_distance) & (cost < 1.0), np.float32(0.0), cost)
         return self.config.cost_weight * cost.sum(axis=0) + self.config.collision_cost * collides
 
 

@@ -90,19 +90,26 @@ class Optimizer:
                 turning = int(round(turn_s / self.model_dt))
                 wz[:turning, 2 + j], wz[turning:, 2 + j] = side * c.wz_max, 0.0
                 vx[:turning, 2 + j], vx[turning:, 2 + j] = 0.0, c.vx_max
-        self.clip(vx, state.v, c.vx_min, c.vx_max, c.ax_max * self.model_dt)
-        self.clip(wz, state.w, -c.wz_max, c.wz_max, c.az_max * self.model_dt)
+        self.clip(noise, (state.v, state.w), (c.vx_min, -c.wz_max), (c.vx_max, c.wz_max),
+                  (c.ax_max * self.model_dt, c.az_max * self.model_dt))
         return vx, wz
 
     @staticmethod
-    def clip(u: np.ndarray, now: float, low: float, high: float, max_change: float) -> np.ndarray:
-        """(K, N) controls within [low, high] and changing by at most max_change per step, from `now` (in place)."""
-        previous = np.full(u.shape[1], min(max(now, low), high), dtype=np.float32)
-        for step in u:   # K steps, each over all samples at once (ufuncs: np.clip's wrapper costs more than the work)
-            np.minimum(step, previous + max_change, out=step)
-            np.maximum(step, previous - max_change, out=step)
-            np.minimum(step, high, out=step)
-            np.maximum(step, low, out=step)
+    def clip(u: np.ndarray, now: tuple[float, ...], low: tuple[float, ...], high: tuple[float, ...],
+             max_change: tuple[float, ...]) -> np.ndarray:
+        """(Q, K, N) controls, quantity q within [low[q], high[q]] and changing by at most max_change[q] per step,
+        from now[q] (in place). Both quantities step together: half the calls, each over all their samples (ufuncs:
+        np.clip's wrapper costs more than the work)."""
+        column = (lambda values: np.array(values, dtype=np.float32)[:, None])   # noqa: E731   (Q, 1)
+        lo, hi, change = column(low), column(high), column(max_change)
+        start = [min(max(n, a), b) for n, a, b in zip(now, low, high, strict=True)]
+        previous = np.repeat(column(start), u.shape[2], axis=1)                      # (Q, N)
+        for k in range(u.shape[1]):   # K steps
+            step = u[:, k]
+            np.minimum(step, previous + change, out=step)
+            np.maximum(step, previous - change, out=step)
+            np.minimum(step, hi, out=step)
+            np.maximum(step, lo, out=step)
             previous = step
         return u
 
