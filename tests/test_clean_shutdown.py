@@ -5,12 +5,22 @@ from __future__ import annotations
 import random
 
 import pytest
+from prom_testing.harness import executable
 from prom_testing.stop_stress import NODES, RUNNER, stress
 
 STOPS = 5
-# s after the start: imports, construction (the predictor loads its model) and running. Before ~0.15 s the Python
-# interpreter has not run any of the node's code yet and a signal has its default effect (docs/reliability.md).
-MIN_DELAY, MAX_DELAY = 0.3, 3.0
+# s after the start: the interpreter's start-up, imports, construction (the predictor loads its model) and running.
+# Only in the first ~25 ms (on a loaded machine) the interpreter has not run the executable's first line yet and a
+# signal has its default effect (docs/reliability.md).
+MIN_DELAY, MAX_DELAY = 0.1, 3.0
+
+
+@pytest.mark.parametrize('package, name', [*((n, 'node') for n in NODES), ('prom_bringup', RUNNER)])
+def test_every_node_executable_starts_in_prom_common_entry(package, name):
+    """Not setuptools' wrapper, which runs ~80 ms (0.3 s loaded) of imports before any code of the package."""
+    script = executable(package, name).read_text()
+    assert script.splitlines()[0].endswith(' -S') and 'import prom_common.entry' in script, \
+        f'{package}/{name} is not an entry script of prom_common.entry_scripts: rebuild it with `make build`'
 
 
 @pytest.mark.parametrize('name', NODES)
@@ -22,9 +32,9 @@ def test_node_stops_cleanly_on_sigint_and_sigterm_at_any_moment(name, tmp_path):
 
 
 def test_the_stack_runner_stops_cleanly_on_sigint_and_sigterm(tmp_path):
-    """Through `ros2 run prom_bringup stack` (exit 0 only when every node exited 0). From 1 s: its nodes start
-    after the runner's own imports, and each node's first ~0.1 s is the interpreter's (docs/reliability.md)."""
-    series = stress(RUNNER, 3, 4.0, random.Random(), tmp_path, min_delay=1.0)
+    """Through `ros2 run prom_bringup stack` (exit 0 only when every node exited 0); the runner starts its nodes
+    with the signals held, so a node it stops in its interpreter's start-up exits 0 too."""
+    series = stress(RUNNER, STOPS, 4.0, random.Random(), tmp_path, min_delay=MIN_DELAY)
     unclean = [s for run in series for s in run.stops if not s.clean]
     assert not unclean, '\n\n'.join(f'{s.signal} {s.delay:.2f} s after the start: exit code {s.code}\n{s.log_tail}'
                                     for s in unclean)

@@ -7,7 +7,8 @@
   <maintainer email="maintainers@prom-net.dev">PROM-Net stack maintainers</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>prom_common</exec_depend>
+  <!-- build: setup.py uses prom_common.entry_scripts -->
+  <depend>prom_common</depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>

@@ -12,7 +12,8 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>prom_msgs</exec_depend>
-  <exec_depend>prom_common</exec_depend>
+  <!-- build: setup.py uses prom_common.entry_scripts -->
+  <depend>prom_common</depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
 

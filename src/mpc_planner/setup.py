@@ -1,6 +1,8 @@
+from prom_common.entry_scripts import node_entry_scripts
 from setuptools import find_packages, setup
 
 package_name = 'mpc_planner'
+node_entry_scripts('node')   # lib/mpc_planner/node starts in prom_common.entry (a stop in start-up: exit 0)
 
 setup(
     name=package_name,

@@ -8,7 +8,8 @@
   <maintainer email="maintainers@prom-net.dev">PROM-Net stack maintainers</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>prom_common</exec_depend>
+  <!-- build: setup.py uses prom_common.entry_scripts -->
+  <depend>prom_common</depend>
   <exec_depend>camera_replay</exec_depend>
   <exec_depend>prom_predictor</exec_depend>
   <exec_depend>mpc_planner</exec_depend>

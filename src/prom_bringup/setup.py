@@ -1,8 +1,10 @@
 from glob import glob
 
+from prom_common.entry_scripts import node_entry_scripts
 from setuptools import find_packages, setup
 
 package_name = 'prom_bringup'
+node_entry_scripts('stack')   # lib/prom_bringup/stack starts in prom_common.entry (a stop in start-up: exit 0)
 
 setup(
     name=package_name,

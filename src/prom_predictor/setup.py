@@ -1,9 +1,11 @@
 import os
 from glob import glob
 
+from prom_common.entry_scripts import node_entry_scripts
 from setuptools import find_packages, setup
 
 package_name = 'prom_predictor'
+node_entry_scripts('node')   # lib/prom_predictor/node starts in prom_common.entry (a stop in start-up: exit 0)
 
 setup(
     name=package_name,

@@ -19,6 +19,7 @@ from typing import IO, Any
 
 from prom_common.cli import run_cli
 from prom_common.errors import ConfigError
+from prom_common.signals import held
 
 from prom_bringup.stack import ARGUMENTS, NodeSpec, nodes
 
@@ -75,8 +76,9 @@ class Stack:
     def start(self) -> None:
         env = {**os.environ, 'PYTHONUNBUFFERED': '1'}
         for spec in self.specs:
-            proc = subprocess.Popen(command(spec), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                    stdin=subprocess.DEVNULL, text=True, env=env, start_new_session=True)
+            with held():   # a node stopped at once, still in its interpreter's start-up, still exits 0
+                proc = subprocess.Popen(command(spec), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                        stdin=subprocess.DEVNULL, text=True, env=env, start_new_session=True)
             self.procs.append(proc)
             assert proc.stdout is not None
             thread = threading.Thread(target=_pipe, args=(spec.name, proc.stdout, self.lock), daemon=True)

@@ -4,7 +4,8 @@
 line and exit code 1. A node with a `done` future (a replay reaching the end of its source) exits with its result.
 The first SIGINT or SIGTERM only asks the spin loop to end (within POLL_S): the node is destroyed while its context
 is still valid, so no timer or thread publishes into a shut-down context, and the exit code is 0 whenever the signal
-comes (a construction under way finishes first). See prom_common.signals and docs/reliability.md.
+comes (a construction under way finishes first; before run_node, prom_common.entry makes it exit 0 at once). See
+prom_common.signals and docs/reliability.md.
 """
 from __future__ import annotations
 
@@ -16,23 +17,14 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from prom_common.errors import PromError
-from prom_common.signals import ignore_late_stops, stop_on_signals
+from prom_common.signals import stop_on_signals
 
 POLL_S = 0.1  # longest wait between a signal and the end of the spin loop
 
 
 def run_node(node_cls: Callable[[], Node], args: list[str] | None = None,
              executor: Callable[[], Executor] | None = None) -> int:
-    try:
-        return _run(node_cls, args, executor)
-    finally:
-        ignore_late_stops()
-
-
-def _run(node_cls: Callable[[], Node], args: list[str] | None, executor: Callable[[], Executor] | None) -> int:
     with stop_on_signals() as stop:
-        if stop.is_set():   # stopped while importing: do not start at all
-            return 0
         # rclpy's own handlers would shut the context down under running callbacks and threads: ours only ask
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
         node: Node | None = None

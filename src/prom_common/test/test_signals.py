@@ -5,7 +5,7 @@ import os
 import signal
 
 import pytest
-from prom_common.signals import is_node_executable, stop_on_signals
+from prom_common.signals import stop_on_signals
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
@@ -20,8 +20,3 @@ def test_the_first_signal_sets_the_event_a_second_one_interrupts(sig):
                 pass
     assert signal.getsignal(sig) is before and not stop.is_set()
 
-
-def test_only_installed_node_executables_keep_early_stops():
-    assert is_node_executable('/ws/install/camera_replay/lib/camera_replay/node')
-    assert not is_node_executable('/ws/install/camera_replay/lib/camera_replay/convert')
-    assert not is_node_executable('/usr/bin/pytest')
