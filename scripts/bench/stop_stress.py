@@ -14,6 +14,7 @@ import json
 import os
 import platform
 import random
+import statistics
 import tempfile
 import time
 from pathlib import Path
@@ -37,9 +38,10 @@ def main() -> int:
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'stop_stress.json')
     args = parser.parse_args()
     rng = random.Random(args.seed)
-    started, results, unclean = time.time(), [], []
+    started, results, unclean, load = time.time(), [], [], []
 
     def report(stop: Stop) -> None:
+        load.append(os.getloadavg()[0])   # the machine is shared: the 1-min load average at each stop
         if not stop.clean:
             unclean.append(stop)
             print(f'UNCLEAN {stop.node} {stop.signal} at {stop.delay:.2f} s: code {stop.code}\n{stop.log_tail}',
@@ -53,6 +55,7 @@ def main() -> int:
     nodes = '' if args.nodes == list(NODES) else f" --nodes {' '.join(args.nodes)}"
     out = {'command': f'python scripts/bench/stop_stress.py{nodes} --count {args.count} --min-delay {args.min_delay} '
                       f'--max-delay {args.max_delay} --seed {args.seed}',
+           'load_average_1min_during': {'min': min(load), 'median': statistics.median(load), 'max': max(load)},
            'load_average_after': os.getloadavg(), 'host': platform.node(),
            'minutes': round((time.time() - started) / 60, 1), 'series': results,
            'unclean': [{'node': s.node, 'signal': s.signal, 'delay_s': round(s.delay, 3), 'code': s.code,
