@@ -14,6 +14,8 @@ from prom_common.entry_scripts import MARK, NodeScriptWriter
 from prom_common.signals import held
 
 pytestmark = pytest.mark.filterwarnings('ignore:pkg_resources is deprecated')   # setuptools' easy_install
+BLOCKING_ENV = '/usr/bin/env -S --block-signal=INT,TERM'
+STOPS = 1 << (signal.SIGINT - 1) | 1 << (signal.SIGTERM - 1)   # in /proc/<pid>/status SigBlk
 
 PROGRAM = '''\
 import sys
@@ -64,7 +66,8 @@ def _start(script: Path, import_time: float) -> subprocess.Popen[str]:
 
 def test_only_the_named_scripts_start_in_prom_common_entry_with_no_site(scripts):
     node, tool = scripts['node'].read_text(), scripts['tool'].read_text()
-    assert node.startswith(f'#!{sys.executable} -S\n{MARK}') and "entry.run('demo_program', 'main')" in node
+    assert node.splitlines()[0] in (f'#!{sys.executable} -S', f'#!{BLOCKING_ENV} {sys.executable} -S')
+    assert node.splitlines()[1].startswith(MARK) and "entry.run('demo_program', 'main')" in node
     assert MARK not in tool and not tool.splitlines()[0].endswith('-S')
 
 
@@ -92,3 +95,33 @@ def test_started_with_the_signals_held_a_node_stopped_at_once_exits_0(scripts, s
         proc.send_signal(sig)
     out, err = proc.communicate(timeout=10)
     assert (proc.returncode, err) == (0, '') and out in ('', 'importing\n')
+
+
+def _blocked_in_start_up(proc: subprocess.Popen[str]) -> bool | None:
+    """True while the process has SIGINT and SIGTERM blocked; False once it runs Python without them blocked
+    (prom_common.entry has its handlers); None before that (still forking or in env)."""
+    status = Path(f'/proc/{proc.pid}/status').read_text()
+    blocked = int(status.split('SigBlk:')[1].split()[0], 16)
+    if blocked & STOPS == STOPS:
+        return True
+    python = Path(f'/proc/{proc.pid}/cmdline').read_bytes().split(b'\0')[:2] == [sys.executable.encode(), b'-S']
+    return False if python else None
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
+def test_stopped_in_the_interpreters_start_up_a_node_exits_0_where_env_blocks_the_signals(scripts, sig):
+    """env holds the signals back through the interpreter's start-up: only env's own start is left open."""
+    if not scripts['node'].read_text().startswith(f'#!{BLOCKING_ENV}'):
+        pytest.skip("this machine's env cannot start a program with signals blocked (GNU coreutils < 8.31)")
+    for _ in range(20):   # catch one in its start-up (it lasts ~10 ms)
+        proc = _start(scripts['node'], 30.0)
+        while (state := _blocked_in_start_up(proc)) is None:
+            pass
+        if state:
+            proc.send_signal(sig)
+            out, err = proc.communicate(timeout=10)
+            assert (proc.returncode, err) == (0, '') and out in ('', 'importing\n')
+            return
+        proc.kill()
+        proc.communicate()
+    pytest.fail('never caught the interpreter in its start-up')
