@@ -228,6 +228,7 @@ def _set(probe, **values) -> list:
 
 def test_run_time_parameters_take_effect_or_are_rejected_with_a_reason(card, probe):
     predictions = probe.collect(Prediction, '/prom/prediction')
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
     node, publisher = start(card, probe, **RELIABLE)
     with node:
         assert 'read-only' in _set(probe, model='/elsewhere/card.json')[0].reason
@@ -235,6 +236,9 @@ def test_run_time_parameters_take_effect_or_are_rejected_with_a_reason(card, pro
         assert not rejected.successful and "shorter than the model's frame period" in rejected.reason
         assert not _set(probe, threads=0)[0].successful
         assert _set(probe, threads=1, backend='torch')[0].successful  # the model is reloaded on torch
+        counted = probe.wait_until(lambda: bool(diagnostics)
+                                   and last_status(diagnostics)['parameters_rejected'] == '3', 5)
+        assert counted, 'the three refusals are counted in diagnostics'
         publish(publisher, [image(i, BASE_NS + i * PERIOD_NS) for i in range(12)])
         assert probe.wait_until(lambda: len(predictions) >= 1, 10), node.output()
         assert node.interrupt() == 0

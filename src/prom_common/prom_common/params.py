@@ -146,6 +146,7 @@ class ParameterBinding(Generic[C]):
         self._on_change = on_change
         self._pending: C | None = None
         self.rejected = 0   # parameter changes refused (out of range, wrong type): nodes report it in diagnostics
+        self._counted = False   # whether the change under way is counted in `rejected` already
         self._result = SetParametersResult
         self._types = {'bool': Parameter.Type.BOOL, 'int': Parameter.Type.INTEGER, 'float': Parameter.Type.DOUBLE,
                        'str': Parameter.Type.STRING, 'list[int]': Parameter.Type.INTEGER_ARRAY,
@@ -206,14 +207,21 @@ class ParameterBinding(Generic[C]):
         """Before rclpy's own checks (read-only, type, range), which refuse without calling `_validate`: count a
         change that will be refused, for the node's diagnostics. The parameters go on unchanged."""
         ours = {p.name: p.value for p in params if p.name in self._fields}
+        self._counted = False
         try:
             if any(self._fields[name].spec.read_only for name in ours):
                 raise ConfigError('read-only')
             if ours:
                 with_values(self.config, ours)
         except Exception:  # noqa: BLE001 - whatever makes the value unusable (wrong type too) is a refusal
-            self.rejected += 1
+            self.refused()
         return params
+
+    def refused(self) -> None:
+        """Count the change under way as refused, once: for a node's own rules (an on-set callback of its own)."""
+        if not self._counted:
+            self.rejected += 1
+            self._counted = True
 
     def _validate(self, params: list[Any]) -> Any:
         ours = {p.name: p.value for p in params if p.name in self._fields}

@@ -7,6 +7,7 @@ import pytest
 import rclpy
 from prom_common.errors import ConfigError
 from prom_common.params import bind_parameters, from_values, markdown_table, param
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.parameter import Parameter
 
 
@@ -83,4 +84,27 @@ def test_runtime_set_takes_effect_or_is_rejected_with_a_reason(ros):
     assert not cross.successful and 'size must be' in cross.reason
     frozen = node.set_parameters([Parameter('source', value='/other')])[0]
     assert not frozen.successful and binding.config.source == ''
+    node.destroy_node()
+
+
+def test_every_refused_change_is_counted_once_with_the_nodes_own_rules_too(ros):
+    """What a node reports as parameters_rejected: refusals by the binding, by rclpy's checks, and by a rule of the
+    node's own (here: no loop at a rate above 10) that calls `refused()`."""
+    node = rclpy.create_node('counted')
+    binding = bind_parameters(node, ReplaySettings)
+
+    def own_rule(params):
+        values = {p.name: p.value for p in params}
+        if values.get('loop') and binding.config.rate > 10.0 or values.get('encoding') == 'yuv':
+            binding.refused()
+            return SetParametersResult(successful=False, reason='not with this rate')
+        return SetParametersResult(successful=True)
+    node.add_on_set_parameters_callback(own_rule)
+    assert node.set_parameters([Parameter('rate', value=20.0)])[0].successful
+    assert binding.rejected == 0
+    assert not node.set_parameters([Parameter('loop', value=True)])[0].successful        # the node's rule
+    assert not node.set_parameters([Parameter('encoding', value='yuv')])[0].successful   # both: counted once
+    assert not node.set_parameters([Parameter('depth', value=0)])[0].successful          # out of range
+    assert not node.set_parameters([Parameter('source', value='/other')])[0].successful  # read-only
+    assert binding.rejected == 4
     node.destroy_node()

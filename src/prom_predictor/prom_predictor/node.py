@@ -116,6 +116,7 @@ class PredictorNode(Node):
     def _publish_diagnostics(self) -> None:
         now = self._now()
         level, message, values = self.core.health(now)
+        values = [*values, ('parameters_rejected', str(self.params.rejected))]
         status = diagnostic_status(f'{self.get_name()}: prediction', self.card.id, level, message, values)
         header = Header(stamp=to_time(ns_from_seconds(now)))
         self.diagnostics_pub.publish(DiagnosticArray(header=header, status=[status]))
@@ -126,14 +127,18 @@ class PredictorNode(Node):
         values, cfg = {p.name: p.value for p in params}, self.params.config
         card = self.card
         if isinstance(values.get('max_gap'), float) and values['max_gap'] < card.frame_period:
-            return SetParametersResult(successful=False, reason=gap_problem(values['max_gap'], card))
+            return self._refuse(gap_problem(values['max_gap'], card))
         if 'backend' in values or 'threads' in values:
             try:
                 self._pending_backend = load_backend(str(values.get('backend', cfg.backend)), card,
                                                      int(values.get('threads', cfg.threads)))
             except (PromError, TypeError, ValueError) as e:
-                return SetParametersResult(successful=False, reason=f'cannot switch the backend: {e}')
+                return self._refuse(f'cannot switch the backend: {e}')
         return SetParametersResult(successful=True)
+
+    def _refuse(self, reason: str) -> SetParametersResult:
+        self.params.refused()   # counted in diagnostics with the refusals of prom_common.params
+        return SetParametersResult(successful=False, reason=reason)
 
     def _on_params(self, cfg: PredictorConfig, changed: set[str]) -> None:
         backend = None
