@@ -16,7 +16,7 @@ from prom_testing.harness import NodeProcess, last_status, set_parameters
 from sensor_msgs.msg import Image
 from test_mpc_planner_node import PARAMS as PLANNER
 from test_mpc_planner_node import Feeder, camera_info, moving, prediction
-from test_prom_predictor import BASE_NS, PERIOD_NS, RELIABLE, image, publish, stamp, start
+from test_prom_predictor import BASE_NS, NS, PERIOD_NS, RELIABLE, image, publish, stamp, start
 
 from prom_msgs.msg import Prediction
 from prom_testing import footage
@@ -122,8 +122,9 @@ UNSUPPORTED = sorted({'rgb16', 'rgba16', 'bgr16', 'bgra16', '8UC1', '8UC3', '16U
 
 
 def test_prom_predictor_drops_each_bad_image_counts_it_and_still_predicts(probe, tmp_path):
-    """Every unsupported encoding, a zero and a huge size, a stamp out of order and a repeated one, between good
-    frames of one stream: each dropped and counted by kind, and the good frames still give predictions."""
+    """Every unsupported encoding, a zero and a huge size, a stamp out of order, a repeated one and one in the
+    future, between good frames of one stream: each dropped and counted by kind, and the good frames still give
+    predictions."""
     card = load_card(write_fixture_model(tmp_path / 'model', latent_shape=(4, 8, 8)))
     predictions = probe.collect(Prediction, '/prom/prediction')
     diagnostics = probe.collect(DiagnosticArray, '/diagnostics')
@@ -138,7 +139,8 @@ def test_prom_predictor_drops_each_bad_image_counts_it_and_still_predicts(probe,
             image(0, at(12) + half, data=b''), image(0, at(12) + half, data=b'\0' * 64),   # truncated data
             Image(height=0, width=0, encoding='mono8', step=0),                             # zero size
             Image(height=2**31, width=2**31, encoding='mono8', step=2**31, data=b'\0' * 64),  # huge size
-            image(0, at(12) - half), image(0, at(12))]                                       # out of order, repeated
+            image(0, at(12) - half), image(0, at(12)),                                       # out of order, repeated
+            image(0, (2**31 - 1) * NS)]                                                       # in the future (2038)
         publish(publisher, good[:13] + bad + good[13:])
         newest = at(29)
         done = probe.wait_until(lambda: (last_status(diagnostics, 'prom_predictor: prediction') or {}).get(
@@ -150,6 +152,7 @@ def test_prom_predictor_drops_each_bad_image_counts_it_and_still_predicts(probe,
         log = node.output()
     assert status['dropped_encoding'] == str(len(UNSUPPORTED)), status
     assert status['dropped_size'] == '4' and status['dropped_out_of_order'] == '1', status
-    assert status['dropped_duplicate'] == '1' and status['images_accepted'] == '30', status
+    assert status['dropped_duplicate'] == '1' and status['dropped_future'] == '1', status
+    assert status['images_accepted'] == '30', status
     assert 'Traceback' not in log
     assert log.count("dropped an image (encoding)") == 1, 'the warning is throttled: one per kind per 5 s'

@@ -14,6 +14,7 @@ from mpc_planner.config import PlannerConfig
 from nav_msgs.msg import Odometry, Path
 from prom_testing.boxes import camera_64, render
 from prom_testing.harness import NodeProcess, Probe
+from rclpy.duration import Duration as RclpyDuration
 from sensor_msgs.msg import CameraInfo, Image
 
 from prom_msgs.msg import Prediction
@@ -34,10 +35,10 @@ def camera_info(probe: Probe) -> CameraInfo:
 
 
 def prediction(probe: Probe, frames: int = 10, latent_shape: tuple[int, ...] = (32, 8, 8),
-               encoding: str = 'mono8') -> Prediction:
-    """An empty scene seen by the synthetic camera, stamped now."""
+               encoding: str = 'mono8', ahead: float = 0.0) -> Prediction:
+    """An empty scene seen by the synthetic camera, stamped now (or `ahead` s later)."""
     msg = Prediction()
-    msg.header.stamp = probe.node.get_clock().now().to_msg()
+    msg.header.stamp = (probe.node.get_clock().now() + RclpyDuration(seconds=ahead)).to_msg()
     msg.header.frame_id = 'camera_optical_frame'
     msg.frame_period = Duration(sec=0, nanosec=100_000_000)
     image = render(CAMERA, [])
@@ -137,6 +138,7 @@ def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(pla
     (dict(frames=4), 'frames'),
     (dict(latent_shape=(16, 4, 4)), 'latent'),
     (dict(encoding='rgb8'), 'encoding'),
+    (dict(ahead=10.0), 'stamp'),   # a clock not shared (use_sim_time on one side only)
 ])
 def test_bad_predictions_are_rejected_and_count_as_none(planner, probe, bad, reason):
     node, feeder, twists, _ = planner
