@@ -57,6 +57,9 @@ def test_prom_sim_rejects_nan_cmd_vel_counts_it_and_still_drives(probe):
             return last_status(diagnostics, 'prom_sim: simulation')['cmd_vel_rejected'] != '0'
         assert probe.wait_until(rejected, 10, interval=0.1), node.output()
         assert last_status(diagnostics, 'prom_sim: simulation')['_level'] in ('0', '1')
+        assert set_parameters(probe, 'prom_sim', real_time_factor=1000.0)[0].successful is False   # out of range
+        assert probe.wait_until(lambda: last_status(diagnostics, 'prom_sim: simulation')['parameters_rejected']
+                                == '1', 5)
         good = Twist()
         good.linear.x = 0.3
         start_x = odom[-1].pose.pose.position.x
