@@ -10,8 +10,8 @@ from prom_testing.stop_stress import NODES, RUNNER, stress
 
 STOPS = 5
 # s after the start: the interpreter's start-up, imports, construction (the predictor loads its model) and running.
-# Only in the first ~25 ms (on a loaded machine) the interpreter has not run the executable's first line yet and a
-# signal has its default effect (docs/reliability.md).
+# Only in about the first millisecond (5 ms loaded; the interpreter's ~10 ms where env cannot block signals) a signal
+# has its default effect (docs/reliability.md): 0.1 s keeps a loaded CI machine well clear of it.
 MIN_DELAY, MAX_DELAY = 0.1, 3.0
 
 
