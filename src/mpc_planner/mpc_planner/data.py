@@ -95,7 +95,7 @@ class Plan:
     controls: np.ndarray          # (K, 2)
     poses: np.ndarray             # (K, 3) in the robot frame
     model_dt: float
-    status: str = 'ok'            # ok | goal_reached | stale | no_camera_info | warming_up
+    status: str = 'ok'            # ok | goal_reached | stale | no_camera_info | warming_up | non_finite
 
     @property
     def command(self) -> tuple[float, float]:

@@ -33,6 +33,7 @@ STATUS_LINES = {
     'no_camera_info': 'waiting for camera_info: publishing zero velocity',
     'warming_up': 'background estimate warming up: publishing zero velocity',
     'goal_reached': 'goal reached: stopped',
+    'non_finite': 'the plan came out NaN/inf: publishing zero velocity',
     'ok': 'planning',
 }
 
@@ -117,15 +118,18 @@ class MpcPlannerNode(Node):
     def _on_goal(self, msg: PoseStamped) -> None:
         config = self.params.config
         x, y, frame = msg.pose.position.x, msg.pose.position.y, msg.header.frame_id
-        if frame in ('', config.robot_frame):
-            new = self.planner.set_goal(x, y)
-        elif frame == config.odom_frame:
-            new = self.planner.set_goal_in_odometry_frame(x, y)
-        else:
+        if frame not in ('', config.robot_frame, config.odom_frame):
             self.rejected_input['goal'] += 1
             self.get_logger().warning(f"goal in frame '{frame}' ignored: send it in '{config.robot_frame}' or "
                                       f"'{config.odom_frame}' (the planner has no tf)",
                                       throttle_duration_sec=THROTTLE_S)
+            return
+        try:
+            new = (self.planner.set_goal(x, y) if frame in ('', config.robot_frame)
+                   else self.planner.set_goal_in_odometry_frame(x, y))
+        except ValueError as e:   # NaN/inf, or farther than any goal of a robot
+            self.rejected_input['goal'] += 1
+            self.get_logger().warning(f'goal ignored: {e}', throttle_duration_sec=THROTTLE_S)
             return
         if new:   # the same goal sent again (each cycle, by some senders) is said once
             waiting = ' (kept until odometry arrives)' if self.planner.pending_odom_goal is not None else ''

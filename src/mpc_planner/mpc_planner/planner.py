@@ -28,6 +28,10 @@ from mpc_planner.optimizer import Optimizer, relative_pose, to_frame
 TRAIL_SECONDS = 2.0
 GOAL_UNCHANGED = 0.01   # m: a goal this close to the current one is the same goal
 OBSTACLE_MARGIN = 1.5   # m beyond the cost map from which an obstacle is still followed (it may come into it)
+# A pose or goal farther than this from the origin, or odometry faster than MAX_SPEED (m/s, rad/s), is a broken
+# message: taken, it would put the goal or the robot ~1e38 m away, where the optimizer's float32 overflows.
+MAX_RANGE = 1e6
+MAX_SPEED = 100.0
 
 
 def compose(pose: np.ndarray, v: float, w: float, dt: float) -> np.ndarray:
@@ -108,13 +112,15 @@ class MpcPlanner:
                                                    pitch=c.camera_pitch)
 
     def set_goal(self, x: float, y: float) -> bool:
-        """A goal in the robot frame as it is now; whether it is a new one."""
+        """A goal in the robot frame as it is now; whether it is a new one (ValueError: not a usable goal)."""
+        _check_position(x, y, 'goal')
         self.pending_odom_goal = None
         return self._new_goal(self._world(np.array([x, y])))
 
     def set_goal_in_odometry_frame(self, x: float, y: float) -> bool:
         """A goal in the odometry frame, kept until the first odometry says where that frame is; whether it is a
-        new one."""
+        new one (ValueError: not a usable goal)."""
+        _check_position(x, y, 'goal')
         goal = np.array([x, y], dtype=np.float64)
         if not self.odometry_frame_known:
             new = self.pending_odom_goal is None or np.hypot(*(goal - self.pending_odom_goal)) > GOAL_UNCHANGED
@@ -138,6 +144,9 @@ class MpcPlanner:
         pose = np.asarray(pose, dtype=np.float64)
         if not np.isfinite(pose).all() or not (np.isfinite(v) and np.isfinite(w)):
             raise ValueError('odometry with NaN/inf')
+        _check_position(pose[0], pose[1], 'odometry')
+        if max(abs(v), abs(w)) > MAX_SPEED:
+            raise ValueError(f'odometry at {v:g} m/s, {w:g} rad/s: faster than {MAX_SPEED:g}')
         if self.odometry is not None and stamp < self.odometry[0]:
             if self.odometry[0] - stamp <= self.config.odom_timeout:
                 return   # reordered delivery: the newer one is already in
@@ -243,6 +252,8 @@ class MpcPlanner:
         else:
             self.pose = compose(self.pose, self.state.v, self.state.w, elapsed)
         plan = self._plan(now, elapsed)
+        if not np.isfinite(plan.controls).all():   # never a NaN/inf command to a robot, whatever went in
+            plan = Plan.stop(self.config.time_steps, self.config.model_dt, 'non_finite')
         self.state = RobotState(*plan.command)
         if not odometry:
             self.trail.append((now, self.pose.copy(), self.state.v, self.state.w))
@@ -321,3 +332,10 @@ class MpcPlanner:
     def _world(self, xy: np.ndarray) -> np.ndarray:
         c, s = np.cos(self.pose[2]), np.sin(self.pose[2])
         return self.pose[:2] + np.array([c * xy[0] - s * xy[1], s * xy[0] + c * xy[1]])
+
+
+def _check_position(x: float, y: float, what: str) -> None:
+    if not (np.isfinite(x) and np.isfinite(y)):
+        raise ValueError(f'{what} with NaN/inf')
+    if max(abs(x), abs(y)) > MAX_RANGE:
+        raise ValueError(f'{what} at ({x:g}, {y:g}): farther than {MAX_RANGE:g} m from the origin')

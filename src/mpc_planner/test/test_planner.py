@@ -208,3 +208,37 @@ def test_the_plan_reaches_past_the_forecast_and_obstacles_move_on_in_it():
         rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
         return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
     assert centre(9) - centre(29) == pytest.approx(0.3 * 2.0, abs=0.1), 'moved on at its velocity past the forecast'
+
+
+@pytest.mark.parametrize('x, y', [(np.nan, 0.0), (0.0, np.inf), (1e39, 0.0), (2e6, -2e6)])
+def test_a_goal_with_nan_or_beyond_any_robots_reach_is_refused_and_the_old_one_kept(x, y):
+    p = planner()
+    with pytest.raises(ValueError, match='goal'):
+        p.set_goal(x, y)
+    with pytest.raises(ValueError, match='goal'):
+        p.set_goal_in_odometry_frame(x, y)
+    assert np.allclose(p.goal_in_robot_frame(), [3.0, 0.0])
+
+
+@pytest.mark.parametrize('pose, v, w', [((1e39, 0.0, 0.0), 0.0, 0.0), ((0.0, -2e6, 0.0), 0.0, 0.0),
+                                        ((0.0, 0.0, 0.0), 1e300, 0.0), ((0.0, 0.0, 0.0), 0.0, -1e3)])
+def test_odometry_beyond_any_robots_reach_or_speed_is_refused(pose, v, w):
+    p = planner()
+    with pytest.raises(ValueError, match='odometry'):
+        p.on_odometry(0.0, pose, v, w)
+    assert p.odometry is None
+
+
+def test_a_plan_that_comes_out_nan_is_zero_velocity_never_a_nan_command():
+    p = planner()
+    drive(p, CAMERA, lambda t: [], cycles=10)   # planning by now
+    assert p.optimizer is not None
+    optimize = p.optimizer.optimize
+
+    def broken(*args):
+        plan = optimize(*args)
+        plan.controls[:] = np.nan
+        return plan
+    p.optimizer.optimize = broken   # type: ignore[method-assign]
+    run = drive(p, CAMERA, lambda t: [], cycles=3)
+    assert run.statuses == ['non_finite'] * 3 and not run.commands.any()
