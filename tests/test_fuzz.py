@@ -15,12 +15,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from nav_msgs.msg import Odometry
 from prom_predictor.model_card import load_card
+from prom_testing.boxes import render
 from prom_testing.fixture_model import write_fixture_model
 from prom_testing.harness import NodeProcess
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
+from test_mpc_planner_node import CAMERA, Feeder, moving
 from test_mpc_planner_node import PARAMS as PLANNER
-from test_mpc_planner_node import Feeder, moving
 from test_prom_predictor import BASE_NS, PERIOD_NS, image
 
 from prom_msgs.msg import Prediction
@@ -89,6 +90,17 @@ def goals(draw: st.DrawFn) -> PoseStamped:
     return goal
 
 
+@st.composite
+def odometries(draw: st.DrawFn) -> Odometry:
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id = draw(stamps()), draw(st.sampled_from(['odom', '', 'map']))
+    position, orientation = msg.pose.pose.position, msg.pose.pose.orientation
+    position.x, position.y = draw(FLOATS), draw(FLOATS)
+    orientation.x, orientation.y, orientation.z, orientation.w = (draw(FLOATS) for _ in range(4))
+    msg.twist.twist.linear.x, msg.twist.twist.angular.z = draw(FLOATS), draw(FLOATS)
+    return msg
+
+
 def fuzz(publisher, strategy: st.SearchStrategy) -> None:
     @FUZZ
     @given(strategy)
@@ -125,32 +137,67 @@ def test_fuzzed_images_never_stop_the_predictor(probe, tmp_path):
         assert node.interrupt() == 0, node.output()
 
 
-@pytest.mark.parametrize('topic, kind, strategy, warned', [
-    ('/prom/prediction', Prediction, predictions(), 'rejected prediction'),
-    ('/camera/camera_info', CameraInfo, camera_infos(), 'camera_info'),
-    ('/goal_pose', PoseStamped, goals(), 'goal'),
-], ids=['prediction', 'camera_info', 'goal_pose'])
-def test_fuzzed_input_never_stops_the_planner(probe, topic, kind, strategy, warned):
+@pytest.mark.parametrize('topic, kind, strategy, warned, params', [
+    ('/prom/prediction', Prediction, predictions(), 'rejected prediction', {}),
+    ('/camera/camera_info', CameraInfo, camera_infos(), 'camera_info', {}),
+    ('/goal_pose', PoseStamped, goals(), 'goal', {}),
+    ('/odom', Odometry, odometries(), 'odometry dropped', {}),
+    # the planner subscribes to the camera itself when it tracks obstacles without PROM-Net
+    ('/camera/image_raw', Image, images(), 'camera image dropped', {'obstacle_predictor': 'constant_velocity'}),
+], ids=['prediction', 'camera_info', 'goal_pose', 'odom', 'image'])
+def test_fuzzed_input_never_stops_the_planner(probe, topic, kind, strategy, warned, params):
+    """Fuzzed while it plans (fed predictions and camera_info): no NaN/inf cmd_vel ever, and it drives again."""
     twists_seen: list = []
     probe.node.create_subscription(Twist, '/cmd_vel', lambda m: twists_seen.append((time.monotonic(), m)), 10)
-    with NodeProcess('mpc_planner', params=PLANNER) as node:
+    with NodeProcess('mpc_planner', params={**PLANNER, **params}) as node:
         publisher = probe.publisher(kind, topic, 10)
+        goal_publisher = probe.publisher(PoseStamped, '/goal_pose', 10)
         assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
-        fuzz(publisher, strategy)
-        no_traceback(node)
-        assert probe.wait_until(lambda: warned in node.output(), 5), f'the fuzzed {topic} never arrived'
-        if kind is PoseStamped:   # a fuzzed goal may have been taken: give a reachable one back
-            goal = PoseStamped()
-            goal.pose.position.x = 2.0
-            publisher.publish(goal)
         feeder = Feeder(probe)
+        good_goal = PoseStamped()
+        good_goal.pose.position.x = 2.0
+
+        def fed(since: float) -> bool:
+            if kind is Image:   # the tracker needs camera frames of its own
+                publisher.publish(camera_frame(probe))
+            if kind is Odometry or kind is PoseStamped:
+                # the goal set at the start went into the frame of the first fuzzed odometry the planner took, and
+                # a fuzzed goal may have been taken: a reachable one, 2 m ahead of the good odometry fed from now
+                goal_publisher.publish(good_goal)
+            return moving(twists_seen, since)
         try:
+            assert probe.wait_until(lambda: fed(0.0), 30, interval=0.1), node.output()
+            fuzz(publisher, strategy)
+            no_traceback(node)
+            assert probe.wait_until(lambda: warned in node.output(), 5), f'the fuzzed {topic} never arrived'
+            if kind is Odometry:
+                feeder.odometry = lambda: good_odometry(probe)
+                good_goal.header.frame_id = 'odom'
             since = time.monotonic()
-            assert probe.wait_until(lambda: moving(twists_seen, since), 30), node.output()
+            assert probe.wait_until(lambda: fed(since), 30, interval=0.1), node.output()
         finally:
             feeder.close()
         no_traceback(node)
         assert node.interrupt() == 0, node.output()
+    nan = [m for _, m in twists_seen if not np.isfinite([m.linear.x, m.angular.z]).all()]
+    assert not nan, f'{len(nan)} NaN/inf cmd_vel of {len(twists_seen)}: {nan[0]}'
+
+
+def good_odometry(probe) -> Odometry:
+    """At the odometry frame's origin, standing, stamped now."""
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id = probe.node.get_clock().now().to_msg(), 'odom'
+    msg.pose.pose.orientation.w = 1.0
+    return msg
+
+
+def camera_frame(probe) -> Image:
+    """The empty floor as the planner's synthetic camera sees it, stamped now."""
+    frame = render(CAMERA, [])
+    msg = Image(height=CAMERA.height, width=CAMERA.width, encoding='mono8', step=CAMERA.width, data=frame.tobytes())
+    msg.header.stamp = probe.node.get_clock().now().to_msg()
+    msg.header.frame_id = 'camera_optical_frame'
+    return msg
 
 
 def test_fuzzed_cmd_vel_never_stops_the_simulator(probe):
@@ -159,6 +206,8 @@ def test_fuzzed_cmd_vel_never_stops_the_simulator(probe):
     with NodeProcess('prom_sim', params=params) as node:
         publisher = probe.publisher(Twist, '/cmd_vel', qos_profile_sensor_data)
         assert probe.wait_until(lambda: len(odom) >= 3 or not node.running(), 40), node.output()
+        # best effort: what goes out before the subscription is matched is lost (it was, once, in make test)
+        assert probe.wait_until(lambda: publisher.get_subscription_count() > 0, 30), node.output()
         fuzz(publisher, twists())
         no_traceback(node)
         assert probe.wait_until(lambda: 'cmd_vel with NaN/inf dropped' in node.output(), 5), node.output()
