@@ -7,6 +7,7 @@ import pytest
 import rclpy
 from prom_common.errors import ConfigError
 from prom_common.params import bind_parameters, from_values, markdown_table, param
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.parameter import Parameter
 
 
@@ -130,4 +131,27 @@ def test_a_group_binds_as_dotted_ros_parameters_from_a_yaml_file_and_at_run_time
     assert binding.config.smoothing == Smoothing(False, 9)
     rejected = node.set_parameters([Parameter('smoothing.window', value=8)])[0]
     assert not rejected.successful and 'is even' in rejected.reason and binding.config.smoothing.window == 9
+    node.destroy_node()
+
+
+def test_every_refused_change_is_counted_once_with_the_nodes_own_rules_too(ros):
+    """What a node reports as parameters_rejected: refusals by the binding, by rclpy's checks, and by a rule of the
+    node's own (here: no loop at a rate above 10) that calls `refused()`."""
+    node = rclpy.create_node('counted')
+    binding = bind_parameters(node, ReplaySettings)
+
+    def own_rule(params):
+        values = {p.name: p.value for p in params}
+        if values.get('loop') and binding.config.rate > 10.0 or values.get('encoding') == 'yuv':
+            binding.refused()
+            return SetParametersResult(successful=False, reason='not with this rate')
+        return SetParametersResult(successful=True)
+    node.add_on_set_parameters_callback(own_rule)
+    assert node.set_parameters([Parameter('rate', value=20.0)])[0].successful
+    assert binding.rejected == 0
+    assert not node.set_parameters([Parameter('loop', value=True)])[0].successful        # the node's rule
+    assert not node.set_parameters([Parameter('encoding', value='yuv')])[0].successful   # both: counted once
+    assert not node.set_parameters([Parameter('depth', value=0)])[0].successful          # out of range
+    assert not node.set_parameters([Parameter('source', value='/other')])[0].successful  # read-only
+    assert binding.rejected == 4
     node.destroy_node()
