@@ -20,7 +20,9 @@ class Predictor(Protocol):
     name: str
     n_out: int
 
-    def predict(self, frames: np.ndarray) -> np.ndarray: ...  # (B, n_in, C, H, W) -> (B, n_out, C, H, W)
+    # (B, n_in, C, H, W) -> (B, n_out, C, H, W); motion (B, n_in + n_out, 2): the camera robot's (v, w), measured then
+    # planned (prom_predictor.data), used by a model conditioned on it and ignored by the others
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray: ...
 
 
 class CopyLast:
@@ -29,7 +31,7 @@ class CopyLast:
     def __init__(self, n_out: int = 10, name: str = 'copy_last') -> None:
         self.name, self.n_out = name, n_out
 
-    def predict(self, frames: np.ndarray) -> np.ndarray:
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         return np.repeat(frames[:, -1:], self.n_out, axis=1)
 
 
@@ -44,7 +46,7 @@ class OpticalFlow:
         self.cv2 = cv2
         self.flow = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST)  # type: ignore[attr-defined]
 
-    def predict(self, frames: np.ndarray) -> np.ndarray:
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         cv2 = self.cv2
         B, _, C, H, W = frames.shape
         out = np.empty((B, self.n_out, C, H, W), np.float32)
@@ -70,9 +72,14 @@ class TorchPredictor:
         self.model = model.eval()
         self.name, self.n_out, self.params = name, n_out, params
 
-    def predict(self, frames: np.ndarray) -> np.ndarray:
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
+        conditions = []
+        if getattr(getattr(self.model, 'cfg', None), 'motion', False):
+            if motion is None:
+                raise ConfigError(f'{self.name} is conditioned on motion: score it on windows that carry it')
+            conditions = [torch.from_numpy(np.ascontiguousarray(motion, np.float32))]
         with torch.no_grad():
-            predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)))
+            predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)), *conditions)
         return predicted.numpy()
 
 
@@ -83,7 +90,7 @@ class BackendPredictor:
     def __init__(self, backend: Any, n_out: int, name: str) -> None:
         self.backend, self.n_out, self.name = backend, n_out, name
 
-    def predict(self, frames: np.ndarray) -> np.ndarray:
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         frames = np.ascontiguousarray(frames, np.float32)
         return np.concatenate([self.backend.predict(frames[b:b + 1])[0] for b in range(len(frames))])
 

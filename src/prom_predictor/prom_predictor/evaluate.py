@@ -76,6 +76,7 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
     for start in range(0, len(source), batch):
         idx = list(range(start, min(start + batch, len(source))))
         windows = np.stack([source[i] for i in idx]).astype(np.float32) / 255.0  # (B, n_in + n_out, C, H, W)
+        motion_of_windows = np.stack([source.motion(i) for i in idx])            # (B, n_in + n_out, 2)
         bg = np.stack([backgrounds[source.locate(i)[0]] for i in idx])[:, None]  # (B, 1, C, H, W)
         inputs, target = windows[:, :spec.n_in], windows[:, spec.n_in:]
         true_pos = foreground_position(target, bg, threshold)  # (B, n_out, 2)
@@ -85,7 +86,7 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
         last_pos = foreground_position(inputs[:, -1], bg[:, 0], threshold)  # (B, 2)
         motion.append(np.linalg.norm(true_pos[:, -1] - last_pos, axis=-1))
         for p in predictors:
-            pred = np.clip(p.predict(inputs), 0.0, 1.0)
+            pred = np.clip(p.predict(inputs, motion_of_windows), 0.0, 1.0)
             a = acc[p.name]
             a['mse'].append(metrics.mse(pred, target).mean(axis=-1))  # (B, n_out), mean over channels
             a['psnr'].append(metrics.psnr(pred, target).mean(axis=-1))
@@ -321,7 +322,8 @@ def _main(argv: list[str]) -> int:
     plot_curves(result, 'position_error_px', 'position error (px)', out.with_name(out.name + '_position.png'))
     source = make_windows(test_videos, spec, spec.test_step)
     window = source[result['filmstrip_window']].astype(np.float32)[None] / 255.0
-    preds = {p.name: p.predict(window[:, :n_in])[0] for p in predictors}
+    motion = source.motion(result['filmstrip_window'])[None]
+    preds = {p.name: p.predict(window[:, :n_in], motion)[0] for p in predictors}
     plot_filmstrip(window[0, :n_in], window[0, n_in:], preds, spec.frame_period,
                    out.with_name(out.name + '_filmstrip.png'))
     print(out.with_suffix('.md').read_text())

@@ -62,3 +62,15 @@ def test_the_accuracy_gate_holds_every_horizon_to_the_bound(ssim, psnr, passed, 
 def test_a_horizon_scored_on_one_side_only_fails_the_gate():
     verdict = accuracy_gate(REFERENCE, {'ssim': REFERENCE['ssim'], 'psnr': [33.0, 32.0, 40.0]})
     assert not verdict['passed'] and verdict['psnr_delta_db'][2] is None
+
+
+def test_a_motion_conditioned_model_is_scored_with_the_windows_motion(tmp_path):
+    from prom_predictor.train import main as train
+    run = tmp_path / 'run'
+    assert train(['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25',
+                  '--batch', '4', '--threads', '1', '--steps', '1', '--motion', '--out', str(run)]) == 0
+    out = tmp_path / 'res'
+    assert main(['--synthetic', '8', '--test-step', '3', '--threads', '1', '--model', f'moving={run}/checkpoint.pt',
+                 '--out', str(out)]) == 0
+    scored = json.loads(out.with_suffix('.json').read_text())['models']['moving']
+    assert len(scored['ssim']) == 2 and all(np.isfinite(scored['mse']))
