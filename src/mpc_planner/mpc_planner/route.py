@@ -12,6 +12,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from mpc_planner.data import ObstacleCostMap
+from mpc_planner.optimizer import to_frame
 
 INFLATION_PENALTY = 10.0   # a cell at full inflation cost is this many times longer to cross than a free one
 BLOCKED = 1e6              # edge length into a cell in collision: used only if there is no other way
@@ -19,9 +20,8 @@ BLOCKED = 1e6              # edge length into a cell in collision: used only if 
 
 def to_map(points: np.ndarray, frame: np.ndarray) -> np.ndarray:
     """(P, 2) points in the robot frame now → the cost map's frame, whose pose seen from now is `frame`."""
-    c, s = np.cos(frame[2]), np.sin(frame[2])
-    d = points - frame[:2]
-    return np.column_stack([c * d[:, 0] + s * d[:, 1], c * d[:, 1] - s * d[:, 0]])
+    x, y, _ = to_frame(points[:, 0], points[:, 1], np.zeros(len(points)), frame)
+    return np.column_stack([x, y])
 
 
 def from_map(points: np.ndarray, frame: np.ndarray) -> np.ndarray:
