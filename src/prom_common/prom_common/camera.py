@@ -128,6 +128,29 @@ class CameraModel:
             s = np.where(rays[2] < -1e-9, -pz / rays[2], np.nan)
         return np.column_stack([px + s * rays[0], py + s * rays[1]])
 
+    def floor_homography(self, move: tuple[float, float, float]) -> np.ndarray:
+        """(3, 3) pixels now → pixels of the same floor points after the robot moves by `move` = (x, y, yaw) in its
+        frame now: the ground-plane homography. Exact for floor pixels (below the horizon); at the horizon it meets
+        `rotation_homography`."""
+        floor = self.matrix @ self.rotation_base_optical().T @ np.column_stack(
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], -np.asarray(self.position, dtype=np.float64)])   # (x, y, 1) → pixel
+        x, y, yaw = move
+        c, s = math.cos(yaw), math.sin(yaw)
+        to_after = np.array([[c, s, -(c * x + s * y)], [-s, c, s * x - c * y], [0.0, 0.0, 1.0]])   # floor, 2-D
+        return floor @ to_after @ np.linalg.inv(floor)
+
+    def rotation_homography(self, yaw: float) -> np.ndarray:
+        """(3, 3) pixels now → pixels of the same distant points after the robot turns by `yaw` (the homography of
+        the plane at infinity; translation does not move what is far away)."""
+        c, s = math.cos(yaw), math.sin(yaw)
+        turn = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])     # base vectors before → after the turn
+        optical = self.rotation_base_optical()
+        return self.matrix @ optical.T @ turn @ optical @ np.linalg.inv(self.matrix)
+
+    def horizon_row(self) -> float:
+        """Image row (v) of the horizon: rows below it see the floor."""
+        return self.cy - self.fy * math.tan(self.pitch)
+
     def bearing_of_column(self, u: np.ndarray) -> np.ndarray:
         """Image columns → bearing in the base frame (rad, left positive) of the vertical plane through them."""
         u = np.asarray(u, dtype=np.float64)

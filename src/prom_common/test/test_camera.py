@@ -106,3 +106,31 @@ def test_field_of_view_round_trips_through_the_intrinsics():
     cam = CameraModel.from_fov(320, 240, 100.0)
     assert cam.hfov_deg == pytest.approx(100.0) and cam.fx == cam.fy and cam.cx == 159.5
     assert cam.projection() == (cam.fx, 0.0, 159.5, 0.0, 0.0, cam.fy, 119.5, 0.0, 0.0, 0.0, 1.0, 0.0)
+
+
+def _moved(points: np.ndarray, move: tuple[float, float, float]) -> np.ndarray:
+    """Floor or 3-D points (base frame now) in the base frame after the robot moves by `move`."""
+    x, y, yaw = move
+    c, s = np.cos(yaw), np.sin(yaw)
+    dx, dy = points[:, 0] - x, points[:, 1] - y
+    return np.column_stack([c * dx + s * dy, -s * dx + c * dy, *points[:, 2:].T])
+
+
+def test_floor_homography_moves_floor_pixels_where_the_moved_camera_sees_them() -> None:
+    camera = CameraModel.from_fov(320, 240, 100.0, position=(0.05, 0.0, 0.3), pitch=0.14)
+    floor = np.array([[1.0, 0.2], [2.0, -0.5], [0.8, 0.0], [5.0, 1.0]])
+    for move in ((0.1, 0.0, 0.0), (0.1, 0.02, 0.1), (0.0, 0.0, -0.3), (0.3, -0.1, 0.4)):
+        now, after = camera.floor_to_pixel(floor), camera.floor_to_pixel(_moved(floor, move))
+        mapped = camera.floor_homography(move) @ np.column_stack([now, np.ones(len(now))]).T
+        np.testing.assert_allclose((mapped[:2] / mapped[2]).T, after, atol=1e-9)
+
+
+def test_rotation_homography_moves_distant_points_and_the_horizon_divides_floor_from_sky() -> None:
+    camera = CameraModel.from_fov(320, 240, 100.0, position=(0.0, 0.0, 0.3), pitch=0.14)
+    far = np.array([[1e6 * np.cos(a), 1e6 * np.sin(a), 0.3] for a in (0.0, 0.3, -0.4)])
+    now, after = camera.point_to_pixel(far), camera.point_to_pixel(_moved(far, (0.0, 0.0, 0.3)))
+    mapped = camera.rotation_homography(0.3) @ np.column_stack([now, np.ones(3)]).T
+    np.testing.assert_allclose((mapped[:2] / mapped[2]).T, after, atol=1e-6)
+    horizon = camera.horizon_row()
+    assert np.isfinite(camera.pixel_to_floor(np.array([[160.0, horizon + 1.0]]))).all()
+    assert np.isnan(camera.pixel_to_floor(np.array([[160.0, horizon - 1.0]]))).all()

@@ -1,0 +1,45 @@
+"""The ground-plane ego warp: the last frame moved to where the robot's plan puts the camera."""
+from __future__ import annotations
+
+import numpy as np
+from prom_common.camera import CameraModel
+from prom_predictor.ego_warp import EgoWarp, future_poses, warp
+
+
+def floor_view(camera: CameraModel, pose: tuple[float, float, float]) -> np.ndarray:
+    """(H, W) float32 image of a smooth floor texture seen from a robot at `pose` (world frame); grey above the
+    horizon."""
+    H, W = camera.height, camera.width
+    u, v = np.meshgrid(np.arange(W, dtype=float), np.arange(H, dtype=float))
+    xy = camera.pixel_to_floor(np.column_stack([u.ravel(), v.ravel()]))
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    wx, wy = pose[0] + c * xy[:, 0] - s * xy[:, 1], pose[1] + s * xy[:, 0] + c * xy[:, 1]
+    image = 0.5 + 0.25 * np.sin(4.0 * wx) * np.cos(3.0 * wy)
+    return np.where(np.isfinite(image), image, 0.5).reshape(H, W).astype(np.float32)
+
+
+def test_future_poses_integrate_the_plan_like_the_planner() -> None:
+    poses = future_poses(np.array([[1.0, 0.0], [1.0, np.pi / 2], [0.0, 0.0]]), 0.5)
+    np.testing.assert_allclose(poses, [[0.5, 0.0, 0.0], [1.0, 0.0, np.pi / 4], [1.0, 0.0, np.pi / 4]], atol=1e-12)
+
+
+def test_warp_shows_the_floor_as_the_moved_camera_sees_it() -> None:
+    camera = CameraModel.from_fov(160, 120, 100.0, position=(0.0, 0.0, 0.3), pitch=0.14)
+    move = (0.2, 0.0, 0.15)
+    now, truth = floor_view(camera, (0.0, 0.0, 0.0)), floor_view(camera, move)
+    floor_rows = slice(int(camera.horizon_row()) + 15, camera.height)   # near the horizon the texture aliases
+    warped = warp(now, camera, move)
+    error = np.abs(warped - truth)[floor_rows, 10:-10].mean()
+    assert error < 0.1 * np.abs(now - truth)[floor_rows, 10:-10].mean(), 'the warp undoes most of the motion'
+
+
+def test_ego_warp_is_copy_last_without_motion_and_moves_with_it() -> None:
+    camera = CameraModel.from_fov(64, 64, 100.0, position=(0.0, 0.0, 0.3), pitch=0.14)
+    frames = np.stack([floor_view(camera, (0.0, 0.0, 0.0))] * 3)[None, :, None]          # (1, 3, 1, 64, 64)
+    predictor = EgoWarp(camera, frame_period=0.1, n_out=4)
+    still = predictor.predict(frames, np.zeros((1, 7, 2), np.float32))
+    np.testing.assert_allclose(still, np.repeat(frames[:, -1:], 4, axis=1), atol=1e-6)
+    turning = predictor.predict(frames, np.tile(np.array([0.3, 0.5], np.float32), (1, 7, 1)))
+    truth = floor_view(camera, tuple(future_poses(np.tile([0.3, 0.5], (4, 1)), 0.1)[-1]))
+    rows = slice(int(camera.horizon_row()) + 8, 64)
+    assert np.abs(turning[0, -1, 0] - truth)[rows].mean() < 0.5 * np.abs(frames[0, -1, 0] - truth)[rows].mean()
