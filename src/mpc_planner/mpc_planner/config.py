@@ -46,7 +46,8 @@ class PlannerConfig:
     horizon: int = field(default=10, metadata=param('Frames a prediction must carry (the model horizon)',
                                                     min=1, max=100))
     latent_shape: list[int] = field(default_factory=lambda: [32, 8, 8], metadata=param(
-        'Latent shape a prediction must carry (outermost first); empty = any'))
+        'Latent shape a prediction must carry (outermost first); empty = any. A prediction with no latent '
+        '(latent_shape [], from a model-free predictor) is always taken'))
     frame_encoding: str = field(default='mono8', metadata=param('Encoding the predicted frames must have',
                                                                 choices=('mono8', 'rgb8')))
     obstacle_predictor: str = field(default='prom_net', metadata=param(

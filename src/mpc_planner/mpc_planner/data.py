@@ -22,7 +22,7 @@ class PredictedFrames:
     stamp: float
     frame_period: float
     frames: np.ndarray            # (K, H, W) uint8 grey
-    latent: np.ndarray            # (C, h, w) float32, the encoder state (unused by the critics so far)
+    latent: np.ndarray            # (C, h, w) float32, the encoder state (unused by the critics so far); (0,) if none
     model_id: str = ''
 
 

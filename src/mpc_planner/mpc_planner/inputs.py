@@ -22,11 +22,13 @@ def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:
     if len(msg.frames) != config.horizon:
         raise PredictionRejected(f'{len(msg.frames)} frames, expected {config.horizon}: set the `horizon` '
                                  "parameter to the predictor's horizon", 'frames')
+    # An empty latent_shape is a prediction without a latent (a model-free predictor such as the predictor's
+    # backend:=optical_flow): no critic reads the latent, so it is taken whatever `latent_shape` is set to.
     shape = tuple(int(d) for d in msg.latent_shape)
-    if config.latent_shape and shape != tuple(config.latent_shape):
+    if config.latent_shape and shape and shape != tuple(config.latent_shape):
         raise PredictionRejected(f'latent shape {list(shape)}, expected {config.latent_shape}: set `latent_shape` '
                                  'to the model\'s (or [] to accept any)', 'latent')
-    if len(msg.latent) != int(np.prod(shape)):
+    if len(msg.latent) != (int(np.prod(shape)) if shape else 0):
         raise PredictionRejected(f'{len(msg.latent)} latent values do not fill latent_shape {list(shape)}', 'latent')
     period = seconds(msg.frame_period)
     if not period > 0:
@@ -44,5 +46,5 @@ def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:
             raise PredictionRejected(f'frame {k} is {frames[-1].shape[1]}×{frames[-1].shape[0]}, frame 0 '
                                      f'{frames[0].shape[1]}×{frames[0].shape[0]}: all frames must have one size',
                                      'image')
-    latent = np.asarray(msg.latent, dtype=np.float32).reshape(shape)
+    latent = np.asarray(msg.latent, dtype=np.float32).reshape(shape or (0,))
     return PredictedFrames(seconds(msg.header.stamp), period, np.stack(frames), latent, str(msg.model_id))

@@ -35,11 +35,19 @@ def test_a_good_prediction_is_decoded():
     assert p.frame_period == pytest.approx(0.1) and p.latent.shape == (32, 8, 8)
 
 
+def test_a_prediction_without_a_latent_is_taken_whatever_latent_shape_is_set_to():
+    # what the predictor's model-free backend (optical_flow) publishes: latent [] with latent_shape []
+    for config in (CONFIG, PlannerConfig(latent_shape=[])):
+        p = decode_prediction(message(latent_shape=(), latent=[]), config)
+        assert p.latent.shape == (0,) and p.latent.dtype == np.float32 and p.frames.shape == (10, 64, 64)
+
+
 @pytest.mark.parametrize('bad, reason', [
     (message(frames=5), '5 frames, expected 10'),
     (message(latent_shape=(16, 8, 8)), 'latent shape'),
     (message(encoding='rgb8'), "encoding 'rgb8'"),
     (message(latent=[0.0] * 3), 'do not fill'),
+    (message(latent_shape=(), latent=[0.0]), 'do not fill'),   # the empty shape holds no value, not one
     (message(frame_period=SimpleNamespace(sec=0, nanosec=0)), 'not positive'),
 ])
 def test_bad_predictions_are_rejected_with_the_reason(bad, reason):

@@ -17,10 +17,14 @@ sensor_msgs/Image[] frames
 # The encoder's state after the last input frame, row-major float32, the representation handed to the controller.
 # latent_shape gives its dimensions, outermost first (channels, height, width), e.g. [32, 8, 8];
 # len(latent) == product(latent_shape).
+# A predictor without a model (prom_predictor's backend:=optical_flow) has no latent: latent_shape = [] and
+# latent = [] (the empty shape holds no value here, not one); mpc_planner takes such predictions whatever its
+# `latent_shape` parameter says.
 float32[] latent
 uint32[] latent_shape
 
-# Identity of the model that produced this prediction: the model card's id (name and weight hash).
+# Identity of the model that produced this prediction: the model card's id (name and weight hash), or the
+# backend's name (e.g. optical_flow) where no model is used.
 string model_id
 
 # Stamps of the input frames the prediction was made from, oldest first (len = the model's n_in).
