@@ -114,7 +114,7 @@ class OnlinePredictor:
         self.predictions += 1
         self.prediction_rate.tick(now)
         if self.config.self_evaluation:
-            self.evaluator.add_prediction(window.epoch, window.index, predicted[0])
+            self.evaluator.add_prediction(window.epoch, window.index, predicted[0], window.frames[0, -1])
             self.evaluator.score()
 
     def publish_failed(self, error: Exception | None) -> Problem | None:
@@ -145,7 +145,8 @@ class OnlinePredictor:
         """(level, message, key/values) of the diagnostic status; 'recently' counts run from the previous call."""
         cfg, c = self.config, self.counters
         dropped = sum(c.dropped.values())
-        ssim, psnr = self.evaluator.means() if cfg.self_evaluation else ([], [])
+        scores = self.evaluator.all_means() if cfg.self_evaluation else {}
+        (ssim, psnr), (copy_ssim, copy_psnr) = scores.get('model', ([], [])), scores.get('copy_last', ([], []))
         inf, e2e = self.inference_latency, self.end_to_end_latency
         status = health(HealthInputs(
             model_id=self.card.id, backend=self.backend.name, backend_choice=self.backend_choice,

@@ -1,9 +1,10 @@
 """Online self-evaluation and health figures of the running predictor, in plain Python (no rclpy).
 
 `SelfEvaluator` keeps each recent prediction until the real frames it was about arrive on the model's frame grid,
-then scores it per horizon (SSIM, PSNR from prom_predictor.metrics) and keeps running means over the last `window`
-scores. `LatencyStats` and `RateMeter` give latency percentiles and event rates; `health` turns all of it into the
-level, message and key/value pairs of one diagnostic status.
+then scores it per horizon (SSIM, PSNR from prom_predictor.metrics), and copy-last (the prediction's newest input
+frame, held) on the same frames, and keeps running means of both over the last `window` scores: whether the model
+adds anything over doing nothing, per horizon. `LatencyStats` and `RateMeter` give latency percentiles and event
+rates; `health` turns all of it into the level, message and key/value pairs of one diagnostic status.
 """
 from __future__ import annotations
 
@@ -17,26 +18,30 @@ from prom_common.diagnostics import ERROR, OK, WARN, RateMeter  # noqa: F401 - R
 from prom_predictor.metrics import psnr, ssim
 
 PSNR_CAP = 99.0  # dB: a perfect prediction has infinite PSNR; capped so that running means stay finite
+SCORED = ('model', 'copy_last')  # what the evaluator scores, on the same frames
 
 
 class SelfEvaluator:
-    """Per-horizon SSIM/PSNR of predictions against the frames that later fill the ticks they predicted.
+    """Per-horizon SSIM/PSNR of predictions, and of copy-last, against the frames that later fill the ticks they
+    predicted.
 
     `observe` only queues the frame (the subscription calls it and must stay fast); `score` does the work, on the
     inference thread right after a prediction is published, so scoring never delays a prediction."""
 
     def __init__(self, n_out: int, window: int) -> None:
         self.n_out = n_out
-        self._pending: dict[tuple[int, int], np.ndarray] = {}  # (epoch, base tick) -> predicted (n_out, C, H, W)
+        # (epoch, base tick) -> (predicted (n_out, C, H, W), the newest input frame (C, H, W): copy-last's prediction)
+        self._pending: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         self._observed: deque[tuple[int, int, np.ndarray]] = deque(maxlen=4 * n_out)  # frames not yet scored
-        self._ssim: list[deque[float]] = [deque(maxlen=window) for _ in range(n_out)]
-        self._psnr: list[deque[float]] = [deque(maxlen=window) for _ in range(n_out)]
+        self._ssim = {name: [deque[float](maxlen=window) for _ in range(n_out)] for name in SCORED}
+        self._psnr = {name: [deque[float](maxlen=window) for _ in range(n_out)] for name in SCORED}
         self._lock = threading.Lock()
         self.scored = 0
 
-    def add_prediction(self, epoch: int, base_index: int, predicted: np.ndarray) -> None:
+    def add_prediction(self, epoch: int, base_index: int, predicted: np.ndarray, newest: np.ndarray) -> None:
+        """A prediction (n_out, C, H, W) made at tick `base_index` from a window whose newest frame is `newest`."""
         with self._lock:
-            self._pending[(epoch, base_index)] = predicted
+            self._pending[(epoch, base_index)] = (predicted, newest)
 
     def observe(self, epoch: int, index: int, frame: np.ndarray) -> None:
         """The real frame (C, H, W) that filled tick `index`, to be scored against the predictions of that tick."""
@@ -56,28 +61,50 @@ class SelfEvaluator:
                     if e != epoch or horizon > self.n_out:
                         del self._pending[(e, base)]  # from before a reset, or every horizon already seen
                     elif horizon >= 1:
-                        matched.append((horizon, self._pending[(e, base)][horizon - 1]))
+                        predicted, newest = self._pending[(e, base)]
+                        matched.append((horizon, predicted[horizon - 1], newest))
                         if horizon == self.n_out:
                             del self._pending[(e, base)]
             if matched:
                 self._score(matched, frame)
 
-    def _score(self, matched: list[tuple[int, np.ndarray]], frame: np.ndarray) -> None:
-        predicted = np.stack([p for _, p in matched])  # (M, C, H, W)
+    def _score(self, matched: list[tuple[int, np.ndarray, np.ndarray]], frame: np.ndarray) -> None:
+        # the model's predictions, then copy-last's, scored in one call: (2M, C, H, W)
+        predicted = np.stack([p for _, p, _ in matched] + [last for _, _, last in matched])
         target = np.broadcast_to(frame, predicted.shape)
         psnrs = np.minimum(psnr(predicted, target), PSNR_CAP).mean(axis=1)  # mean over channels
-        ssims = ssim(predicted, target).mean(axis=1) if min(frame.shape[-2:]) >= 11 else np.full(len(matched), np.nan)
+        ssims = ssim(predicted, target).mean(axis=1) if min(frame.shape[-2:]) >= 11 else np.full(len(predicted),
+                                                                                                  np.nan)
+        m = len(matched)
         with self._lock:
-            for (horizon, _), s, p in zip(matched, ssims, psnrs, strict=True):
-                self._ssim[horizon - 1].append(float(s))
-                self._psnr[horizon - 1].append(float(p))
-                self.scored += 1
+            for i, name in enumerate(SCORED):
+                for (horizon, _, _), s, p in zip(matched, ssims[i * m:(i + 1) * m], psnrs[i * m:(i + 1) * m],
+                                                 strict=True):
+                    self._ssim[name][horizon - 1].append(float(s))
+                    self._psnr[name][horizon - 1].append(float(p))
+            self.scored += m
 
-    def means(self) -> tuple[list[float], list[float]]:
-        """Running mean SSIM and PSNR per horizon 1..n_out (NaN where nothing was scored yet)."""
+    def means(self, of: str = 'model') -> tuple[list[float], list[float]]:
+        """Running mean SSIM and PSNR per horizon 1..n_out of the model's predictions (of='copy_last': of
+        copy-last's on the same frames); NaN where nothing was scored yet."""
         with self._lock:
-            return ([float(np.mean(d)) if d else float('nan') for d in self._ssim],
-                    [float(np.mean(d)) if d else float('nan') for d in self._psnr])
+            return self._means(of)
+
+    def all_means(self) -> dict[str, tuple[list[float], list[float]]]:
+        """`means` of the model and of copy-last, read together (so over exactly the same frames)."""
+        with self._lock:
+            return {name: self._means(name) for name in SCORED}
+
+    def _means(self, of: str) -> tuple[list[float], list[float]]:
+        return ([float(np.mean(d)) if d else float('nan') for d in self._ssim[of]],
+                [float(np.mean(d)) if d else float('nan') for d in self._psnr[of]])
+
+
+def beats(model_ssim: list[float], copy_last_ssim: list[float]) -> list[str]:
+    """Per horizon, whether the model's mean SSIM is above copy-last's on the same frames: 'yes', 'no', or
+    'unknown' (nothing scored yet, or frames too small for SSIM)."""
+    return ['unknown' if np.isnan(m) or np.isnan(c) else 'yes' if m > c else 'no'
+            for m, c in zip(model_ssim, copy_last_ssim, strict=True)]
 
 
 class LatencyStats:
@@ -123,6 +150,8 @@ class HealthInputs:
     end_to_end_p99: float
     ssim: list[float] = field(default_factory=list)
     psnr: list[float] = field(default_factory=list)
+    copy_last_ssim: list[float] = field(default_factory=list)  # copy-last on the frames `ssim` was scored on
+    copy_last_psnr: list[float] = field(default_factory=list)
     backend_error: str = ''
     publish_error: str = ''  # the last failure after inference (filmstrip, self-evaluation, publishing); '' once fixed
     publish_errors: int = 0  # predictions whose publishing failed, since start-up
@@ -165,5 +194,12 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
         ('end_to_end_p50_ms', f'{h.end_to_end_p50 * ms:.2f}'), ('end_to_end_p99_ms', f'{h.end_to_end_p99 * ms:.2f}'),
         *[(f'ssim_h{k + 1}', f'{v:.4f}') for k, v in enumerate(h.ssim)],
         *[(f'psnr_h{k + 1}_db', f'{v:.2f}') for k, v in enumerate(h.psnr)],
+        *[(f'copy_last_ssim_h{k + 1}', f'{v:.4f}') for k, v in enumerate(h.copy_last_ssim)],
+        *[(f'copy_last_psnr_h{k + 1}_db', f'{v:.2f}') for k, v in enumerate(h.copy_last_psnr)],
     ]
+    if h.ssim and h.copy_last_ssim:
+        verdicts = beats(h.ssim, h.copy_last_ssim)
+        known = [v for v in verdicts if v != 'unknown']
+        values += [*[(f'beats_copy_last_h{k + 1}', v) for k, v in enumerate(verdicts)],
+                   ('horizons_beating_copy_last', f'{known.count("yes")}/{len(known)}')]
     return level, message, values

@@ -19,7 +19,7 @@ def _scene(t: int) -> np.ndarray:
 def test_each_horizon_is_scored_against_the_frame_that_filled_its_tick():
     evaluator = SelfEvaluator(n_out=3, window=50)
     predicted = np.stack([_scene(5)] * 3)  # copy-last made at tick 5: right at h0, wrong by h pixels after
-    evaluator.add_prediction(epoch=1, base_index=5, predicted=predicted)
+    evaluator.add_prediction(epoch=1, base_index=5, predicted=predicted, newest=_scene(5))
     for index in range(6, 9):
         evaluator.observe(1, index, _scene(index))
     evaluator.score()
@@ -32,7 +32,7 @@ def test_each_horizon_is_scored_against_the_frame_that_filled_its_tick():
 
 def test_frames_from_another_epoch_or_before_the_prediction_score_nothing():
     evaluator = SelfEvaluator(n_out=2, window=50)
-    evaluator.add_prediction(1, 5, np.stack([_scene(5)] * 2))
+    evaluator.add_prediction(1, 5, np.stack([_scene(5)] * 2), _scene(5))
     evaluator.observe(1, 5, _scene(5))  # the prediction's own newest input
     evaluator.observe(2, 6, _scene(6))  # after a reset: unrelated, and the pending prediction is forgotten
     evaluator.observe(1, 6, _scene(6))
@@ -42,11 +42,64 @@ def test_frames_from_another_epoch_or_before_the_prediction_score_nothing():
 
 def test_perfect_prediction_has_capped_psnr_and_ssim_one():
     evaluator = SelfEvaluator(n_out=1, window=5)
-    evaluator.add_prediction(0, 0, _scene(1)[None])
+    evaluator.add_prediction(0, 0, _scene(1)[None], _scene(0))
     evaluator.observe(0, 1, _scene(1))
     evaluator.score()
     ssims, psnrs = evaluator.means()
     assert ssims == [pytest.approx(1.0)] and psnrs == [99.0]
+
+
+def _evaluate(predict, scene, n_out=3, bases=range(5, 12)):
+    """The evaluator fed like the node feeds it: at each base tick a prediction (`predict(base)`, (n_out, C, H, W))
+    from a window whose newest frame is scene(base), then the frames of the following ticks."""
+    evaluator = SelfEvaluator(n_out=n_out, window=50)
+    for base in bases:
+        evaluator.add_prediction(0, base, predict(base), scene(base))
+        evaluator.observe(0, base + 1, scene(base + 1))
+        evaluator.score()
+    for index in range(bases[-1] + 2, bases[-1] + n_out + 1):
+        evaluator.observe(0, index, scene(index))
+        evaluator.score()
+    return evaluator
+
+
+def test_copy_last_scores_perfectly_on_a_static_scene_and_a_model_that_changes_it_does_not_beat_it():
+    still = lambda t: _scene(0)   # noqa: E731 - nothing moves
+    blurred = lambda base: np.stack([0.9 * _scene(0) + 0.05] * 3)   # noqa: E731 - a model that dims the picture
+    evaluator = _evaluate(blurred, still)
+    copy_ssim, copy_psnr = evaluator.means('copy_last')
+    assert copy_ssim == pytest.approx([1.0] * 3) and copy_psnr == [99.0] * 3
+    model_ssim, _ = evaluator.means()
+    assert all(m < 1.0 for m in model_ssim)
+    values = dict(health(_inputs(ssim=model_ssim, copy_last_ssim=copy_ssim, psnr=[], copy_last_psnr=copy_psnr))[2])
+    assert [values[f'beats_copy_last_h{k}'] for k in (1, 2, 3)] == ['no'] * 3
+    assert values['horizons_beating_copy_last'] == '0/3' and values['copy_last_psnr_h3_db'] == '99.00'
+
+
+def test_on_a_moving_scene_copy_last_falls_with_the_horizon_and_a_perfect_model_beats_it():
+    evaluator = _evaluate(lambda base: np.stack([_scene(base + h) for h in (1, 2, 3)]), _scene)
+    model_ssim, model_psnr = evaluator.means()
+    copy_ssim, copy_psnr = evaluator.means('copy_last')
+    assert model_ssim == pytest.approx([1.0] * 3) and model_psnr == [99.0] * 3
+    # copy-last at horizon h: the newest input against the frame h ticks later, on the same frames as the model
+    for h in range(3):
+        pairs = [(_scene(base)[0], _scene(base + 1 + h)[0]) for base in range(5, 12)]
+        assert copy_ssim[h] == pytest.approx(np.mean([ssim(*pair) for pair in pairs]))
+        assert copy_psnr[h] == pytest.approx(np.mean([psnr(*pair) for pair in pairs]))
+    assert copy_ssim[0] > copy_ssim[1] > copy_ssim[2]
+    assert evaluator.all_means() == {'model': (model_ssim, model_psnr), 'copy_last': (copy_ssim, copy_psnr)}
+    values = dict(health(_inputs(ssim=model_ssim, psnr=model_psnr, copy_last_ssim=copy_ssim,
+                                 copy_last_psnr=copy_psnr))[2])
+    assert [values[f'beats_copy_last_h{k}'] for k in (1, 2, 3)] == ['yes'] * 3
+    assert values['horizons_beating_copy_last'] == '3/3'
+    assert values['copy_last_ssim_h1'] == f'{copy_ssim[0]:.4f}'
+
+
+def test_before_anything_is_scored_whether_the_model_beats_copy_last_is_unknown():
+    nan = float('nan')
+    values = dict(health(_inputs(ssim=[nan, 0.9], copy_last_ssim=[nan, 0.95]))[2])
+    assert (values['beats_copy_last_h1'], values['beats_copy_last_h2']) == ('unknown', 'no')
+    assert values['horizons_beating_copy_last'] == '0/1'
 
 
 def test_latency_percentiles_over_the_last_window():
