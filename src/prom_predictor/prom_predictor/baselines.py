@@ -2,18 +2,21 @@
 
 A predictor maps input frames (B, n_in, C, H, W) float32 in [0, 1] to predicted frames (B, n_out, C, H, W) in [0, 1].
 Baselines that need no training are in `BASELINES`, keyed by name; trained models come from a checkpoint or a model
-card through `load_predictor`.
+card through `load_predictor`. Only the trained models import torch (when they are made), so the node can run the
+optical-flow baseline as a backend (`backend:=optical_flow`) without it.
 """
 from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Protocol, cast
+from typing import TYPE_CHECKING, Any, Protocol, cast
 
 import numpy as np
-import torch
 
 from prom_predictor.errors import ConfigError
+
+if TYPE_CHECKING:
+    import torch
 
 
 class Predictor(Protocol):
@@ -73,6 +76,8 @@ class TorchPredictor:
         self.name, self.n_out, self.params = name, n_out, params
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
+        import torch
+
         conditions = []
         if getattr(getattr(self.model, 'cfg', None), 'motion', False):
             if motion is None:

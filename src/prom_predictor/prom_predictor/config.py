@@ -8,9 +8,28 @@ from pathlib import Path
 from prom_common.params import param
 
 from prom_predictor.errors import ModelCardError
-from prom_predictor.inference import AUTO, BACKENDS
+from prom_predictor.inference import AUTO, BACKENDS, MODEL_FREE, model_free_card
+from prom_predictor.model_card import ModelCard, load_card
 
 DEFAULT_MODEL = Path('models') / 'prom_net_paper' / 'card.json'
+
+
+@dataclass
+class ModelFreeConfig:
+    """The frame contract of a backend that needs no model (a model card states its own); defaults: the shipped
+    model's, so the planner's defaults fit either."""
+    n_in: int = field(default=10, metadata=param(
+        'Model-free backends: frames each prediction is made from', min=2, max=100, read_only=True))
+    n_out: int = field(default=10, metadata=param(
+        'Model-free backends: frames predicted (the horizon)', min=1, max=100, read_only=True))
+    frame_period: float = field(default=0.1, metadata=param(
+        'Model-free backends: seconds between input (and predicted) frames', min=0.001, max=10.0, read_only=True))
+    width: int = field(default=64, metadata=param(
+        'Model-free backends: frame width the camera images are resized to', min=16, max=4096, read_only=True))
+    height: int = field(default=64, metadata=param(
+        'Model-free backends: frame height', min=16, max=4096, read_only=True))
+    grey: bool = field(default=True, metadata=param(
+        'Model-free backends: grey frames (mono8 predictions); false = RGB (rgb8)', read_only=True))
 
 
 @dataclass
@@ -19,7 +38,8 @@ class PredictorConfig:
         "Model card (card.json or its folder); '' = the shipped models/prom_net_paper", read_only=True))
     backend: str = field(default=AUTO, metadata=param(
         'Inference backend; auto = time the backends whose accuracy the model card vouches for on this CPU at '
-        'start-up and take the fastest (changing it reloads the model)', choices=(AUTO, *BACKENDS)))
+        'start-up and take the fastest (changing it reloads the model); optical_flow needs no model (model_free.*, '
+        'read at start-up)', choices=(AUTO, *BACKENDS)))
     threads: int = field(default=2, metadata=param('Inference threads (changing it reloads the model)', min=1, max=64))
     reliability: str = field(default='best_effort', metadata=param(
         'Image subscription reliability (REP-2003: sensor data is best effort)', choices=('best_effort', 'reliable'),
@@ -34,17 +54,28 @@ class PredictorConfig:
     publish_filmstrip: bool = field(default=True, metadata=param(
         'Publish prom/prediction_image (inputs and predictions side by side, mono8)'))
     self_evaluation: bool = field(default=True, metadata=param(
-        'Score each prediction (SSIM/PSNR per horizon) once the real frames arrive'))
+        'Score each prediction, and copy-last on the same frames, per horizon (SSIM/PSNR) once the real frames '
+        'arrive'))
     diagnostics_period: float = field(default=1.0, metadata=param(
         'Seconds between /diagnostics messages', min=0.1, max=60.0))
     input_timeout: float = field(default=2.0, metadata=param(
         'No image for this long (node clock) → diagnostics WARN', min=0.1, max=3600.0))
     stats_window: int = field(default=200, metadata=param(
         'Predictions the latency percentiles and SSIM/PSNR means are taken over', min=10, max=100000))
+    model_free: ModelFreeConfig = field(default_factory=ModelFreeConfig)
 
     def validate(self) -> None:
         if self.model and not self.model.strip():
             raise ValueError("parameter 'model': a blank path; leave it '' for the shipped model or name a card.json")
+
+
+def open_card(config: PredictorConfig) -> ModelCard:
+    """The card the node runs: the model card `model` names, or, for a model-free backend, one made from
+    `model_free` (no files; `model` is not read)."""
+    if config.backend in MODEL_FREE:
+        m = config.model_free
+        return model_free_card(config.backend, m.n_in, m.n_out, m.frame_period, m.width, m.height, 1 if m.grey else 3)
+    return load_card(resolve_model_path(config.model))
 
 
 def resolve_model_path(model: str, share_dir: Path | None = None, search_from: Path | None = None) -> Path:

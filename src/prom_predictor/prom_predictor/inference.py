@@ -7,6 +7,8 @@ serves exactly what its card promises, so a mismatch is a clear error before the
 `choose_backend` is `backend:=auto`: it times the backends whose accuracy the card vouches for on this CPU and keeps
 the fastest. Which backend wins depends on the CPU (vector width, int8 dot-product instructions), so it is measured
 where the node runs instead of being fixed here; docs/prom_predictor.md has the figures for this project's machine.
+A model-free backend (`optical_flow`) runs on a card made from the node's frame parameters (`model_free_card`), with
+no files, and returns an empty latent: latent_shape [] and latent of shape (1, 0).
 """
 from __future__ import annotations
 
@@ -157,12 +159,31 @@ class TorchBackend:
         return predicted.numpy(), latent.numpy()
 
 
+class OpticalFlowBackend:
+    """No model: prom_predictor.baselines.OpticalFlow (the evaluation baseline itself), and no latent."""
+    name = 'optical_flow'
+
+    def __init__(self, card: ModelCard, threads: int) -> None:
+        import cv2
+
+        from prom_predictor.baselines import OpticalFlow
+
+        cv2.setNumThreads(threads)
+        self._flow = OpticalFlow(card.n_out)
+
+    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return self._flow.predict(frames), np.zeros((len(frames), 0), np.float32)
+
+
 BACKENDS: dict[str, Callable[[ModelCard, int], Backend]] = {
     OnnxRuntimeBackend.name: OnnxRuntimeBackend,
     OnnxRuntimeInt8Backend.name: OnnxRuntimeInt8Backend,
     OpenVinoBackend.name: OpenVinoBackend,
     TorchBackend.name: TorchBackend,
+    OpticalFlowBackend.name: OpticalFlowBackend,
 }
+# Backends that need no model file: they run on `model_free_card`, whose frame contract comes from parameters.
+MODEL_FREE = (OpticalFlowBackend.name,)
 # What `auto` may time: not torch, which runs the same float32 graph as the reference, eagerly, about twice as slowly
 # wherever it was measured, and whose import alone costs seconds and hundreds of MB.
 AUTO_CANDIDATES = (OnnxRuntimeBackend.name, OnnxRuntimeInt8Backend.name, OpenVinoBackend.name)
@@ -170,6 +191,20 @@ AUTO_CANDIDATES = (OnnxRuntimeBackend.name, OnnxRuntimeInt8Backend.name, OpenVin
 
 def window_shape(card: ModelCard) -> tuple[int, int, int, int, int]:
     return (1, card.n_in, card.channels, card.height, card.width)
+
+
+def model_free_card(backend: str, n_in: int, n_out: int, frame_period: float, width: int, height: int,
+                    channels: int) -> ModelCard:
+    """The card a model-free backend runs on: the frame contract only (no files), an empty latent, id = the
+    backend's name (what Prediction.model_id and the diagnostics then say)."""
+    return ModelCard(id=backend, name=backend, arch={}, n_in=n_in, n_out=n_out, height=height, width=width,
+                     channels=channels, frame_period=frame_period, latent_shape=[], weights='', onnx='',
+                     training={'note': f'no model: {backend} needs no training'})
+
+
+def latent_size(latent_shape: list[int]) -> int:
+    """Values a latent of this shape holds: 0 for the empty shape [] (no latent)."""
+    return math.prod(latent_shape) if latent_shape else 0
 
 
 def load_backend(name: str, card: ModelCard, threads: int) -> Backend:
@@ -187,7 +222,7 @@ def load_backend(name: str, card: ModelCard, threads: int) -> Backend:
     want = (1, card.n_out, card.channels, card.height, card.width)
     if tuple(predicted.shape) != want:
         raise ModelCardError(f'{where}: the model predicts shape {tuple(predicted.shape)}, the card promises {want}')
-    if latent.size != math.prod(card.latent_shape):
+    if latent.size != latent_size(card.latent_shape):
         raise ModelCardError(f'{where}: the latent has shape {tuple(latent.shape)}, the card promises '
                              f'{card.latent_shape}')
     if not (np.isfinite(predicted).all() and np.isfinite(latent).all()):

@@ -26,7 +26,8 @@ def image_message(pixels: np.ndarray, stamp: int, frame_id: str) -> Image:
 def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray, frame_period_ns: int,
                        model_id: str, frame_id: str) -> Prediction:
     """predicted (1, n_out, C, H, W) in [0, 1], latent (1, *latent_shape) → Prediction; frames[k] is stamped
-    window.stamp_ns + (k + 1)·frame_period (mono8 for a grey model, rgb8 for an RGB one)."""
+    window.stamp_ns + (k + 1)·frame_period (mono8 for a grey model, rgb8 for an RGB one). An empty latent (a
+    model-free backend's, (1, 0)) goes out as latent [] with latent_shape []."""
     frames = predicted[0]
     if frames.shape[1] == 1:
         pixels = to_mono8(frames)  # (n_out, H, W)
@@ -38,6 +39,6 @@ def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray
         frame_period=to_time(frame_period_ns, Duration),
         frames=[image_message(p, base + (k + 1) * frame_period_ns, frame_id) for k, p in enumerate(pixels)],
         latent=np.ascontiguousarray(latent[0], np.float32).ravel(),
-        latent_shape=list(latent.shape[1:]),
+        latent_shape=list(latent.shape[1:]) if latent.size else [],
         model_id=model_id,
         input_stamps=[to_time(s) for s in window.stamps_ns])

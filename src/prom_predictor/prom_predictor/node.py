@@ -24,13 +24,12 @@ from sensor_msgs.msg import Image
 from std_msgs.msg import Header
 
 from prom_msgs.msg import Prediction
-from prom_predictor.config import PredictorConfig, resolve_model_path
+from prom_predictor.config import PredictorConfig, open_card
 from prom_predictor.errors import PromError
 from prom_predictor.filmstrip import filmstrip
-from prom_predictor.inference import Backend, open_backend
+from prom_predictor.inference import MODEL_FREE, Backend, open_backend
 from prom_predictor.messages import diagnostic_status, image_message, prediction_message
-from prom_predictor.model_card import load_card
-from prom_predictor.predictor import OnlinePredictor, Problem, gap_problem
+from prom_predictor.predictor import OnlinePredictor, Problem, gap_problem, switch_problem
 from prom_predictor.stream import Window
 
 WARN_EVERY = 5.0  # seconds between two warnings of the same kind
@@ -57,7 +56,9 @@ class PredictorNode(Node):
         self._diagnostics_timer = self.create_timer(cfg.diagnostics_period, self._publish_diagnostics)
         self._rate_timer: Any = None
         # heavy work last: the model, then the inference thread
-        self.card = load_card(resolve_model_path(cfg.model))
+        self.card = open_card(cfg)
+        if cfg.backend in MODEL_FREE and cfg.model:
+            self.get_logger().warning(f'backend {cfg.backend} needs no model: model:={cfg.model} is not used')
         backend, choice = open_backend(cfg.backend, self.card, cfg.threads)
         self._log_choice(choice)
         self.core = OnlinePredictor(cfg, self.card, backend, choice)
@@ -66,7 +67,8 @@ class PredictorNode(Node):
         self._worker: threading.Thread | None = threading.Thread(target=self._predict_loop, name='inference',
                                                                  daemon=True)
         self._worker.start()
-        self.get_logger().info(f'model {self.card.id} ({self.card.n_in}→{self.card.n_out} frames of '
+        what = 'no model' if cfg.backend in MODEL_FREE else f'model {self.card.id}'
+        self.get_logger().info(f'{what} ({self.card.n_in}→{self.card.n_out} frames of '
                                f'{self.card.width}×{self.card.height}×{self.card.channels}, every '
                                f'{self.card.frame_period:g} s) on {backend.name} with {cfg.threads} thread(s)')
 
@@ -131,6 +133,8 @@ class PredictorNode(Node):
         if isinstance(values.get('max_gap'), float) and values['max_gap'] < card.frame_period:
             return self._refuse(gap_problem(values['max_gap'], card))
         if 'backend' in values or 'threads' in values:
+            if why := switch_problem(cfg.backend, str(values.get('backend', cfg.backend))):
+                return self._refuse(why)
             try:
                 self._pending_backend = open_backend(str(values.get('backend', cfg.backend)), card,
                                                      int(values.get('threads', cfg.threads)))

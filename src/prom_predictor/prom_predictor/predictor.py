@@ -14,7 +14,7 @@ import numpy as np
 
 from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConfigError
-from prom_predictor.inference import Backend
+from prom_predictor.inference import MODEL_FREE, Backend
 from prom_predictor.model_card import ModelCard
 from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
 from prom_predictor.stream import (
@@ -157,6 +157,7 @@ class OnlinePredictor:
             skipped=self.mailbox.skipped, predictions=self.predictions,
             inference_p50=inf.percentile(50), inference_p99=inf.percentile(99),
             end_to_end_p50=e2e.percentile(50), end_to_end_p99=e2e.percentile(99), ssim=ssim, psnr=psnr,
+            copy_last_ssim=copy_ssim, copy_last_psnr=copy_psnr,
             backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
             dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before))
         self._dropped_before, self._held_before = dropped, c.held
@@ -166,3 +167,12 @@ class OnlinePredictor:
 def gap_problem(max_gap: float, card: ModelCard) -> str:
     return (f"parameter 'max_gap': {max_gap:g} s is shorter than the model's frame period "
             f'{card.frame_period:g} s, so every frame would reset the buffer; use at least that')
+
+
+def switch_problem(running: str, new: str) -> str:
+    """Why the backend cannot change from `running` to `new` at run time ('' when it can): a model-free backend
+    runs on the frame contract of the model_free parameters, a model backend on its card's, fixed at start-up."""
+    if (running in MODEL_FREE) == (new in MODEL_FREE):
+        return ''
+    return (f"parameter 'backend': cannot switch from {running} to {new} at run time (one needs a model, the other "
+            f'runs without one, on other frame settings): restart the node with backend:={new}')

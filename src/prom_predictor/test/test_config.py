@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pytest
 from prom_common.params import from_values, param_fields
-from prom_predictor.config import DEFAULT_MODEL, PredictorConfig, resolve_model_path
+from prom_predictor.config import DEFAULT_MODEL, ModelFreeConfig, PredictorConfig, open_card, resolve_model_path
 from prom_predictor.errors import ConfigError, ModelCardError
 
 
@@ -11,12 +11,24 @@ def test_defaults_are_valid_and_start_up_only_settings_are_read_only():
     cfg = from_values(PredictorConfig)
     assert cfg.backend == 'auto' and cfg.reliability == 'best_effort' and cfg.model == ''
     read_only = {f.name for f in param_fields(PredictorConfig) if f.spec.read_only}
-    assert read_only == {'model', 'reliability', 'depth'}
+    model_free = {f'model_free.{f.name}' for f in param_fields(ModelFreeConfig)}   # the frame contract: start-up
+    assert read_only == {'model', 'reliability', 'depth', *model_free}
+
+
+def test_a_model_free_backend_runs_on_the_model_free_parameters_and_reads_no_model(tmp_path):
+    values = {'backend': 'optical_flow', 'model': str(tmp_path / 'missing.json'), 'model_free.n_in': 4,
+              'model_free.n_out': 6, 'model_free.frame_period': 0.2, 'model_free.width': 80, 'model_free.grey': False}
+    card = open_card(from_values(PredictorConfig, values))
+    assert (card.id, card.n_in, card.n_out, card.frame_period) == ('optical_flow', 4, 6, 0.2)
+    assert (card.width, card.height, card.channels, card.latent_shape) == (80, 64, 3, [])
+    with pytest.raises(ModelCardError, match='no model card'):   # a model backend does read it
+        open_card(from_values(PredictorConfig, {'model': str(tmp_path / 'missing.json')}))
 
 
 @pytest.mark.parametrize('values, match', [
     ({'backend': 'tensorrt'}, 'not one of'), ({'threads': 0}, 'below the minimum'),
     ({'reliability': 'sometimes'}, 'not one of'), ({'model': '  '}, 'blank path'),
+    ({'model_free.n_in': 1}, 'below the minimum'),   # optical flow needs two frames
 ])
 def test_bad_values_are_refused_with_the_reason(values, match):
     with pytest.raises(ConfigError, match=match):

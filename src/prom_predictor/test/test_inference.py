@@ -8,14 +8,17 @@ import sys
 import numpy as np
 import onnx
 import pytest
+from prom_predictor.baselines import OpticalFlow
 from prom_predictor.errors import ModelCardError
 from prom_predictor.inference import (
     AUTO_CANDIDATES,
     BACKENDS,
+    MODEL_FREE,
     REFERENCE,
     accuracy_verdict,
     choose_backend,
     load_backend,
+    model_free_card,
     open_backend,
     window_shape,
 )
@@ -33,7 +36,7 @@ def _window(card, seed=0):
     return np.random.default_rng(seed).random(window_shape(card), dtype=np.float32)
 
 
-@pytest.mark.parametrize('name', sorted(BACKENDS))
+@pytest.mark.parametrize('name', sorted(set(BACKENDS) - set(MODEL_FREE)))
 @pytest.mark.parametrize('threads', [1, 2])
 def test_backend_returns_the_cards_shapes(card, name, threads):
     backend = load_backend(name, card, threads)
@@ -75,6 +78,27 @@ def test_the_onnx_path_does_not_import_torch(card):
     import subprocess
     code = ('import sys; from prom_predictor.model_card import load_card; from prom_predictor.inference import '
             f'load_backend; load_backend("onnxruntime", load_card({str(card.root)!r}), 1); '
+            'print("torch" in sys.modules)')
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == 'False'
+
+
+def test_optical_flow_needs_no_model_file_runs_the_baseline_itself_and_has_no_latent():
+    card = model_free_card('optical_flow', n_in=3, n_out=4, frame_period=0.1, width=48, height=32, channels=1)
+    assert (card.id, card.latent_shape, card.weights, card.onnx, card.files) == ('optical_flow', [], '', '', {})
+    backend = load_backend('optical_flow', card, 1)
+    texture = np.kron(np.random.default_rng(5).random((8, 16)), np.ones((4, 4))).astype(np.float32)   # (32, 64)
+    frames = np.stack([texture[:, 8 - t:56 - t] for t in range(3)])[None, :, None]   # moving right 1 px a frame
+    predicted, latent = backend.predict(frames)
+    assert predicted.shape == (1, 4, 1, 32, 48) and predicted.dtype == np.float32
+    assert latent.shape == (1, 0) and latent.dtype == np.float32
+    np.testing.assert_array_equal(predicted, OpticalFlow(4).predict(frames))   # one implementation, not a copy
+
+
+def test_the_optical_flow_backend_does_not_import_torch():
+    import subprocess
+    code = ('import sys; from prom_predictor.inference import load_backend, model_free_card; '
+            'load_backend("optical_flow", model_free_card("optical_flow", 10, 10, 0.1, 64, 64, 1), 1); '
             'print("torch" in sys.modules)')
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == 'False'
@@ -124,7 +148,7 @@ def test_an_onnx_file_with_other_tensor_names_is_refused(card, tmp_path):
 
 def test_unknown_backend_is_named(card):
     with pytest.raises(ModelCardError, match="unknown backend 'tensorrt'; choose one of onnxruntime, "
-                       r'onnxruntime_int8, openvino, torch \(or auto\)'):
+                       r'onnxruntime_int8, openvino, torch, optical_flow \(or auto\)'):
         load_backend('tensorrt', card, 1)
 
 

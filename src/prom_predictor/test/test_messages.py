@@ -24,6 +24,13 @@ def test_prediction_message_stamps_frames_from_the_newest_input():
     assert [stamp_ns(t) for t in msg.input_stamps] == stamps and msg.model_id == 'net-abc'
 
 
+def test_no_latent_goes_out_as_an_empty_latent_with_an_empty_shape():
+    window = Window(np.zeros((1, 2, 1, 4, 4), np.float32), [1, 2], 0, 1)
+    msg = prediction_message(window, np.zeros((1, 3, 1, 4, 4), np.float32), np.zeros((1, 0), np.float32), 10,
+                             'optical_flow', 'cam')
+    assert list(msg.latent_shape) == [] and list(msg.latent) == [] and len(msg.frames) == 3
+
+
 def test_rgb_predictions_are_rgb8():
     window = Window(np.zeros((1, 2, 3, 4, 4), np.float32), [1, 2], 0, 1)
     predicted = np.zeros((1, 2, 3, 4, 4), np.float32)

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConfigError
-from prom_predictor.inference import load_backend
+from prom_predictor.inference import load_backend, model_free_card
 from prom_predictor.model_card import load_card
-from prom_predictor.predictor import OnlinePredictor, Problem
+from prom_predictor.predictor import OnlinePredictor, Problem, switch_problem
 from prom_predictor.self_eval import ERROR, OK, WARN
 from prom_testing.fixture_model import write_fixture_model
 
@@ -98,3 +98,45 @@ def test_an_image_stamped_in_the_future_is_dropped_and_the_stream_goes_on(card):
     assert problem is not None and problem.kind == 'future' and 'use_sim_time' in problem.text
     assert _feed(core, 3) == [None] * 3, 'later images on the real clock are not taken for the past'
     assert dict(core.health(now=0.3)[2])['dropped_future'] == '1'
+
+
+def _run(core: OnlinePredictor, count: int) -> tuple[dict[str, str], tuple[np.ndarray, np.ndarray]]:
+    """`count` frames of a bright bar moving right 2 px a tick, each window predicted and published as the node's
+    inference thread does; the diagnostic values after, and the last (predicted, latent)."""
+    for i in range(count):
+        image = np.full((16, 16), 20, np.uint8)
+        image[4:12, (2 * i) % 12:(2 * i) % 12 + 4] = 230
+        core.on_image('mono8', 16, 16, 16, image.tobytes(), False, i * PERIOD_NS, 'cam', i * 0.1)
+        if (window := core.mailbox.take(timeout=0)) is not None:
+            result = core.infer(window)
+            assert not isinstance(result, Problem), result
+            core.published(window, result[0], now=i * 0.1)
+    return dict(core.health(now=count * 0.1)[2]), result
+
+
+def test_self_evaluation_scores_copy_last_on_the_same_frames_and_says_whether_the_model_beats_it(card):
+    values, _ = _run(_core(card), 12)   # the fixture model is copy-last itself: it never beats copy-last
+    for k in (1, 2):
+        assert values[f'ssim_h{k}'] == values[f'copy_last_ssim_h{k}'] != 'nan'
+        assert values[f'psnr_h{k}_db'] == values[f'copy_last_psnr_h{k}_db']
+        assert values[f'beats_copy_last_h{k}'] == 'no'
+    assert values['horizons_beating_copy_last'] == '0/2'
+
+
+def test_the_optical_flow_backend_runs_the_core_with_no_model_and_no_latent():
+    card = model_free_card('optical_flow', n_in=3, n_out=2, frame_period=0.1, width=16, height=16, channels=1)
+    core = OnlinePredictor(PredictorConfig(backend='optical_flow'), card, load_backend('optical_flow', card, 1))
+    values, (predicted, latent) = _run(core, 12)
+    assert predicted.shape == (1, 2, 1, 16, 16) and latent.shape == (1, 0)
+    assert values['model_id'] == 'optical_flow' and values['backend'] == 'optical_flow'
+    assert values['copy_last_ssim_h2'] != 'nan' and values['beats_copy_last_h2'] in ('yes', 'no')
+
+
+@pytest.mark.parametrize('running, new, allowed', [
+    ('auto', 'onnxruntime', True), ('optical_flow', 'optical_flow', True),
+    ('auto', 'optical_flow', False), ('optical_flow', 'torch', False),
+])
+def test_the_backend_switches_at_run_time_only_on_the_same_side_of_model_or_no_model(running, new, allowed):
+    why = switch_problem(running, new)
+    assert (why == '') is allowed
+    assert allowed or f'restart the node with backend:={new}' in why
