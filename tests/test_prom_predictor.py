@@ -237,10 +237,12 @@ def test_run_time_parameters_take_effect_or_are_rejected_with_a_reason(card, pro
         rejected = _set(probe, max_gap=0.05)[0]
         assert not rejected.successful and "shorter than the model's frame period" in rejected.reason
         assert not _set(probe, threads=0)[0].successful
+        no_model = _set(probe, backend='optical_flow')[0]   # no model, other frame settings: only at start-up
+        assert not no_model.successful and 'restart the node with backend:=optical_flow' in no_model.reason
         assert _set(probe, threads=1, backend='torch')[0].successful  # the model is reloaded on torch
         counted = probe.wait_until(lambda: bool(diagnostics)
-                                   and last_status(diagnostics)['parameters_rejected'] == '3', 5)
-        assert counted, 'the three refusals are counted in diagnostics'
+                                   and last_status(diagnostics)['parameters_rejected'] == '4', 5)
+        assert counted, 'the four refusals are counted in diagnostics'
         publish(publisher, [image(i, BASE_NS + i * PERIOD_NS) for i in range(12)])
         assert probe.wait_until(lambda: len(predictions) >= 1, 10), node.output()
         assert node.interrupt() == 0
