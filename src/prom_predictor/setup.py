@@ -32,6 +32,7 @@ setup(
             'train = prom_predictor.train:main',
             'evaluate = prom_predictor.evaluate:main',
             'export = prom_predictor.export:main',
+            'predict = prom_predictor.predict:main',
         ],
     },
 )
