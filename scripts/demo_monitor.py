@@ -2,8 +2,8 @@
 """What `make demo` shows: watches the running stack over DDS and prints what came out of it.
 
 Counts camera frames, predictions and commands, keeps the predictor's last /diagnostics report (latency, online
-SSIM/PSNR per horizon, drops) and saves its last filmstrip (/prom/prediction_image) as a PNG. Runs until Ctrl-C
-(SIGINT), then prints the summary and writes it as JSON.
+SSIM/PSNR per horizon of the model and of copy-last on the same frames, drops) and saves its last filmstrip
+(/prom/prediction_image) as a PNG. Runs until Ctrl-C (SIGINT), then prints the summary and writes it as JSON.
 """
 from __future__ import annotations
 
@@ -73,6 +73,10 @@ class DemoMonitor(Node):
             'predictor_report': r,
             'online_ssim_by_horizon': [float(r[f'ssim_h{k}']) for k in horizons],
             'online_psnr_db_by_horizon': [float(r[f'psnr_h{k}_db']) for k in horizons],
+            'online_copy_last_ssim_by_horizon': [float(r.get(f'copy_last_ssim_h{k}', 'nan')) for k in horizons],
+            'online_copy_last_psnr_db_by_horizon': [float(r.get(f'copy_last_psnr_h{k}_db', 'nan')) for k in horizons],
+            'beats_copy_last_by_horizon': [r.get(f'beats_copy_last_h{k}', 'unknown') for k in horizons],
+            'horizons_beating_copy_last': r.get('horizons_beating_copy_last', ''),
             'cmd_vel_messages': len(self.commands),
             'cmd_vel_moving_fraction': round(float(np.mean(np.abs(v) > 1e-3)), 3) if len(v) else 0.0,
             'cmd_vel_mean_speed': round(float(np.mean(v)), 3) if len(v) else 0.0,
@@ -88,9 +92,14 @@ def print_summary(s: dict, filmstrip: Path | None) -> None:
     for key in sorted(k for k in r if 'latency' in k or k.endswith('_ms') or 'dropped' in k or 'skipped' in k):
         print(f'  {key:<24}{r[key]}')
     if s['online_ssim_by_horizon']:
-        print('online self-evaluation (prediction vs the frames that then arrived), horizon 1..10:')
-        print('  SSIM ' + ' '.join(f'{v:.3f}' for v in s['online_ssim_by_horizon']))
-        print('  PSNR ' + ' '.join(f'{v:.1f}' for v in s['online_psnr_db_by_horizon']) + ' dB')
+        n = len(s['online_ssim_by_horizon'])
+        print(f'online self-evaluation (prediction vs the frames that then arrived), horizon 1..{n}:')
+        print('  model      SSIM ' + ' '.join(f'{v:.3f}' for v in s['online_ssim_by_horizon']))
+        print('  copy-last  SSIM ' + ' '.join(f'{v:.3f}' for v in s['online_copy_last_ssim_by_horizon']))
+        print('  model      PSNR ' + ' '.join(f'{v:5.1f}' for v in s['online_psnr_db_by_horizon']) + ' dB')
+        print('  copy-last  PSNR ' + ' '.join(f'{v:5.1f}' for v in s['online_copy_last_psnr_db_by_horizon']) + ' dB')
+        print('  model beats copy-last (SSIM) ' + ' '.join(s['beats_copy_last_by_horizon'])
+              + f"  ({s['horizons_beating_copy_last']} horizons)")
     print(f"cmd_vel messages          {s['cmd_vel_messages']}  (moving {100 * s['cmd_vel_moving_fraction']:.0f}% "
           f"of cycles, mean forward speed {s['cmd_vel_mean_speed']} m/s)")
     if filmstrip:
