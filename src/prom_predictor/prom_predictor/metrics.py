@@ -10,6 +10,8 @@ filtered with reflected borders and the map averaged after cropping the 5-pixel 
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.ndimage import gaussian_filter
 
@@ -41,17 +43,38 @@ def psnr(pred: np.ndarray, target: np.ndarray, data_range: float = 1.0) -> np.nd
 def ssim(pred: np.ndarray, target: np.ndarray, data_range: float = 1.0) -> np.ndarray:
     """Mean structural similarity per image (see the module docstring for the exact definition)."""
     p, t = _pair(pred, target)
-    if min(p.shape[-2:]) < 2 * _CROP + 1:
-        raise ValueError(f'SSIM needs images of at least 11×11 pixels, got {p.shape[-2:]}')
-    sigma = (0.0,) * (p.ndim - 2) + (SIGMA, SIGMA)
+    return ssim_of(blurred(p), blurred(t), data_range)
 
-    def blur(x: np.ndarray) -> np.ndarray:
-        return gaussian_filter(x, sigma=sigma, truncate=TRUNCATE, mode='reflect')
 
-    mu_p, mu_t = blur(p), blur(t)
-    var_p = blur(p * p) - mu_p**2
-    var_t = blur(t * t) - mu_t**2
-    cov = blur(p * t) - mu_p * mu_t
+@dataclass(frozen=True)
+class Blurred:
+    """An image with the Gaussian-filtered statistics SSIM takes of it alone, so that an image compared many times
+    (a frame against every prediction of it) is filtered once."""
+    pixels: np.ndarray   # float64 (..., H, W)
+    mean: np.ndarray     # the pixels filtered
+    mean_sq: np.ndarray  # their squares filtered
+
+
+def blurred(images: np.ndarray) -> Blurred:
+    x = np.asarray(images, np.float64)
+    if min(x.shape[-2:]) < 2 * _CROP + 1:
+        raise ValueError(f'SSIM needs images of at least 11×11 pixels, got {x.shape[-2:]}')
+    return Blurred(x, _blur(x), _blur(x * x))
+
+
+def ssim_of(pred: Blurred, target: Blurred, data_range: float = 1.0) -> np.ndarray:
+    """`ssim` of images already `blurred`, whose shapes broadcast (e.g. (M, C, H, W) predictions of one (C, H, W)
+    frame); one more filtering per pair, of the product."""
+    inner = (..., slice(_CROP, -_CROP), slice(_CROP, -_CROP))   # the map is averaged without its border
+    mu_p, mu_t = pred.mean[inner], target.mean[inner]
+    var_p = pred.mean_sq[inner] - mu_p**2
+    var_t = target.mean_sq[inner] - mu_t**2
+    cov = _blur(pred.pixels * target.pixels)[inner] - mu_p * mu_t
     c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
     s = ((2 * mu_p * mu_t + c1) * (2 * cov + c2)) / ((mu_p**2 + mu_t**2 + c1) * (var_p + var_t + c2))
-    return s[..., _CROP:-_CROP, _CROP:-_CROP].mean(axis=(-2, -1))
+    return s.mean(axis=(-2, -1))
+
+
+def _blur(x: np.ndarray) -> np.ndarray:
+    """The Gaussian window over the last two axes only."""
+    return gaussian_filter(x, sigma=(0.0,) * (x.ndim - 2) + (SIGMA, SIGMA), truncate=TRUNCATE, mode='reflect')

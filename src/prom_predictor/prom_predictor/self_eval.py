@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from prom_common.diagnostics import ERROR, OK, WARN, RateMeter  # noqa: F401 - RateMeter: the node's import
 
-from prom_predictor.metrics import psnr, ssim
+from prom_predictor.metrics import Blurred, blurred, psnr, ssim_of
 
 PSNR_CAP = 99.0  # dB: a perfect prediction has infinite PSNR; capped so that running means stay finite
 SCORED = ('model', 'copy_last')  # what the evaluator scores, on the same frames
@@ -30,8 +30,9 @@ class SelfEvaluator:
 
     def __init__(self, n_out: int, window: int) -> None:
         self.n_out = n_out
-        # (epoch, base tick) -> (predicted (n_out, C, H, W), the newest input frame (C, H, W): copy-last's prediction)
-        self._pending: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+        # (epoch, base tick) -> (predicted (n_out, C, H, W), the newest input frame (C, H, W): copy-last's prediction,
+        # filtered once for the n_out SSIMs it takes part in; None where frames are too small for SSIM)
+        self._pending: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, Blurred | None]] = {}
         self._observed: deque[tuple[int, int, np.ndarray]] = deque(maxlen=4 * n_out)  # frames not yet scored
         self._ssim = {name: [deque[float](maxlen=window) for _ in range(n_out)] for name in SCORED}
         self._psnr = {name: [deque[float](maxlen=window) for _ in range(n_out)] for name in SCORED}
@@ -40,8 +41,9 @@ class SelfEvaluator:
 
     def add_prediction(self, epoch: int, base_index: int, predicted: np.ndarray, newest: np.ndarray) -> None:
         """A prediction (n_out, C, H, W) made at tick `base_index` from a window whose newest frame is `newest`."""
+        newest_blurred = blurred(newest) if min(newest.shape[-2:]) >= 11 else None
         with self._lock:
-            self._pending[(epoch, base_index)] = (predicted, newest)
+            self._pending[(epoch, base_index)] = (predicted, newest, newest_blurred)
 
     def observe(self, epoch: int, index: int, frame: np.ndarray) -> None:
         """The real frame (C, H, W) that filled tick `index`, to be scored against the predictions of that tick."""
@@ -61,28 +63,34 @@ class SelfEvaluator:
                     if e != epoch or horizon > self.n_out:
                         del self._pending[(e, base)]  # from before a reset, or every horizon already seen
                     elif horizon >= 1:
-                        predicted, newest = self._pending[(e, base)]
-                        matched.append((horizon, predicted[horizon - 1], newest))
+                        predicted, newest, newest_blurred = self._pending[(e, base)]
+                        matched.append((horizon, predicted[horizon - 1], newest, newest_blurred))
                         if horizon == self.n_out:
                             del self._pending[(e, base)]
             if matched:
                 self._score(matched, frame)
 
-    def _score(self, matched: list[tuple[int, np.ndarray, np.ndarray]], frame: np.ndarray) -> None:
-        # the model's predictions, then copy-last's, scored in one call: (2M, C, H, W)
-        predicted = np.stack([p for _, p, _ in matched] + [last for _, _, last in matched])
-        target = np.broadcast_to(frame, predicted.shape)
-        psnrs = np.minimum(psnr(predicted, target), PSNR_CAP).mean(axis=1)  # mean over channels
-        ssims = ssim(predicted, target).mean(axis=1) if min(frame.shape[-2:]) >= 11 else np.full(len(predicted),
-                                                                                                  np.nan)
-        m = len(matched)
+    def _score(self, matched: list[tuple[int, np.ndarray, np.ndarray, Blurred | None]], frame: np.ndarray) -> None:
+        """The M predictions of `frame` (C, H, W) matched, the model's and copy-last's: the frame is filtered once
+        for all 2M SSIMs, and each newest input once for its n_out (float64 throughout, as `metrics` computes)."""
+        model = np.stack([p for _, p, _, _ in matched]).astype(np.float64)   # (M, C, H, W)
+        target = np.broadcast_to(np.asarray(frame, np.float64), model.shape)
+        if min(frame.shape[-2:]) >= 11:
+            truth = blurred(target[0])
+            last = [b for _, _, _, b in matched]
+            copy_last = Blurred(*(np.stack([getattr(b, f) for b in last]) for f in ('pixels', 'mean', 'mean_sq')))
+            ssims = [ssim_of(x, truth).mean(axis=1) for x in (blurred(model), copy_last)]   # mean over channels
+            copy_pixels = copy_last.pixels
+        else:
+            ssims = [np.full(len(matched), np.nan)] * 2
+            copy_pixels = np.stack([n for _, _, n, _ in matched]).astype(np.float64)
+        psnrs = [np.minimum(psnr(x, target), PSNR_CAP).mean(axis=1) for x in (model, copy_pixels)]
         with self._lock:
-            for i, name in enumerate(SCORED):
-                for (horizon, _, _), s, p in zip(matched, ssims[i * m:(i + 1) * m], psnrs[i * m:(i + 1) * m],
-                                                 strict=True):
+            for name, s_of, p_of in zip(SCORED, ssims, psnrs, strict=True):
+                for (horizon, *_), s, p in zip(matched, s_of, p_of, strict=True):
                     self._ssim[name][horizon - 1].append(float(s))
                     self._psnr[name][horizon - 1].append(float(p))
-            self.scored += m
+            self.scored += len(matched)
 
     def means(self, of: str = 'model') -> tuple[list[float], list[float]]:
         """Running mean SSIM and PSNR per horizon 1..n_out of the model's predictions (of='copy_last': of

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from prom_predictor.metrics import mse, psnr, ssim
+from prom_predictor.metrics import blurred, mse, psnr, ssim, ssim_of
 from skimage.metrics import peak_signal_noise_ratio, structural_similarity
 
 
@@ -46,3 +46,12 @@ def test_identical_images_score_perfectly():
 def test_mismatched_shapes_are_a_clear_error():
     with pytest.raises(ValueError, match='same shape'):
         ssim(np.zeros((64, 64)), np.zeros((32, 32)))
+
+
+def test_ssim_of_images_filtered_once_is_ssim_of_each_pair():
+    """The self-evaluation filters a frame once for all its predictions: the same numbers as pair by pair."""
+    target, preds = _pairs(3)
+    frame = target[0]                                                   # (4, 64, 64), against 5 predictions of it
+    many = np.stack([p[0] for p in preds] + [frame])                    # (5, 4, 64, 64)
+    np.testing.assert_allclose(ssim_of(blurred(many), blurred(frame)), ssim(many, np.broadcast_to(frame, many.shape)),
+                               rtol=0, atol=1e-12)
