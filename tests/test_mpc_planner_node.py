@@ -12,6 +12,7 @@ from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from mpc_planner.config import PlannerConfig
 from nav_msgs.msg import Odometry, Path
+from prom_common.stamps import ns_of
 from prom_testing.boxes import camera_64, render
 from prom_testing.harness import NodeProcess, Probe, set_parameters
 from rclpy.duration import Duration as RclpyDuration
@@ -122,6 +123,9 @@ def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(pla
     assert len(latest.linear_x) == len(latest.angular_z) == steps and latest.header.frame_id == 'base_link'
     assert latest.step.sec == 0 and abs(latest.step.nanosec - PlannerConfig().model_dt * 1e9) < 1
     assert min(latest.linear_x) >= PlannerConfig().vx_min - 1e-6 and max(latest.linear_x) <= PlannerConfig().vx_max
+    # it names the prediction it was planned on (the feeder stamps them when it sends them, every 0.1 s)
+    planned_on = ns_of(latest.header.stamp) - ns_of(latest.prediction_stamp)
+    assert 0 <= planned_on <= TIMEOUT * 1e9, planned_on
 
     logged_before = len(node.output())   # at start-up the same line may come once (camera_info before predictions)
     feeder.make = lambda: None
@@ -134,6 +138,7 @@ def test_drives_toward_the_goal_then_stops_when_predictions_stop_and_resumes(pla
     assert first_zero is not None, f'kept driving without predictions:\n{node.output()}'
     assert first_zero <= bound, f'zero velocity {first_zero - stopped_at:.3f} s after the last prediction'
     assert all_stopped_after(twists, first_zero), f'drove again without predictions:\n{node.output()}'
+    assert ns_of(velocity_plans[-1].prediction_stamp) == 0, 'a stop is planned on no prediction'
     said = node.output()[logged_before:].count('no prediction newer than prediction_timeout')
     assert said == 1, f'say it once, not every cycle:\n{node.output()}'
 
@@ -162,6 +167,7 @@ def test_bad_predictions_are_rejected_and_count_as_none(planner, probe, bad, rea
 
 def test_odometry_places_the_robot_goals_may_be_in_the_odom_frame_and_cmd_vel_can_be_stamped(probe):
     commands = probe.collect(TwistStamped, '/cmd_vel')
+    velocity_plans = probe.collect(VelocityPlan, '/mpc/velocity_plan')
     goals = probe.publisher(PoseStamped, '/goal_pose')
 
     def odometry() -> Odometry:   # the robot stands at (1, 0.5) in odom, facing +y
@@ -193,6 +199,9 @@ def test_odometry_places_the_robot_goals_may_be_in_the_odom_frame_and_cmd_vel_ca
             assert probe.wait_until(turning_right, timeout=20), node.output()
             assert all(m.header.frame_id == 'base_link' for m in commands)
             assert commands[-1].header.stamp.sec > 0
+            # the cycle's command and its plans carry one stamp: a command is found in mpc/velocity_plan by it
+            stamps = {ns_of(m.header.stamp) for m in velocity_plans}
+            assert all(ns_of(m.header.stamp) in stamps for m in commands[:-3]), 'a command without its plan'
             assert not any(m.twist.angular.z > 0.3 for m in commands[-5:]), 'the goal is to the right'
             feeder.odometry = lambda: None   # odometry stops: the planner says it dead-reckons
             assert probe.wait_until(lambda: 'dead-reckoning' in node.output(), timeout=10), node.output()

@@ -107,6 +107,7 @@ class Plan:
     poses: np.ndarray             # (K, 3) in the robot frame
     model_dt: float
     status: str = 'ok'            # ok | goal_reached | stale | no_camera_info | warming_up | non_finite
+    prediction_stamp: float | None = None   # stamp of the prediction it was planned on; None: a stop, planned on none
 
     @property
     def command(self) -> tuple[float, float]:

@@ -16,11 +16,12 @@ from prom_common.errors import PromError
 from prom_common.image_encoding import grey_image
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
-from prom_common.stamps import seconds
+from prom_common.stamps import ns_from_seconds, seconds, to_time
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Header
 
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame, Plan
@@ -145,13 +146,10 @@ class MpcPlannerNode(Node):
         v, w = plan.command
         twist = Twist()
         twist.linear.x, twist.angular.z = v, w
-        if self.params.config.enable_stamped_cmd_vel:   # as Nav2's enable_stamped_cmd_vel
-            stamped = TwistStamped(twist=twist)
-            stamped.header.stamp = self.get_clock().now().to_msg()
-            stamped.header.frame_id = self.params.config.robot_frame
-            self.cmd_publisher.publish(stamped)
-        else:
-            self.cmd_publisher.publish(twist)
+        # one stamp for the cycle's cmd_vel, mpc/plan and mpc/velocity_plan: a command is found in the plans by it
+        header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.params.config.robot_frame)
+        stamped = self.params.config.enable_stamped_cmd_vel   # as Nav2's enable_stamped_cmd_vel
+        self.cmd_publisher.publish(TwistStamped(header=header, twist=twist) if stamped else twist)
         self.control_rate.tick(time.monotonic())
         self.command = (v, w)
         source = self.planner.pose_source(now)
@@ -159,8 +157,8 @@ class MpcPlannerNode(Node):
             self.get_logger().info('pose from odometry' if source == 'odometry' else
                                    'no fresh odometry: dead-reckoning the commands')
             self.pose_source = source
-        self.plan_publisher.publish(self._path(plan))
-        self.velocity_plan_publisher.publish(self._velocity_plan(plan))
+        self.plan_publisher.publish(self._path(plan, header))
+        self.velocity_plan_publisher.publish(self._velocity_plan(plan, header))
         if plan.status != self.status:   # say each change of state once, not every cycle
             rejected = sum(self.planner.rejected.values())
             line = (f'{STATUS_LINES.get(plan.status, plan.status)} (predictions accepted {self.planner.accepted}, '
@@ -195,10 +193,8 @@ class MpcPlannerNode(Node):
             self.get_logger().warning(f'{self.planner.restart_reason}: taking it as a new stream (watchdog, warm '
                                       'start and dead-reckoning times reset; goal kept)')
 
-    def _path(self, plan: Plan) -> Path:
-        path = Path()
-        path.header.stamp = self.get_clock().now().to_msg()
-        path.header.frame_id = self.params.config.robot_frame
+    def _path(self, plan: Plan, header: Header) -> Path:
+        path = Path(header=header)
         for x, y, yaw in [(0.0, 0.0, 0.0), *plan.poses.tolist()]:
             pose = PoseStamped()
             pose.header = path.header
@@ -207,12 +203,10 @@ class MpcPlannerNode(Node):
             path.poses.append(pose)
         return path
 
-
-    def _velocity_plan(self, plan: Plan) -> VelocityPlan:
-        msg = VelocityPlan()
-        msg.header.stamp = self.get_clock().now().to_msg()
-        msg.header.frame_id = self.params.config.robot_frame
-        msg.step = Duration(seconds=plan.model_dt).to_msg()
+    def _velocity_plan(self, plan: Plan, header: Header) -> VelocityPlan:
+        msg = VelocityPlan(header=header, step=Duration(seconds=plan.model_dt).to_msg())
+        if plan.prediction_stamp is not None:
+            msg.prediction_stamp = to_time(ns_from_seconds(plan.prediction_stamp))
         msg.linear_x = [float(v) for v in plan.controls[:, 0]]
         msg.angular_z = [float(w) for w in plan.controls[:, 1]]
         return msg

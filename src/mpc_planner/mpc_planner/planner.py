@@ -287,8 +287,9 @@ class MpcPlanner:
         carrot = self._detour(goal, forecast_frame, (int(steps[0]), int(steps[-1])))
         if carrot is not None:   # steer along the route round what blocks the path: to its carrot, aligned with it
             goal, path_start = carrot, np.zeros(2)
-        return self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps,
+        plan = self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps,
                                        path_start)
+        return replace(plan, prediction_stamp=self.prediction_stamp)
 
     def _detour(self, goal: np.ndarray, forecast_frame: np.ndarray, layers: tuple[int, int]) -> np.ndarray | None:
         """The carrot of the route round, robot frame now, while the straight path to the goal is blocked; else

@@ -104,9 +104,11 @@ def test_no_fresh_prediction_stops_the_robot_and_fresh_ones_resume():
     assert p.step(last + 0.3).status == 'ok'                         # within prediction_timeout: keeps planning
     stopped = p.step(last + 0.6)
     assert stopped.status == 'stale' and stopped.command == (0.0, 0.0)
+    assert stopped.prediction_stamp is None                          # a stop is planned on no prediction
     p.on_prediction(prediction(CAMERA, [[] for _ in range(10)], stamp=last + 0.7), last + 0.7)
     resumed = p.step(last + 0.7)
     assert resumed.status == 'ok' and resumed.command[0] > 0.0
+    assert resumed.prediction_stamp == last + 0.7                    # the plan says which prediction it came from
 
 
 def feed(p: MpcPlanner, times: Sequence[float], stamps: Sequence[float] | None = None) -> list[str]:
