@@ -71,6 +71,10 @@ class NodeProcess:
     def running(self) -> bool:
         return self.proc.poll() is None
 
+    def cpu_seconds(self) -> float:
+        """CPU time (user + system) the process has used so far; NaN once it has exited."""
+        return cpu_seconds(self.proc.pid)
+
     def wait(self, timeout: float) -> int:
         """Wait for the process to exit by itself; its exit code."""
         return self.proc.wait(timeout=timeout)
@@ -142,6 +146,15 @@ class Probe:
         self.node.destroy_node()
         rclpy.try_shutdown(context=self.context)
         self._thread.join(timeout=2.0)
+
+
+def cpu_seconds(pid: int) -> float:
+    """User + system CPU seconds of a process so far, from /proc/<pid>/stat (NaN if it is gone)."""
+    try:
+        fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    except (FileNotFoundError, ProcessLookupError):
+        return float('nan')
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')   # utime, stime: fields 14 and 15
 
 
 def last_status(diagnostics: list[Any], name: str) -> dict[str, str] | None:

@@ -1,0 +1,318 @@
+"""The stack end to end, timed and counted hop by hop: camera_replay loops a video at 30 Hz into prom_predictor (the
+shipped model, its default backend) and mpc_planner, each the installed executable in its own process over DDS,
+watched by a probe. Used by scripts/bench/end_to_end.py.
+
+Everything is taken from the stamps the messages carry, as a subscriber on the robot sees them: camera_info gives
+the stamp of every frame sent (it goes out with each image, same stamp), a Prediction names its newest frame
+(header.stamp) and every input frame (input_stamps), and mpc/velocity_plan names the prediction each cycle's command
+was planned on (prediction_stamp; cmd_vel, a TwistStamped here, shares the cycle's stamp). The nodes' own
+/diagnostics counters are recorded beside, to say where a loss happened.
+"""
+from __future__ import annotations
+
+import math
+import os
+import re
+import time
+from bisect import bisect_left
+from collections.abc import Sequence
+from contextlib import ExitStack
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PoseStamped, TwistStamped
+from prom_common.errors import PromError
+from prom_common.stamps import ns_of
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import CameraInfo
+
+from prom_msgs.msg import Prediction, VelocityPlan
+from prom_testing.harness import NodeProcess, Probe, last_status
+from prom_testing.soak import STATUS
+
+VIDEO_SIZE = (320, 240)   # the looped video; camera_replay resizes it to the configuration's size
+K = [200.0, 0.0, 159.5, 0.0, 200.0, 119.5, 0.0, 0.0, 1.0]   # at VIDEO_SIZE; camera_replay scales it with the frames
+FAR_GOAL = 100.0          # m ahead (the parameter's limit), sent again every GOAL_EVERY s: never reached
+GOAL_EVERY = 60.0
+STARTUP_S = 240.0         # for the predictor to load the model and time its backends (backend auto) on a busy CPU
+STALL_S = 10.0            # no new camera frame, prediction or command for this long while streaming: a failure
+MATCH_NS = 10_000         # VelocityPlan.prediction_stamp is the prediction's stamp to within a microsecond
+
+
+class EndToEndError(PromError):
+    """The run could not be measured: a node died, stalled or never came up."""
+
+
+@dataclass(frozen=True)
+class Setup:
+    """One camera configuration."""
+    width: int
+    height: int
+    encoding: str   # what camera_replay publishes: mono8 or bgr8
+
+    @property
+    def name(self) -> str:
+        return f'{self.width}x{self.height} {self.encoding}'
+
+    @classmethod
+    def parse(cls, size: str, encoding: str) -> Setup:
+        """'WIDTHxHEIGHT' and an encoding → a Setup; EndToEndError when either is not one."""
+        match = re.fullmatch(r'(\d+)x(\d+)', size)
+        if not match or min(int(match[1]), int(match[2])) < 1:
+            raise EndToEndError(f"size '{size}' is not WIDTHxHEIGHT in pixels (e.g. 320x240)")
+        if encoding not in ('mono8', 'bgr8'):
+            raise EndToEndError(f"encoding '{encoding}' is not mono8 or bgr8")
+        return cls(int(match[1]), int(match[2]), encoding)
+
+
+@dataclass
+class Record:
+    """What the probe saw: receive times in seconds since the epoch (the nodes' clock), stamps in ns."""
+    frames: list[int] = field(default_factory=list)                                  # camera_info stamps
+    predictions: list[tuple[float, int, tuple[int, ...], int]] = field(default_factory=list)
+    # ^ (received, header.stamp, input_stamps, frame_period)
+    commands: list[tuple[float, int]] = field(default_factory=list)                  # (received, header.stamp)
+    plans: dict[int, int] = field(default_factory=dict)                              # cycle stamp → prediction_stamp
+    diagnostics: list[Any] = field(default_factory=list)
+    subscriptions: list[Any] = field(default_factory=list)
+
+
+def percentiles(values: Sequence[float]) -> dict[str, Any]:
+    if not values:
+        return {'n': 0, 'p50': None, 'p99': None, 'max': None}
+    a = np.asarray(values)
+    return {'n': len(a), 'p50': round(float(np.percentile(a, 50)), 2), 'p99': round(float(np.percentile(a, 99)), 2),
+            'max': round(float(a.max()), 2)}
+
+
+def account(record: Record) -> dict[str, Any]:
+    """Per-hop latency and losses from what the probe recorded.
+
+    - image → prediction: a Prediction's arrival at the probe minus its newest input frame's stamp;
+    - prediction → command: the first cmd_vel planned on that prediction, its arrival minus the prediction's;
+    - ticks not filled: of the model's frame grid over the frames sent (one tick per frame period from the first
+      frame), the ticks whose frame is in no prediction's input_stamps (a frame lost or dropped, a tick held on the
+      previous frame, a buffer reset), counted as distinct input stamps;
+    - windows not predicted: every tick from the n_in-th on completes a window the model should predict;
+    - predictions not used: predictions no command was planned on.
+    """
+    if not record.frames or not record.predictions:
+        raise EndToEndError(f'{len(record.frames)} camera frames and {len(record.predictions)} predictions seen: '
+                            'nothing to measure')
+    first, last = min(record.frames), max(record.frames)
+    period = record.predictions[0][3]
+    n_in = len(record.predictions[0][2])
+    ticks = (last - first) // period + 1
+    filled = len({s for _, _, stamps, _ in record.predictions for s in stamps if first <= s <= last})
+    windows = max(0, ticks - (n_in - 1))
+    by_stamp = sorted({stamp: received for received, stamp, _, _ in record.predictions}.items())
+    stamps = [s for s, _ in by_stamp]
+    first_command: dict[int, float] = {}
+    for received, cycle in record.commands:
+        planned_on = record.plans.get(cycle, 0)
+        if not planned_on:
+            continue   # a stop, or a cycle whose plan did not arrive
+        i = bisect_left(stamps, planned_on - MATCH_NS)
+        if i < len(stamps) and abs(stamps[i] - planned_on) <= MATCH_NS:
+            first_command[stamps[i]] = min(received, first_command.get(stamps[i], math.inf))
+    to_prediction = [(received - stamp * 1e-9) * 1e3 for stamp, received in by_stamp]
+    to_command = [(first_command[s] - received) * 1e3 for s, received in by_stamp if s in first_command]
+    total = [(first_command[s] - s * 1e-9) * 1e3 for s in stamps if s in first_command]
+    return {
+        'frames': len(record.frames),
+        'duration_s': round((last - first) / 1e9, 2),
+        'latency_ms': {'image_to_prediction': percentiles(to_prediction),
+                       'prediction_to_command': percentiles(to_command),
+                       'image_to_command': percentiles(total)},
+        'losses': {'ticks_not_filled': {'expected': ticks, 'filled': filled, 'lost': ticks - filled},
+                   'windows_not_predicted': {'expected': windows, 'predicted': len(stamps),
+                                             'lost': windows - len(stamps)},
+                   'predictions_not_used': {'predicted': len(stamps), 'used': len(first_command),
+                                            'lost': len(stamps) - len(first_command)}},
+        'frame_period_s': period / 1e9, 'n_in': n_in,
+    }
+
+
+def listen(probe: Probe) -> Record:
+    """Subscribe the probe to what `account` needs (`Record.subscriptions`, to destroy when done)."""
+    record = Record()
+    node = probe.node
+    reliable = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+
+    def on_prediction(msg: Any) -> None:
+        received = time.time()
+        record.predictions.append((received, ns_of(msg.header.stamp), tuple(ns_of(s) for s in msg.input_stamps),
+                                   ns_of(msg.frame_period)))
+
+    def on_command(msg: Any) -> None:
+        record.commands.append((time.time(), ns_of(msg.header.stamp)))
+
+    def on_plan(msg: Any) -> None:
+        record.plans[ns_of(msg.header.stamp)] = ns_of(msg.prediction_stamp)
+
+    def on_frame(msg: Any) -> None:
+        record.frames.append(ns_of(msg.header.stamp))
+
+    record.subscriptions = [
+        node.create_subscription(CameraInfo, '/camera/camera_info', on_frame, reliable),
+        node.create_subscription(Prediction, '/prom/prediction', on_prediction, reliable),
+        node.create_subscription(TwistStamped, '/cmd_vel', on_command, reliable),
+        node.create_subscription(VelocityPlan, '/mpc/velocity_plan', on_plan, reliable),
+        node.create_subscription(DiagnosticArray, '/diagnostics', record.diagnostics.append, 50)]
+    return record
+
+
+def check_alive(procs: dict[str, NodeProcess]) -> None:
+    for name, proc in procs.items():
+        if not proc.running():
+            tail = [line for line in proc.output().splitlines() if line.strip()][-1:] or ['(no output)']
+            raise EndToEndError(f'{name} exited with code {proc.proc.returncode} after '
+                                f'{time.monotonic() - proc.started:.1f} s: {tail[0]}')
+
+
+def stop(procs: dict[str, NodeProcess], timeout: float = 10.0) -> dict[str, int | None]:
+    """Ctrl-C to each node still running; their exit codes (None: it ignored SIGINT and was killed)."""
+    codes: dict[str, int | None] = {}
+    for name, proc in procs.items():
+        try:
+            codes[name] = proc.interrupt(timeout)
+        except AssertionError:
+            codes[name] = None
+    return codes
+
+
+class Watch:
+    """Fails the run, with one line, when a stream the probe follows stops growing for `STALL_S` (`grace` s for
+    its first message)."""
+
+    def __init__(self, record: Record, started: float) -> None:
+        self.streams = {'camera frames': lambda: len(record.frames), 'predictions': lambda: len(record.predictions),
+                        'commands': lambda: len(record.commands)}
+        self.counts = {name: count() for name, count in self.streams.items()}
+        self.changed = dict.fromkeys(self.streams, started)
+
+    def check(self, now: float, grace: float) -> None:
+        for name, count in self.streams.items():
+            n = count()
+            if n != self.counts[name]:
+                self.counts[name], self.changed[name] = n, now
+            elif now - self.changed[name] > (STALL_S if n else grace):
+                raise EndToEndError(f'no new {name} for {now - self.changed[name]:.0f} s ({n} so far)')
+
+
+def run(probe: Probe, folder: Path, setup: Setup, frames: int, planner_params: dict[str, Any] | None = None,
+        predictor_params: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Stream `frames` camera frames through the stack in `setup` and account for them (see `account`)."""
+    from prom_testing import footage
+
+    video = folder / 'end_to_end.avi'
+    if not video.exists():
+        footage.write_video(video, footage.scene(90, *VIDEO_SIZE), fps=30.0)
+    goals = probe.publisher(PoseStamped, '/goal_pose')
+    planner = {'goal_x': FAR_GOAL, 'enable_stamped_cmd_vel': True, **(planner_params or {})}
+    camera = {'source': str(video), 'loop': True, 'fps': 30.0, 'camera_k': K, 'wait_for_subscribers': 1,
+              'width': setup.width, 'height': setup.height, 'encoding': setup.encoding}
+    record = listen(probe)
+    with ExitStack() as stack:   # each NodeProcess kills its process on the way out if it still runs
+        stack.callback(lambda: [probe.node.destroy_subscription(sub) for sub in record.subscriptions])
+        procs = {'mpc_planner': stack.enter_context(NodeProcess('mpc_planner', params=planner)),
+                 'prom_predictor': stack.enter_context(NodeProcess('prom_predictor', params=predictor_params))}
+        codes: dict[str, int | None] = {}
+        try:
+            deadline = time.monotonic() + STARTUP_S
+            while not all(last_status(record.diagnostics, STATUS[n]) for n in procs):   # constructed, spinning
+                check_alive(procs)
+                if time.monotonic() > deadline:
+                    raise EndToEndError(f'prom_predictor and mpc_planner did not report on /diagnostics within '
+                                        f'{STARTUP_S:g} s')
+                time.sleep(0.1)
+            load_start = [round(x, 2) for x in os.getloadavg()]
+            procs['camera_replay'] = stack.enter_context(NodeProcess('camera_replay', params=camera))
+            watch = Watch(record, time.monotonic())
+            while not record.frames:
+                check_alive(procs)
+                watch.check(time.monotonic(), grace=STARTUP_S)
+                time.sleep(0.01)
+            cpu_start = {name: p.cpu_seconds() for name, p in procs.items()} | {'probe': time.process_time()}
+            streaming = last_goal = time.monotonic()
+            goals.publish(PoseStamped(pose=_ahead(FAR_GOAL)))   # in the robot frame (frame_id '')
+            while len(record.frames) < frames:
+                check_alive(procs)
+                now = time.monotonic()
+                watch.check(now, grace=2 * STALL_S)
+                if now - last_goal >= GOAL_EVERY:
+                    goals.publish(PoseStamped(pose=_ahead(FAR_GOAL)))
+                    last_goal = now
+                time.sleep(0.05)
+            elapsed = time.monotonic() - streaming
+            cpu = {name: (p.cpu_seconds() - cpu_start[name]) / elapsed * 100 for name, p in procs.items()}
+            cpu['probe'] = (time.process_time() - cpu_start['probe']) / elapsed * 100
+            load_end = [round(x, 2) for x in os.getloadavg()]
+            codes = stop({'camera_replay': procs['camera_replay']})   # the camera first, then a drain
+            sent = re.search(r'sent (\d+) frames', procs['camera_replay'].output())
+            time.sleep(2.5)   # the last predictions and commands, and a diagnostics period with the final counters
+            check_alive({n: p for n, p in procs.items() if n != 'camera_replay'})
+            final = {name: last_status(record.diagnostics, status) or {} for name, status in STATUS.items()}
+        finally:   # whichever way out (an error, Ctrl-C): every node asked to stop, killed if it does not
+            codes = stop(procs) | codes
+        tracebacks = [name for name, proc in procs.items() if 'Traceback' in proc.output()]
+    result = account(record)
+    predictor, planner_status = final['prom_predictor'], final['mpc_planner']
+    counters = {
+        'camera_replay': {'frames_sent': int(sent[1]) if sent else None,
+                          'late_frames': final['camera_replay'].get('late_frames')},
+        'prom_predictor': {k: predictor.get(k) for k in (
+            'images_received', 'images_accepted', 'images_dropped', 'buffer_resets', 'held_ticks', 'predictions',
+            'skipped_windows', 'inference_p50_ms', 'inference_p99_ms', 'end_to_end_p50_ms', 'end_to_end_p99_ms')},
+        'mpc_planner': {k: planner_status.get(k) for k in ('predictions_accepted', 'predictions_rejected',
+                                                           'control_rate_hz', 'status')},
+    }
+    return {'configuration': setup.name, 'width': setup.width, 'height': setup.height, 'encoding': setup.encoding,
+            **result, 'cpu_percent': {k: round(v, 1) for k, v in cpu.items()},
+            'load_average_start': load_start, 'load_average_end': load_end,
+            'backend': predictor.get('backend'), 'backend_choice': predictor.get('backend_choice'),
+            'planner_params': planner, 'node_counters': counters, 'exit_codes': codes, 'tracebacks': tracebacks}
+
+
+def _ahead(distance: float) -> Any:
+    goal = PoseStamped().pose
+    goal.position.x = distance
+    return goal
+
+
+def cpu_model() -> str:
+    """The CPU's name as Linux reports it (/proc/cpuinfo), else what platform knows."""
+    import platform
+
+    try:
+        for line in Path('/proc/cpuinfo').read_text().splitlines():
+            if line.startswith('model name'):
+                return line.split(':', 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def markdown(results: Sequence[dict[str, Any]]) -> str:
+    """The table the script prints: one row per configuration."""
+    def hop(r: dict[str, Any], name: str) -> str:
+        h = r['latency_ms'][name]
+        return f"{h['p50']} / {h['p99']}"
+
+    rows = ['| configuration | frames | image → prediction p50 / p99 ms | prediction → command | image → command | '
+            'ticks not filled | windows not predicted | predictions not used | CPU % replay / predictor / planner | '
+            'load start → end |', '|' + '---|' * 10]
+    for r in results:
+        losses, cpu = r['losses'], r['cpu_percent']
+        rows.append(
+            f"| {r['configuration']} | {r['frames']} | {hop(r, 'image_to_prediction')} | "
+            f"{hop(r, 'prediction_to_command')} | {hop(r, 'image_to_command')} | "
+            f"{losses['ticks_not_filled']['lost']} of {losses['ticks_not_filled']['expected']} | "
+            f"{losses['windows_not_predicted']['lost']} of {losses['windows_not_predicted']['expected']} | "
+            f"{losses['predictions_not_used']['lost']} of {losses['predictions_not_used']['predicted']} | "
+            f"{cpu['camera_replay']} / {cpu['prom_predictor']} / {cpu['mpc_planner']} | "
+            f"{r['load_average_start'][0]} → {r['load_average_end'][0]} |")
+    return '\n'.join(rows)

@@ -1,0 +1,69 @@
+"""The end-to-end benchmark's accounting (prom_testing.end_to_end.account) on a hand-made record: every loss it
+reports is one that happened, at the hop where it happened, and the latencies are the ones the stamps say."""
+from __future__ import annotations
+
+import pytest
+from prom_testing.end_to_end import EndToEndError, Record, Setup, account
+
+T0 = 1_800_000_000 * 10**9
+PERIOD = 100_000_000   # the model's 10 Hz
+
+
+def camera(n: int) -> list[int]:
+    return [T0 + round(i * 1e9 / 30) for i in range(n)]   # camera_replay's stamps at 30 Hz
+
+
+def stream(frames: int = 90, held: tuple[int, ...] = (), skipped: tuple[int, ...] = (),
+           unused: tuple[int, ...] = ()) -> Record:
+    """A perfect run of `frames` frames, except the ticks in `held` repeat the previous frame, the windows ending at
+    the ticks in `skipped` are not predicted and the predictions at the ticks in `unused` get no command. Each
+    prediction arrives 20 ms after its newest frame's stamp, its first command 5 ms later."""
+    record = Record(frames=camera(frames))
+    ticks = []
+    for k in range(len(record.frames[::3])):
+        ticks.append(ticks[-1] if k in held else T0 + k * PERIOD)
+    for k in range(9, len(ticks)):
+        if k in skipped or k in held:   # a window ending on a held tick is never made
+            continue
+        stamp = ticks[k]
+        received = stamp * 1e-9 + 0.020
+        record.predictions.append((received, stamp, tuple(ticks[k - 9:k + 1]), PERIOD))
+        if k not in unused:
+            cycle = stamp + 24_000_000
+            record.plans[cycle] = stamp + 100   # VelocityPlan.prediction_stamp: the stamp to within a microsecond
+            record.commands += [(received + 0.005, cycle), (received + 0.055, cycle + 50_000_000)]
+            record.plans[cycle + 50_000_000] = stamp
+        record.commands.append((received + 0.003, stamp + 1))   # a stop cycle: planned on no prediction
+    return record
+
+
+def test_a_perfect_run_loses_nothing_and_times_each_hop():
+    result = account(stream())
+    assert result['frames'] == 90 and result['frame_period_s'] == 0.1 and result['n_in'] == 10
+    assert {hop: r['lost'] for hop, r in result['losses'].items()} == {
+        'ticks_not_filled': 0, 'windows_not_predicted': 0, 'predictions_not_used': 0}
+    assert result['losses']['windows_not_predicted']['expected'] == 30 - 9
+    latency = result['latency_ms']
+    assert latency['image_to_prediction']['p50'] == pytest.approx(20.0, abs=0.01)
+    assert latency['prediction_to_command']['p99'] == pytest.approx(5.0, abs=0.01)   # the first command, not later
+    assert latency['image_to_command']['n'] == 21
+    assert latency['image_to_command']['max'] == pytest.approx(25.0, abs=0.01)
+
+
+def test_each_loss_is_counted_at_its_hop():
+    result = account(stream(held=(12,), skipped=(20, 21), unused=(25,)))
+    losses = result['losses']
+    assert losses['ticks_not_filled']['lost'] == 1
+    assert losses['windows_not_predicted']['lost'] == 3            # the held tick's window and the two skipped
+    assert losses['predictions_not_used'] == {'predicted': 18, 'used': 17, 'lost': 1}
+
+
+def test_nothing_to_measure_is_an_error_not_a_table_of_zeros():
+    with pytest.raises(EndToEndError, match='nothing to measure'):
+        account(Record(frames=camera(30)))
+
+
+@pytest.mark.parametrize('size, encoding', [('320', 'mono8'), ('0x240', 'mono8'), ('320x240', 'rgb16')])
+def test_a_bad_configuration_is_one_clear_error(size, encoding):
+    with pytest.raises(EndToEndError):
+        Setup.parse(size, encoding)
