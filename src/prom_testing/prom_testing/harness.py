@@ -107,7 +107,7 @@ class Probe:
 
     def __init__(self, name: str = 'test_probe') -> None:
         self.context = Context()
-        rclpy.init(context=self.context)
+        rclpy.init(args=[], context=self.context)   # not the ROS arguments of the test's or script's command line
         self.node = Node(name, context=self.context)
         self._executor = SingleThreadedExecutor(context=self.context)
         self._executor.add_node(self.node)
