@@ -224,3 +224,47 @@ def test_critics_read_their_nested_parameters_from_yaml_and_switch_on_and_off_at
         [frozen] = set_parameters(probe, 'mpc_planner', critics=['goal'])
         assert not frozen.successful and 'read-only' in frozen.reason, 'critics are chosen at start-up'
         assert node.running() and node.interrupt() == 0, node.output()
+
+
+def test_plan_on_prediction_plans_on_each_prediction_at_once_and_the_timer_keeps_the_watchdog(probe):
+    """A 1 Hz control timer: on the timer alone at most one in ten of the 10 Hz predictions would be planned on, a
+    command coming up to a second after its prediction; with plan_on_prediction each one is, at once."""
+    velocity_plans: list[tuple[float, VelocityPlan]] = []
+    probe.node.create_subscription(VelocityPlan, '/mpc/velocity_plan',
+                                   lambda m: velocity_plans.append((time.monotonic(), m)), 10)
+    twists: list[tuple[float, Twist]] = []
+    probe.node.create_subscription(Twist, '/cmd_vel', lambda m: twists.append((time.monotonic(), m)), 10)
+    control_rate = 1.0
+    with NodeProcess('mpc_planner', params={**PARAMS, 'control_rate': control_rate,
+                                            'plan_on_prediction': True}) as node:
+        feeder = Feeder(probe)
+        sent: dict[int, float] = {}   # prediction stamp → when it was sent
+
+        def make() -> Prediction:
+            msg = prediction(probe)
+            sent[ns_of(msg.header.stamp)] = time.monotonic()
+            return msg
+
+        feeder.make = make
+        try:
+            assert probe.wait_until(lambda: moving(twists), timeout=30), f'never drove:\n{node.output()}'
+            since = time.monotonic()
+            assert probe.wait_until(lambda: time.monotonic() > since + 3.0, timeout=5)
+            window = {s: t for s, t in sent.items() if since <= t < since + 2.5}
+            first: dict[int, float] = {}
+            for t, m in velocity_plans:
+                first.setdefault(ns_of(m.prediction_stamp), t)
+            delays = sorted(first[s] - t for s, t in window.items() if s in first)
+            assert len(delays) >= 0.8 * len(window), f'{len(delays)} of {len(window)} predictions planned on'
+            assert delays[len(delays) // 2] < 0.25 / control_rate, delays   # the timer alone: 0.5 s on average
+
+            feeder.make = lambda: None   # the watchdog stays on the timer: zero velocity within its bound
+            stopped_at = time.monotonic()
+            bound = stopped_at + TIMEOUT + 1.0 / control_rate + 0.05
+            assert probe.wait_until(lambda: time.monotonic() > bound + 1.0 / control_rate, timeout=5)
+            first_zero = next((t for t, m in twists if t >= stopped_at and m.linear.x == m.angular.z == 0.0), None)
+            assert first_zero is not None and first_zero <= bound, f'kept driving:\n{node.output()}'
+            assert all_stopped_after(twists, first_zero), f'drove again without predictions:\n{node.output()}'
+            assert node.interrupt() == 0, node.output()
+        finally:
+            feeder.close()

@@ -33,6 +33,10 @@ class PlannerConfig:
     # --- node: rates, watchdog, goal, input checks
     control_rate: float = field(default=20.0, metadata=param('Rate of the MPPI cycle and of /cmd_vel (Hz)',
                                                              min=1.0, max=100.0, read_only=True))
+    plan_on_prediction: bool = field(default=False, metadata=param(
+        'Also run a cycle as soon as a new prediction is accepted, and restart the control timer from it, so a '
+        'command follows a prediction by one cycle, not up to a control period more; the timer goes on (watchdog, '
+        'rate) while predictions are late or missing'))
     prediction_timeout: float = field(default=0.5, metadata=param(
         'No prediction newer than this (s, node clock) → zero velocity until fresh ones return', min=0.01, max=10.0))
     goal_x: float = field(default=2.0, metadata=param('Goal x in the robot frame at start-up (m); /goal_pose overrides',

@@ -9,6 +9,7 @@ import math
 import time
 from collections import Counter
 
+from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry, Path
 from prom_common.diagnostics import OK, WARN, Diagnostics, RateMeter, Report
@@ -16,7 +17,7 @@ from prom_common.errors import PromError
 from prom_common.image_encoding import grey_image
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
-from prom_common.stamps import ns_from_seconds, seconds, to_time
+from prom_common.stamps import seconds
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
@@ -50,6 +51,7 @@ class MpcPlannerNode(Node):
         self.restarts = 0                           # planner restarts already logged
         self.last_warning: dict[str, float] = {}   # per kind of rejection: steady time of its last warning
         self.pose_source = ''
+        self.accepted_stamp = Time()                # header.stamp of the newest accepted prediction
         self.cmd_publisher = self.create_publisher(TwistStamped if config.enable_stamped_cmd_vel else Twist,
                                                    'cmd_vel', 10)
         self.plan_publisher = self.create_publisher(Path, 'mpc/plan', 10)
@@ -62,7 +64,7 @@ class MpcPlannerNode(Node):
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, 10)
         if config.obstacle_predictor in ('constant_velocity', 'reactive'):
             self.create_subscription(Image, 'camera/image_raw', self._on_image, qos_profile_sensor_data)
-        self.create_timer(1.0 / config.control_rate, self._on_timer)
+        self.control_timer = self.create_timer(1.0 / config.control_rate, self._cycle)
         self.rejected_input = Counter[str]()       # camera_info, camera images and goals the node refused
         self.control_rate, self.command = RateMeter(), (0.0, 0.0)
         self.diagnostics = Diagnostics(self, 'planning', config.obstacle_predictor, self._report)
@@ -79,9 +81,9 @@ class MpcPlannerNode(Node):
             self.planner.set_goal(config.goal_x, config.goal_y)
 
     def _on_prediction(self, msg: Prediction) -> None:
+        accepted = self.planner.accepted
         try:
             self.planner.on_prediction_message(msg, self._now())
-            self._say_restart()
         except PredictionRejected as e:
             # throttled per kind, so a second kind of fault is not hidden behind the first
             now = time.monotonic()
@@ -89,6 +91,13 @@ class MpcPlannerNode(Node):
                 self.last_warning[e.kind] = now
                 self.get_logger().warning(f'rejected prediction ({e.kind}, {self.planner.rejected[e.kind]} so far; '
                                           f'treated as no prediction): {e}')
+            return
+        self._say_restart()
+        if self.planner.accepted != accepted:
+            self.accepted_stamp = msg.header.stamp   # exact, for mpc/velocity_plan (the core keeps float seconds)
+            if self.params.config.plan_on_prediction:
+                self.control_timer.reset()   # the timer's next cycle a control period after this one
+                self._cycle()
 
     def _on_camera_info(self, msg: CameraInfo) -> None:
         camera = self.planner.camera
@@ -139,7 +148,7 @@ class MpcPlannerNode(Node):
             waiting = ' (kept until odometry arrives)' if self.planner.pending_odom_goal is not None else ''
             self.get_logger().info(f"new goal ({x:.2f}, {y:.2f}) in '{frame or config.robot_frame}'{waiting}")
 
-    def _on_timer(self) -> None:
+    def _cycle(self) -> None:
         now = self._now()
         plan = self.planner.step(now)
         self._say_restart()
@@ -205,8 +214,8 @@ class MpcPlannerNode(Node):
 
     def _velocity_plan(self, plan: Plan, header: Header) -> VelocityPlan:
         msg = VelocityPlan(header=header, step=Duration(seconds=plan.model_dt).to_msg())
-        if plan.prediction_stamp is not None:
-            msg.prediction_stamp = to_time(ns_from_seconds(plan.prediction_stamp))
+        if plan.prediction_stamp is not None:   # planned on the newest accepted prediction
+            msg.prediction_stamp = self.accepted_stamp
         msg.linear_x = [float(v) for v in plan.controls[:, 0]]
         msg.angular_z = [float(w) for w in plan.controls[:, 1]]
         return msg

@@ -17,5 +17,5 @@ float32[] angular_z
 
 # header.stamp of the prom_msgs/Prediction this plan was made from (the newest the planner accepted), so that a
 # command can be traced to the camera frames behind it; zero when the plan is a stop made from none (held: stale,
-# warming up, goal reached). Equal to that stamp to within a microsecond (the planner keeps times as float seconds).
+# warming up, goal reached).
 builtin_interfaces/Time prediction_stamp

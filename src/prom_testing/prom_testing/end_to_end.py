@@ -14,7 +14,6 @@ import math
 import os
 import re
 import time
-from bisect import bisect_left
 from collections.abc import Sequence
 from contextlib import ExitStack
 from dataclasses import dataclass, field
@@ -39,7 +38,6 @@ FAR_GOAL = 100.0          # m ahead (the parameter's limit), sent again every GO
 GOAL_EVERY = 60.0
 STARTUP_S = 240.0         # for the predictor to load the model and time its backends (backend auto) on a busy CPU
 STALL_S = 10.0            # no new camera frame, prediction or command for this long while streaming: a failure
-MATCH_NS = 10_000         # VelocityPlan.prediction_stamp is the prediction's stamp to within a microsecond
 
 
 class EndToEndError(PromError):
@@ -112,15 +110,13 @@ def account(record: Record) -> dict[str, Any]:
     stamps = [s for s, _ in by_stamp]
     first_command: dict[int, float] = {}
     for received, cycle in record.commands:
-        planned_on = record.plans.get(cycle, 0)
-        if not planned_on:
-            continue   # a stop, or a cycle whose plan did not arrive
-        i = bisect_left(stamps, planned_on - MATCH_NS)
-        if i < len(stamps) and abs(stamps[i] - planned_on) <= MATCH_NS:
-            first_command[stamps[i]] = min(received, first_command.get(stamps[i], math.inf))
+        planned_on = record.plans.get(cycle, 0)   # 0: a stop, or a cycle whose plan did not arrive
+        if planned_on:
+            first_command[planned_on] = min(received, first_command.get(planned_on, math.inf))
     to_prediction = [(received - stamp * 1e-9) * 1e3 for stamp, received in by_stamp]
     to_command = [(first_command[s] - received) * 1e3 for s, received in by_stamp if s in first_command]
     total = [(first_command[s] - s * 1e-9) * 1e3 for s in stamps if s in first_command]
+    used = len(total)
     return {
         'frames': len(record.frames),
         'duration_s': round((last - first) / 1e9, 2),
@@ -130,8 +126,7 @@ def account(record: Record) -> dict[str, Any]:
         'losses': {'ticks_not_filled': {'expected': ticks, 'filled': filled, 'lost': ticks - filled},
                    'windows_not_predicted': {'expected': windows, 'predicted': len(stamps),
                                              'lost': windows - len(stamps)},
-                   'predictions_not_used': {'predicted': len(stamps), 'used': len(first_command),
-                                            'lost': len(stamps) - len(first_command)}},
+                   'predictions_not_used': {'predicted': len(stamps), 'used': used, 'lost': len(stamps) - used}},
         'frame_period_s': period / 1e9, 'n_in': n_in,
     }
 

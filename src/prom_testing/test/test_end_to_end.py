@@ -30,7 +30,7 @@ def stream(frames: int = 90, held: tuple[int, ...] = (), skipped: tuple[int, ...
         record.predictions.append((received, stamp, tuple(ticks[k - 9:k + 1]), PERIOD))
         if k not in unused:
             cycle = stamp + 24_000_000
-            record.plans[cycle] = stamp + 100   # VelocityPlan.prediction_stamp: the stamp to within a microsecond
+            record.plans[cycle] = stamp   # VelocityPlan.prediction_stamp
             record.commands += [(received + 0.005, cycle), (received + 0.055, cycle + 50_000_000)]
             record.plans[cycle + 50_000_000] = stamp
         record.commands.append((received + 0.003, stamp + 1))   # a stop cycle: planned on no prediction
