@@ -8,7 +8,7 @@ The work is prom_testing/end_to_end.py. Writes docs/results/end_to_end.json and 
 
     source scripts/env.sh && python scripts/bench/end_to_end.py                 # 320x240 mono8, 1280x720 bgr8
     python scripts/bench/end_to_end.py --frames 600 --size 320x240 --encoding mono8 --out /tmp/e2e.json
-    python scripts/bench/end_to_end.py --planner plan_on_prediction:=false      # a node parameter, as -p gives it
+    python scripts/bench/end_to_end.py --planner plan_on_prediction:=false   # a node parameter over the stack YAML
 """
 from __future__ import annotations
 
@@ -25,8 +25,9 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from prom_bringup.stack import nodes
 from prom_common.cli import run_cli
-from prom_testing.end_to_end import EndToEndError, Setup, cpu_model, markdown, run
+from prom_testing.end_to_end import EndToEndError, Setup, cpu_model, markdown, run, video
 from prom_testing.harness import Probe
 
 REPO = Path(__file__).resolve().parents[2]
@@ -73,10 +74,11 @@ def main(argv: list[str]) -> int:
     probe = Probe('end_to_end_probe')
     try:
         with tempfile.TemporaryDirectory() as tmp:
+            stack = nodes({'source': str(video(Path(tmp))), 'wait_for_subscribers': '1'})   # as the stack runs them
             for setup in setups:
                 print(f'{setup.name}: {args.frames} frames at 30 Hz (~{args.frames / 30 / 60:.1f} min) ...',
                       file=sys.stderr, flush=True)
-                results.append(run(probe, Path(tmp), setup, args.frames, planner, predictor))
+                results.append(run(probe, stack, setup, args.frames, planner, predictor))
     finally:
         probe.close()
     out = {'command': command.strip(), 'date': datetime.datetime.now().astimezone().isoformat(timespec='seconds'),

@@ -1,6 +1,6 @@
 """The stack end to end, timed and counted hop by hop: camera_replay loops a video at 30 Hz into prom_predictor (the
-shipped model, its default backend) and mpc_planner, each the installed executable in its own process over DDS,
-watched by a probe. Used by scripts/bench/end_to_end.py.
+shipped model, its default backend) and mpc_planner, each the installed executable in its own process over DDS, as
+prom_bringup's stack starts them (its parameter files), watched by a probe. Used by scripts/bench/end_to_end.py.
 
 Everything is taken from the stamps the messages carry, as a subscriber on the robot sees them: camera_info gives
 the stamp of every frame sent (it goes out with each image, same stamp), a Prediction names its newest frame
@@ -96,15 +96,22 @@ def account(record: Record) -> dict[str, Any]:
       previous frame, a buffer reset), counted as distinct input stamps;
     - windows not predicted: every tick from the n_in-th on completes a window the model should predict;
     - predictions not used: predictions no command was planned on.
+
+    The frames sent are those on the camera's stamp grid from its first frame to its last: the first and last that
+    the probe saw or a prediction was made from (the probe may match the camera's publisher a little after the
+    predictor does, on a busy machine, and miss the first few camera_info messages).
     """
-    if not record.frames or not record.predictions:
+    if len(record.frames) < 2 or not record.predictions:
         raise EndToEndError(f'{len(record.frames)} camera frames and {len(record.predictions)} predictions seen: '
                             'nothing to measure')
-    first, last = min(record.frames), max(record.frames)
+    inputs = {s for _, _, stamps, _ in record.predictions for s in stamps}
+    first, last = min(min(record.frames), min(inputs)), max(max(record.frames), max(inputs))
+    interval = float(np.median(np.diff(sorted(set(record.frames)))))   # the camera's frame interval
+    sent = round((last - first) / interval) + 1
     period = record.predictions[0][3]
     n_in = len(record.predictions[0][2])
     ticks = (last - first) // period + 1
-    filled = len({s for _, _, stamps, _ in record.predictions for s in stamps if first <= s <= last})
+    filled = len(inputs)
     windows = max(0, ticks - (n_in - 1))
     by_stamp = sorted({stamp: received for received, stamp, _, _ in record.predictions}.items())
     stamps = [s for s, _ in by_stamp]
@@ -118,7 +125,8 @@ def account(record: Record) -> dict[str, Any]:
     total = [(first_command[s] - s * 1e-9) * 1e3 for s in stamps if s in first_command]
     used = len(total)
     return {
-        'frames': len(record.frames),
+        'frames': sent, 'frames_seen_by_probe': len(set(record.frames)),
+        'camera_rate_hz': round(1e9 / interval, 2),
         'duration_s': round((last - first) / 1e9, 2),
         'latency_ms': {'image_to_prediction': percentiles(to_prediction),
                        'prediction_to_command': percentiles(to_command),
@@ -198,23 +206,38 @@ class Watch:
                 raise EndToEndError(f'no new {name} for {now - self.changed[name]:.0f} s ({n} so far)')
 
 
-def run(probe: Probe, folder: Path, setup: Setup, frames: int, planner_params: dict[str, Any] | None = None,
-        predictor_params: dict[str, Any] | None = None) -> dict[str, Any]:
-    """Stream `frames` camera frames through the stack in `setup` and account for them (see `account`)."""
+def video(folder: Path) -> Path:
+    """The footage camera_replay loops: 3 s of `footage.scene` at VIDEO_SIZE, lossless."""
     from prom_testing import footage
 
-    video = folder / 'end_to_end.avi'
-    if not video.exists():
-        footage.write_video(video, footage.scene(90, *VIDEO_SIZE), fps=30.0)
+    path = folder / 'end_to_end.avi'
+    return path if path.exists() else footage.write_video(path, footage.scene(90, *VIDEO_SIZE), fps=30.0)
+
+
+def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_params: dict[str, Any] | None = None,
+        predictor_params: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Stream `frames` camera frames through the stack in `setup` and account for them (see `account`).
+
+    `specs`: the nodes as prom_bringup's stack starts them (`prom_bringup.stack.nodes`: package, executable, name,
+    parameter file, overrides) with camera_replay playing `video()`; the measurement's own overrides go on top."""
     goals = probe.publisher(PoseStamped, '/goal_pose')
-    planner = {'goal_x': FAR_GOAL, 'enable_stamped_cmd_vel': True, **(planner_params or {})}
-    camera = {'source': str(video), 'loop': True, 'fps': 30.0, 'camera_k': K, 'wait_for_subscribers': 1,
-              'width': setup.width, 'height': setup.height, 'encoding': setup.encoding}
+    by_name = {spec.name: spec for spec in specs}
+    overrides = {
+        'mpc_planner': {'goal_x': FAR_GOAL, 'enable_stamped_cmd_vel': True, **(planner_params or {})},
+        'prom_predictor': dict(predictor_params or {}),
+        'camera_replay': {'loop': True, 'fps': 30.0, 'camera_k': K, 'width': setup.width, 'height': setup.height,
+                          'encoding': setup.encoding}}
+
+    def start(name: str) -> NodeProcess:
+        spec = by_name[name]
+        return stack.enter_context(NodeProcess(spec.package, spec.executable,
+                                               args=['--ros-args', '--params-file', str(spec.params_file)],
+                                               params={**spec.overrides, **overrides[name]}))
+
     record = listen(probe)
     with ExitStack() as stack:   # each NodeProcess kills its process on the way out if it still runs
         stack.callback(lambda: [probe.node.destroy_subscription(sub) for sub in record.subscriptions])
-        procs = {'mpc_planner': stack.enter_context(NodeProcess('mpc_planner', params=planner)),
-                 'prom_predictor': stack.enter_context(NodeProcess('prom_predictor', params=predictor_params))}
+        procs = {name: start(name) for name in ('mpc_planner', 'prom_predictor')}
         codes: dict[str, int | None] = {}
         try:
             deadline = time.monotonic() + STARTUP_S
@@ -225,7 +248,7 @@ def run(probe: Probe, folder: Path, setup: Setup, frames: int, planner_params: d
                                         f'{STARTUP_S:g} s')
                 time.sleep(0.1)
             load_start = [round(x, 2) for x in os.getloadavg()]
-            procs['camera_replay'] = stack.enter_context(NodeProcess('camera_replay', params=camera))
+            procs['camera_replay'] = start('camera_replay')
             watch = Watch(record, time.monotonic())
             while not record.frames:
                 check_alive(procs)
@@ -269,7 +292,7 @@ def run(probe: Probe, folder: Path, setup: Setup, frames: int, planner_params: d
             **result, 'cpu_percent': {k: round(v, 1) for k, v in cpu.items()},
             'load_average_start': load_start, 'load_average_end': load_end,
             'backend': predictor.get('backend'), 'backend_choice': predictor.get('backend_choice'),
-            'planner_params': planner, 'node_counters': counters, 'exit_codes': codes, 'tracebacks': tracebacks}
+            'overrides': overrides, 'node_counters': counters, 'exit_codes': codes, 'tracebacks': tracebacks}
 
 
 def _ahead(distance: float) -> Any:

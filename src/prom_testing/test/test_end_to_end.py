@@ -58,6 +58,15 @@ def test_each_loss_is_counted_at_its_hop():
     assert losses['predictions_not_used'] == {'predicted': 18, 'used': 17, 'lost': 1}
 
 
+def test_frames_the_probe_missed_at_the_start_are_still_counted_as_sent():
+    record = stream()
+    record.frames = record.frames[20:]   # the probe matched the camera late; the predictor had the first frames
+    result = account(record)
+    assert result['frames'] == 90 and result['frames_seen_by_probe'] == 70 and result['camera_rate_hz'] == 30.0
+    assert {hop: r['lost'] for hop, r in result['losses'].items()} == {
+        'ticks_not_filled': 0, 'windows_not_predicted': 0, 'predictions_not_used': 0}
+
+
 def test_nothing_to_measure_is_an_error_not_a_table_of_zeros():
     with pytest.raises(EndToEndError, match='nothing to measure'):
         account(Record(frames=camera(30)))
