@@ -288,6 +288,10 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
         'mpc_planner': {k: planner_status.get(k) for k in ('predictions_accepted', 'predictions_rejected',
                                                            'control_rate_hz', 'status')},
     }
+    if sent and 'images_received' in predictor:   # before the ring buffer: on the way (DDS) or never delivered
+        received = int(predictor['images_received'])
+        result['losses'] = {'images_not_received': {'sent': int(sent[1]), 'received': received,
+                                                    'lost': int(sent[1]) - received}, **result['losses']}
     return {'configuration': setup.name, 'width': setup.width, 'height': setup.height, 'encoding': setup.encoding,
             **result, 'cpu_percent': {k: round(v, 1) for k, v in cpu.items()},
             'load_average_start': load_start, 'load_average_end': load_end,
@@ -321,13 +325,15 @@ def markdown(results: Sequence[dict[str, Any]]) -> str:
         return f"{h['p50']} / {h['p99']}"
 
     rows = ['| configuration | frames | image → prediction p50 / p99 ms | prediction → command | image → command | '
-            'ticks not filled | windows not predicted | predictions not used | CPU % replay / predictor / planner | '
-            'load start → end |', '|' + '---|' * 10]
+            'images not received | ticks not filled | windows not predicted | predictions not used | '
+            'CPU % replay / predictor / planner | load start → end |', '|' + '---|' * 11]
     for r in results:
         losses, cpu = r['losses'], r['cpu_percent']
+        images = losses.get('images_not_received', {'lost': '?', 'sent': '?'})
         rows.append(
             f"| {r['configuration']} | {r['frames']} | {hop(r, 'image_to_prediction')} | "
             f"{hop(r, 'prediction_to_command')} | {hop(r, 'image_to_command')} | "
+            f"{images['lost']} of {images['sent']} | "
             f"{losses['ticks_not_filled']['lost']} of {losses['ticks_not_filled']['expected']} | "
             f"{losses['windows_not_predicted']['lost']} of {losses['windows_not_predicted']['expected']} | "
             f"{losses['predictions_not_used']['lost']} of {losses['predictions_not_used']['predicted']} | "
