@@ -290,8 +290,10 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
     }
     if sent and 'images_received' in predictor:   # before the ring buffer: on the way (DDS) or never delivered
         received = int(predictor['images_received'])
-        result['losses'] = {'images_not_received': {'sent': int(sent[1]), 'received': received,
-                                                    'lost': int(sent[1]) - received}, **result['losses']}
+        # sent after the last frame the probe saw: the camera stopping (Ctrl-C) may have cut their delivery
+        result['losses'] = {'images_not_received': {
+            'sent': int(sent[1]), 'received': received, 'lost': int(sent[1]) - received,
+            'sent_while_stopping': int(sent[1]) - result['frames']}, **result['losses']}
     return {'configuration': setup.name, 'width': setup.width, 'height': setup.height, 'encoding': setup.encoding,
             **result, 'cpu_percent': {k: round(v, 1) for k, v in cpu.items()},
             'load_average_start': load_start, 'load_average_end': load_end,
