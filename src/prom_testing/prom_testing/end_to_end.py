@@ -285,8 +285,7 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
         'prom_predictor': {k: predictor.get(k) for k in (
             'images_received', 'images_accepted', 'images_dropped', 'buffer_resets', 'held_ticks', 'predictions',
             'skipped_windows', 'inference_p50_ms', 'inference_p99_ms', 'end_to_end_p50_ms', 'end_to_end_p99_ms')},
-        'mpc_planner': {k: planner_status.get(k) for k in ('predictions_accepted', 'predictions_rejected',
-                                                           'control_rate_hz', 'status')},
+        'mpc_planner': {k: planner_status.get(k) for k in ('predictions_accepted', 'predictions_rejected')},
     }
     if sent and 'images_received' in predictor:   # before the ring buffer: on the way (DDS) or never delivered
         received = int(predictor['images_received'])
