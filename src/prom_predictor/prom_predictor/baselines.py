@@ -102,15 +102,16 @@ BASELINES: dict[str, Callable[[int], Predictor]] = {
 
 
 def load_predictor(name: str, source: str) -> TorchPredictor:
-    """A trained model from a train run's checkpoint.pt, or from a model card (card.json or its folder)."""
+    """A trained model from a train checkpoint, a run folder (its best.pt, else its checkpoint.pt), or a model card
+    (card.json or its folder)."""
     from prom_predictor.model import build_model, config_from_dict, count_params, load_model
     from prom_predictor.model_card import load_card
-    from prom_predictor.train import load_checkpoint
+    from prom_predictor.train import load_checkpoint, run_checkpoint
 
     path = Path(source)
-    if path.is_dir() or path.suffix == '.json':
+    if (path.is_dir() and (path / 'card.json').is_file()) or path.suffix == '.json':
         model = load_model(load_card(path))
-    elif path.is_file():
+    elif (path := run_checkpoint(path)).is_file():
         state = load_checkpoint(path)
         model = build_model(config_from_dict(state['arch']))
         model.load_state_dict(state['model'])

@@ -304,7 +304,7 @@ def _main(argv: list[str]) -> int:
     spec = DataSpec(root=args.data or f'synthetic:{args.synthetic}', split=args.split,
                     held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed, height=size, width=size,
                     grey=channels == 1, n_in=n_in, n_out=n_out, test_step=args.test_step)
-    _, test_videos = load_splits(spec, args.synthetic)
+    test_videos = load_splits(spec, args.synthetic).test
     result = score(predictors, spec, test_videos, threshold=args.fg_threshold)
     result = {'split': args.split, 'data': spec.to_json(), 'test_videos': [v.name for v in test_videos],
               'models_from': {item.partition('=')[0]: item.partition('=')[2] for item in args.model},

@@ -114,11 +114,13 @@ def data_spec(training: dict[str, Any], root: Path) -> Any:
         raise ConfigError(f'--data {root}: its manifest.json is not the dataset this model was trained on '
                           f'(sha256 {want[:12]}…); regenerate it with the command in the model card')
     data['root'], data['held_out_goal'] = str(root), tuple(data['held_out_goal'])
+    data.setdefault('val_fraction', 0.0)   # trained before there was a validation split: its training part whole
     return DataSpec(**{k: v for k, v in data.items() if k in DataSpec.__dataclass_fields__})
 
 
-def splits(spec: Any) -> tuple[list[Any], list[Any]]:
-    """(train, test) videos of `spec`; a root 'synthetic:N' is train's moving-squares clips (tests)."""
+def splits(spec: Any) -> Any:
+    """The train, validation and test parts of `spec`; a root 'synthetic:N' is train's moving-squares clips
+    (tests)."""
     from prom_predictor.data import load_splits
 
     synthetic = int(spec.root.partition(':')[2]) if spec.root.startswith('synthetic:') else None
@@ -129,8 +131,7 @@ def calibration_windows(spec: Any, count: int = CALIBRATION_WINDOWS) -> np.ndarr
     """`count` input windows (N, n_in, C, H, W) float32 in [0, 1], evenly spaced over the training split."""
     from prom_predictor.data import make_windows
 
-    train_videos, _ = splits(spec)
-    source = make_windows(train_videos, spec, spec.train_step)
+    source = make_windows(splits(spec).train, spec, spec.train_step)
     picks = np.linspace(0, len(source) - 1, min(count, len(source))).round().astype(int)
     return np.stack([source[int(i)][:spec.n_in] for i in picks]).astype(np.float32) / 255.0
 
@@ -141,7 +142,7 @@ def gate_backends(card: ModelCard, spec: Any, threads: int = 2) -> dict[str, Any
     from prom_predictor.evaluate import backend_predictors, backend_report, score
     from prom_predictor.inference import REFERENCE
 
-    _, test_videos = splits(spec)
+    test_videos = splits(spec).test
     predictors = backend_predictors('model', card, [REFERENCE, *card.backends], threads)
     result = {'split': spec.split, **score(predictors, spec, test_videos)}
     report = backend_report(result, 'model')

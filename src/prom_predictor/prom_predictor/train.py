@@ -3,14 +3,17 @@
     train --data /work/data/paper --split trajectory --arch prom_net --epochs 4 --out /work/runs/prom_net_traj
 
 One loop, top to bottom: data → model → RMSProp (lr 1e-3, batch 64, MSE, as the paper) → forward, loss, step. The
-checkpoint carries the architecture config, is written atomically every --checkpoint-every steps, at every epoch end
-and on SIGINT/SIGTERM, and `--resume` continues at the exact batch.
+validation loss is measured at step 0, every --checkpoint-every steps and at every epoch end; the checkpoint carries
+the architecture config and is written atomically then and on SIGINT/SIGTERM (`--resume` continues at the exact
+batch), and `best.pt` beside it holds the weights of the lowest validation loss. `--fine-tune CARD` starts from a
+shipped model's weights and architecture.
 Multi-GPU: `torchrun --nproc_per_node N -m prom_predictor.train ...`
 (DistributedSampler, DDP, rank 0 writes and logs; nccl on CUDA, gloo on CPU); as in nanoGPT the loss stays on the
 device and is synchronised once per log interval, which is also when a stop request reaches every process."""
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import os
 import shlex
@@ -33,6 +36,7 @@ from prom_predictor.data import (
     DataSpec,
     WindowSource,
     batch_of,
+    data_source,
     load_splits,
     make_windows,
     motion_of,
@@ -47,21 +51,36 @@ from prom_predictor.model import (
     build_model,
     config_from_dict,
     count_params,
+    load_model,
 )
+from prom_predictor.model_card import ModelCard, load_card
 
-CHECKPOINT = 'checkpoint.pt'
+CHECKPOINT = 'checkpoint.pt'   # the latest state, for --resume
+BEST = 'best.pt'               # the same format, at the lowest validation loss so far: what export takes from a run
+METRICS_HEADER = 'step,epoch,loss,lr,wall_s,val_loss\n'
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='train', description=__doc__.split('\n')[0],
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument('--data', help='dataset folder in the ARM layout (prom_sim generate output or real video)')
+    src.add_argument('--data', help='footage: a folder the footage reader reads (videos, image folders, the ARM '
+                     'layout of prom_sim generate)')
     src.add_argument('--synthetic', type=int, metavar='N', help='N moving-squares clips instead (smoke tests)')
-    p.add_argument('--split', choices=SPLITS, default='trajectory',
-                   help='trajectory: 3:1 by video; goal: train on three goals, test on --held-out-goal')
+    p.add_argument('--split', choices=SPLITS, default='auto',
+                   help='trajectory: test on --test-fraction of the videos; time: on the last --test-fraction of '
+                   'every video; goal: train on three goals, test on --held-out-goal; auto: trajectory when that is '
+                   'at least one video, else time')
+    p.add_argument('--test-fraction', type=float, default=DataSpec.test_fraction,
+                   help='of the videos (trajectory) or of every video (time) held out for testing')
+    p.add_argument('--val-fraction', type=float, default=DataSpec.val_fraction,
+                   help='of the training part held out for validation: by video when that is at least one video, '
+                   'else by time blocks within every video (0: no validation, no best.pt)')
     p.add_argument('--held-out-goal', default=','.join(map(str, DEFAULT_HELD_OUT_GOAL)), help='x,y in metres')
-    p.add_argument('--split-seed', type=int, default=0, help='seed of the by-video split')
+    p.add_argument('--split-seed', type=int, default=0, help='seed of the by-video splits and validation blocks')
+    p.add_argument('--fine-tune', metavar='CARD', default='',
+                   help="start from a model card's weights; its architecture (and, unless given, frame period) "
+                   'is taken, and --arch/--size/--rgb/--n-in/... must agree with it when given')
     p.add_argument('--arch', choices=sorted(ARCHS), default='prom_net')
     p.add_argument('--width-mult', type=float, default=1.0, help='PROM-Net channel multiplier')
     p.add_argument('--output', choices=OUTPUTS, default=PromNetConfig.output,
@@ -91,9 +110,45 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--cache-dir', default='', help='where the footage reader caches decoded, resized frames')
     p.add_argument('--log-every', type=int, default=10, help='steps between log lines')
     p.add_argument('--checkpoint-every', type=int, default=100,
-                   help='steps between checkpoints besides epoch ends and stops (0: those only), so a killed run '
-                   'loses at most this many')
+                   help='steps between validations and checkpoints besides epoch ends and stops (0: those only), so '
+                   'a killed run loses at most this many')
     return p
+
+
+def given_options(argv: list[str]) -> set[str]:
+    """The options `argv` sets itself, as argparse dests (not those left at their defaults)."""
+    probe = build_parser()
+    for action in probe._actions:
+        action.default = argparse.SUPPRESS
+    return set(vars(probe.parse_args(argv)))
+
+
+# train's options that a fine-tuned card fixes: option dest -> the card's value
+def _card_settings(card: ModelCard) -> dict[str, Any]:
+    arch = card.arch
+    wanted: dict[str, Any] = {'arch': arch.get('arch', 'prom_net'), 'size': card.height, 'rgb': card.channels == 3,
+                              'n_in': card.n_in, 'n_out': card.n_out}
+    return wanted | {k: arch[k] for k in ('width_mult', 'output', 'motion', 'hidden') if k in arch}
+
+
+def fine_tune_card(args: argparse.Namespace, given: set[str]) -> ModelCard:
+    """The card `--fine-tune` names (its files' hashes checked). The options it fixes are set from it on `args`; one
+    the command line gives otherwise is an error. The frame period is the card's unless given."""
+    card = load_card(args.fine_tune)
+    if card.height != card.width:
+        raise ConfigError(f'--fine-tune {args.fine_tune}: its frames are {card.width}×{card.height}; train makes '
+                          'square ones (--size)')
+    wanted = _card_settings(card)
+    clashes = [f'--{k.replace("_", "-")} {getattr(args, k)} (the card has {v})' for k, v in wanted.items()
+               if k in given and getattr(args, k) != v]
+    if clashes:
+        raise ConfigError(f'--fine-tune {card.name}: the command line asks for ' + ', '.join(clashes) +
+                          '; drop these options (the card sets them) or train from scratch')
+    for k, v in wanted.items():
+        setattr(args, k, v)
+    if 'frame_period' not in given:
+        args.frame_period = card.frame_period
+    return card
 
 
 def parse_goal(text: str) -> tuple[float, float]:
@@ -106,7 +161,8 @@ def parse_goal(text: str) -> tuple[float, float]:
 
 def data_spec(args: argparse.Namespace) -> DataSpec:
     return DataSpec(root=args.data or f'synthetic:{args.synthetic}', split=args.split,
-                    held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed, height=args.size,
+                    held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed,
+                    test_fraction=args.test_fraction, val_fraction=args.val_fraction, height=args.size,
                     width=args.size, grey=not args.rgb, n_in=args.n_in, n_out=args.n_out,
                     frame_period=args.frame_period, train_step=args.train_step, cache_dir=args.cache_dir)
 
@@ -117,12 +173,6 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
     if args.arch == 'fc_lstm':
         return FcLstmConfig(hidden=args.hidden, **common)
     return PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion, **common)
-
-
-def open_sources(spec: DataSpec, synthetic: int | None) -> tuple[WindowSource, WindowSource]:
-    """(train windows, test windows). Training only uses the first; evaluation uses the same function."""
-    train_videos, test_videos = load_splits(spec, synthetic)
-    return make_windows(train_videos, spec, spec.train_step), make_windows(test_videos, spec, spec.test_step)
 
 
 def pick_device(name: str) -> torch.device:
@@ -142,15 +192,24 @@ def save_checkpoint(path: Path, state: dict[str, Any]) -> None:
 
 
 def trim_metrics(path: Path, step: int) -> None:
-    """Drop the rows of metrics.csv after `step` (a run killed after its last checkpoint had logged them)."""
+    """Drop the rows of metrics.csv after `step` (a run killed after its last checkpoint had logged them); a header
+    of an older run without the validation column gets it."""
     if not path.is_file():
         return
     lines = path.read_text().splitlines(keepends=True)
     def logged(line: str) -> int:
         first = line.split(',', 1)[0]
         return int(first) if first.isdigit() else -1
-    kept = lines[:1] + [line for line in lines[1:] if 0 <= logged(line) <= step]
+    kept = [METRICS_HEADER] + [line for line in lines[1:] if 0 <= logged(line) <= step]
     path.write_text(''.join(kept))
+
+
+def run_checkpoint(path: Path) -> Path:
+    """The checkpoint `path` names: a file as it is; a run folder its best.pt (the lowest validation loss) when it
+    has one, else its checkpoint.pt (the latest)."""
+    if path.is_dir():
+        return path / BEST if (path / BEST).is_file() else path / CHECKPOINT
+    return path
 
 
 def load_checkpoint(path: Path, missing_hint: str = "pass a train run's checkpoint.pt") -> dict[str, Any]:
@@ -187,6 +246,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main(argv: list[str]) -> int:
     args = build_parser().parse_args(argv)
+    card = fine_tune_card(args, given_options(argv)) if args.fine_tune else None
     distributed = int(os.environ.get('WORLD_SIZE', '1')) > 1
     device = pick_device(args.device)
     if distributed:
@@ -198,22 +258,23 @@ def _main(argv: list[str]) -> int:
     else:
         rank, world = 0, 1
     try:
-        return train(args, device, rank, world, argv)
+        return train(args, device, rank, world, argv, card)
     finally:
         if distributed:
             dist.destroy_process_group()
 
 
-def train(args: argparse.Namespace, device: torch.device, rank: int, world: int, argv: list[str]) -> int:
+def train(args: argparse.Namespace, device: torch.device, rank: int, world: int, argv: list[str],
+          card: ModelCard | None = None) -> int:
     if args.batch % world:
         raise ConfigError(f'--batch {args.batch} does not split evenly over {world} processes')
     if device.type == 'cpu':
         torch.set_num_threads(args.threads)
         torch.set_flush_denormal(True)  # tiny gradients of saturated gates as denormals slow CPUs many times over
     out = Path(args.out)
-    ckpt_path = out / CHECKPOINT
+    ckpt_path, best_path = out / CHECKPOINT, out / BEST
     spec = data_spec(args)
-    cfg = model_config(args)
+    cfg = config_from_dict(card.arch) if card is not None else model_config(args)
     state: dict[str, Any] | None = None
     if args.resume:
         state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')
@@ -223,8 +284,13 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     is_main = rank == 0
     log = print if is_main else (lambda *a, **k: None)
 
-    # ---- data: windows of n_in + n_out frames, uint8 in memory ------------------------------------------------
-    source, _ = open_sources(spec, args.synthetic)
+    # ---- data: windows of n_in + n_out frames, uint8 in memory; validation out of the training part --------------
+    splits = load_splits(spec, args.synthetic)
+    spec = dataclasses.replace(spec, split=splits.split)   # 'auto' as resolved
+    source = make_windows(splits.train, spec, spec.train_step)
+    val_source = make_windows(splits.val, spec, spec.test_step) if splits.val else None
+    data_record = spec.to_json() | {'source': data_source(spec, args.synthetic), 'val_by': splits.val_by,
+                                    'videos_per_part': splits.counts}
     per_rank = args.batch // world
     # The sampler only needs len(); it yields window indices, shuffled by (seed, epoch), this process's share.
     sampler: DistributedSampler[int] = DistributedSampler(range(len(source)), num_replicas=world, rank=rank,  # type: ignore[arg-type]
@@ -242,42 +308,106 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     model = build_model(cfg).to(device)
     opt = torch.optim.RMSprop(model.parameters(), lr=args.lr, alpha=args.rmsprop_alpha)
     step, epoch, batch_in_epoch, wall_s = 0, 0, 0, 0.0
+    best_val, best_step = math.inf, -1
     commands = []
+    fine_tuned_from = None
+    if card is not None:
+        fine_tuned_from = {'name': card.name, 'id': card.id, 'weights_sha256': card.files.get(card.weights, '')}
     if state is not None:
         model.load_state_dict(state['model'])
         opt.load_state_dict(state['optimizer'])
         step, epoch, batch_in_epoch, wall_s = state['step'], state['epoch'], state['batch_in_epoch'], state['wall_s']
+        best_val, best_step = state.get('best_val_loss', math.inf), state.get('best_step', -1)
         commands = list(state.get('commands', []))
+        fine_tuned_from = state.get('fine_tuned_from', fine_tuned_from)
         log(f'resumed {ckpt_path} at step {step} (epoch {epoch}, batch {batch_in_epoch})')
+    elif card is not None:
+        model.load_state_dict(load_model(card).state_dict())
+        log(f'fine-tuning {card.id} ({args.fine_tune})')
     commands.append(shlex.join(['train', *argv]))
     net: nn.Module = model
     if world > 1:
         net = nn.parallel.DistributedDataParallel(model, device_ids=[device.index] if device.type == 'cuda' else None)
 
+    def snapshot() -> dict[str, Any]:
+        return {'model': model.state_dict(), 'optimizer': opt.state_dict(), 'arch': asdict(cfg),
+                'data': data_record, 'step': step, 'epoch': epoch, 'batch_in_epoch': batch_in_epoch,
+                'total_steps': total_steps, 'wall_s': wall_s, 'seed': args.seed, 'batch': args.batch,
+                'lr': args.lr, 'world_size': world, 'commands': commands, 'train_windows': len(source),
+                'val_windows': len(val_source) if val_source is not None else 0, 'best_val_loss': best_val,
+                'best_step': best_step, 'fine_tuned_from': fine_tuned_from}
+
     def checkpoint() -> None:
         if is_main:
             out.mkdir(parents=True, exist_ok=True)
-            save_checkpoint(ckpt_path, {
-                'model': model.state_dict(), 'optimizer': opt.state_dict(), 'arch': asdict(cfg),
-                'data': spec.to_json(), 'step': step, 'epoch': epoch, 'batch_in_epoch': batch_in_epoch,
-                'total_steps': total_steps, 'wall_s': wall_s, 'seed': args.seed, 'batch': args.batch,
-                'lr': args.lr, 'world_size': world, 'commands': commands, 'train_windows': len(source),
-            })
+            save_checkpoint(ckpt_path, snapshot())
+
+    def forward(batch_source: WindowSource, idx: list[int], module: nn.Module) -> tuple[torch.Tensor, torch.Tensor]:
+        """(predicted, true) future frames of windows `idx`, (B, n_out, C, H, W)."""
+        x = to_unit(batch_of(batch_source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
+        conditions = [motion_of(batch_source, idx).to(device)] if getattr(cfg, 'motion', False) else []
+        pred, _ = module(x[:, :cfg.n_in], *conditions)
+        return pred, x[:, cfg.n_in:]
+
+    def validate() -> float:
+        """Mean MSE over every validation window (each process scores its share), the model in eval mode. A new
+        lowest is written to best.pt, before checkpoint.pt records it as the best so far."""
+        nonlocal best_val, best_step
+        assert val_source is not None
+        model.eval()
+        total = torch.zeros(2, device=device, dtype=torch.float64)   # sum of per-window MSE, windows
+        mine = list(range(rank, len(val_source), world))
+        with torch.no_grad():
+            for start in range(0, len(mine), per_rank):
+                pred, target = forward(val_source, mine[start:start + per_rank], model)
+                total[0] += (pred - target).square().flatten(1).mean(1).sum().double()
+                total[1] += len(pred)
+        if world > 1:
+            dist.all_reduce(total)
+        net.train()
+        loss = float(total[0] / total[1])
+        if loss < best_val:
+            best_val, best_step = loss, step
+            if is_main:
+                out.mkdir(parents=True, exist_ok=True)
+                save_checkpoint(best_path, snapshot())
+        return loss
 
     writer = csv_file = None
     if is_main:
         out.mkdir(parents=True, exist_ok=True)
+        if state is None:
+            best_path.unlink(missing_ok=True)   # a killed run's, from before its first checkpoint
         from torch.utils.tensorboard import SummaryWriter
 
         writer = SummaryWriter(str(out / 'tb'), purge_step=step or None)
         if state is not None:
             trim_metrics(out / 'metrics.csv', step)   # rows logged after the checkpoint are logged again
-        new_csv = not (out / 'metrics.csv').exists()
-        csv_file = open(out / 'metrics.csv', 'a', newline='')
+        new_csv = not (out / 'metrics.csv').exists() or state is None
+        csv_file = open(out / 'metrics.csv', 'w' if new_csv else 'a', newline='')
         if new_csv:
-            csv_file.write('step,epoch,loss,lr,wall_s\n')
-    log(f'{cfg.arch}: {count_params(model):,} parameters; {len(source)} training windows, '
-        f'{batches_per_epoch} batches of {args.batch} per epoch, {total_steps} steps, device {device}, world {world}')
+            csv_file.write(METRICS_HEADER)
+
+    def log_row(loss: float | None, val: float | None) -> None:
+        if is_main:
+            assert writer is not None and csv_file is not None
+            if loss is not None:
+                writer.add_scalar('train/mse', loss, step)
+            if val is not None:
+                writer.add_scalar('val/mse', val, step)
+            csv_file.write(f'{step},{epoch},{"" if loss is None else f"{loss:.6g}"},{args.lr},{wall_s:.1f},'
+                           f'{"" if val is None else f"{val:.6g}"}\n')
+            csv_file.flush()
+
+    val_note = (f'{len(val_source)} validation windows (by {splits.val_by})' if val_source is not None
+                else 'no validation')
+    log(f'{cfg.arch}: {count_params(model):,} parameters; {splits.split} split, {len(source)} training windows, '
+        f'{val_note}; {batches_per_epoch} batches of {args.batch} per epoch, {total_steps} steps, device {device}, '
+        f'world {world}')
+    if val_source is not None and state is None:
+        start_val = validate()   # the starting point: a fine-tuned card's own loss; best.pt until training beats it
+        log_row(None, start_val)
+        log(f'step 0 val mse {start_val:.5f}', flush=True)
 
     stop = StopFlag()
     from tqdm import tqdm
@@ -293,10 +423,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
             while batch_in_epoch < batches_per_epoch and step < total_steps:
                 t0 = time.monotonic()
                 idx = order[batch_in_epoch * per_rank:(batch_in_epoch + 1) * per_rank]
-                x = to_unit(batch_of(source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
-                conditions = [motion_of(source, idx).to(device)] if getattr(cfg, 'motion', False) else []
-                pred, _ = net(x[:, :cfg.n_in], *conditions)
-                loss = nn.functional.mse_loss(pred, x[:, cfg.n_in:])
+                pred, target = forward(source, idx, net)
+                loss = nn.functional.mse_loss(pred, target)
                 opt.zero_grad(set_to_none=True)
                 loss.backward()
                 if args.clip_grad_norm > 0:
@@ -308,6 +436,11 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
                 running += loss.detach()
                 n_running += 1
                 bar.update(1)
+                val: float | None = None
+                if val_source is not None and (step == total_steps or batch_in_epoch == batches_per_epoch or (
+                        args.checkpoint_every > 0 and step % args.checkpoint_every == 0)):
+                    val = validate()
+                    log(f'step {step} val mse {val:.5f} (best {best_val:.5f} at step {best_step})', flush=True)
                 if step % args.log_every == 0 or step == total_steps:
                     # The one wait for the device per log interval; under DDP one all_reduce, on the training device
                     # (NCCL takes no CPU tensors), gives the mean loss over processes and whether any must stop.
@@ -320,19 +453,18 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
                     n_running = 0
                     if not math.isfinite(mean):
                         raise ConfigError(f'loss became {mean} by step {step}; lower --lr or keep --clip-grad-norm')
-                    if is_main:
-                        assert writer is not None and csv_file is not None
-                        writer.add_scalar('train/mse', mean, step)
-                        csv_file.write(f'{step},{epoch},{mean:.6g},{args.lr},{wall_s:.1f}\n')
-                        csv_file.flush()
-                        log(f'step {step}/{total_steps} epoch {epoch} mse {mean:.5f} '
-                            f'{wall_s / max(step, 1):.2f} s/step', flush=True)
+                    log_row(mean, val)
+                    log(f'step {step}/{total_steps} epoch {epoch} mse {mean:.5f} '
+                        f'{wall_s / max(step, 1):.2f} s/step', flush=True)
                     if stop_votes > 0:   # every process stops at the same batch
                         interrupted = True
                         break
-                elif world == 1 and stop.requested:   # alone, stopping needs no sync: at the next batch
-                    interrupted = True
-                    break
+                else:
+                    if val is not None:
+                        log_row(None, val)
+                    if world == 1 and stop.requested:   # alone, stopping needs no sync: at the next batch
+                        interrupted = True
+                        break
                 if args.checkpoint_every > 0 and step % args.checkpoint_every == 0 and step < total_steps:
                     checkpoint()   # mid-epoch too: a SIGKILL or a power cut loses at most checkpoint_every steps
             if not interrupted and batch_in_epoch >= batches_per_epoch:
@@ -348,6 +480,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     if writer is not None and csv_file is not None:
         writer.close()
         csv_file.close()
+    if best_step >= 0:
+        log(f'best validation mse {best_val:.5f} at step {best_step}: {best_path}')
     if interrupted:
         log(f'interrupted: checkpoint written at step {step}; continue with --resume')
         return 130

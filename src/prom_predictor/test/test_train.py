@@ -8,6 +8,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import torch
 from prom_predictor.train import main
@@ -30,7 +31,8 @@ def test_resume_gives_the_same_weights_as_an_uninterrupted_run(tmp_path):
     assert a['step'] == b['step'] == 6 and a['epoch'] == b['epoch']
     for name, tensor in a['model'].items():
         torch.testing.assert_close(tensor, b['model'][name], rtol=0, atol=0, msg=name)
-    assert len(b['commands']) == 2 and (split / 'metrics.csv').read_text().count('\n') == 7  # header + 6 steps
+    # header, step 0 (the validation loss before training), 6 steps
+    assert len(b['commands']) == 2 and (split / 'metrics.csv').read_text().count('\n') == 8
 
 
 def test_refuses_to_overwrite_or_to_resume_nothing(tmp_path, capsys):
@@ -147,7 +149,7 @@ def test_sigkill_mid_epoch_then_resume_gives_the_same_weights_as_an_uninterrupte
     for name, tensor in a['model'].items():
         torch.testing.assert_close(tensor, b['model'][name], rtol=0, atol=0, msg=name)
     steps_logged = [line.split(',')[0] for line in (killed / 'metrics.csv').read_text().splitlines()[1:]]
-    assert steps_logged == [str(s) for s in range(1, 9)], 'each step logged once'
+    assert steps_logged == [str(s) for s in range(0, 9)], 'each step logged once (step 0: the validation loss)'
 
 
 def test_a_corrupt_checkpoint_is_refused_with_one_line(tmp_path, capsys):
@@ -163,3 +165,63 @@ def test_a_corrupt_checkpoint_is_refused_with_one_line(tmp_path, capsys):
 def test_a_motion_conditioned_model_trains_and_checkpoints_its_config(tmp_path):
     assert main([*TINY, '--motion', '--steps', '2', '--out', str(tmp_path / 'run')]) == 0
     assert _state(tmp_path / 'run')['arch']['motion'] is True
+
+
+# ---- validation, best.pt, fine-tuning -----------------------------------------------------------------------------
+
+def _val_losses(run: Path) -> dict[int, float]:
+    """step -> validation loss, from metrics.csv."""
+    rows = [line.split(',') for line in (run / 'metrics.csv').read_text().splitlines()]
+    assert rows[0] == ['step', 'epoch', 'loss', 'lr', 'wall_s', 'val_loss']
+    return {int(r[0]): float(r[5]) for r in rows[1:] if r[5]}
+
+
+def _val_mse(model: torch.nn.Module, state: dict) -> float:
+    """The model's mean MSE over the validation windows of the data a checkpoint records, computed afresh."""
+    from prom_predictor.data import DataSpec, load_splits, make_windows
+
+    data = state['data']
+    spec = DataSpec(**{k: tuple(v) if k == 'held_out_goal' else v for k, v in data.items()
+                       if k in DataSpec.__dataclass_fields__})
+    windows = make_windows(load_splits(spec, synthetic=data['source']['videos']).val, spec, spec.test_step)
+    x = torch.from_numpy(np.stack([windows[i] for i in range(len(windows))])).float() / 255
+    with torch.no_grad():
+        pred, _ = model.eval()(x[:, :spec.n_in])
+    return float((pred - x[:, spec.n_in:]).square().flatten(1).mean(1).mean())
+
+
+def test_best_pt_holds_the_lowest_validation_loss_and_resume_keeps_the_best_so_far(tmp_path):
+    from prom_predictor.model import build_model, config_from_dict
+
+    straight, split = tmp_path / 'straight', tmp_path / 'split'
+    steps = ['--epochs', '9', '--checkpoint-every', '2', '--lr', '3e-3']
+    assert main([*TINY, *steps, '--steps', '8', '--out', str(straight)]) == 0
+    val = _val_losses(straight)
+    assert sorted(val) == [0, 2, 4, 6, 8]   # before training, every --checkpoint-every steps, and at the end
+    best = torch.load(straight / 'best.pt', weights_only=True)
+    assert best['step'] == best['best_step'] == min(val, key=lambda s: val[s])
+    assert best['best_val_loss'] == pytest.approx(val[best['step']], rel=1e-5)
+    assert _state(straight)['best_val_loss'] == best['best_val_loss']
+    model = build_model(config_from_dict(best['arch']))
+    model.load_state_dict(best['model'])
+    assert _val_mse(model, best) == pytest.approx(best['best_val_loss'], rel=1e-5)   # its weights give that loss
+
+    assert main([*TINY, *steps, '--steps', '4', '--out', str(split)]) == 0
+    assert main([*TINY, *steps, '--steps', '8', '--out', str(split), '--resume']) == 0
+    resumed = torch.load(split / 'best.pt', weights_only=True)
+    assert resumed['step'] == best['step'] and _val_losses(split) == pytest.approx(val)
+    for name, tensor in best['model'].items():
+        torch.testing.assert_close(tensor, resumed['model'][name], rtol=0, atol=0, msg=name)
+
+    # A best so far that no later step beats: the resumed run must not replace best.pt with a worse one.
+    state = _state(split)
+    torch.save(dict(state, best_val_loss=0.0, best_step=3), split / 'checkpoint.pt')
+    kept = (split / 'best.pt').read_bytes()
+    assert main([*TINY, *steps, '--steps', '10', '--out', str(split), '--resume']) == 0
+    assert (split / 'best.pt').read_bytes() == kept
+    assert (_state(split)['best_val_loss'], _state(split)['best_step']) == (0.0, 3)
+
+
+def test_no_validation_part_no_best_pt(tmp_path):
+    assert main([*TINY, '--steps', '2', '--val-fraction', '0', '--out', str(tmp_path / 'run')]) == 0
+    assert not (tmp_path / 'run' / 'best.pt').exists() and _state(tmp_path / 'run')['val_windows'] == 0
