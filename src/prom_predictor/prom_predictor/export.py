@@ -1,9 +1,12 @@
 """`export`: turn a training checkpoint into a shipped model folder — safetensors weights, ONNX, what the other
 inference backends run (OpenVINO IR; with --data an int8 ONNX), and the model card.
 
-    export --checkpoint /work/runs/prom_net_traj/checkpoint.pt --out models/prom_net_paper \
+    export --checkpoint /work/runs/prom_net_traj --out models/prom_net_paper \
            --evaluation docs/results/prom_net_trajectory.json --data /work/data/paper
     export --checkpoint models/prom_net_paper --out models/prom_net_paper --data /work/data/paper   # from a card
+
+A run folder means its best.pt (the lowest validation loss) when it has one, else its checkpoint.pt (the latest);
+name a file to take that one.
 
 The ONNX graph takes `frames` float32 (batch, n_in, C, H, W) in [0, 1] and returns `predicted` float32
 (batch, n_out, C, H, W) in [0, 1] and `latent` float32 (batch, *latent_shape), the encoder state after the last input
@@ -11,7 +14,9 @@ frame; the batch axis is dynamic. With --data (the dataset the model was trained
 manifest hash) the int8 model is calibrated on training windows, and every backend is scored on the held-out split
 against float32 ONNX Runtime (evaluate.accuracy_gate); `backend:=auto` only picks one that passed. The card records
 shapes, dtypes, value ranges, the sha256 of every file, the parameter and FLOP counts, how the model was trained,
-(with --evaluation) its evaluation table, and each backend's files and accuracy.
+(with --evaluation) its evaluation table, and each backend's files and accuracy. The card names its training data by
+content (data.source: a prom_sim preset, seed and manifest sha256, or the sha256 of a footage listing), and no
+absolute path of the training machine is left in it.
 """
 from __future__ import annotations
 
@@ -33,8 +38,8 @@ from safetensors.torch import save_file
 from prom_predictor.errors import ConfigError
 from prom_predictor.inference_graph import inference_graph
 from prom_predictor.model import build_model, config_from_dict, count_flops, count_params, load_model
-from prom_predictor.model_card import ModelCard, TensorSpec, load_card, sha256_file
-from prom_predictor.train import load_checkpoint
+from prom_predictor.model_card import ModelCard, TensorSpec, load_card, without_machine_paths
+from prom_predictor.train import BEST, load_checkpoint, run_checkpoint
 
 WEIGHTS = 'weights.safetensors'
 ONNX = 'model.onnx'
@@ -101,21 +106,30 @@ def export_int8(onnx_path: Path, out: Path, calibration: np.ndarray) -> None:
 
 
 def data_spec(training: dict[str, Any], root: Path) -> Any:
-    """The DataSpec a model was trained with, on the dataset folder `root`, which must be the same dataset (the
-    card's manifest sha256) so that calibration and the accuracy gate see the model's own training and test split."""
-    from prom_predictor.data import DataSpec
+    """The DataSpec a model was trained with, on the footage `root`, which must be the same data (the card's
+    data.source: manifest sha256, listing sha256, or synthetic clip count) so that calibration and the accuracy gate
+    see the model's own training and test split."""
+    from prom_predictor.data import DataSpec, data_source
 
     data = dict(training['data'])
-    want = data.pop('manifest_sha256', None)
-    manifest = root / 'manifest.json'
-    if str(root).startswith('synthetic:') and str(root) != data['root']:
-        raise ConfigError(f'--data {root}: this model was trained on {data["root"]}')
-    if want and (not manifest.is_file() or sha256_file(manifest) != want):
-        raise ConfigError(f'--data {root}: its manifest.json is not the dataset this model was trained on '
-                          f'(sha256 {want[:12]}…); regenerate it with the command in the model card')
+    source = dict(data.pop('source', None) or {})
+    if 'manifest_sha256' in data:   # a card from before data.source
+        source.setdefault('manifest_sha256', data.pop('manifest_sha256'))
+    synthetic = int(str(root).partition(':')[2]) if str(root).startswith('synthetic:') else None
+    trained_on = f'synthetic:{source["videos"]}' if source.get('kind') == 'synthetic' else str(data.get('root', ''))
+    if (synthetic is not None or trained_on.startswith('synthetic:')) and str(root) != trained_on:
+        raise ConfigError(f'--data {root}: this model was trained on {trained_on or "footage, not synthetic clips"}')
     data['root'], data['held_out_goal'] = str(root), tuple(data['held_out_goal'])
     data.setdefault('val_fraction', 0.0)   # trained before there was a validation split: its training part whole
-    return DataSpec(**{k: v for k, v in data.items() if k in DataSpec.__dataclass_fields__})
+    spec = DataSpec(**{k: v for k, v in data.items() if k in DataSpec.__dataclass_fields__})
+    if synthetic is None:
+        found = data_source(spec)
+        for key in ('manifest_sha256', 'listing_sha256'):
+            if source.get(key) and found.get(key) != source[key]:
+                raise ConfigError(f'--data {root}: its {key.partition("_")[0]} is not that of the data this model '
+                                  f'was trained on (sha256 {source[key][:12]}…); use that data (the card\'s '
+                                  'training.data.source says which)')
+    return spec
 
 
 def splits(spec: Any) -> Any:
@@ -152,20 +166,47 @@ def gate_backends(card: ModelCard, spec: Any, threads: int = 2) -> dict[str, Any
     return {'data': spec.to_json(), 'test_videos': [v.name for v in test_videos], 'backends': report, **result}
 
 
-def training_record(state: dict[str, Any]) -> dict[str, Any]:
-    """The card's `training` section from a train checkpoint."""
-    data = dict(state['data'])
-    manifest = Path(data['root']) / 'manifest.json'
-    if manifest.is_file():  # pins the exact dataset the weights came from
-        data['manifest_sha256'] = sha256_file(manifest)
-    return {'data': data, 'seed': state['seed'], 'epochs': state['epoch'], 'steps': state['step'],
-            'batch': state['batch'], 'lr': state['lr'], 'optimizer': 'RMSprop', 'loss': 'mse',
-            'train_windows': state.get('train_windows'), 'world_size': state.get('world_size', 1),
-            'wall_time_s': round(state['wall_s'], 1), 'commands': state.get('commands', [])}
+def training_record(state: dict[str, Any], checkpoint: str = '') -> dict[str, Any]:
+    """The card's `training` section from a train checkpoint (`checkpoint`: which file of the run it was)."""
+    data = portable_data(state['data'])
+    record = {'data': data, 'seed': state['seed'], 'epochs': state['epoch'], 'steps': state['step'],
+              'batch': state['batch'], 'lr': state['lr'], 'optimizer': 'RMSprop', 'loss': 'mse',
+              'train_windows': state.get('train_windows'), 'world_size': state.get('world_size', 1),
+              'wall_time_s': round(state['wall_s'], 1), 'commands': state.get('commands', [])}
+    if state.get('val_windows'):
+        record |= {'checkpoint': checkpoint, 'val_windows': state['val_windows'],
+                   'best_val_loss': state.get('best_val_loss'), 'best_step': state.get('best_step')}
+    if state.get('fine_tuned_from'):
+        record['fine_tuned_from'] = state['fine_tuned_from']
+    return record
+
+
+def portable_data(data: dict[str, Any]) -> dict[str, Any]:
+    """A training data record without the paths of the machine that trained on it: its `source` (what the data
+    is) kept or, for a checkpoint from before data.source, worked out from the folder if it is still there."""
+    from prom_predictor.data import DataSpec, data_source
+
+    data = dict(data)
+    root, _ = str(data.pop('root', '')), data.pop('cache_dir', None)
+    legacy = data.pop('manifest_sha256', None)
+    source = dict(data.get('source') or {})
+    if not source:
+        if root.startswith('synthetic:'):
+            source = {'kind': 'synthetic', 'videos': int(root.partition(':')[2]), 'seed': data.get('seed', 0)}
+        elif root and Path(root).exists():
+            found = data_source(DataSpec(root=root))
+            if legacy in (None, found.get('manifest_sha256')):
+                source = found
+    if legacy:
+        source.setdefault('manifest_sha256', legacy)
+    data['source'] = source
+    return data
 
 
 def build_card(name: str, arch: dict[str, Any], training: dict[str, Any], model: torch.nn.Module,
                evaluation: dict[str, Any]) -> ModelCard:
+    training = without_machine_paths(dict(training, data=portable_data(training['data'])))
+    evaluation = without_machine_paths(evaluation)
     latent_shape = _latent_shape(model, arch)
     n_in, n_out, c, h, w = arch['n_in'], arch['n_out'], arch['channels'], arch['height'], arch['width']
     return ModelCard(
@@ -184,10 +225,12 @@ def _latent_shape(model: torch.nn.Module, arch: dict[str, Any]) -> list[int]:
 
 
 def load_source(source: Path) -> tuple[torch.nn.Module, dict[str, Any], dict[str, Any], dict[str, Any]]:
-    """(model in eval mode, arch, training record, evaluation so far) from a train checkpoint or a model card."""
-    if source.is_dir() or source.suffix == '.json':  # re-export a shipped model from its own (hash-checked) weights
-        card = load_card(source)
+    """(model in eval mode, arch, training record, evaluation so far) from a train checkpoint, a run folder (its
+    best.pt, else its checkpoint.pt) or a model card."""
+    if (source.is_dir() and (source / 'card.json').is_file()) or source.suffix == '.json':
+        card = load_card(source)   # re-export a shipped model from its own (hash-checked) weights
         return load_model(card), dict(card.arch), dict(card.training), dict(card.evaluation)
+    source = run_checkpoint(source)
     state = load_checkpoint(source)
     try:
         cfg = config_from_dict(state['arch'])
@@ -198,7 +241,7 @@ def load_source(source: Path) -> tuple[torch.nn.Module, dict[str, Any], dict[str
                           'motion inputs yet; evaluate it from the checkpoint')
     model = build_model(cfg)
     model.load_state_dict(state['model'])
-    return model.eval(), state['arch'], training_record(state), {}
+    return model.eval(), state['arch'], training_record(state, 'best' if source.name == BEST else 'latest'), {}
 
 
 def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any], data: Path | None = None,
@@ -208,6 +251,10 @@ def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any], d
     model, arch, training, previous = load_source(checkpoint)
     cfg = config_from_dict(arch)
     spec = data_spec(training, data) if data is not None else None
+    if spec is not None and not str(data).startswith('synthetic:'):   # checked to be the data: say what it is
+        from prom_predictor.data import data_source
+
+        training = dict(training, data=dict(training['data'], source=data_source(spec)))
     # Build the whole model folder beside its destination and swap it in at the end, so a crash mid-export never
     # leaves weights and a card that disagree (the node would refuse them).
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -253,7 +300,8 @@ def main(argv: list[str] | None = None) -> int:
 def _main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog='export', description=__doc__.split('\n')[0])
     p.add_argument('--checkpoint', required=True,
-                   help="a train run's checkpoint.pt, or a model card (folder) to re-export from its weights")
+                   help="a train run's folder (its best.pt, else its checkpoint.pt), a checkpoint file, or a model "
+                   'card (folder) to re-export from its weights')
     p.add_argument('--out', required=True, help='model folder to write (card.json, weights, ONNX, backend files)')
     p.add_argument('--data', type=Path, help='the dataset the model was trained on: calibrate int8 on its training '
                    'windows and score every backend on its held-out split')
@@ -270,12 +318,15 @@ def _main(argv: list[str]) -> int:
             result = json.loads(Path(path).read_text())
         except (OSError, json.JSONDecodeError) as e:
             raise ConfigError(f'cannot read evaluation {path}: {e}') from None
-        evaluation[result.get('split', Path(path).stem)] = result
+        key = result.get('split', Path(path).stem)
+        evaluation[key if result.get('part', 'test') == 'test' else f'{key}_{result["part"]}'] = result
     if args.backend_report and not args.data:
         raise ConfigError('--backend-report needs --data (the backends are scored on its held-out split)')
     out = Path(args.out)
     card, gate = export(Path(args.checkpoint), out, args.name or out.name, evaluation, args.data, args.threads)
-    print(f'{card.id}: {card.params:,} parameters, {card.flops / 1e9:.2f} GFLOP per prediction → {out}')
+    taken = card.training.get('checkpoint')
+    print(f'{card.id}: {card.params:,} parameters, {card.flops / 1e9:.2f} GFLOP per prediction → {out}' + (
+        f' (from the {taken} checkpoint, step {card.training["steps"]})' if taken else ''))
     if gate is not None:
         from prom_predictor.evaluate import backend_markdown
 

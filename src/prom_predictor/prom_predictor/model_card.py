@@ -13,6 +13,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -106,6 +107,23 @@ class ModelCard:
             f.write('\n')
         os.chmod(tmp, 0o644)  # mkstemp makes it owner-only; a shipped card is read by every user
         os.replace(tmp, path)
+
+
+# An absolute path where it stands alone or follows '=', a quote or a space: '/work/data/paper', '--data=/x/y'
+_ABSOLUTE_PATH = re.compile(r'(?<![\w.~-])/(?:[\w.+@:-]+/)*([\w.+@:-]*)')
+
+
+def without_machine_paths(value: Any) -> Any:
+    """`value` (a card's JSON) with every absolute path, also inside commands, cut to its last component:
+    '--data /work/data/paper' becomes '--data paper'. A card names its data by content (data.source), not by where
+    it lay on the machine that trained it."""
+    if isinstance(value, str):
+        return _ABSOLUTE_PATH.sub(lambda m: m.group(1) or '.', value)
+    if isinstance(value, dict):
+        return {k: without_machine_paths(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [without_machine_paths(v) for v in value]
+    return value
 
 
 def sha256_file(path: str | os.PathLike[str]) -> str:

@@ -10,7 +10,7 @@ import pytest
 import torch
 from prom_predictor.errors import ConfigError, ModelCardError
 from prom_predictor.evaluate import main as evaluate_main
-from prom_predictor.export import export
+from prom_predictor.export import data_spec, export
 from prom_predictor.export import main as export_main
 from prom_predictor.model import load_model
 from prom_predictor.model_card import load_card
@@ -101,3 +101,57 @@ def test_exporting_again_replaces_the_folder_whole_and_leaves_nothing_behind(exp
                                                           'weights.safetensors']
     assert load_card(exported).evaluation == {}  # the new card, not the old one
     assert not [p for p in root.iterdir() if p.name.startswith('.model.')], 'staging folders left behind'
+
+
+def _strings(value):
+    if isinstance(value, str):
+        yield value
+    elif isinstance(value, dict):
+        for v in value.values():
+            yield from _strings(v)
+    elif isinstance(value, list):
+        for v in value:
+            yield from _strings(v)
+
+
+def _absolute_paths(card_json: Path) -> list[str]:
+    import re
+
+    return [s for s in _strings(json.loads(card_json.read_text())) if re.search(r'(^|[\s=\'"])/\w', s)]
+
+
+def test_the_card_names_its_data_by_content_and_holds_no_machine_path(exported):
+    card = load_card(exported)
+    assert card.training['data']['source'] == {'kind': 'synthetic', 'videos': 8, 'seed': 0}
+    assert 'root' not in card.training['data'] and 'cache_dir' not in card.training['data']
+    assert _absolute_paths(exported / 'card.json') == []
+    assert card.training['commands'][0].endswith('--out run')   # was --out /tmp/.../run
+
+
+def test_one_clip_of_footage_trains_and_exports_with_its_listing_as_provenance(tmp_path):
+    """One video file, no manifest, no goals: split in time, validated in time blocks, named by its listing."""
+    import cv2
+
+    clip = tmp_path / 'footage' / 'street' / 'day' / 'walkers.avi'
+    clip.parent.mkdir(parents=True)
+    writer = cv2.VideoWriter(str(clip), cv2.VideoWriter.fourcc(*'FFV1'), 10, (48, 48))
+    for t in range(240):
+        frame = np.full((48, 48, 3), 60, np.uint8)
+        cv2.rectangle(frame, (t % 40, 20), (t % 40 + 6, 26), (220, 220, 220), -1)
+        writer.write(frame)
+    writer.release()
+    run = tmp_path / 'run'
+    assert train_main(['--data', str(tmp_path / 'footage'), '--size', '32', '--n-in', '3', '--n-out', '2',
+                       '--width-mult', '0.25', '--batch', '4', '--threads', '1', '--steps', '2',
+                       '--cache-dir', str(tmp_path / 'cache'), '--out', str(run)]) == 0
+    state = torch.load(run / 'checkpoint.pt', weights_only=True)
+    assert state['data']['split'] == 'time' and state['data']['val_by'] == 'time' and state['val_windows'] > 0
+    card, _ = export(run, tmp_path / 'model', 'walkers', {})
+    source = card.training['data']['source']
+    assert source['kind'] == 'footage' and source['files'] == 1 and len(source['listing_sha256']) == 64
+    assert card.training['checkpoint'] == 'best' and _absolute_paths(tmp_path / 'model' / 'card.json') == []
+    (tmp_path / 'footage').rename(tmp_path / 'moved')   # the same footage elsewhere is still the same data
+    assert data_spec(card.training, tmp_path / 'moved').split == 'time'
+    (tmp_path / 'moved' / 'street' / 'day' / 'extra.avi').write_bytes(b'another clip')
+    with pytest.raises(ConfigError, match='listing is not that of the data'):
+        export(run, tmp_path / 'model3', 'walkers', {}, tmp_path / 'moved')

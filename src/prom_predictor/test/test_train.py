@@ -225,3 +225,47 @@ def test_best_pt_holds_the_lowest_validation_loss_and_resume_keeps_the_best_so_f
 def test_no_validation_part_no_best_pt(tmp_path):
     assert main([*TINY, '--steps', '2', '--val-fraction', '0', '--out', str(tmp_path / 'run')]) == 0
     assert not (tmp_path / 'run' / 'best.pt').exists() and _state(tmp_path / 'run')['val_windows'] == 0
+
+
+@pytest.fixture(scope='module')
+def tiny_card(tmp_path_factory):
+    """A model card exported from a short run's folder (so from its best.pt)."""
+    from prom_predictor.export import export
+
+    root = tmp_path_factory.mktemp('card')
+    assert main([*TINY, '--steps', '4', '--checkpoint-every', '2', '--out', str(root / 'run')]) == 0
+    export(root / 'run', root / 'tiny', 'tiny', {})
+    return root / 'tiny', torch.load(root / 'run' / 'best.pt', weights_only=True)
+
+
+def test_fine_tuning_starts_from_the_cards_weights_and_architecture(tiny_card, tmp_path):
+    from prom_predictor.model import load_model
+    from prom_predictor.model_card import load_card
+
+    card_dir, source_best = tiny_card
+    card = load_card(card_dir)
+    assert card.training['checkpoint'] == 'best' and card.training['steps'] == source_best['step']
+    run = tmp_path / 'fine'
+    # no --size, --n-in, --n-out or --width-mult: the card's
+    assert main(['--synthetic', '8', '--batch', '4', '--threads', '1', '--steps', '2', '--fine-tune', str(card_dir),
+                 '--out', str(run)]) == 0
+    state = _state(run)
+    assert state['arch'] == card.arch and state['fine_tuned_from']['id'] == card.id
+    start = _val_losses(run)[0]
+    # step 0 is the card's model: its validation loss is the one its run chose it by, and computed afresh
+    assert start == pytest.approx(source_best['best_val_loss'], rel=1e-5)
+    assert start == pytest.approx(_val_mse(load_model(card), state), rel=1e-5)
+    scratch = tmp_path / 'scratch'
+    assert main([*TINY, '--steps', '1', '--out', str(scratch)]) == 0
+    assert _val_losses(scratch)[0] != pytest.approx(start, rel=1e-3)   # from scratch it starts elsewhere
+
+
+def test_fine_tuning_refuses_options_the_card_contradicts(tiny_card, tmp_path, capsys):
+    card_dir, _ = tiny_card
+    assert main(['--synthetic', '8', '--size', '64', '--rgb', '--steps', '1', '--fine-tune', str(card_dir),
+                 '--out', str(tmp_path / 'run')]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and '--size 64 (the card has 32)' in err[0] and '--rgb True (the card has False)' in err[0]
+    assert main(['--synthetic', '8', '--steps', '1', '--fine-tune', str(tmp_path / 'nowhere'),
+                 '--out', str(tmp_path / 'run')]) == 1
+    assert 'no model card at' in capsys.readouterr().err
