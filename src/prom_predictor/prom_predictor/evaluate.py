@@ -1,10 +1,12 @@
 """`evaluate`: score predictors per horizon on a test split — MSE, PSNR, SSIM and foreground-position error.
 
-    evaluate --data /work/data/paper --split trajectory --model prom_net=/work/runs/prom_net_traj/checkpoint.pt \
-             --model fc_lstm=/work/runs/fc_lstm_traj/checkpoint.pt --out docs/results/prom_net_trajectory
+    evaluate --data /work/data/paper --split trajectory --model prom_net=/work/runs/prom_net_traj \
+             --model fc_lstm=/work/runs/fc_lstm_traj --out docs/results/prom_net_trajectory [--part val]
 
 writes `<out>.json` (every number), `<out>.md` (the tables) and the plots (SSIM, PSNR, position against horizon, a
-filmstrip). Copy-last is always scored as the floor. With `--backend NAME` (repeat, or `all`) each model card runs
+filmstrip). The baselines (copy-last, optical flow) are always scored beside the models. `--part val` scores the
+validation part instead of the test part; the split (kind, seed, fractions) and the frame period are the first
+model's own, from its checkpoint or card, unless given. With `--backend NAME` (repeat, or `all`) each model card runs
 through that inference backend as the node would, and each backend's per-horizon SSIM and PSNR are compared with
 float32 ONNX Runtime's (`accuracy_gate`: the bound a backend must keep for `backend:=auto` to choose it). The
 position estimator (centroid of the foreground against each video's median background, on true and predicted frames
@@ -189,7 +191,9 @@ def markdown(result: dict[str, Any]) -> str:
     period = result['data']['frame_period']
     head = '| model | ' + ' | '.join(f'{(h + 1) * period:.1f} s' for h in range(n_out)) + ' |'
     rule = '|---|' + '---:|' * n_out
-    lines = [f'Split **{result["split"]}**: {result["n_windows"]} test windows from {len(result["test_videos"])} '
+    part = {'test': 'test', 'val': 'validation'}[result.get('part', 'test')]
+    videos = result.get('videos', result.get('test_videos', []))
+    lines = [f'Split **{result["split"]}**: {result["n_windows"]} {part} windows from {len(videos)} '
              f'videos; horizon k is k × {period} s ahead.', '']
     for key, title, fmt in METRICS:
         lines += [f'**{title}**', '', head, rule]
@@ -216,7 +220,8 @@ def plot_curves(result: dict[str, Any], key: str, ylabel: str, path: Path) -> No
         ax.plot([(h + 1) * period for h in range(len(ys))], ys, marker='o', label=name)
     ax.set_xlabel('horizon (s)')
     ax.set_ylabel(ylabel)
-    ax.set_title(f'{ylabel} vs horizon, {result["split"]} split')
+    ax.set_title(f'{ylabel} vs horizon, {result["split"]} split' + (
+        ', validation' if result.get('part') == 'val' else ''))
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -256,16 +261,41 @@ def main(argv: list[str] | None = None) -> int:
     return run_cli(_main, argv)
 
 
+def trained_data(path: str) -> dict[str, Any]:
+    """The data record a model was trained with (a card's training.data, a checkpoint's data); {} if none."""
+    from prom_predictor.train import load_checkpoint, run_checkpoint
+
+    p = Path(path)
+    if (p.is_dir() and (p / 'card.json').is_file()) or p.suffix == '.json':
+        card = load_card(p, verify=False)
+        return dict(card.training.get('data', {}), frame_period=card.frame_period)
+    p = run_checkpoint(p)
+    return dict(load_checkpoint(p).get('data', {})) if p.is_file() else {}
+
+
+# evaluate's split options: dest -> (DataSpec field, default when no model records one)
+SPLIT_OPTIONS = {'split': ('split', 'auto'), 'split_seed': ('seed', 0), 'test_fraction': ('test_fraction', 0.25),
+                 'val_fraction': ('val_fraction', 0.15), 'held_out_goal': ('held_out_goal', DEFAULT_HELD_OUT_GOAL),
+                 'frame_period': ('frame_period', DataSpec.frame_period)}
+
+
 def _main(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog='evaluate', description=__doc__.split('\n')[0])
     src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument('--data', help='dataset folder in the ARM layout')
+    src.add_argument('--data', help='footage folder (as train reads it)')
     src.add_argument('--synthetic', type=int, metavar='N', help='N moving-squares clips instead (smoke tests)')
-    p.add_argument('--split', choices=SPLITS, default='trajectory')
-    p.add_argument('--held-out-goal', default=','.join(map(str, DEFAULT_HELD_OUT_GOAL)), help='x,y in metres')
-    p.add_argument('--split-seed', type=int, default=0)
+    p.add_argument('--part', choices=('test', 'val'), default='test',
+                   help='score the test part, or the validation part (model choices are made on this one)')
+    p.add_argument('--split', choices=SPLITS, help="default: the first model's, else auto")
+    p.add_argument('--held-out-goal', help="x,y in metres (default: the first model's, else 0.5,-0.5)")
+    p.add_argument('--split-seed', type=int, help="default: the first model's, else 0")
+    p.add_argument('--test-fraction', type=float, help="default: the first model's, else 0.25")
+    p.add_argument('--val-fraction', type=float, help="default: the first model's, else 0.15 (0 for a model "
+                   'trained before there was a validation split)')
+    p.add_argument('--frame-period', type=float, help="seconds between model frames (default: the first model's, "
+                   'else 0.1)')
     p.add_argument('--model', action='append', default=[], metavar='NAME=PATH',
-                   help='a trained model: checkpoint.pt or model card (repeat)')
+                   help='a trained model: a run folder (its best.pt), a checkpoint or a model card (repeat)')
     p.add_argument('--test-step', type=int, default=DataSpec.test_step, help='source frames between test windows')
     p.add_argument('--fg-threshold', type=float, default=FG_THRESHOLD)
     p.add_argument('--backend', action='append', default=[], choices=[*BACKENDS, 'all'],
@@ -300,13 +330,21 @@ def _main(argv: list[str]) -> int:
             cfg = cast(Any, predictor.model).cfg
             shapes.append((cfg.n_in, cfg.n_out, cfg.height, cfg.channels))
     n_in, n_out, size, channels = shapes[0] if shapes else (10, 10, 64, 1)
-    predictors.append(BASELINES['copy_last'](n_out))
-    spec = DataSpec(root=args.data or f'synthetic:{args.synthetic}', split=args.split,
-                    held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed, height=size, width=size,
-                    grey=channels == 1, n_in=n_in, n_out=n_out, test_step=args.test_step)
-    test_videos = load_splits(spec, args.synthetic).test
-    result = score(predictors, spec, test_videos, threshold=args.fg_threshold)
-    result = {'split': args.split, 'data': spec.to_json(), 'test_videos': [v.name for v in test_videos],
+    predictors += [make(n_out) for make in BASELINES.values()]
+    # The split is the first model's own, so that its validation and test parts are the ones it was kept from.
+    recorded = trained_data(args.model[0].partition('=')[2]) if args.model else {}
+    recorded.setdefault('val_fraction', 0.0 if recorded else SPLIT_OPTIONS['val_fraction'][1])
+    chosen = {field: getattr(args, dest) if getattr(args, dest) is not None else recorded.get(field, default)
+              for dest, (field, default) in SPLIT_OPTIONS.items()}
+    goal = chosen['held_out_goal']
+    chosen['held_out_goal'] = parse_goal(goal) if isinstance(goal, str) else (float(goal[0]), float(goal[1]))
+    spec = DataSpec(root=args.data or f'synthetic:{args.synthetic}', height=size, width=size, grey=channels == 1,
+                    n_in=n_in, n_out=n_out, test_step=args.test_step, **chosen)
+    splits = load_splits(spec, args.synthetic)
+    videos = splits.part(args.part)
+    spec = DataSpec(**{**spec.__dict__, 'split': splits.split})
+    result = score(predictors, spec, videos, threshold=args.fg_threshold)
+    result = {'split': splits.split, 'part': args.part, 'data': spec.to_json(), 'videos': [v.name for v in videos],
               'models_from': {item.partition('=')[0]: item.partition('=')[2] for item in args.model},
               'command': shlex.join(['evaluate', *argv]), **result}
     if args.backend:
@@ -320,7 +358,7 @@ def _main(argv: list[str]) -> int:
     plot_curves(result, 'ssim', 'SSIM', out.with_name(out.name + '_ssim.png'))
     plot_curves(result, 'psnr', 'PSNR (dB)', out.with_name(out.name + '_psnr.png'))
     plot_curves(result, 'position_error_px', 'position error (px)', out.with_name(out.name + '_position.png'))
-    source = make_windows(test_videos, spec, spec.test_step)
+    source = make_windows(videos, spec, spec.test_step)
     window = source[result['filmstrip_window']].astype(np.float32)[None] / 255.0
     motion = source.motion(result['filmstrip_window'])[None]
     preds = {p.name: p.predict(window[:, :n_in], motion)[0] for p in predictors}

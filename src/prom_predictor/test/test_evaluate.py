@@ -5,6 +5,7 @@ import json
 
 import numpy as np
 import pytest
+import torch
 from prom_predictor.evaluate import accuracy_gate, foreground_position, main, position_error
 
 
@@ -74,3 +75,28 @@ def test_a_motion_conditioned_model_is_scored_with_the_windows_motion(tmp_path):
                  '--out', str(out)]) == 0
     scored = json.loads(out.with_suffix('.json').read_text())['models']['moving']
     assert len(scored['ssim']) == 2 and all(np.isfinite(scored['mse']))
+
+
+def test_validation_and_test_parts_are_scored_apart_with_every_baseline_beside_the_model(tmp_path):
+    from prom_predictor.train import main as train
+    run = tmp_path / 'run'
+    assert train(['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25',
+                  '--batch', '4', '--threads', '1', '--steps', '1', '--out', str(run)]) == 0
+    results = {}
+    for part in ('val', 'test'):
+        out = tmp_path / part
+        # the split (kind, seed, fractions) is the model's own, read from its run folder
+        assert main(['--synthetic', '8', '--threads', '1', '--model', f'prom_net={run}', '--part', part,
+                     '--out', str(out)]) == 0
+        results[part] = json.loads(out.with_suffix('.json').read_text())
+        assert set(results[part]['models']) == {'prom_net', 'copy_last', 'optical_flow'}
+        table = out.with_suffix('.md').read_text()
+        for name in ('prom_net', 'copy_last', 'optical_flow'):   # a row per predictor in every metric's table
+            assert table.count(f'| {name} |') == 4
+        assert ('validation windows' in table) == (part == 'val')
+    val, test = results['val'], results['test']
+    assert val['part'] == 'val' and test['part'] == 'test' and val['split'] == test['split'] == 'trajectory'
+    bases = [{name.split('[')[0] for name in r['videos']} for r in (val, test)]
+    assert not bases[0] & bases[1]   # no video of the validation part is in the test part
+    state = torch.load(run / 'checkpoint.pt', weights_only=True)
+    assert val['n_windows'] == state['val_windows']   # exactly the windows training validated on

@@ -61,7 +61,7 @@ def test_evaluate_scores_every_backend_of_a_card(exported, tmp_path):
                           '--out', str(out)]) == 0
     result = json.loads(out.with_suffix('.json').read_text())
     assert set(result['models']) == {'prom_net@onnxruntime', 'prom_net@onnxruntime_int8', 'prom_net@openvino',
-                                     'prom_net@torch', 'copy_last'}
+                                     'prom_net@torch', 'copy_last', 'optical_flow'}
     assert set(result['backends']['prom_net']) == {'onnxruntime_int8', 'openvino', 'torch'}
     assert result['backends']['prom_net']['openvino']['passed']
 
