@@ -273,6 +273,20 @@ def trained_data(path: str) -> dict[str, Any]:
     return dict(load_checkpoint(p).get('data', {})) if p.is_file() else {}
 
 
+def trained_on(recorded: dict[str, Any], spec: DataSpec, synthetic: int | None) -> bool:
+    """Whether `spec.root` is the data of a training record (its source, or a manifest sha256 from before)."""
+    from prom_predictor.data import data_source
+
+    want = dict(recorded.get('source') or {})
+    if 'manifest_sha256' in recorded:
+        want.setdefault('manifest_sha256', recorded['manifest_sha256'])
+    if not want:
+        return str(recorded.get('root', '')) == spec.root
+    found = data_source(spec, synthetic)
+    keys = [k for k in ('manifest_sha256', 'listing_sha256') if k in want] or ['kind', 'videos']
+    return all(found.get(k) == want.get(k) for k in keys)
+
+
 # evaluate's split options: dest -> (DataSpec field, default when no model records one)
 SPLIT_OPTIONS = {'split': ('split', 'auto'), 'split_seed': ('seed', 0), 'test_fraction': ('test_fraction', 0.25),
                  'val_fraction': ('val_fraction', 0.15), 'held_out_goal': ('held_out_goal', DEFAULT_HELD_OUT_GOAL),
@@ -333,12 +347,17 @@ def _main(argv: list[str]) -> int:
     predictors += [make(n_out) for make in BASELINES.values()]
     # The split is the first model's own, so that its validation and test parts are the ones it was kept from.
     recorded = trained_data(args.model[0].partition('=')[2]) if args.model else {}
-    recorded.setdefault('val_fraction', 0.0 if recorded else SPLIT_OPTIONS['val_fraction'][1])
+    root = args.data or f'synthetic:{args.synthetic}'
+    if recorded and not trained_on(recorded, DataSpec(root=root), args.synthetic):
+        # other data than the model's: its split settings mean nothing here (its frame period still does)
+        recorded = {'frame_period': recorded['frame_period']} if 'frame_period' in recorded else {}
+        print(f'{root} is not the data the first model was trained on: its split settings are not used')
+    recorded.setdefault('val_fraction', 0.0 if 'split' in recorded else SPLIT_OPTIONS['val_fraction'][1])
     chosen = {field: getattr(args, dest) if getattr(args, dest) is not None else recorded.get(field, default)
               for dest, (field, default) in SPLIT_OPTIONS.items()}
     goal = chosen['held_out_goal']
     chosen['held_out_goal'] = parse_goal(goal) if isinstance(goal, str) else (float(goal[0]), float(goal[1]))
-    spec = DataSpec(root=args.data or f'synthetic:{args.synthetic}', height=size, width=size, grey=channels == 1,
+    spec = DataSpec(root=root, height=size, width=size, grey=channels == 1,
                     n_in=n_in, n_out=n_out, test_step=args.test_step, **chosen)
     splits = load_splits(spec, args.synthetic)
     videos = splits.part(args.part)

@@ -81,7 +81,7 @@ def test_validation_and_test_parts_are_scored_apart_with_every_baseline_beside_t
     from prom_predictor.train import main as train
     run = tmp_path / 'run'
     assert train(['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25',
-                  '--batch', '4', '--threads', '1', '--steps', '1', '--out', str(run)]) == 0
+                  '--batch', '4', '--threads', '1', '--steps', '1', '--test-fraction', '0.5', '--out', str(run)]) == 0
     results = {}
     for part in ('val', 'test'):
         out = tmp_path / part
@@ -100,3 +100,7 @@ def test_validation_and_test_parts_are_scored_apart_with_every_baseline_beside_t
     assert not bases[0] & bases[1]   # no video of the validation part is in the test part
     state = torch.load(run / 'checkpoint.pt', weights_only=True)
     assert val['n_windows'] == state['val_windows']   # exactly the windows training validated on
+    assert val['data']['test_fraction'] == test['data']['test_fraction'] == 0.5   # the model's own split
+    other = tmp_path / 'other'   # other data than the model's: its split settings do not apply
+    assert main(['--synthetic', '12', '--threads', '1', '--model', f'prom_net={run}', '--out', str(other)]) == 0
+    assert json.loads(other.with_suffix('.json').read_text())['data']['test_fraction'] == 0.25
