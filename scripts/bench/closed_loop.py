@@ -49,11 +49,14 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--family', default=BenchConfig.family, choices=sorted(FAMILIES))
     parser.add_argument('--environment', default=BenchConfig.environment, help='prom_sim environment (look)')
     parser.add_argument('--model', default=str(SHIPPED_MODEL), help='model card of mpc_prom_net')
+    parser.add_argument('--ego-model', default=BenchConfig.ego_model,
+                        help='mpc_prom_net_ego: checkpoint or card of an ego-motion-aware PROM-Net')
     parser.add_argument('--episodes', type=int, default=BenchConfig.episodes)
     parser.add_argument('--seed', type=int, default=BenchConfig.seed, help='first seed; episodes use seed, seed+1..')
     parser.add_argument('--max-steps', type=int, default=BenchConfig.max_steps, help='0.1 s steps per episode')
-    parser.add_argument('--policies', default=','.join(POLICIES),
-                        help='comma-separated subset of ' + ', '.join(POLICIES))
+    parser.add_argument('--policies', default='',
+                        help='comma-separated subset of ' + ', '.join(POLICIES) + ' (default: all; mpc_prom_net_ego '
+                        'with --ego-model)')
     parser.add_argument('--threads', type=int, default=BenchConfig.threads, help='ONNX Runtime threads per worker')
     parser.add_argument('--workers', type=int, default=1, help='processes running episodes (same results)')
     parser.add_argument('--without-critics', default='', metavar='A,B',
@@ -67,11 +70,14 @@ def main(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     if args.episodes < 1 or args.max_steps < 1:
         raise ConfigError('--episodes and --max-steps must be at least 1')
-    policies = names(args.policies, POLICIES, 'policy')
+    policies = names(args.policies or ','.join(p for p in POLICIES if p != 'mpc_prom_net_ego' or args.ego_model),
+                     POLICIES, 'policy')
+    if 'mpc_prom_net_ego' in policies and not args.ego_model:
+        raise ConfigError('mpc_prom_net_ego needs --ego-model (a checkpoint or card of an ego-motion-aware PROM-Net)')
     without = tuple(names(args.without_critics, ALL_CRITICS, 'critic'))
     config = BenchConfig(family=args.family, environment=args.environment, episodes=3 if args.quick else args.episodes,
                          seed=args.seed, max_steps=150 if args.quick else args.max_steps, threads=args.threads,
-                         without_critics=without)
+                         without_critics=without, ego_model=args.ego_model)
     card = load_card(args.model)
     ablation = '-without-' + '-'.join(without) if without else ''
     log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' /

@@ -2,7 +2,8 @@
 
 Every MPC policy gets a prediction on the same cadence (one per model tick once n_in frames are buffered) and the
 same wheel odometry the prom_sim node publishes, so only where the obstacles come from differs:
-`prom_net` (the network's frames, as the node runs it), `optical_flow` (the camera frames extrapolated by flow),
+`prom_net` (the network's frames, as the node runs it), `prom_net_ego` (an ego-motion-aware network's frames:
+it is told the odometry over its inputs and the planner's nominal plan), `optical_flow` (the camera frames extrapolated by flow),
 `constant_velocity` and `reactive` (blob in the camera frames, moved on or held), `oracle` (the crossers' true
 future), `oracle_in_view` (the same for crossers the camera sees now), `blind` (no obstacle critics);
 `straight` ignores everything.
@@ -15,13 +16,14 @@ from typing import Any, Protocol
 
 import numpy as np
 from mpc_planner.config import PlannerConfig
-from mpc_planner.data import CameraFrame, ObstacleForecast, PredictedFrames
+from mpc_planner.data import CameraFrame, ObstacleForecast, Plan, PredictedFrames
 from mpc_planner.obstacles import ObstaclePredictor, OraclePredictor, make_predictor
 from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner, apply, transform_between
 from prom_common.errors import ConfigError
-from prom_predictor.baselines import OpticalFlow
+from prom_predictor.baselines import OpticalFlow, TorchPredictor
 from prom_predictor.config import PredictorConfig
+from prom_predictor.ego_warp import EgoWarp, plan_velocities
 from prom_predictor.filmstrip import to_mono8
 from prom_predictor.inference import Backend
 from prom_predictor.model_card import ModelCard
@@ -33,8 +35,8 @@ from prom_sim.scenarios import in_view
 STRAIGHT_SPEED = 0.25  # m/s, the speed the crossers are timed against
 BLIND_CRITICS = ['goal', 'smoothness', 'prefer_forward']
 ORACLES = ('oracle', 'oracle_in_view')
-FRAME_SOURCES = ('prom_net', 'optical_flow')   # obstacles from predicted frames
-POLICIES = ('mpc_prom_net', 'mpc_optical_flow', 'mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle_in_view',
+FRAME_SOURCES = ('prom_net', 'prom_net_ego', 'optical_flow')   # obstacles from predicted frames
+POLICIES = ('mpc_prom_net', 'mpc_prom_net_ego', 'mpc_optical_flow', 'mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle_in_view',
             'mpc_oracle', 'mpc_blind', 'straight')
 
 
@@ -78,7 +80,7 @@ class MpcPolicy:
     """MpcPlanner in the loop, fed one prediction per model tick and the wheel odometry every control step."""
 
     def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
-                 without_critics: tuple[str, ...] = ()) -> None:
+                 without_critics: tuple[str, ...] = (), ego_model: TorchPredictor | None = None) -> None:
         self.name = f'mpc_{obstacles}'
         self.obstacles = obstacles
         self.card = card
@@ -88,6 +90,11 @@ class MpcPolicy:
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
         if obstacles == 'prom_net' and backend is None:
             raise ConfigError('mpc_prom_net needs an inference backend')
+        if obstacles == 'prom_net_ego' and ego_model is None:
+            raise ConfigError('mpc_prom_net_ego needs an ego-motion-aware model (--ego-model)')
+        self.ego_model = ego_model
+        self.odometry: dict[int, tuple[float, float]] = {}   # stamp ns → measured (v, w), for the window's frames
+        self.last_plan: tuple[float, Plan] | None = None      # (time, plan) of the last step
         self.flow = OpticalFlow(card.n_out) if obstacles == 'optical_flow' else None
         self.planner = MpcPlanner(self.settings)
         self.stream = FrameStream(card.n_in, card.frame_period, PredictorConfig().max_gap)
@@ -104,18 +111,23 @@ class MpcPolicy:
         if self.obstacles in ORACLES + ('blind',):
             predictor = OraclePredictor(config)
         elif self.obstacles in FRAME_SOURCES:
-            predictor = make_predictor('prom_net', config)
+            predictor = make_predictor('prom_net', config)   # the same conversion of frames into obstacles
         else:
             predictor = make_predictor(self.obstacles, config)
         self.planner = MpcPlanner(config, predictor)
         self.planner.set_camera(cam.K, cam.width, cam.height)
         self.stream.reset()
         self.forecast_log = []
+        self.odometry, self.last_plan = {}, None
+        if self.ego_model is not None:
+            self.ego_model.warp = EgoWarp(cam.scaled_to(self.card.width, self.card.height), self.card.frame_period,
+                                          self.card.n_out)
 
     def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
         card, now = self.card, float(info['time'])
         odometry = np.asarray(info['odometry'], dtype=np.float64)   # (x, y, yaw, v, w), as prom_sim publishes it
         self.planner.on_odometry(now, odometry[:3], float(odometry[3]), float(odometry[4]))
+        self.odometry[round(now * 1e9)] = (float(odometry[3]), float(odometry[4]))
         h, w = obs.shape[:2]
         image = decode_image('rgb8', h, w, w * 3, obs.tobytes())                          # (H, W, 3) in [0, 1]
         frame = to_model_input(image, card.channels, card.height, card.width)             # (C, h, w)
@@ -128,6 +140,10 @@ class MpcPolicy:
                 assert self.backend is not None
                 predicted, latent = self.backend.predict(window.frames)                 # (1, K, C, h, w), (1, ...)
                 frames, latent_state = to_mono8(predicted[0]), latent[0]
+            elif self.obstacles == 'prom_net_ego':
+                assert self.ego_model is not None
+                predicted = self.ego_model.predict(window.frames, self._motion(window.stamps_ns, now))
+                frames, latent_state = to_mono8(predicted[0]), self.latent
             elif self.flow is not None:
                 frames, latent_state = to_mono8(self.flow.predict(window.frames)[0]), self.latent
             else:
@@ -139,7 +155,23 @@ class MpcPolicy:
                 # the points are in the robot frame at forecast_pose (odometry frame); put that pose in the world
                 to_world = transform_between(np.asarray(info['ego_pose'], dtype=np.float64), self.planner.pose_at(now))
                 self.forecast_log.append((stamp, apply(to_world, self.planner.forecast_pose), self.planner.forecast))
-        return self.planner.step(now).command
+        plan = self.planner.step(now)
+        self.last_plan = (now, plan)
+        return plan.command
+
+    def _motion(self, stamps_ns: list[int], now: float) -> np.ndarray:
+        """(1, n_in + n_out, 2): the odometry at each input frame, then the planner's nominal plan resampled to the
+        predicted frames (zeros before the first plan: the robot is standing)."""
+        times = np.fromiter(self.odometry, dtype=np.int64)            # control steps so far, in order
+        nearest = [int(times[np.argmin(np.abs(times - s))]) for s in stamps_ns]
+        past = [self.odometry[t] for t in nearest]
+        if self.last_plan is None:
+            future = np.zeros((self.card.n_out, 2), np.float32)
+        else:
+            when, plan = self.last_plan
+            future = plan_velocities(plan.controls, plan.model_dt, now - when, self.card.frame_period,
+                                     self.card.n_out)
+        return np.concatenate([np.asarray(past, np.float32), future])[None]
 
     def _set_oracle_future(self, env: SimEnv, info: dict[str, Any], in_view_only: bool) -> None:
         """Crossers' true poses at stamp + k·frame_period, k = 1..K, in the ego frame now (what a perfect
@@ -156,9 +188,9 @@ class MpcPolicy:
 
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
-                without_critics: tuple[str, ...] = ()) -> Policy:
+                without_critics: tuple[str, ...] = (), ego_model: TorchPredictor | None = None) -> Policy:
     if name == 'straight':
         return StraightPolicy()
     if name.startswith('mpc_') and name in POLICIES:
-        return MpcPolicy(name[4:], card, backend, env_config, without_critics)
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego_model)
     raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")

@@ -66,18 +66,25 @@ class OpticalFlow:
 
 
 class TorchPredictor:
-    """A trained torch model (PROM-Net or FC-LSTM) whose forward returns (predicted, latent)."""
+    """A trained torch model (PROM-Net or FC-LSTM) whose forward returns (predicted, latent). A model with
+    `ego_warp` also needs `warp`, the EgoWarp of the camera its frames come from."""
 
     def __init__(self, model: torch.nn.Module, n_out: int, name: str, params: int = 0) -> None:
         self.model = model.eval()
         self.name, self.n_out, self.params = name, n_out, params
+        self.warp: Predictor | None = None
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         conditions = []
-        if getattr(getattr(self.model, 'cfg', None), 'motion', False):
+        cfg = getattr(self.model, 'cfg', None)
+        if getattr(cfg, 'motion', False):
             if motion is None:
                 raise ConfigError(f'{self.name} is conditioned on motion: score it on windows that carry it')
             conditions = [torch.from_numpy(np.ascontiguousarray(motion, np.float32))]
+        if getattr(cfg, 'ego_warp', False):
+            if self.warp is None:
+                raise ConfigError(f'{self.name} composites against the ego-warped frame: it needs the camera model')
+            conditions.append(torch.from_numpy(np.ascontiguousarray(self.warp.predict(frames, motion), np.float32)))
         with torch.no_grad():
             predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)), *conditions)
         return predicted.numpy()

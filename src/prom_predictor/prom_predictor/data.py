@@ -15,8 +15,9 @@ from typing import Any, Protocol
 
 import numpy as np
 import torch
+from prom_common.camera import CameraModel
 from prom_common.errors import DatasetLayoutError
-from prom_common.footage import Video, load_dataset
+from prom_common.footage import Video, camera_from_manifest, load_dataset
 
 from prom_predictor.errors import ConfigError, PromError
 
@@ -208,6 +209,15 @@ class WindowSampler:
         video, _ = self._indices(i)
         return self.frame_stride / video.fps
 
+    def camera(self, i: int) -> CameraModel | None:
+        """The camera model of window i's video (its manifest's `camera`), at the frames' size; None without one."""
+        video, _ = self._indices(i)
+        camera = video.meta.get('camera')
+        if not camera:
+            return None
+        H, W = video.frames.shape[-2:]
+        return camera_from_manifest(camera).scaled_to(int(W), int(H))
+
 
 def ego_velocities(video: Video) -> np.ndarray:
     """(T, 4) per frame: odometry v, w and commanded v, w of the robot carrying the camera (a moving-camera video's
@@ -239,6 +249,23 @@ def batch_of(source: WindowSource, indices: Sequence[int]) -> torch.Tensor:
 def motion_of(source: WindowSource, indices: Sequence[int]) -> torch.Tensor:
     """The windows' motion stacked into a (B, n_in + n_out, 2) float32 tensor (m/s, rad/s)."""
     return torch.from_numpy(np.stack([source.motion(int(i)) for i in indices]))
+
+
+def bases_of(source: WindowSampler, indices: Sequence[int], inputs: torch.Tensor, motion: torch.Tensor
+             ) -> torch.Tensor:
+    """(B, n_out, C, H, W) float: each window's last input frame (inputs (B, n_in, C, H, W) in [0, 1]) warped to
+    the poses its planned motion (B, n_in + n_out, 2) reaches (prom_predictor.ego_warp); the last frame itself where
+    the video has no camera model."""
+    from prom_predictor.ego_warp import EgoWarp
+
+    frames, moves = inputs.detach().cpu().numpy(), motion.detach().cpu().numpy()
+    out = []
+    for b, i in enumerate(indices):
+        camera = source.camera(int(i))
+        warp = EgoWarp(camera, source.frame_period(int(i)), source.n_out) if camera is not None else None
+        out.append(warp.predict(frames[b:b + 1], moves[b:b + 1])[0] if warp is not None
+                   else np.repeat(frames[b, -1:], source.n_out, axis=0))
+    return torch.from_numpy(np.stack(out)).to(inputs.device)
 
 
 def to_unit(frames: torch.Tensor) -> torch.Tensor:

@@ -65,3 +65,14 @@ class EgoWarp:
             for k, move in enumerate(future_poses(motion[b, n_in:n_in + self.n_out], self.frame_period)):
                 out[b, k] = warp(last, camera, tuple(move)).reshape(H, W, C).transpose(2, 0, 1)
         return out
+
+
+def plan_velocities(controls: np.ndarray, model_dt: float, elapsed: float, frame_period: float, n_out: int
+                    ) -> np.ndarray:
+    """(n_out, 2) (v, w) on the way to each predicted frame from a plan's (K, 2) controls, each held for `model_dt`
+    from the plan's start; the frames are `frame_period` apart from `elapsed` seconds after that start. Each frame gets
+    the control at the middle of its interval (the last one held past the plan's end), as the training data gives
+    the command averaged over the interval."""
+    middle = elapsed + (np.arange(n_out) + 0.5) * frame_period
+    index = np.clip(np.floor(middle / model_dt).astype(int), 0, len(controls) - 1)
+    return np.asarray(controls, dtype=np.float32)[index]

@@ -252,6 +252,29 @@ def plot_filmstrip(inputs: np.ndarray, target: np.ndarray, preds: dict[str, np.n
     plt.close(fig)
 
 
+def add_ego_warp(predictors: list[Predictor], spec: DataSpec, videos: list[Any]) -> None:
+    """On moving-camera footage (manifest `ego` and `camera`): the ego-warp baseline beside copy-last, and the warp
+    given to the models that composite against it. One camera for all the videos."""
+    from prom_predictor.ego_warp import EgoWarp
+
+    if not videos or not all(v.meta.get('ego') and v.meta.get('camera') for v in videos):
+        if any(getattr(getattr(p, 'model', None), 'cfg', None) is not None and
+               getattr(p.model.cfg, 'ego_warp', False) for p in predictors):   # type: ignore[attr-defined]
+            raise ConfigError('an ego-warp model needs moving-camera footage with a camera model in its manifest')
+        return
+    cameras = {json.dumps(v.meta['camera'], sort_keys=True) for v in videos}
+    if len(cameras) > 1:
+        raise ConfigError(f'the test videos have {len(cameras)} different cameras: the ego warp takes one')
+    source = make_windows(videos, spec, spec.test_step)
+    camera = source.camera(0)
+    assert camera is not None
+    warp = EgoWarp(camera, source.frame_period(0), spec.n_out)
+    for p in predictors:
+        if hasattr(p, 'warp'):
+            p.warp = warp
+    predictors.append(warp)
+
+
 def main(argv: list[str] | None = None) -> int:
     return run_cli(_main, argv)
 
@@ -305,6 +328,7 @@ def _main(argv: list[str]) -> int:
                     held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed, height=size, width=size,
                     grey=channels == 1, n_in=n_in, n_out=n_out, test_step=args.test_step)
     _, test_videos = load_splits(spec, args.synthetic)
+    add_ego_warp(predictors, spec, test_videos)
     result = score(predictors, spec, test_videos, threshold=args.fg_threshold)
     result = {'split': args.split, 'data': spec.to_json(), 'test_videos': [v.name for v in test_videos],
               'models_from': {item.partition('=')[0]: item.partition('=')[2] for item in args.model},

@@ -7,7 +7,11 @@ the encoder. Two additions where the paper is silent, both measured in docs/prom
 and a composite output (a mask chooses per pixel between the last input frame and a drawn value); `skip64=False,
 output='frame'` is the paper's text. `width_mult` scales every channel count, `channels=3` makes it RGB. With
 `motion`, the model is told how the camera's robot moves (its measured velocity over the input frames, its planned
-velocity over the predicted ones), tiled into the 8×8 bottleneck as CDNA and SAVP tile actions. Plain torch."""
+velocity over the predicted ones), tiled into the 8×8 bottleneck as CDNA and SAVP tile actions. With `ego_warp` as
+well, each predicted frame is composited against the last frame warped by the planned ego-motion (prom_predictor.
+ego_warp: the ground-plane homography of the camera model, computed outside the network from the camera the frames
+come from), and the full-size skip reads that warped frame: the network only has to draw what the warp gets wrong,
+the movers. Plain torch."""
 from __future__ import annotations
 
 import json
@@ -43,6 +47,7 @@ class PromNetConfig:
     skip64: bool = True  # also skip the first convolution's full-size features into a 3×3 output convolution
     output: str = 'composite'  # 'frame': the decoder draws each frame (the paper); 'composite': see the module doc
     motion: bool = False  # conditioned on the robot's (v, w) per frame: measured over the inputs, planned after
+    ego_warp: bool = False  # composite against the ego-warped last frame (a `base` input); needs motion, composite
 
     def ch(self, n: int) -> int:
         return max(1, round(n * self.width_mult))
@@ -60,6 +65,8 @@ class PromNetConfig:
             raise ValueError('n_in, n_out and width_mult must be positive')
         if self.output not in OUTPUTS:
             raise ValueError(f'output must be one of {", ".join(OUTPUTS)}, got {self.output!r}')
+        if self.ego_warp and not (self.motion and self.output == 'composite' and self.skip64):
+            raise ValueError('ego_warp needs motion, the composite output and skip64')
 
 
 @dataclass
@@ -132,12 +139,21 @@ class PromNet(nn.Module):
         else:
             self.up3 = nn.ConvTranspose2d(d3, out_ch, 4, stride=2, padding=1)
             self.head = nn.Identity()
+        if cfg.ego_warp:   # start by trusting the warp (mask ≈ 0.98): the network learns where it is wrong
+            assert isinstance(self.head, nn.Conv2d) and self.head.bias is not None
+            with torch.no_grad():
+                self.head.bias[cfg.channels:] = 4.0
 
-    def forward(self, frames: Tensor, motion: Tensor | None = None) -> tuple[Tensor, Tensor]:
+    def forward(self, frames: Tensor, motion: Tensor | None = None, base: Tensor | None = None
+                ) -> tuple[Tensor, Tensor]:
         """frames (B, n_in, C, H, W) in [0, 1] → predicted (B, n_out, C, H, W) in [0, 1], latent (B, 32, H/8, W/8).
         motion (B, n_in + n_out, 2): the robot's (v, w) in m/s and rad/s, measured while each input frame was taken,
-        then planned on the way to each predicted one (required with cfg.motion, else ignored)."""
+        then planned on the way to each predicted one (required with cfg.motion, else ignored). base (B, n_out, C, H,
+        W): the last frame warped to each predicted frame's planned pose (required with cfg.ego_warp)."""
         B, T, C, H, W = frames.shape
+        if self.cfg.ego_warp and (base is None or base.shape != (B, self.cfg.n_out, C, H, W)):
+            raise ValueError(f'this model composites against the ego-warped last frame: pass base '
+                             f'(B, {self.cfg.n_out}, {C}, {H}, {W})')
         tiled: Tensor | None = None
         if self.cfg.motion:
             if motion is None or motion.shape != (B, T + self.cfg.n_out, 2):
@@ -160,6 +176,9 @@ class PromNet(nn.Module):
         skip16 = s1[0]  # (B, e1, H/4, W/4)
         skip32 = pooled.reshape(B, T, *pooled.shape[1:])[:, -1]  # (B, c1, H/2, W/2)
         skip64 = full.reshape(B, T, *full.shape[1:])[:, -1]  # (B, c1, H, W)
+        if base is not None and self.cfg.ego_warp:   # the warped frames' features instead, one per predicted frame
+            warped = torch.relu(self.conv1(base.reshape(B * self.cfg.n_out, C, H, W)))
+            warped = warped.reshape(B, self.cfg.n_out, *warped.shape[1:])
         d1, d2 = s2, s1  # forecaster states start from the encoder's
         d3 = self._zeros(frames, self.dec3.hidden, H // 2, W // 2)
         out = []
@@ -170,11 +189,12 @@ class PromNet(nn.Module):
             y = torch.relu(self.up2(self.bn2(d2[0])))  # (B, d3, H/2, W/2)
             d3 = self.dec3(torch.cat([y, skip32], dim=1), d3)
             y = self.up3(self.bn3(d3[0]))
-            if self.cfg.skip64:  # (B, c1, H, W) + the last frame's features → (B, C[+1], H, W)
-                y = self.head(torch.cat([torch.relu(y), skip64], dim=1))
-            if self.cfg.output == 'composite':  # mask · last frame + (1 − mask) · drawn frame
+            if self.cfg.skip64:  # (B, c1, H, W) + the last (or warped) frame's features → (B, C[+1], H, W)
+                y = self.head(torch.cat([torch.relu(y), warped[:, k] if self.cfg.ego_warp else skip64], dim=1))
+            if self.cfg.output == 'composite':  # mask · last (or warped) frame + (1 − mask) · drawn frame
                 mask = torch.sigmoid(y[:, C:])
-                out.append(mask * frames[:, -1] + (1 - mask) * torch.sigmoid(y[:, :C]))
+                kept = base[:, k] if base is not None and self.cfg.ego_warp else frames[:, -1]
+                out.append(mask * kept + (1 - mask) * torch.sigmoid(y[:, :C]))
             else:
                 out.append(torch.sigmoid(y))  # (B, C, H, W)
         return torch.stack(out, dim=1), latent
@@ -257,6 +277,8 @@ def count_flops(model: nn.Module, n_in: int, channels: int, height: int, width: 
             cfg = getattr(model, 'cfg', None)
             conditions = [torch.zeros(1, n_in + cfg.n_out, 2)] if cfg is not None and getattr(cfg, 'motion', False) \
                 else []
+            if cfg is not None and getattr(cfg, 'ego_warp', False):
+                conditions.append(torch.zeros(1, cfg.n_out, channels, height, width))
             model(torch.zeros(1, n_in, channels, height, width), *conditions)
     finally:
         model.train(was_training)

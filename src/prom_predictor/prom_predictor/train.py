@@ -32,6 +32,7 @@ from prom_predictor.data import (
     SPLITS,
     DataSpec,
     WindowSource,
+    bases_of,
     batch_of,
     load_splits,
     make_windows,
@@ -69,6 +70,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--motion', action='store_true',
                    help="PROM-Net conditioned on the camera robot's motion (measured, then planned; the ego preset's "
                    'manifest has it, a still camera is zero motion)')
+    p.add_argument('--ego-warp', action='store_true',
+                   help='with --motion (implied): composite each predicted frame against the last frame warped by '
+                   "the planned ego-motion through the manifest's camera model (prom_predictor.ego_warp)")
     p.add_argument('--hidden', type=int, default=FcLstmConfig.hidden, help='FC-LSTM hidden units')
     p.add_argument('--rgb', action='store_true', help='colour frames (3 channels) instead of grey')
     p.add_argument('--size', type=int, default=64, help='frame height = width in pixels')
@@ -116,7 +120,8 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
                                   channels=3 if args.rgb else 1)
     if args.arch == 'fc_lstm':
         return FcLstmConfig(hidden=args.hidden, **common)
-    return PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion, **common)
+    return PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion or args.ego_warp,
+                         ego_warp=args.ego_warp, **common)
 
 
 def open_sources(spec: DataSpec, synthetic: int | None) -> tuple[WindowSource, WindowSource]:
@@ -295,6 +300,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
                 idx = order[batch_in_epoch * per_rank:(batch_in_epoch + 1) * per_rank]
                 x = to_unit(batch_of(source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
                 conditions = [motion_of(source, idx).to(device)] if getattr(cfg, 'motion', False) else []
+                if getattr(cfg, 'ego_warp', False):
+                    conditions.append(bases_of(source, idx, x[:, :cfg.n_in], conditions[0]))
                 pred, _ = net(x[:, :cfg.n_in], *conditions)
                 loss = nn.functional.mse_loss(pred, x[:, cfg.n_in:])
                 opt.zero_grad(set_to_none=True)
