@@ -3,10 +3,10 @@
 Every MPC policy gets a prediction on the same cadence (one per model tick once n_in frames are buffered) and the
 same wheel odometry the prom_sim node publishes, so only where the obstacles come from differs:
 `prom_net` (the network's frames, as the node runs it), `prom_net_ego` (an ego-motion-aware network's frames:
-it is told the odometry over its inputs and the planner's nominal plan), `optical_flow` (the camera frames extrapolated by flow),
-`constant_velocity` and `reactive` (blob in the camera frames, moved on or held), `oracle` (the crossers' true
-future), `oracle_in_view` (the same for crossers the camera sees now), `blind` (no obstacle critics);
-`straight` ignores everything.
+it is told the odometry over its inputs and the planner's nominal plan), `optical_flow` (the camera frames
+extrapolated by flow), `constant_velocity` and `reactive` (blob in the camera frames, moved on or held), `oracle`
+(the crossers' true future), `oracle_in_view` (the same for crossers the camera sees now), `blind` (no obstacle
+critics); `straight` ignores everything.
 """
 from __future__ import annotations
 
@@ -36,8 +36,8 @@ STRAIGHT_SPEED = 0.25  # m/s, the speed the crossers are timed against
 BLIND_CRITICS = ['goal', 'smoothness', 'prefer_forward']
 ORACLES = ('oracle', 'oracle_in_view')
 FRAME_SOURCES = ('prom_net', 'prom_net_ego', 'optical_flow')   # obstacles from predicted frames
-POLICIES = ('mpc_prom_net', 'mpc_prom_net_ego', 'mpc_optical_flow', 'mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle_in_view',
-            'mpc_oracle', 'mpc_blind', 'straight')
+POLICIES = ('mpc_prom_net', 'mpc_prom_net_ego', 'mpc_optical_flow', 'mpc_constant_velocity', 'mpc_reactive',
+            'mpc_oracle_in_view', 'mpc_oracle', 'mpc_blind', 'straight')
 
 
 class Policy(Protocol):
