@@ -251,20 +251,21 @@ def motion_of(source: WindowSource, indices: Sequence[int]) -> torch.Tensor:
     return torch.from_numpy(np.stack([source.motion(int(i)) for i in indices]))
 
 
-def bases_of(source: WindowSampler, indices: Sequence[int], inputs: torch.Tensor, motion: torch.Tensor
+def bases_of(source: WindowSource, indices: Sequence[int], inputs: torch.Tensor, motion: torch.Tensor
              ) -> torch.Tensor:
     """(B, n_out, C, H, W) float: each window's last input frame (inputs (B, n_in, C, H, W) in [0, 1]) warped to
     the poses its planned motion (B, n_in + n_out, 2) reaches (prom_predictor.ego_warp); the last frame itself where
-    the video has no camera model."""
+    the video has no camera model (or the source no cameras, like the synthetic clips)."""
     from prom_predictor.ego_warp import EgoWarp
 
     frames, moves = inputs.detach().cpu().numpy(), motion.detach().cpu().numpy()
+    n_out = moves.shape[1] - frames.shape[1]
     out = []
     for b, i in enumerate(indices):
-        camera = source.camera(int(i))
-        warp = EgoWarp(camera, source.frame_period(int(i)), source.n_out) if camera is not None else None
-        out.append(warp.predict(frames[b:b + 1], moves[b:b + 1])[0] if warp is not None
-                   else np.repeat(frames[b, -1:], source.n_out, axis=0))
+        camera = source.camera(int(i)) if isinstance(source, WindowSampler) else None
+        out.append(EgoWarp(camera, source.frame_period(int(i)), n_out).predict(frames[b:b + 1], moves[b:b + 1])[0]
+                   if isinstance(source, WindowSampler) and camera is not None
+                   else np.repeat(frames[b, -1:], n_out, axis=0))
     return torch.from_numpy(np.stack(out)).to(inputs.device)
 
 
