@@ -55,6 +55,14 @@ class ObstacleForecast:
 
 
 @dataclass
+class EgoMotion:
+    """Where the camera is for a prediction's frames: the robot's pose at its stamp (odometry frame) and, per
+    predicted frame, its planned pose then, relative to that one (the planner's nominal plan)."""
+    pose: np.ndarray              # (3,) x, y, yaw at the prediction's stamp
+    future: np.ndarray            # (K, 3) at stamp + (k + 1) · frame_period, in the robot frame at the stamp
+
+
+@dataclass
 class ObstacleCostMap:
     """Inflated obstacle cost per future step on a square grid centred on the robot at `stamp`.
 

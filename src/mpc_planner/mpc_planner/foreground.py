@@ -2,7 +2,8 @@
 
 The background is a per-pixel median over the most recent frames: an obstacle that moves is in any one pixel for
 less than half of them, so it drops out, while the static scene (floor, walls) stays. Its weakness: an obstacle that
-stands still for more than half the window becomes background.
+stands still for more than half the window becomes background. On a moving camera, `MovingBackground` first warps
+each remembered frame to the view it is wanted for (prom_common.floor_warp: exact for the floor).
 """
 from __future__ import annotations
 
@@ -10,6 +11,8 @@ from collections import deque
 
 import cv2
 import numpy as np
+from prom_common.camera import CameraModel
+from prom_common.floor_warp import warp
 
 
 class BackgroundModel:
@@ -35,6 +38,36 @@ class BackgroundModel:
         if self._estimate is None:
             self._estimate = np.median(np.stack(self.frames), axis=0).astype(np.float32)
         return self._estimate
+
+
+def relative(pose: np.ndarray, frame: np.ndarray) -> tuple[float, float, float]:
+    """`pose` seen from `frame` (both (3,) x, y, yaw in one frame)."""
+    c, s = np.cos(frame[2]), np.sin(frame[2])
+    dx, dy = pose[0] - frame[0], pose[1] - frame[1]
+    return float(c * dx + s * dy), float(c * dy - s * dx), float(pose[2] - frame[2])
+
+
+class MovingBackground:
+    """Per-pixel median of the last `capacity` frames, each warped from the pose it was seen from to the pose the
+    background is wanted at (poses in one frame, e.g. odometry)."""
+
+    def __init__(self, capacity: int) -> None:
+        self.frames: deque[tuple[np.ndarray, np.ndarray]] = deque(maxlen=capacity)   # (H, W) uint8, (3,) pose
+
+    def __len__(self) -> int:
+        return len(self.frames)
+
+    def update(self, frame: np.ndarray, pose: np.ndarray) -> None:
+        if self.frames and self.frames[0][0].shape != frame.shape:
+            self.frames.clear()
+        self.frames.append((frame, np.asarray(pose, dtype=np.float64)))
+
+    def estimate(self, pose: np.ndarray, camera: CameraModel) -> np.ndarray | None:
+        """(H, W) float32 background as seen from `pose`, `camera` at the frames' size; None before a frame."""
+        if not self.frames:
+            return None
+        views = [warp(frame, camera, relative(pose, seen)) for frame, seen in self.frames]
+        return np.median(np.stack(views), axis=0).astype(np.float32)
 
 
 def foreground_mask(frame: np.ndarray, background: np.ndarray, threshold: int, min_blob_pixels: int) -> np.ndarray:

@@ -15,11 +15,19 @@ from typing import Protocol
 import cv2
 import numpy as np
 from prom_common.camera import CameraModel
+from prom_common.floor_warp import warp
 
 from mpc_planner.config import PlannerConfig
-from mpc_planner.data import CameraFrame, ObstacleCostMap, ObstacleForecast, PredictedFrames
+from mpc_planner.data import CameraFrame, EgoMotion, ObstacleCostMap, ObstacleForecast, PredictedFrames
 from mpc_planner.errors import UnknownComponentError
-from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, foreground_mask, ground_contacts
+from mpc_planner.foreground import (
+    BackgroundModel,
+    MovingBackground,
+    blob_bottom_centre,
+    foreground_mask,
+    ground_contacts,
+    relative,
+)
 
 # Frames the background must hold before foreground means anything (before that the robot waits).
 MIN_BACKGROUND_FRAMES = 5
@@ -32,8 +40,10 @@ class ObstaclePredictor(Protocol):
         """A camera frame as it arrives, and the camera model if known yet (predictors that do not need frames
         ignore them)."""
 
-    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
-        """Obstacles at the prediction's future times; None while the predictor is not ready yet."""
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel, ego: EgoMotion | None = None
+                 ) -> ObstacleForecast | None:
+        """Obstacles at the prediction's future times; None while the predictor is not ready yet. `ego`: where the
+        camera is for the prediction's frames (for predictors that compensate the robot's own motion)."""
 
 
 def _on_floor(points: np.ndarray) -> np.ndarray:
@@ -45,6 +55,13 @@ def _bearing(points: np.ndarray) -> float:
         return 0.0
     centre = points.mean(axis=0)
     return float(np.arctan2(centre[1], centre[0]))
+
+
+def _compose(pose: np.ndarray, move: np.ndarray) -> np.ndarray:
+    """The pose reached by `move` ((3,) or (2, M) points, in the frame of `pose`) from `pose`."""
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    x, y = pose[0] + c * move[0] - s * move[1], pose[1] + s * move[0] + c * move[1]
+    return np.array([x, y, pose[2] + move[2]]) if np.ndim(move) == 1 else np.array([x, y])
 
 
 def area_growth_from_distance(points: list[np.ndarray], now_points: np.ndarray) -> np.ndarray:
@@ -61,34 +78,53 @@ class PromNetPredictor:
     """Obstacles from the predicted frames. The background is estimated from the prediction stream itself (the
     first predicted frame of each recent prediction), not from the camera: the predicted frames are blurred and
     tone-shifted by the network, and a crisp camera background would light up that blur as foreground; it also costs
-    no second image subscription and no resize or time alignment."""
+    no second image subscription and no resize or time alignment. With `background_compensation` (and `ego`), the
+    remembered frames are warped by the robot's own motion: to the view of the first predicted frame for the median,
+    and that background to each predicted frame's planned view."""
 
     name = 'prom_net'
 
     def __init__(self, config: PlannerConfig) -> None:
         self.config = config
         self.background = BackgroundModel(config.background_frames)
+        self.moving = MovingBackground(config.background_frames)
 
     def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
         pass
 
-    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel, ego: EgoMotion | None = None
+                 ) -> ObstacleForecast | None:
         frames = prediction.frames                                   # (K, H, W)
         K, H, W = frames.shape
-        self.background.update(frames[0])
-        if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
-            return None
-        background = self.background.estimate()
-        assert background is not None
         cam = camera.scaled_to(W, H)
+        compensated = self.config.background_compensation and ego is not None
+        if compensated:
+            assert ego is not None
+            views = [_compose(ego.pose, ego.future[k]) for k in range(K)]   # each frame's view, odometry frame
+            self.moving.update(frames[0], views[0])
+            if len(self.moving) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
+                return None
+            first = self.moving.estimate(views[0], cam)
+            assert first is not None
+            backgrounds = [first] + [warp(first, cam, relative(views[k], views[0])) for k in range(1, K)]
+        else:
+            self.background.update(frames[0])
+            if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
+                return None
+            estimate = self.background.estimate()
+            assert estimate is not None
+            backgrounds = [estimate] * K
         points, areas, bearings = [], np.zeros(K), np.zeros(K)
         for k in range(K):   # K = 10 frames of 64 × 64: per-frame numpy work, no per-pixel loop
-            mask = foreground_mask(frames[k], background, self.config.foreground_threshold,
+            mask = foreground_mask(frames[k], backgrounds[k], self.config.foreground_threshold,
                                    self.config.min_blob_pixels)
             areas[k] = mask.sum()
             if areas[k]:
                 bearings[k] = float(cam.bearing_of_column(np.array([np.nonzero(mask)[1].mean()]))[0])
-            points.append(_on_floor(cam.pixel_to_floor(ground_contacts(mask))))
+            floor = _on_floor(cam.pixel_to_floor(ground_contacts(mask)))   # in the robot frame of the view
+            if compensated and ego is not None:   # frame k is seen from its planned pose: into the stamp's frame
+                floor = _compose(ego.future[k], floor.T).T if len(floor) else floor
+            points.append(floor)
         # growth relative to the first predicted frame, over at least 1 % of the image so specks do not explode
         reference = max(areas[0], 0.01 * H * W)
         growth = np.clip((areas - areas[0]) / reference, 0.0, None)
@@ -159,7 +195,8 @@ class ConstantVelocityPredictor:
         denominator = float(t @ t)
         return (t @ (xy - xy.mean(axis=0))) / denominator if denominator > 0 else np.zeros(2)
 
-    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel, ego: EgoMotion | None = None
+                 ) -> ObstacleForecast | None:
         if not np.isfinite(self.latest_stamp):
             return None
         K = prediction.frames.shape[0]
@@ -203,7 +240,8 @@ class OraclePredictor:
     def set_future(self, centres: np.ndarray, radii: np.ndarray) -> None:
         self.centres, self.radii = np.asarray(centres, dtype=np.float64), np.asarray(radii, dtype=np.float64)
 
-    def forecast(self, prediction: PredictedFrames, camera: CameraModel) -> ObstacleForecast | None:
+    def forecast(self, prediction: PredictedFrames, camera: CameraModel, ego: EgoMotion | None = None
+                 ) -> ObstacleForecast | None:
         K = prediction.frames.shape[0]
         if self.centres.shape[0] < K:
             return ObstacleForecast.empty(prediction.stamp, prediction.frame_period, K)

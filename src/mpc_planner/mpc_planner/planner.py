@@ -14,10 +14,19 @@ from typing import Any
 
 import numpy as np
 from prom_common.camera import CameraModel
+from prom_common.floor_warp import future_poses, plan_velocities
 
 from mpc_planner.config import PlannerConfig
 from mpc_planner.critics import make_critics
-from mpc_planner.data import CameraFrame, ObstacleCostMap, ObstacleForecast, Plan, PredictedFrames, RobotState
+from mpc_planner.data import (
+    CameraFrame,
+    EgoMotion,
+    ObstacleCostMap,
+    ObstacleForecast,
+    Plan,
+    PredictedFrames,
+    RobotState,
+)
 from mpc_planner.errors import PredictionRejected
 from mpc_planner.inputs import decode_prediction
 from mpc_planner.memory import Obstacle, ObstacleMemory, obstacles_of
@@ -201,13 +210,24 @@ class MpcPlanner:
         if self.optimizer is None:
             c = self.config
             self.optimizer = Optimizer(c, self.critics.values(), c.time_steps, c.model_dt)
-        self.forecast = self.predictor.forecast(prediction, self.camera)
+        ego = EgoMotion(self.pose_at(prediction.stamp), self._planned_poses(prediction.stamp, prediction.frame_period,
+                                                                             len(prediction.frames)))
+        self.forecast = self.predictor.forecast(prediction, self.camera, ego)
         if self.forecast is None:
             self.cost_map = None
             return
         self.forecast_pose = self.pose_at(prediction.stamp) if self.forecast.pose is None \
             else self.forecast.pose.copy()
         self.cost_map = self._cost_map(self.forecast)
+
+    def _planned_poses(self, stamp: float, frame_period: float, n: int) -> np.ndarray:
+        """(n, 3) where the nominal plan (the warm start of the last cycle) puts the robot at stamp + (k + 1) ·
+        frame_period, relative to its pose at the stamp; standing still before the first plan."""
+        if self.optimizer is None or self.last_step is None:
+            return np.zeros((n, 3))
+        controls = np.column_stack([self.optimizer.vx, self.optimizer.wz])
+        return future_poses(plan_velocities(controls, self.config.model_dt, stamp - self.last_step, frame_period, n),
+                            frame_period)
 
     def _cost_map(self, forecast: ObstacleForecast) -> ObstacleCostMap:
         """Cost layers from the forecast's stamp over the whole plan (and the watchdog's grace): the forecast's own

@@ -21,9 +21,10 @@ from mpc_planner.obstacles import ObstaclePredictor, OraclePredictor, make_predi
 from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner, apply, transform_between
 from prom_common.errors import ConfigError
+from prom_common.floor_warp import plan_velocities
 from prom_predictor.baselines import OpticalFlow, TorchPredictor
 from prom_predictor.config import PredictorConfig
-from prom_predictor.ego_warp import EgoWarp, plan_velocities
+from prom_predictor.ego_warp import EgoWarp
 from prom_predictor.filmstrip import to_mono8
 from prom_predictor.inference import Backend
 from prom_predictor.model_card import ModelCard
@@ -88,6 +89,8 @@ class MpcPolicy:
         self.settings = planner_config(card, env_config, without_critics)
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
+        if obstacles == 'prom_net_ego':   # its frames are seen from the planned poses: so is their background
+            self.settings = replace(self.settings, background_compensation=True)
         if obstacles == 'prom_net' and backend is None:
             raise ConfigError('mpc_prom_net needs an inference backend')
         if obstacles == 'prom_net_ego' and ego_model is None:

@@ -1,49 +1,13 @@
-"""Ego-motion compensation by the ground plane: where the camera's own motion moves the static scene in the image.
+"""Ego-motion compensation for the predictor: where the camera's own motion moves the static scene in the image.
 
-The robot's planned velocities say where the camera will be at each predicted frame; the floor homography of the
-camera model (prom_common.camera) says where each floor pixel of the last frame will then appear, and the homography
-of the plane at infinity where each pixel above the horizon will. `EgoWarp` is the baseline built on it: the last
-frame warped to each future pose, i.e. copy-last for a moving camera. Things that stand up from the floor (walls,
-crossers) are only approximately right: their parallax is not the floor's.
+The robot's planned velocities say where the camera will be at each predicted frame; prom_common.floor_warp moves the
+last frame there through the ground plane. `EgoWarp` is the baseline built on it: copy-last for a moving camera.
 """
 from __future__ import annotations
 
-import math
-
-import cv2
 import numpy as np
 from prom_common.camera import CameraModel
-
-
-def future_poses(velocities: np.ndarray, dt: float) -> np.ndarray:
-    """(K, 2) (v, w) held over each step of `dt` → (K, 3) poses (x, y, yaw) after each step, in the frame of the
-    start. Euler steps like the planner's rollout: the position advances along the yaw at the start of the step."""
-    poses = np.zeros((len(velocities), 3))
-    x = y = yaw = 0.0
-    for k, (v, w) in enumerate(np.asarray(velocities, dtype=np.float64)):
-        x, y, yaw = x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw), yaw + w * dt
-        poses[k] = x, y, yaw
-    return poses
-
-
-def warp_maps(camera: CameraModel, move: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray]:
-    """cv2.remap maps (H, W) float32 for the image after `move`: each pixel's source in the image before it."""
-    H, W = camera.height, camera.width
-    u, v = np.meshgrid(np.arange(W, dtype=np.float64), np.arange(H, dtype=np.float64))
-    pixels = np.stack([u.ravel(), v.ravel(), np.ones(H * W)])                              # (3, H·W) after
-    floor = np.linalg.inv(camera.floor_homography(move)) @ pixels
-    far = np.linalg.inv(camera.rotation_homography(move[2])) @ pixels
-    below = (pixels[1] > camera.horizon_row())[None]
-    with np.errstate(divide='ignore', invalid='ignore'):
-        source = np.where(below & (floor[2] > 1e-9), floor / floor[2], far / far[2])
-    source = np.nan_to_num(source, nan=-1.0, posinf=-1.0, neginf=-1.0)
-    return source[0].reshape(H, W).astype(np.float32), source[1].reshape(H, W).astype(np.float32)
-
-
-def warp(image: np.ndarray, camera: CameraModel, move: tuple[float, float, float]) -> np.ndarray:
-    """(H, W[, C]) image as the camera would see the static scene after `move` (edges replicated)."""
-    map_u, map_v = warp_maps(camera, move)
-    return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+from prom_common.floor_warp import future_poses, warp
 
 
 class EgoWarp:
@@ -66,13 +30,3 @@ class EgoWarp:
                 out[b, k] = warp(last, camera, tuple(move)).reshape(H, W, C).transpose(2, 0, 1)
         return out
 
-
-def plan_velocities(controls: np.ndarray, model_dt: float, elapsed: float, frame_period: float, n_out: int
-                    ) -> np.ndarray:
-    """(n_out, 2) (v, w) on the way to each predicted frame from a plan's (K, 2) controls, each held for `model_dt`
-    from the plan's start; the frames are `frame_period` apart from `elapsed` seconds after that start. Each frame gets
-    the control at the middle of its interval (the last one held past the plan's end), as the training data gives
-    the command averaged over the interval."""
-    middle = elapsed + (np.arange(n_out) + 0.5) * frame_period
-    index = np.clip(np.floor(middle / model_dt).astype(int), 0, len(controls) - 1)
-    return np.asarray(controls, dtype=np.float32)[index]

@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 from prom_common.camera import CameraModel
-from prom_predictor.ego_warp import EgoWarp, future_poses, warp
+from prom_common.floor_warp import future_poses, warp
+from prom_predictor.ego_warp import EgoWarp
 
 
 def floor_view(camera: CameraModel, pose: tuple[float, float, float]) -> np.ndarray:
