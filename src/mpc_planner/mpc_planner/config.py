@@ -33,6 +33,10 @@ class PlannerConfig:
     # --- node: rates, watchdog, goal, input checks
     control_rate: float = field(default=20.0, metadata=param('Rate of the MPPI cycle and of /cmd_vel (Hz)',
                                                              min=1.0, max=100.0, read_only=True))
+    plan_on_prediction: bool = field(default=False, metadata=param(
+        'Also run a cycle as soon as a new prediction is accepted, and restart the control timer from it, so a '
+        'command follows a prediction by one cycle, not up to a control period more; the timer goes on (watchdog, '
+        'rate) while predictions are late or missing'))
     prediction_timeout: float = field(default=0.5, metadata=param(
         'No prediction newer than this (s, node clock) → zero velocity until fresh ones return', min=0.01, max=10.0))
     goal_x: float = field(default=2.0, metadata=param('Goal x in the robot frame at start-up (m); /goal_pose overrides',
@@ -46,7 +50,8 @@ class PlannerConfig:
     horizon: int = field(default=10, metadata=param('Frames a prediction must carry (the model horizon)',
                                                     min=1, max=100))
     latent_shape: list[int] = field(default_factory=lambda: [32, 8, 8], metadata=param(
-        'Latent shape a prediction must carry (outermost first); empty = any'))
+        'Latent shape a prediction must carry (outermost first); empty = any. A prediction with no latent '
+        '(latent_shape [], from a model-free predictor) is always taken'))
     frame_encoding: str = field(default='mono8', metadata=param('Encoding the predicted frames must have',
                                                                 choices=('mono8', 'rgb8')))
     obstacle_predictor: str = field(default='prom_net', metadata=param(

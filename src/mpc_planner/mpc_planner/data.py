@@ -22,7 +22,7 @@ class PredictedFrames:
     stamp: float
     frame_period: float
     frames: np.ndarray            # (K, H, W) uint8 grey
-    latent: np.ndarray            # (C, h, w) float32, the encoder state (unused by the critics so far)
+    latent: np.ndarray            # (C, h, w) float32, the encoder state (unused by the critics so far); (0,) if none
     model_id: str = ''
 
 
@@ -115,6 +115,7 @@ class Plan:
     poses: np.ndarray             # (K, 3) in the robot frame
     model_dt: float
     status: str = 'ok'            # ok | goal_reached | stale | no_camera_info | warming_up | non_finite
+    prediction_stamp: float | None = None   # stamp of the prediction it was planned on; None: a stop, planned on none
 
     @property
     def command(self) -> tuple[float, float]:

@@ -2,18 +2,21 @@
 
 A predictor maps input frames (B, n_in, C, H, W) float32 in [0, 1] to predicted frames (B, n_out, C, H, W) in [0, 1].
 Baselines that need no training are in `BASELINES`, keyed by name; trained models come from a checkpoint or a model
-card through `load_predictor`.
+card through `load_predictor`. Only the trained models import torch (when they are made), so the node can run the
+optical-flow baseline as a backend (`backend:=optical_flow`) without it.
 """
 from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Protocol, cast
+from typing import TYPE_CHECKING, Any, Protocol, cast
 
 import numpy as np
-import torch
 
 from prom_predictor.errors import ConfigError
+
+if TYPE_CHECKING:
+    import torch
 
 
 class Predictor(Protocol):
@@ -75,6 +78,8 @@ class TorchPredictor:
         self.warp: Predictor | None = None
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
+        import torch
+
         conditions = []
         cfg = getattr(self.model, 'cfg', None)
         if getattr(cfg, 'motion', False):
@@ -109,15 +114,16 @@ BASELINES: dict[str, Callable[[int], Predictor]] = {
 
 
 def load_predictor(name: str, source: str) -> TorchPredictor:
-    """A trained model from a train run's checkpoint.pt, or from a model card (card.json or its folder)."""
+    """A trained model from a train checkpoint, a run folder (its best.pt, else its checkpoint.pt), or a model card
+    (card.json or its folder)."""
     from prom_predictor.model import build_model, config_from_dict, count_params, load_model
     from prom_predictor.model_card import load_card
-    from prom_predictor.train import load_checkpoint
+    from prom_predictor.train import load_checkpoint, run_checkpoint
 
     path = Path(source)
-    if path.is_dir() or path.suffix == '.json':
+    if (path.is_dir() and (path / 'card.json').is_file()) or path.suffix == '.json':
         model = load_model(load_card(path))
-    elif path.is_file():
+    elif (path := run_checkpoint(path)).is_file():
         state = load_checkpoint(path)
         model = build_model(config_from_dict(state['arch']))
         model.load_state_dict(state['model'])
