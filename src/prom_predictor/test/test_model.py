@@ -114,3 +114,20 @@ def test_a_motion_conditioned_model_depends_on_the_past_and_the_planned_motion()
     assert torch.equal(l0, l2) and not torch.equal(p0, p2)            # the plan only the forecast
     with pytest.raises(ValueError, match='conditioned on motion'):
         model(frames)
+
+
+def test_an_ego_warp_model_starts_from_the_warped_frame_and_needs_it():
+    torch.manual_seed(0)
+    model = build_model(PromNetConfig(n_in=3, n_out=2, ego_warp=True, motion=True)).eval()
+    frames, motion = torch.rand(1, 3, 1, 64, 64), torch.zeros(1, 5, 2)
+    base = torch.rand(1, 2, 1, 64, 64)   # stands in for the last frame warped along the plan
+    with torch.no_grad():
+        predicted, _ = model(frames, motion, base)
+        other, _ = model(frames, motion, torch.rand(1, 2, 1, 64, 64))
+    # untrained, it keeps the warped frame (mask ≈ 0.98): far nearer the base than the last input frame
+    assert (predicted - base).abs().mean() < 0.1 * (predicted - frames[:, -1:]).abs().mean()
+    assert not torch.equal(predicted, other)
+    with pytest.raises(ValueError, match='ego-warped'):
+        model(frames, motion)
+    with pytest.raises(ValueError, match='needs motion'):
+        PromNetConfig(ego_warp=True).validate()
