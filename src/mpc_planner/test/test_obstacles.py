@@ -1,13 +1,15 @@
 """Obstacle predictors behind one interface, and the cost map built from their forecasts."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from mpc_planner.config import PlannerConfig
-from mpc_planner.data import CameraFrame, ObstacleForecast
+from mpc_planner.data import CameraFrame, EgoMotion, ObstacleForecast, PredictedFrames
 from mpc_planner.errors import UnknownComponentError
 from mpc_planner.obstacles import PREDICTORS, build_cost_map, make_predictor
-from prom_testing.boxes import Box, camera_64, prediction, render
+from prom_testing.boxes import Box, camera_64, prediction, render, render_textured
 
 CAMERA = camera_64()
 CONFIG = PlannerConfig()
@@ -92,3 +94,44 @@ def test_cost_map_is_lethal_within_the_robot_radius_and_fades_across_the_inflati
     assert cost_map.lookup(xs, np.zeros_like(xs), np.ones(4, dtype=np.intp)).max() == 0.0   # empty step
     far = np.array([[100.0]])
     assert cost_map.lookup(far, far, np.zeros(1, dtype=np.intp))[0, 0] == 0.0              # off the grid
+
+
+def driving_predictions(config: PlannerConfig, boxes: list[Box], n: int = 12, v: float = 0.3
+                        ) -> list[tuple[PredictedFrames, EgoMotion]]:
+    """An ideal ego-aware predictor on a robot driving straight at `v` over a textured floor: prediction i (stamp
+    0.1·i) renders each frame from the pose the plan reaches then; `boxes` stand still (world frame)."""
+    camera = camera_64(pitch=0.14)
+    out = []
+    future = np.array([[v * 0.1 * (k + 1), 0.0, 0.0] for k in range(10)])
+    for i in range(n):
+        pose = np.array([v * 0.1 * i, 0.0, 0.0])
+        frames = np.stack([render_textured(camera, pose + f, boxes) for f in future])
+        out.append((PredictedFrames(0.1 * i, 0.1, frames, np.zeros((32, 8, 8), np.float32), 'synthetic'),
+                    EgoMotion(pose, future)))
+    return out
+
+
+def test_a_moving_camera_needs_the_compensated_background_or_the_floor_texture_becomes_obstacles():
+    camera = camera_64(pitch=0.14)
+    phantoms = {}
+    for compensation in (False, True):
+        predictor = make_predictor('prom_net', replace(CONFIG, background_compensation=compensation))
+        forecasts = [predictor.forecast(p, camera, ego) for p, ego in driving_predictions(CONFIG, [])]
+        phantoms[compensation] = sum(len(points) for f in forecasts if f is not None for points in f.points)
+    assert phantoms[False] > 50, 'without compensation the texture moving under the camera looks like obstacles'
+    assert phantoms[True] <= 0.05 * phantoms[False]
+
+
+def test_the_compensated_background_keeps_a_standing_box_where_it_is():
+    camera = camera_64(pitch=0.14)
+    predictor = make_predictor('prom_net', replace(CONFIG, background_compensation=True))
+    box = Box(2.5, 0.0)
+    for p, ego in driving_predictions(CONFIG, []):   # the background first, then the box appears
+        predictor.forecast(p, camera, ego)
+    p, ego = driving_predictions(CONFIG, [box], n=13)[-1]
+    forecast = predictor.forecast(p, camera, ego)
+    assert forecast is not None
+    for k, points in enumerate(forecast.points):   # in the robot frame at the stamp: the box's face, 2.5 - 0.36 m on
+        assert len(points), f'frame {k}: the box is found'
+        near = np.hypot(points[:, 0] - (box.x - ego.pose[0]), points[:, 1] - box.y)
+        assert np.median(near) < 0.15, f'frame {k}: at the box, not where the camera will be'

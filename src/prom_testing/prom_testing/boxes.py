@@ -46,6 +46,25 @@ def render(camera: CameraModel, boxes: Sequence[Box]) -> np.ndarray:
     return image
 
 
+def render_textured(camera: CameraModel, pose: Sequence[float], boxes: Sequence[Box] = ()) -> np.ndarray:
+    """(H, W) uint8 frame from a robot at `pose` (x, y, yaw, world frame) of a floor with a smooth texture fixed in
+    the world (±50 grey levels: a moving camera sees it move), and `boxes` given in the world frame. The texture
+    fades out beyond 3 m, where a real camera's pixels would average it (point-sampled, it would alias there)."""
+    H, W = camera.height, camera.width
+    u, v = np.meshgrid(np.arange(W, dtype=float), np.arange(H, dtype=float))
+    xy = camera.pixel_to_floor(np.column_stack([u.ravel(), v.ravel()]))
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    wx, wy = pose[0] + c * xy[:, 0] - s * xy[:, 1], pose[1] + s * xy[:, 0] + c * xy[:, 1]
+    fade = np.exp(-(np.hypot(xy[:, 0], xy[:, 1]) / 3.0) ** 4)
+    floor = (FLOOR + 50.0 * fade * np.sin(5.0 * wx) * np.cos(4.0 * wy)).reshape(H, W)
+    seen = []
+    for box in boxes:   # into the robot frame, facing the camera
+        dx, dy = box.x - pose[0], box.y - pose[1]
+        seen.append(Box(c * dx + s * dy, -s * dx + c * dy, box.width, box.height))
+    image = render(camera, seen)
+    return np.where(np.isfinite(floor) & (image == FLOOR), np.nan_to_num(floor), image).astype(np.uint8)
+
+
 def prediction(camera: CameraModel, boxes_per_frame: Sequence[Sequence[Box]], stamp: float,
                frame_period: float = 0.1, latent_shape: tuple[int, ...] = (32, 8, 8)) -> PredictedFrames:
     """A PredictedFrames whose frame k renders boxes_per_frame[k]."""
