@@ -24,6 +24,7 @@ class Frame:
     index: int = 0             # position in the source, from 0
     recorded_stamp_ns: int | None = None    # header.stamp as recorded (bags only)
     frame_id: str = ''                      # frame_id as recorded (bags only)
+    compressed: tuple[str, bytes] | None = None   # (format, data) as recorded (CompressedImage bags only)
 
     @property
     def height(self) -> int:

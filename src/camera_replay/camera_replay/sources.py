@@ -16,7 +16,7 @@ from typing import Protocol
 import numpy as np
 from prom_common.camera import CameraModel
 from prom_common.errors import FootageError
-from prom_common.footage import BAG_SUFFIXES, IMAGE_SUFFIXES, MANIFEST_NAME, VIDEO_SUFFIXES
+from prom_common.footage import IMAGE_SUFFIXES, MANIFEST_NAME
 
 from camera_replay.errors import SourceError
 from camera_replay.frames import Frame
@@ -101,23 +101,26 @@ class ImageFolderSource:
 
 @dataclass(frozen=True)
 class ArmVideo:
-    """One video of an ARM-layout folder."""
+    """One video of a folder of footage (the ARM layout, or any folder of videos and image folders)."""
 
     path: Path
-    relative: str                      # '<environment>/<trajectory_type>/<video>'
+    relative: str                      # its path in the folder ('<environment>/<trajectory_type>/<video>')
     fps: float | None = None
     camera: CameraModel | None = None
 
 
 def arm_videos(root: Path, select: str = '') -> list[ArmVideo]:
-    """The videos of an ARM folder (files or frame folders) in play order (sorted by relative path), those matching
-    `select` only, with the fps and camera of their manifest entries."""
+    """The videos of a folder (files or frame folders, at any depth) in play order (sorted by relative path), those
+    matching `select` only, with the fps and camera of their manifest entries."""
     try:
         paths = footage.find_videos(root)
         manifest = footage.read_manifest(root)
         videos = []
         for path in paths:
             relative = path.relative_to(root).as_posix()
+            if footage.is_bag(path):
+                raise SourceError(f'folder {root} holds the rosbag2 {relative}: play bags one at a time '
+                                  f'(source:={path})')
             entry = manifest.get(relative, {})
             camera = entry.get('camera')
             try:
@@ -135,7 +138,8 @@ def arm_videos(root: Path, select: str = '') -> list[ArmVideo]:
 
 
 class ArmFolderSource:
-    """An ARM-layout folder: its videos (all, or those `select` matches) played one after the other."""
+    """A folder of footage, the ARM layout or any other: its videos and image folders (all, or those `select`
+    matches) played one after the other."""
 
     def __init__(self, path: Path, select: str = '', fps: float | None = None) -> None:
         if not path.is_dir():
@@ -184,24 +188,25 @@ SOURCES: dict[str, SourceFactory] = {
 
 
 def detect_kind(path: Path) -> str:
-    """Which kind of source a path is: a bag (folder with metadata.yaml, .mcap, .db3), an ARM folder (manifest or
-    <env>/<type>/<video>), an image folder, or else a video file."""
+    """Which kind of source a path is: a bag (folder with metadata.yaml, .mcap, .db3), an ARM folder (manifest, or
+    any folder holding videos or image folders at some depth), an image folder, or else a video file."""
     if not path.exists():
         raise SourceError(f'source {path} does not exist: check the source path')
-    if path.is_dir():
-        if (path / 'metadata.yaml').is_file():
-            return 'bag'
-        if (path / MANIFEST_NAME).is_file():
-            return 'arm'
-        if any(p.suffix.lower() in IMAGE_SUFFIXES for p in path.iterdir()):
-            return 'images'
-        if any(p.suffix.lower() in VIDEO_SUFFIXES or footage.is_frame_folder(p) for p in path.glob('*/*/*')):
-            return 'arm'
-        raise SourceError(f'folder {path} has no images, no ARM videos (<environment>/<trajectory_type>/<video>) '
-                          'and no rosbag2 metadata.yaml: nothing to play')
-    if path.suffix.lower() in BAG_SUFFIXES:
+    if footage.is_bag(path):
         return 'bag'
-    return 'video'
+    if not path.is_dir():
+        return 'video'
+    if (path / MANIFEST_NAME).is_file():
+        return 'arm'
+    if footage.is_frame_folder(path):
+        return 'images'
+    try:
+        footage.find_videos(path)
+    except FootageError:
+        raise SourceError(f'folder {path} has no images, no videos or image folders at any depth (such as the ARM '
+                          'layout <environment>/<trajectory_type>/<video>) and no rosbag2 metadata.yaml: nothing to '
+                          'play') from None
+    return 'arm'
 
 
 def open_source(path: str | Path, kind: str = 'auto', options: SourceOptions | None = None,

@@ -144,3 +144,24 @@ def test_writing_over_an_existing_path_is_refused_and_a_failed_write_leaves_noth
         write_bag(broken(), tmp_path / 'other')
     assert not (tmp_path / 'other').exists()
     shutil.rmtree(tmp_path / 'bag')
+
+
+@pytest.mark.parametrize(('compression', 'exact'), [('png', True), ('jpeg', False)])
+def test_a_compressed_bag_plays_decoded_frames_with_the_recorded_stamps_and_bytes(tmp_path, compression, exact):
+    images = footage.scene(5, 64, 48)
+    footage.write_bag(tmp_path / 'bag', images, 20.0, compression=compression, start_ns=START)
+    source = open_source(tmp_path / 'bag')
+    played = list(source.frames())
+    assert source.topic == '/camera/image_raw/compressed' and source.compressed and source.fps == pytest.approx(20.0)
+    assert [p.recorded_stamp_ns for p in played] == [START + i * 50_000_000 for i in range(5)]
+    assert {p.encoding for p in played} == {'bgr8'} and {p.frame_id for p in played} == {'camera_optical_frame'}
+    for p, image in zip(played, images, strict=True):
+        error = np.abs(p.image.astype(int) - image).mean()
+        assert error == 0 if exact else error < 6   # jpeg at quality 95: a few levels
+        assert p.compressed is not None and p.compressed[0] == f'bgr8; {compression} compressed bgr8'
+    assert source.camera is not None and (source.camera.width, source.camera.height) == (64, 48)
+
+
+def test_the_raw_topic_name_finds_its_compressed_topic(tmp_path):
+    footage.write_bag(tmp_path / 'bag', footage.scene(2, 16, 12), compression='jpeg', topic='/front/image_raw')
+    assert BagSource(tmp_path / 'bag', '/front/image_raw').topic == '/front/image_raw/compressed'

@@ -56,6 +56,20 @@ def test_arm_folder_plays_all_videos_in_order_or_the_selected_ones(tmp_path):
     assert {f.clip for f in chosen} == {'street/circular/c.avi'} and len(chosen) == 4
 
 
+def test_any_folder_of_videos_and_image_folders_plays_them_all_in_name_order(tmp_path):
+    footage.write_video(tmp_path / 'mine' / 'b.avi', footage.frames(2, seed=1), fps=10.0)
+    footage.write_image_folder(tmp_path / 'mine' / 'day' / 'a', footage.frames(3, seed=2))
+    assert detect_kind(tmp_path / 'mine') == 'arm'
+    assert [f.clip for f in open_source(tmp_path / 'mine').frames()] == ['b.avi'] * 2 + ['day/a'] * 3
+
+
+def test_a_folder_holding_a_bag_asks_for_the_bag_itself(tmp_path):
+    footage.write_video(tmp_path / 'mine' / 'a.avi', footage.frames(2), fps=10.0)
+    footage.write_bag(tmp_path / 'mine' / 'rec', footage.frames(2))
+    with pytest.raises(SourceError, match='holds the rosbag2 rec: play bags one at a time'):
+        open_source(tmp_path / 'mine')
+
+
 def test_arm_manifest_gives_fps_and_intrinsics(tmp_path):
     root = footage.write_arm_folder(tmp_path / 'arm', {'lab/random/x.avi': footage.frames(2)}, fps=15.0,
                                       camera_k=K)

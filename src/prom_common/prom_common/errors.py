@@ -15,13 +15,14 @@ class CameraModelError(PromError):
 
 
 class FootageError(PromError):
-    """Footage cannot be read: a missing path, a folder not in the layout asked for, a broken manifest, a video or
-    image its decoder cannot read, or one without frames."""
+    """Footage cannot be read (or a bag written): a missing path, a folder without footage, a broken manifest, a
+    video, image or bag its decoder cannot read, one without frames, a bag without the image topic asked for (or
+    with several and none asked)."""
 
 
 class DatasetLayoutError(FootageError):
-    """A folder is not in the ARM layout (root/<environment>/<trajectory_type>/<video>) or its manifest is broken."""
+    """A path holds no footage, or an ARM-layout folder's manifest is broken."""
 
 
 class VideoDecodeError(FootageError):
-    """A video or image OpenCV cannot open or decode, or a video without frames."""
+    """A video, image or bag that cannot be opened or decoded (OpenCV, rosbags), or a video without frames."""

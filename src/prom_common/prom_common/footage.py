@@ -1,8 +1,13 @@
-"""Reading footage: video files, image folders and the ARM layout, for the replay and for training alike.
+"""Reading footage, for the replay and for training alike: video files, image folders (a folder of images is one
+video, in name order), rosbag2 (an image topic, raw or compressed: prom_common.bags), and folders holding any of
+these at any depth. Among such folders, the ARM layout:
 
-    root/<environment>/<trajectory_type>/<video>.(avi|mp4|…)    a video file, or
-    root/<environment>/<trajectory_type>/<video>/*.(png|jpg|…)  a folder of frames (sorted by name)
-    root/manifest.json                                          optional (prom_sim's datasets): fps, camera, poses
+    root/<environment>/<trajectory_type>/<video>    a video file, a folder of frames, or a bag
+    root/manifest.json                              optional (prom_sim's datasets): fps, camera, poses
+
+A folder is read as the ARM layout when it has a manifest.json or all its footage is three levels down; a video's
+environment and trajectory type then come from its path. Other footage has environment = the folder it is in and
+trajectory type 'footage'.
 
 `load_dataset` decodes each video once to (T, C, H, W) uint8 at the model's size and caches it as .npz, keyed by
 the file's path, size and mtime and the options. Sizes are (width, height), as OpenCV writes them.
@@ -21,6 +26,7 @@ import numpy as np
 
 from prom_common.camera import CameraModel, rescale_pixels
 from prom_common.errors import DatasetLayoutError, VideoDecodeError
+from prom_common.image_encoding import as_bgr8
 
 VIDEO_SUFFIXES = ('.avi', '.mp4', '.mkv', '.mov', '.webm', '.m4v', '.mpg', '.mpeg', '.wmv', '.flv', '.ogv')
 IMAGE_SUFFIXES = ('.png', '.jpg', '.jpeg', '.bmp', '.tif', '.tiff', '.pgm', '.ppm', '.webp')
@@ -29,7 +35,8 @@ MANIFEST_NAME = 'manifest.json'
 MANIFEST_FORMAT = 'prom-arm-manifest/2'   # what prom_sim writes: 1, plus moving-camera videos (`ego`, `crossers`)
 MANIFEST_FORMATS = ('prom-arm-manifest/1', MANIFEST_FORMAT)   # what the readers accept
 IMAGE_FOLDER_FPS = 30.0  # image folders carry no frame rate
-CACHE_VERSION = 1  # bump when preprocessing changes, so old caches are not reused
+FOOTAGE_TYPE = 'footage'   # trajectory_type of footage outside the ARM layout
+CACHE_VERSION = 2  # bump when preprocessing changes, so old caches are not reused
 
 
 def quiet_cv2() -> None:
@@ -50,6 +57,11 @@ def image_files(folder: Path) -> list[Path]:
 
 def is_frame_folder(path: Path) -> bool:
     return path.is_dir() and any(p.suffix.lower() in IMAGE_SUFFIXES for p in path.iterdir())
+
+
+def is_bag(path: Path) -> bool:
+    """A rosbag2: a folder with metadata.yaml, or a single .mcap / .db3 file."""
+    return (path / 'metadata.yaml').is_file() if path.is_dir() else path.suffix.lower() in BAG_SUFFIXES
 
 
 def read_image(path: Path) -> tuple[np.ndarray, str]:
@@ -105,26 +117,51 @@ def video_frames(path: Path) -> Iterator[np.ndarray]:
         capture.release()
 
 
-# ---- the ARM layout -----------------------------------------------------------------------------------------------
+# ---- finding footage ----------------------------------------------------------------------------------------------
+
+def _skipped(path: Path) -> bool:
+    return path.name.startswith('.') or '.partial' in path.name
+
 
 def find_videos(root: Path) -> list[Path]:
-    """Every video (file or frame folder) at root/<environment>/<trajectory_type>/<video>, sorted."""
-    if not root.is_dir():
-        raise DatasetLayoutError(f'{root} is not a folder: point at the root of an ARM-layout dataset '
-                                 '(root/<environment>/<trajectory_type>/<video>)')
-    found = []
-    for env in sorted(p for p in root.iterdir() if p.is_dir() and not p.name.startswith('.')):
-        for kind in sorted(p for p in env.iterdir() if p.is_dir() and not p.name.startswith('.')):
-            for item in sorted(kind.iterdir()):
-                if item.name.startswith('.') or '.partial' in item.name:
-                    continue
-                if (item.is_file() and item.suffix.lower() in VIDEO_SUFFIXES) or is_frame_folder(item):
-                    found.append(item)
+    """Every video under `root`, sorted: video files, bags (folders or files) and folders of images, at any depth
+    (a bag or an image folder is one video: nothing inside it is looked at); `root` itself when it is one."""
+    if not root.exists():
+        raise DatasetLayoutError(f'{root} is not a folder, video or bag (it does not exist): check the path')
+    found = [root] if root.is_file() else _walk(root)
     if not found:
         raise DatasetLayoutError(
-            f'no videos found in {root}: expected root/<environment>/<trajectory_type>/<video> with video files '
-            f'({", ".join(VIDEO_SUFFIXES)}) or folders of images')
+            f'no videos found in {root}: expected video files ({", ".join(VIDEO_SUFFIXES)}), folders of images, '
+            f'or rosbag2 bags ({", ".join(BAG_SUFFIXES)}, or folders with metadata.yaml) at any depth, such as the '
+            'ARM layout root/<environment>/<trajectory_type>/<video>')
     return found
+
+
+def _walk(path: Path) -> list[Path]:
+    if path.is_file():
+        return [path] if path.suffix.lower() in VIDEO_SUFFIXES + BAG_SUFFIXES else []
+    if is_bag(path) or is_frame_folder(path):
+        return [path]
+    return [video for item in sorted(path.iterdir()) if not _skipped(item) for video in _walk(item)]
+
+
+def is_arm_layout(root: Path, videos: list[Path]) -> bool:
+    """Whether footage found under `root` is in the ARM layout: a manifest.json, or every video three levels down."""
+    if not root.is_dir():
+        return False
+    return (root / MANIFEST_NAME).is_file() or bool(videos) and all(
+        len(v.relative_to(root).parts) == 3 for v in videos)
+
+
+def video_labels(root: Path, path: Path, arm: bool) -> tuple[str, str, str]:
+    """(name, environment, trajectory_type) of a video found under `root`: its path relative to the root (its own
+    name when it is the root); the ARM layout's <environment>/<trajectory_type>, else its folder's name and
+    'footage'."""
+    name = path.relative_to(root).as_posix() if path != root else path.name
+    if arm:
+        env, kind = name.split('/')[:2]
+        return name, env, kind
+    return name, path.resolve().parent.name, FOOTAGE_TYPE
 
 
 def read_manifest(root: Path) -> dict[str, dict[str, Any]]:
@@ -187,20 +224,22 @@ def _preprocess(bgr: np.ndarray, size: tuple[int, int], grey: bool) -> np.ndarra
     return np.ascontiguousarray(cv2.cvtColor(small, cv2.COLOR_BGR2RGB).transpose(2, 0, 1))
 
 
-def read_frames(path: Path, size: tuple[int, int], grey: bool) -> tuple[np.ndarray, float, tuple[int, int]]:
-    """Decode a video file or frame folder: frames (T, C, H, W) uint8, fps (0 if unknown), original (width, height)."""
-    import cv2
-
+def read_frames(path: Path, size: tuple[int, int], grey: bool, topic: str = '',
+                ) -> tuple[np.ndarray, float, tuple[int, int]]:
+    """Decode a video file, frame folder or bag (its image topic `topic`, '' = its only one): frames (T, C, H, W)
+    uint8, fps (0 if unknown), original (width, height). A bag's frames are put on a steady grid at its fps (the
+    median period of its receive times): each tick takes the nearest frame, so a dropped frame is filled by a
+    neighbour and the frames keep their times."""
+    if is_bag(path):
+        return _read_bag(path, size, grey, topic)
     frames: list[np.ndarray] = []
     original = (0, 0)
     fps = 0.0
     if path.is_dir():
-        for image in image_files(path):
-            bgr = cv2.imread(str(image), cv2.IMREAD_COLOR)
-            if bgr is None:
-                raise VideoDecodeError(f'OpenCV cannot read image {image}: replace or remove it')
-            original = (bgr.shape[1], bgr.shape[0])
-            frames.append(_preprocess(bgr, size, grey))
+        for file in image_files(path):
+            image, encoding = read_image(file)
+            original = (image.shape[1], image.shape[0])
+            frames.append(_preprocess(_bgr8(image, encoding, file), size, grey))
     else:
         _, fps = probe_video(path)
         for bgr in video_frames(path):
@@ -209,6 +248,37 @@ def read_frames(path: Path, size: tuple[int, int], grey: bool) -> tuple[np.ndarr
     if not frames:
         raise VideoDecodeError(f'{path} has no frames OpenCV can decode (empty or corrupt): remove or replace it')
     return np.stack(frames), fps, original
+
+
+def _bgr8(image: np.ndarray, encoding: str, where: Path) -> np.ndarray:
+    try:
+        return as_bgr8(image, encoding)
+    except ValueError as e:
+        raise VideoDecodeError(f'{where}: {e}') from None
+
+
+def _read_bag(path: Path, size: tuple[int, int], grey: bool, topic: str,
+              ) -> tuple[np.ndarray, float, tuple[int, int]]:
+    from prom_common.bags import BagImages
+
+    bag = BagImages(path, topic)
+    frames, times, original = [], [], (0, 0)
+    for item in bag.images():
+        frames.append(_preprocess(_bgr8(item.image, item.encoding, path), size, grey))
+        times.append(item.log_time_ns)
+        original = (int(item.image.shape[1]), int(item.image.shape[0]))
+    return np.stack(frames)[nearest_on_grid(times, bag.fps)], bag.fps, original
+
+
+def nearest_on_grid(times_ns: list[int], fps: float) -> np.ndarray:
+    """For each tick t0 + k / fps up to the last time, the index of the nearest of `times_ns` (sorted)."""
+    t = (np.asarray(times_ns, dtype=np.int64) - times_ns[0]) / 1e9
+    if len(t) < 2:
+        return np.zeros(len(t), dtype=np.int64)
+    ticks = np.arange(int(round(t[-1] * fps)) + 1) / fps
+    right = np.clip(np.searchsorted(t, ticks), 1, len(t) - 1)
+    left = right - 1
+    return np.where(ticks - t[left] <= t[right] - ticks, left, right)
 
 
 @dataclass
@@ -255,23 +325,26 @@ def ego_relative(ego_frames: list[list[float]], poses: list[list[float]]) -> lis
     return np.column_stack([world[:n, 0], c * dx + s * dy, c * dy - s * dx, world[:n, 3] - ego[:n, 2]]).tolist()
 
 
-def _cache_key(path: Path, size: tuple[int, int], grey: bool) -> str:
-    files = image_files(path) if path.is_dir() else [path]
+def _cache_key(path: Path, size: tuple[int, int], grey: bool, topic: str) -> str:
+    if path.is_dir():
+        files = sorted(p for p in path.iterdir() if p.is_file()) if is_bag(path) else image_files(path)
+    else:
+        files = [path]
     stamp = [(p.name, p.stat().st_size, p.stat().st_mtime_ns) for p in files]
-    text = json.dumps([CACHE_VERSION, str(path.resolve()), stamp, list(size), grey])
+    text = json.dumps([CACHE_VERSION, str(path.resolve()), stamp, list(size), grey, topic])
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
 
-def _load_cached(path: Path, size: tuple[int, int], grey: bool, cache_dir: Path | None,
+def _load_cached(path: Path, size: tuple[int, int], grey: bool, cache_dir: Path | None, topic: str = '',
                  ) -> tuple[np.ndarray, float, tuple[int, int]]:
-    cache_file = cache_dir / f'{_cache_key(path, size, grey)}.npz' if cache_dir is not None else None
+    cache_file = cache_dir / f'{_cache_key(path, size, grey, topic)}.npz' if cache_dir is not None else None
     if cache_file is not None and cache_file.is_file():
         try:
             with np.load(cache_file) as z:
                 return z['frames'], float(z['fps']), (int(z['original'][0]), int(z['original'][1]))
         except (OSError, ValueError, KeyError):
             pass  # a broken cache entry is rebuilt below
-    frames, fps, original = read_frames(path, size, grey)
+    frames, fps, original = read_frames(path, size, grey, topic=topic)
     if cache_file is not None:
         try:
             cache_file.parent.mkdir(parents=True, exist_ok=True)
@@ -284,22 +357,25 @@ def _load_cached(path: Path, size: tuple[int, int], grey: bool, cache_dir: Path 
 
 
 def load_dataset(root: str | os.PathLike[str], size: tuple[int, int] = (64, 64), grey: bool = True,
-                 cache_dir: str | os.PathLike[str] | None = None, use_cache: bool = True) -> list[Video]:
-    """Every video under an ARM-layout `root`, preprocessed to `size` (width, height), grey or RGB."""
+                 cache_dir: str | os.PathLike[str] | None = None, use_cache: bool = True, topic: str = '',
+                 ) -> list[Video]:
+    """Every video at `root` — a folder of footage at any depth (the ARM layout among them), or one video file,
+    image folder or bag — preprocessed to `size` (width, height), grey or RGB. `topic`: the image topic of the bags
+    ('' = each bag's only one). The cache goes to `cache_dir`, by default `.cache` in the folder (beside a single
+    video)."""
     root = Path(root)
     paths = find_videos(root)
-    manifest = read_manifest(root)
-    cache = (Path(cache_dir) if cache_dir is not None else root / '.cache') if use_cache else None
+    arm = is_arm_layout(root, paths)
+    manifest = read_manifest(root) if arm else {}
+    folder = root.parent if paths == [root] else root
+    cache = (Path(cache_dir) if cache_dir is not None else folder / '.cache') if use_cache else None
     size = (int(size[0]), int(size[1]))
     videos = []
     for path in paths:
-        rel = path.relative_to(root).as_posix()
-        meta = manifest.get(rel, {})
-        frames, fps, _ = _load_cached(path, size, grey, cache)
+        name, env, kind = video_labels(root, path, arm)
+        meta = manifest.get(name, {})
+        frames, fps, _ = _load_cached(path, size, grey, cache, topic if is_bag(path) else '')
         fps = float(meta.get('fps') or fps or IMAGE_FOLDER_FPS)
-        env, kind = rel.split('/')[:2]
-        videos.append(Video(name=rel, environment=env, trajectory_type=kind, frames=frames, fps=fps, meta=meta,
+        videos.append(Video(name=name, environment=env, trajectory_type=kind, frames=frames, fps=fps, meta=meta,
                             mover_px=mover_pixels(meta, len(frames), size)))
     return videos
-
-

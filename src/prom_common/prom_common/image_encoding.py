@@ -81,3 +81,73 @@ def grey_image(msg: Any) -> np.ndarray:
     weights = LUMA[spec.colour] + (0.0,) * (spec.channels - 3)
     grey = pixels.astype(np.float32) @ np.asarray(weights, dtype=np.float32)
     return np.clip(grey + 0.5, 0, 255).astype(np.uint8)
+
+
+# ---- sensor_msgs/CompressedImage, as image_transport's `compressed` plugin writes it ------------------------------
+COMPRESSIONS = {'jpeg': '.jpg', 'png': '.png'}
+
+
+def decode_compressed(format: str, data: bytes | bytearray | memoryview | np.ndarray) -> tuple[np.ndarray, str]:
+    """CompressedImage fields → (image, encoding). OpenCV decodes the bytes (jpeg, png, anything it reads); the image
+    comes back in the encoding recorded before the ';' of `format` ('rgb8; jpeg compressed bgr8') when that is only
+    a channel order away, else as decoded: mono8, mono16, bgr8 or bgra8. ImageDecodeError('compressed', ...)."""
+    import cv2
+
+    if 'compresseddepth' in format.lower():
+        raise ImageDecodeError('compressed', f"format '{format}': compressedDepth images are not supported "
+                                             '(record or republish the depth topic raw)')
+    buffer = np.frombuffer(data, dtype=np.uint8)
+    if buffer.size == 0:
+        raise ImageDecodeError('compressed', f"an empty CompressedImage (format '{format}')")
+    image = cv2.imdecode(buffer, cv2.IMREAD_UNCHANGED)
+    if image is None:
+        raise ImageDecodeError('compressed', f"OpenCV cannot decode the {buffer.size} bytes of a CompressedImage "
+                                             f"(format '{format}'): corrupt or not an image")
+    channels = 1 if image.ndim == 2 else image.shape[2]
+    encoding = {(1, 'uint8'): 'mono8', (1, 'uint16'): 'mono16', (3, 'uint8'): 'bgr8', (4, 'uint8'): 'bgra8'}.get(
+        (channels, image.dtype.name))
+    if encoding is None:
+        raise ImageDecodeError('compressed', f"a CompressedImage (format '{format}') decodes to {channels}-channel "
+                                             f'{image.dtype.name} pixels, which no 8-bit or mono16 encoding holds')
+    recorded = format.split(';')[0].strip() if ';' in format else ''
+    if recorded in ('rgb8', 'rgba8') and ENCODINGS[recorded].channels == channels:
+        image = image[:, :, [2, 1, 0, 3][:channels]]
+        encoding = recorded
+    return np.ascontiguousarray(image), encoding
+
+
+def encode_compressed(image: np.ndarray, encoding: str, compression: str = 'jpeg', quality: int = 95,
+                      ) -> tuple[str, bytes]:
+    """(format, data) of a CompressedImage, as image_transport's compressed publisher writes it: colour as bgr8
+    (jpeg drops alpha), grey as is; format '<encoding>; <jpeg|png> compressed <what was compressed>'."""
+    import cv2
+
+    if compression not in COMPRESSIONS:
+        raise ValueError(f"unknown compression '{compression}' (use one of {', '.join(COMPRESSIONS)})")
+    spec = ENCODINGS.get(encoding)
+    if spec is None or spec.dtype not in ('uint8', 'uint16') or (compression == 'jpeg' and spec.dtype != 'uint8'):
+        raise ValueError(f"cannot {compression}-compress '{encoding}' images (8-bit images, or mono16 as png)")
+    pixels, target = image, encoding
+    if spec.channels > 1:
+        keep = 4 if spec.channels == 4 and compression == 'png' else 3
+        order = [2, 1, 0] if spec.colour == 'rgb' else [0, 1, 2]
+        pixels = image[:, :, order + [3][:keep - 3]]
+        target = 'bgra8' if keep == 4 else 'bgr8'
+    flags = [cv2.IMWRITE_JPEG_QUALITY, int(quality)] if compression == 'jpeg' else []
+    ok, buffer = cv2.imencode(COMPRESSIONS[compression], np.ascontiguousarray(pixels), flags)
+    if not ok:
+        raise ValueError(f"OpenCV cannot {compression}-compress a {image.shape} '{encoding}' image")
+    return f'{encoding}; {compression} compressed {target}', buffer.tobytes()
+
+
+def as_bgr8(image: np.ndarray, encoding: str) -> np.ndarray:
+    """An image in any 8- or 16-bit integer encoding → (H, W) grey or (H, W, 3) BGR uint8 (16-bit: the high byte,
+    as OpenCV reduces depth); ValueError for other encodings (floating point)."""
+    spec = ENCODINGS.get(encoding)
+    if spec is None or spec.dtype not in ('uint8', 'uint16'):
+        raise ValueError(f"'{encoding}' images cannot be used as camera frames (8- or 16-bit integer encodings)")
+    if spec.dtype == 'uint16':
+        image = (image >> 8).astype(np.uint8)
+    if spec.channels == 1:
+        return image.reshape(image.shape[:2])
+    return np.ascontiguousarray(image[:, :, [2, 1, 0]] if spec.colour == 'rgb' else image[:, :, :3])

@@ -3,7 +3,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from prom_common.image_encoding import ImageDecodeError, decode, encode, grey_image
+from prom_common.image_encoding import (
+    ImageDecodeError,
+    as_bgr8,
+    decode,
+    decode_compressed,
+    encode,
+    encode_compressed,
+    grey_image,
+)
 
 
 @pytest.mark.parametrize(('encoding', 'shape', 'dtype'), [('mono8', (3, 5), np.uint8), ('bgr8', (3, 5, 3), np.uint8),
@@ -51,3 +59,56 @@ def test_grey_image_weighs_colour_channels_in_their_order_and_refuses_16_bit():
     assert grey_image(_Image('mono8', rgb[..., 0]))[0, 0] == 255
     with pytest.raises(ValueError, match='not supported'):
         grey_image(_Image('mono16', np.zeros((2, 2), np.uint16)))
+
+
+# ---- CompressedImage ------------------------------------------------------------------------------------------------
+
+def _picture(channels: int, dtype=np.uint8) -> np.ndarray:
+    """A smooth image (jpeg keeps it within a few levels), distinct per channel."""
+    yy, xx = np.mgrid[0:24, 0:32]
+    planes = [(40 + 3 * xx + 2 * yy + 50 * c) % 256 for c in range(channels)]
+    image = np.stack(planes, axis=-1) if channels > 1 else planes[0]
+    return (image * (257 if dtype == np.uint16 else 1)).astype(dtype)
+
+
+@pytest.mark.parametrize(('encoding', 'channels', 'dtype'), [('mono8', 1, np.uint8), ('bgr8', 3, np.uint8),
+                                                             ('rgb8', 3, np.uint8), ('bgra8', 4, np.uint8),
+                                                             ('mono16', 1, np.uint16)])
+def test_png_compressed_images_come_back_exactly_in_their_recorded_encoding(encoding, channels, dtype):
+    image = _picture(channels, dtype)
+    fmt, data = encode_compressed(image, encoding, 'png')
+    target = {'rgb8': 'bgr8'}.get(encoding, encoding)
+    assert fmt == f'{encoding}; png compressed {target}'   # what image_transport's compressed publisher writes
+    pixels, decoded = decode_compressed(fmt, data)
+    assert decoded == encoding and pixels.dtype == dtype and np.array_equal(pixels, image)
+
+
+@pytest.mark.parametrize(('encoding', 'channels'), [('mono8', 1), ('bgr8', 3), ('rgb8', 3)])
+def test_jpeg_compressed_images_come_back_close_in_their_recorded_encoding(encoding, channels):
+    image = _picture(channels)
+    fmt, data = encode_compressed(image, encoding, 'jpeg')
+    pixels, decoded = decode_compressed(fmt, data)
+    assert decoded == encoding and pixels.shape == image.shape
+    assert np.abs(pixels.astype(int) - image).mean() < 3
+
+
+def test_a_bare_format_as_older_drivers_write_it_decodes_as_opencv_gives_it():
+    _, data = encode_compressed(_picture(3), 'bgr8', 'jpeg')
+    pixels, encoding = decode_compressed('jpeg', data)
+    assert encoding == 'bgr8' and pixels.shape == (24, 32, 3)
+
+
+@pytest.mark.parametrize(('fmt', 'data', 'says'), [('jpeg', b'', 'empty'), ('jpeg', b'\xff\xd8 not a jpeg', 'cannot'),
+                                                   ('16UC1; compressedDepth png', b'\x00' * 20, 'compressedDepth')])
+def test_a_bad_compressed_image_is_a_compressed_decode_error(fmt, data, says):
+    with pytest.raises(ImageDecodeError, match=says) as caught:
+        decode_compressed(fmt, data)
+    assert caught.value.kind == 'compressed'
+
+
+def test_training_frames_of_any_integer_encoding_become_bgr8():
+    rgb = _picture(3)
+    assert np.array_equal(as_bgr8(rgb, 'rgb8'), rgb[:, :, ::-1])
+    assert np.array_equal(as_bgr8(_picture(1, np.uint16), 'mono16'), _picture(1))
+    with pytest.raises(ValueError, match='32FC1'):
+        as_bgr8(np.zeros((2, 2), np.float32), '32FC1')

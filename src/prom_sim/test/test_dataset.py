@@ -84,10 +84,12 @@ def test_not_a_folder_is_a_layout_error(tmp_path):
         load_dataset(tmp_path / 'missing')
 
 
-def test_a_flat_folder_of_videos_is_a_layout_error(tmp_path):
-    cv2.imwrite(str(tmp_path / 'frame.png'), np.zeros((8, 8, 3), np.uint8))
-    (tmp_path / 'video.avi').write_bytes(b'')
-    with pytest.raises(DatasetLayoutError, match='<environment>/<trajectory_type>/<video>'):
+# Changed on purpose (issue 15): a flat folder of videos used to be refused; any folder of footage is read now
+# (prom_common/test/test_footage.py), and a folder holding none is the layout error.
+def test_a_folder_without_footage_is_a_layout_error(tmp_path):
+    (tmp_path / 'env' / 'kind').mkdir(parents=True)
+    (tmp_path / 'env' / 'kind' / 'notes.txt').write_text('not a video')
+    with pytest.raises(DatasetLayoutError, match='no videos found.*<environment>/<trajectory_type>/<video>'):
         load_dataset(tmp_path)
 
 

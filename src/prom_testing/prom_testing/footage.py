@@ -1,5 +1,6 @@
 """Synthetic footage with known pixels, for tests, benchmarks and demos: lossless videos (FFV1), PNG folders, ARM
-folders with a manifest. Every frame differs from the others (its index is written into its first pixels)."""
+folders with a manifest, rosbag2 of raw or compressed images as a robot records them. Every frame of `frames` differs
+from the others (its index is written into its first pixels)."""
 from __future__ import annotations
 
 import json
@@ -62,6 +63,20 @@ def write_arm_folder(root: Path, videos: dict[str, list[np.ndarray]], fps: float
     if camera_k is not None:
         (root / 'manifest.json').write_text(json.dumps({'format': MANIFEST_FORMAT, 'videos': entries}, indent=1))
     return root
+
+
+def write_bag(path: Path, images: list[np.ndarray], fps: float = 30.0, *, compression: str = '',
+              topic: str = '/camera/image_raw', start_ns: int = 1_700_000_000_000_000_000,
+              stamps_ns: list[int] | None = None, storage: str = 'mcap') -> Path:
+    """A rosbag2 of `images` (grey as mono8, colour as bgr8) stamped start_ns + i / fps (or `stamps_ns`), received
+    at their stamps, CameraInfo beside them: raw Image on `topic`, or with `compression` ('jpeg', 'png')
+    CompressedImage on `topic`/compressed, as image_transport's compressed plugin records it."""
+    from prom_common.bags import write_bag as write
+
+    stamps = stamps_ns if stamps_ns is not None else [start_ns + round(i * 1e9 / fps) for i in range(len(images))]
+    write(((image, 'mono8' if image.ndim == 2 else 'bgr8', stamp) for image, stamp in zip(images, stamps, strict=True)),
+          path, storage=storage, topic=topic, compression=compression)
+    return path
 
 
 def scene(count: int, width: int = 320, height: int = 240, seed: int = 0) -> list[np.ndarray]:
