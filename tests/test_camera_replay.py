@@ -265,3 +265,39 @@ def test_converted_bag_messages_are_the_cdr_rclpy_reads(tmp_path, clip, storage)
                 assert np.array_equal(pixels(msg), frames[seen[connection.msgtype]])
             seen[connection.msgtype] += 1
     assert seen == {'sensor_msgs/msg/Image': 30, 'sensor_msgs/msg/CameraInfo': 30}
+
+
+@pytest.mark.parametrize('compression', ['jpeg', 'png'])
+def test_a_compressed_bag_plays_raw_images_with_the_recorded_stamps_and_republishes_the_compressed_ones(
+        probe, tmp_path, compression):
+    """A robot's bag: CompressedImage on /camera/image_raw/compressed. Subscribers of camera/image_raw get every
+    frame decoded (png: the pixels exactly), with the recorded stamps and frame_id; with republish_compressed the
+    compressed messages go out too, as recorded, with the same stamps."""
+    from prom_common.bags import BagImages
+    from sensor_msgs.msg import CompressedImage
+
+    frames = footage.scene(12, 64, 48, seed=4)
+    bag = footage.write_bag(tmp_path / 'bag', frames, 15.0, compression=compression,
+                            start_ns=1_700_000_000_250_000_000)
+    recorded = list(BagImages(bag).images())
+    images = listen(probe, Image, '/camera/image_raw')
+    compressed = listen(probe, CompressedImage, '/camera/image_raw/compressed')
+    params = {'source': bag, 'rate': 3.0, 'republish_compressed': True}
+    with NodeProcess('camera_replay', params={'wait_for_subscribers': 1, 'qos_depth': 200, **params}) as node:
+        probe.wait_until(lambda: (len(images) >= 12 and len(compressed) >= 12) or not node.running(), 60)
+        settle(probe, compressed, 12, timeout=10.0)
+        code, log = node.interrupt(), node.output()
+    assert code == 0, log
+    got = images.messages()
+    assert [stamp_ns(m) for m in got] == [r.stamp_ns for r in recorded] == \
+        [1_700_000_000_250_000_000 + round(i * 1e9 / 15) for i in range(12)]
+    assert {(m.encoding, m.width, m.height, m.header.frame_id) for m in got} == {('bgr8', 64, 48,
+                                                                                  'camera_optical_frame')}
+    for msg, frame, original in zip(got, recorded, frames, strict=True):
+        assert np.array_equal(pixels(msg), frame.image)             # the bag's frames as OpenCV decodes them
+        if compression == 'png':
+            assert np.array_equal(pixels(msg), original)
+    republished = compressed.messages()
+    assert [stamp_ns(m) for m in republished] == [stamp_ns(m) for m in got]
+    assert all(m.format == r.compressed[0] and bytes(m.data) == r.compressed[1]
+               for m, r in zip(republished, recorded, strict=True))

@@ -19,7 +19,11 @@ class ReplayConfig:
     source_kind: str = field(default='auto', metadata=param(
         'Kind of source; auto detects it from the path', choices=('auto', *SOURCES), read_only=True))
     topic: str = field(default='', metadata=param(
-        "rosbag2 sources: the sensor_msgs/Image topic to play ('' = the bag's only image topic)", read_only=True))
+        "rosbag2 sources: the image topic to play, sensor_msgs/Image or CompressedImage (a raw name finds its "
+        "'/compressed' too; '' = the bag's only image topic)", read_only=True))
+    republish_compressed: bool = field(default=False, metadata=param(
+        'Bags of CompressedImage: also publish the compressed messages as recorded on camera/image_raw/compressed '
+        '(camera/image_raw always gets them decoded)', read_only=True))
     select: str = field(default='', metadata=param(
         "ARM folders: fnmatch pattern on '<environment>/<trajectory_type>/<video>' choosing the videos "
         "('' = all, in name order)", read_only=True))

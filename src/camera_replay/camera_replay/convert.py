@@ -1,5 +1,6 @@
-"""`convert IN OUT`: footage → rosbag2 (video, image folder or ARM folder in; mcap by default, sqlite3 on request),
-or rosbag2 → video (FFV1 .avi/.mkv lossless, mp4v .mp4)."""
+"""`convert IN OUT`: footage → rosbag2 (video, image folder or ARM folder in; mcap by default, sqlite3 on request;
+raw images, or jpeg/png CompressedImage), or rosbag2 (raw or compressed) → video (FFV1 .avi/.mkv lossless,
+mp4v .mp4)."""
 from __future__ import annotations
 
 import argparse
@@ -10,6 +11,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from prom_common.cli import run_cli
+from prom_common.image_encoding import COMPRESSIONS
 
 from camera_replay.bagio import STORAGES, write_bag
 from camera_replay.errors import ConvertError, SourceError
@@ -68,6 +70,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument('input', type=Path, help='video, image folder, ARM folder, or rosbag2 (folder, .mcap, .db3)')
     p.add_argument('output', type=Path, help='bag folder to create, or a video file (.avi .mkv .mp4) for a bag input')
     p.add_argument('--storage', choices=STORAGES, default='mcap', help='bag storage (default: mcap, as in Jazzy)')
+    p.add_argument('--compression', choices=COMPRESSIONS, default=None,
+                   help='write sensor_msgs/CompressedImage on <topic>/compressed, as robots record (default: raw)')
     p.add_argument('--topic', default='', help='image topic: written to (default /camera/image_raw) or read from a '
                    "bag (default: its only image topic); camera_info goes beside it")
     p.add_argument('--kind', choices=('auto', *SOURCES), default='auto', help='kind of input (default: detect)')
@@ -103,7 +107,7 @@ def main(argv: list[str]) -> int:
         camera = source.camera
         frame_id = args.frame_id or (camera.frame_id if camera is not None else '') or 'camera_optical_frame'
         count = write_bag(frames, args.output, storage=args.storage, topic=args.topic or '/camera/image_raw',
-                          start_ns=start, frame_id=frame_id, camera=camera)
+                          start_ns=start, frame_id=frame_id, camera=camera, compression=args.compression or '')
         what = f'{args.storage} bag {args.output}'
     if count == 0:
         raise ConvertError(f'{args.input}: no frames were converted')

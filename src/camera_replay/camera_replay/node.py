@@ -1,9 +1,10 @@
 """camera_replay node: plays a source (video, image folder, ARM folder, rosbag2) as a camera driver would.
 
 Publishes sensor_msgs/Image on camera/image_raw and CameraInfo on camera/camera_info (REP-2003: reliable, depth
-`qos_depth`), and /clock when `publish_clock` is set. A playback thread keeps the absolute schedule of
-`camera_replay.playback`; the executor only waits for the end. At the end of a non-looped source the node logs how many
-frames it sent and exits 0 (1 if the source broke during playback).
+`qos_depth`), and /clock when `publish_clock` is set; a bag of CompressedImage is decoded for camera/image_raw and,
+with `republish_compressed`, also published as recorded on camera/image_raw/compressed. A playback thread keeps the
+absolute schedule of `camera_replay.playback`; the executor only waits for the end. At the end of a non-looped source
+the node logs how many frames it sent and exits 0 (1 if the source broke during playback).
 """
 from __future__ import annotations
 
@@ -24,7 +25,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.task import Future
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import CameraInfo, Image
+from sensor_msgs.msg import CameraInfo, CompressedImage, Image
 
 from camera_replay.config import ReplayConfig
 from camera_replay.playback import ScheduledFrame
@@ -40,6 +41,15 @@ def image_msg(out: OutputFrame, stamp: Time) -> Image:
     msg.encoding, msg.is_bigendian = out.encoding, 0
     data, msg.step = encode(out.image)
     msg.data = array.array('B', data)   # the array.array path skips rclpy's per-byte check
+    return msg
+
+
+def compressed_msg(out: OutputFrame, stamp: Time) -> CompressedImage:
+    assert out.compressed is not None
+    msg = CompressedImage()
+    msg.header.stamp, msg.header.frame_id = stamp, out.frame_id
+    msg.format = out.compressed[0]
+    msg.data = array.array('B', out.compressed[1])
     return msg
 
 
@@ -65,6 +75,13 @@ class ReplayNode(Node):
                          durability=DurabilityPolicy.VOLATILE)
         self.image_pub = self.create_publisher(Image, 'camera/image_raw', qos)
         self.info_pub = self.create_publisher(CameraInfo, 'camera/camera_info', qos)
+        self.compressed_pub = None
+        if cfg.republish_compressed:
+            if getattr(self.replay.source, 'compressed', False):
+                self.compressed_pub = self.create_publisher(CompressedImage, 'camera/image_raw/compressed', qos)
+            else:
+                self.get_logger().warning('republish_compressed is set, but the source holds no CompressedImage: '
+                                          'nothing goes to camera/image_raw/compressed')
         # reliable: matches the best-effort subscription of rclpy's TimeSource as well as reliable ones
         self.clock_pub = self.create_publisher(Clock, '/clock', QoSProfile(depth=cfg.qos_depth)) \
             if cfg.publish_clock else None
@@ -105,8 +122,9 @@ class ReplayNode(Node):
             self._finished.trigger()
 
     def _wait_for_subscribers(self) -> None:
-        """`wait_for_subscribers` image subscribers, then every camera_info and /clock subscriber the graph shows
-        matched as well, so that none misses the first frames (bounded: an incompatible QoS never matches)."""
+        """`wait_for_subscribers` image subscribers, then every camera_info, /clock and compressed subscriber the
+        graph shows matched as well, so that none misses the first frames (bounded: an incompatible QoS never
+        matches)."""
         wanted = self.params.config.wait_for_subscribers
         if not wanted:
             return
@@ -115,10 +133,12 @@ class ReplayNode(Node):
             self.get_logger().info(f'waiting for {wanted} subscriber(s) on {self.image_pub.topic_name}')
         while self.image_pub.get_subscription_count() < wanted and not self._stop.wait(0.02):
             pass
-        others = [pub for pub in (self.info_pub, self.clock_pub) if pub is not None]
+        others = [(pub, wanted) for pub in (self.info_pub, self.clock_pub) if pub is not None]
+        if self.compressed_pub is not None:   # optional: only those the graph shows
+            others.append((self.compressed_pub, 0))
         deadline = time.monotonic() + MATCH_OTHERS_S
-        while any(pub.get_subscription_count() < max(wanted, self.count_subscribers(pub.topic_name))
-                  for pub in others) and time.monotonic() < deadline and not self._stop.wait(0.02):
+        while any(pub.get_subscription_count() < max(least, self.count_subscribers(pub.topic_name))
+                  for pub, least in others) and time.monotonic() < deadline and not self._stop.wait(0.02):
             pass
         time.sleep(0.1)   # matched on our side; give the subscriber's side a moment to match us too
 
@@ -126,8 +146,8 @@ class ReplayNode(Node):
         """Reliable subscribers get the last frames before the process exits (Fast DDS acknowledges on its
         heartbeat, up to ~3 s); Ctrl-C ends the wait at once."""
         deadline = time.monotonic() + timeout
-        for pub in (self.image_pub, self.info_pub):
-            while not self._stop.is_set() and time.monotonic() < deadline:
+        for pub in (self.image_pub, self.info_pub, self.compressed_pub):
+            while pub is not None and not self._stop.is_set() and time.monotonic() < deadline:
                 if pub.wait_for_all_acked(Duration(seconds=0.05)):
                     break
 
@@ -138,6 +158,8 @@ class ReplayNode(Node):
             self.clock_pub.publish(Clock(clock=to_time(scheduled.clock_ns)))
         self.info_pub.publish(camera_info_msg(out, stamp))
         self.image_pub.publish(image_msg(out, stamp))
+        if self.compressed_pub is not None and out.compressed is not None:
+            self.compressed_pub.publish(compressed_msg(out, stamp))
         self._sent += 1
         self._rate.tick(time.monotonic())
         self._lateness.append(scheduled.lateness)

@@ -23,6 +23,7 @@ class OutputFrame:
     encoding: str
     frame_id: str
     camera: CameraModel      # at the output size
+    compressed: tuple[str, bytes] | None = None    # (format, data) as recorded (CompressedImage bags), unconverted
 
 
 class Replay:
@@ -53,7 +54,7 @@ class Replay:
         image = resize(image, *size)
         camera = self._camera(frame.width, frame.height, size, frame.clip)
         frame_id = self.config.frame_id or frame.frame_id or camera.frame_id or DEFAULT_FRAME_ID
-        return OutputFrame(image, encoding, frame_id, camera)
+        return OutputFrame(image, encoding, frame_id, camera, frame.compressed)
 
     def _output_size(self, width: int, height: int) -> tuple[int, int]:
         c = self.config

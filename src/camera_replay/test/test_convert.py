@@ -35,6 +35,13 @@ def test_arm_folder_to_sqlite3_bag_in_grayscale_with_manifest_intrinsics(tmp_pat
     assert bag.camera is not None and list(bag.camera.K) == K and (tmp_path / 'bag' / 'bag.db3').is_file()
 
 
+def test_footage_to_a_compressed_bag_as_robots_record_it(tmp_path, video, colour_frames):
+    assert convert(video, tmp_path / 'bag', '--compression', 'png', '--topic', '/front/image_raw') == 0
+    bag = open_source(tmp_path / 'bag')
+    assert bag.topic == '/front/image_raw/compressed'
+    assert all(np.array_equal(f.image, c) for f, c in zip(bag.frames(), colour_frames, strict=True))
+
+
 @pytest.mark.parametrize('case', ['missing', 'exists', 'video_to_video', 'bad_fps', 'mono16_to_video'])
 def test_bad_conversions_are_one_line_and_exit_1(tmp_path, video, capsys, case):
     out = tmp_path / 'out'
