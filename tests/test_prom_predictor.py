@@ -20,7 +20,7 @@ from prom_testing.harness import NodeProcess, Probe, executable
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import SetParameters
 from rclpy.qos import qos_profile_sensor_data
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import CompressedImage, Image
 
 from prom_msgs.msg import Prediction
 from prom_predictor import node as node_module
@@ -67,7 +67,9 @@ def start(card, probe, namespace: str = '', **params):
     node = NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json'), **params},
                        remaps={'__ns': namespace} if namespace else None)
     try:  # a node that fails to come up must not outlive the test (it would talk on the next test's topics)
-        publisher = probe.publisher(Image, f'{namespace}/camera/image_raw', DEPTH)
+        compressed = params.get('image_transport') == 'compressed'   # image_transport's name: <topic>/compressed
+        publisher = probe.publisher(CompressedImage if compressed else Image,
+                                    f'{namespace}/camera/image_raw' + ('/compressed' if compressed else ''), DEPTH)
         matched = probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
         assert matched and node.running(), node.output()
         # The node's side of discovery: once its first /diagnostics reaches the probe, its other publishers (same
@@ -194,6 +196,44 @@ def test_each_bad_input_is_dropped_and_counted_while_good_frames_still_predict(c
     assert {k: status[f'dropped_{k}'] for k in BAD} == {k: '1' for k in BAD}, status
     assert status['images_dropped'] == '4' and status['images_accepted'] == '16' and status['buffer_resets'] == '0'
     assert all(f'dropped an image ({k})' in log for k in BAD), log
+
+
+def compressed_image(i: int, stamp_ns: int, compression: str = 'png') -> CompressedImage:
+    from prom_common.image_encoding import encode_compressed
+
+    msg = CompressedImage()
+    msg.format, data = encode_compressed(scene(i), 'mono8', compression)
+    msg.data = data
+    msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp_ns, NS)
+    msg.header.frame_id = 'camera_optical_frame'
+    return msg
+
+
+def test_a_compressed_camera_topic_named_as_image_transport_names_it_is_decoded_and_predicted(card, probe):
+    """image_transport:=compressed: the node takes CompressedImage on camera/image_raw/compressed (png here, so the
+    prediction of the copy-last fixture is exactly the newest frame as the raw path converts it); a message that
+    does not decode is dropped and counted, and the node goes on."""
+    predictions = probe.collect(Prediction, '/prom/prediction', DEPTH)
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics', DEPTH)
+    node, publisher = start(card, probe, image_transport='compressed', **RELIABLE)
+    with node:
+        assert probe.node.count_subscribers('/camera/image_raw') == 0, 'it must not listen to the raw topic too'
+        good = [compressed_image(i, BASE_NS + i * PERIOD_NS) for i in range(12)]
+        corrupt = compressed_image(5, BASE_NS + 5 * PERIOD_NS + PERIOD_NS // 2, 'jpeg')
+        corrupt.data = corrupt.data[:50]                      # a jpeg cut short
+        publish(publisher, good[:6] + [corrupt] + good[6:])
+        newest = BASE_NS + 11 * PERIOD_NS
+        done = probe.wait_until(lambda: bool(diagnostics) and last_status(diagnostics).get('images_received') == '13'
+                                and bool(predictions) and stamp(predictions[-1].header.stamp) == newest, 20)
+        assert done and node.running(), node.output()
+        status = last_status(diagnostics)
+        assert node.interrupt() == 0
+        log = node.output()
+    assert status['dropped_compressed'] == '1' and status['images_accepted'] == '12', status
+    assert 'dropped an image (compressed)' in log and 'Traceback' not in log, log
+    expected = to_model_input(decode_image('mono8', H, W, W, scene(11).tobytes()), 1, 64, 64)[0]
+    got = np.frombuffer(bytes(predictions[-1].frames[-1].data), np.uint8).reshape(64, 64)
+    assert np.abs(got.astype(int) - np.round(expected * 255)).max() <= 1
 
 
 def test_missing_model_fails_at_start_up_with_a_clear_message(tmp_path):

@@ -11,6 +11,7 @@ from prom_predictor.errors import ModelCardError
 from prom_predictor.inference import AUTO, BACKENDS
 
 DEFAULT_MODEL = Path('models') / 'prom_net_paper' / 'card.json'
+IMAGE_TRANSPORTS = ('raw', 'compressed')
 
 
 @dataclass
@@ -21,6 +22,10 @@ class PredictorConfig:
         'Inference backend; auto = time the backends whose accuracy the model card vouches for on this CPU at '
         'start-up and take the fastest (changing it reloads the model)', choices=(AUTO, *BACKENDS)))
     threads: int = field(default=2, metadata=param('Inference threads (changing it reloads the model)', min=1, max=64))
+    image_transport: str = field(default='raw', metadata=param(
+        "How images arrive, as image_transport names it: raw = sensor_msgs/Image on camera/image_raw; compressed = "
+        'sensor_msgs/CompressedImage (jpeg, png) on camera/image_raw/compressed, decoded by OpenCV',
+        choices=IMAGE_TRANSPORTS, read_only=True))
     reliability: str = field(default='best_effort', metadata=param(
         'Image subscription reliability (REP-2003: sensor data is best effort)', choices=('best_effort', 'reliable'),
         read_only=True))

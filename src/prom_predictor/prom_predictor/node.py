@@ -1,4 +1,5 @@
-"""prom_predictor node: camera/image_raw → PROM-Net → prom/prediction, prom/prediction_image, /diagnostics.
+"""prom_predictor node: camera/image_raw (raw, or /compressed) → PROM-Net → prom/prediction, prom/prediction_image,
+/diagnostics.
 
 Wiring only: images and parameters become calls on the plain-Python core (`predictor.OnlinePredictor`), its results
 become messages. Inference runs on its own thread fed by a single-slot mailbox, so the subscription keeps receiving
@@ -20,7 +21,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSPolicyKind, QoSProfile, ReliabilityPolicy
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import CompressedImage, Image
 from std_msgs.msg import Header
 
 from prom_msgs.msg import Prediction
@@ -49,7 +50,10 @@ class PredictorNode(Node):
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=cfg.depth, reliability=reliability)
         # relative names, like camera_replay, mpc_planner and prom_sim, so that a namespace moves the whole chain;
         # /diagnostics stays absolute (ROS convention: one aggregated topic)
-        self.create_subscription(Image, 'camera/image_raw', self._on_image, qos,
+        compressed = cfg.image_transport == 'compressed'   # image_transport's name for it: <topic>/compressed
+        self.image_topic = 'camera/image_raw/compressed' if compressed else 'camera/image_raw'
+        self.create_subscription(CompressedImage if compressed else Image, self.image_topic,
+                                 self._on_compressed if compressed else self._on_image, qos,
                                  event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_incompatible_qos))
         self.prediction_pub = self.create_publisher(Prediction, 'prom/prediction', 10)
         self.filmstrip_pub = self.create_publisher(Image, 'prom/prediction_image', 10)
@@ -75,6 +79,10 @@ class PredictorNode(Node):
         self._warn(self.core.on_image(msg.encoding, msg.height, msg.width, msg.step, msg.data, bool(msg.is_bigendian),
                                       ns_of(msg.header.stamp), msg.header.frame_id, self._now()))
 
+    def _on_compressed(self, msg: CompressedImage) -> None:
+        self._warn(self.core.on_compressed(msg.format, msg.data, ns_of(msg.header.stamp), msg.header.frame_id,
+                                           self._now()))
+
     def _on_incompatible_qos(self, info: Any) -> None:
         """A camera publisher that can never be matched: say once what to change (usually `reliability`)."""
         if self._qos_warned:
@@ -86,7 +94,7 @@ class PredictorNode(Node):
                     'reliability:=best_effort (the REP-2003 default for camera images)')
         else:
             hint = f"make the publisher's {policy} QoS compatible with this subscription's"
-        self.get_logger().warning(f'an image publisher on {self.resolve_topic_name("camera/image_raw")} offers '
+        self.get_logger().warning(f'an image publisher on {self.resolve_topic_name(self.image_topic)} offers '
                                   f'incompatible QoS ({policy}), so none of its images arrive: {hint}')
 
     # --- inference thread ------------------------------------------------------------------------------------------

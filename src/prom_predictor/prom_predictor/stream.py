@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
-from prom_common.image_encoding import ENCODINGS, ImageDecodeError, decode
+from prom_common.image_encoding import ENCODINGS, ImageDecodeError, decode, decode_compressed
 
 ACCEPTED = ('mono8', 'mono16', '32FC1', 'rgb8', 'bgr8', 'rgba8', 'bgra8')
 SCALE = {'uint8': 255.0, 'uint16': 65535.0}  # integer encodings: full scale → 1.0, as the training frames
@@ -36,6 +36,23 @@ def decode_image(encoding: str, height: int, width: int, step: int, data: bytes 
         pixels = decode(data, width, height, step, encoding, is_bigendian, exact=True)
     except ImageDecodeError as e:
         raise BadFrame(e.kind, str(e)) from None
+    return _unit_range(pixels, encoding, float_max)
+
+
+def decode_compressed_image(format: str, data: bytes | bytearray | memoryview, float_max: float = 1.0,
+                            ) -> np.ndarray:
+    """A sensor_msgs/CompressedImage's fields → float32 (H, W, C) in [0, 1] as `decode_image` gives; BadFrame
+    ('compressed') if OpenCV cannot decode it."""
+    try:
+        pixels, encoding = decode_compressed(format, data)
+    except ImageDecodeError as e:
+        raise BadFrame(e.kind, str(e)) from None
+    return _unit_range(pixels, encoding, float_max)
+
+
+def _unit_range(pixels: np.ndarray, encoding: str, float_max: float) -> np.ndarray:
+    """Decoded pixels → float32 (H, W, C) in [0, 1], RGB order."""
+    height, width = pixels.shape[:2]
     spec = ENCODINGS[encoding]
     pixels = pixels.reshape(height, width, spec.channels)
     if spec.dtype == 'float32':

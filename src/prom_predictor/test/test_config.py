@@ -11,7 +11,7 @@ def test_defaults_are_valid_and_start_up_only_settings_are_read_only():
     cfg = from_values(PredictorConfig)
     assert cfg.backend == 'auto' and cfg.reliability == 'best_effort' and cfg.model == ''
     read_only = {f.name for f in param_fields(PredictorConfig) if f.spec.read_only}
-    assert read_only == {'model', 'reliability', 'depth'}
+    assert read_only == {'model', 'image_transport', 'reliability', 'depth'}
 
 
 @pytest.mark.parametrize('values, match', [

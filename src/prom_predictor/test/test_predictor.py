@@ -98,3 +98,18 @@ def test_an_image_stamped_in_the_future_is_dropped_and_the_stream_goes_on(card):
     assert problem is not None and problem.kind == 'future' and 'use_sim_time' in problem.text
     assert _feed(core, 3) == [None] * 3, 'later images on the real clock are not taken for the past'
     assert dict(core.health(now=0.3)[2])['dropped_future'] == '1'
+
+
+def test_compressed_images_are_decoded_like_raw_ones_and_a_corrupt_one_is_dropped(card):
+    from prom_common.image_encoding import encode_compressed
+
+    raw, compressed = _core(card), _core(card)
+    _feed(raw, 3)
+    for i in range(3):
+        fmt, data = encode_compressed(np.full((16, 16), 10 * i, np.uint8), 'mono8', 'png')
+        assert compressed.on_compressed(fmt, data, i * PERIOD_NS, 'cam', i * 0.1) is None
+    assert np.array_equal(compressed.mailbox.take(timeout=0).frames, raw.mailbox.take(timeout=0).frames)
+    problem = compressed.on_compressed('jpeg', b'\xff\xd8\xff not a jpeg', 3 * PERIOD_NS, 'cam', 0.3)
+    assert problem is not None and problem.kind == 'compressed' and 'OpenCV cannot decode' in problem.text
+    values = dict(compressed.health(now=0.35)[2])
+    assert values['dropped_compressed'] == '1' and values['images_accepted'] == '3'
