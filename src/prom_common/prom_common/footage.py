@@ -158,9 +158,9 @@ def video_labels(root: Path, path: Path, arm: bool) -> tuple[str, str, str]:
     name when it is the root); the ARM layout's <environment>/<trajectory_type>, else its folder's name and
     'footage'."""
     name = path.relative_to(root).as_posix() if path != root else path.name
-    if arm:
-        env, kind = name.split('/')[:2]
-        return name, env, kind
+    parts = name.split('/')
+    if arm and len(parts) >= 3:
+        return name, parts[0], parts[1]
     return name, path.resolve().parent.name, FOOTAGE_TYPE
 
 
