@@ -9,6 +9,7 @@ import math
 import time
 from collections import Counter
 
+from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry, Path
 from prom_common.diagnostics import OK, WARN, Diagnostics, RateMeter, Report
@@ -21,6 +22,7 @@ from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Header
 
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import CameraFrame, Plan
@@ -49,6 +51,7 @@ class MpcPlannerNode(Node):
         self.restarts = 0                           # planner restarts already logged
         self.last_warning: dict[str, float] = {}   # per kind of rejection: steady time of its last warning
         self.pose_source = ''
+        self.accepted_stamp = Time()                # header.stamp of the newest accepted prediction
         self.cmd_publisher = self.create_publisher(TwistStamped if config.enable_stamped_cmd_vel else Twist,
                                                    'cmd_vel', 10)
         self.plan_publisher = self.create_publisher(Path, 'mpc/plan', 10)
@@ -61,7 +64,7 @@ class MpcPlannerNode(Node):
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, 10)
         if config.obstacle_predictor in ('constant_velocity', 'reactive'):
             self.create_subscription(Image, 'camera/image_raw', self._on_image, qos_profile_sensor_data)
-        self.create_timer(1.0 / config.control_rate, self._on_timer)
+        self.control_timer = self.create_timer(1.0 / config.control_rate, self._cycle)
         self.rejected_input = Counter[str]()       # camera_info, camera images and goals the node refused
         self.control_rate, self.command = RateMeter(), (0.0, 0.0)
         self.diagnostics = Diagnostics(self, 'planning', config.obstacle_predictor, self._report)
@@ -78,9 +81,9 @@ class MpcPlannerNode(Node):
             self.planner.set_goal(config.goal_x, config.goal_y)
 
     def _on_prediction(self, msg: Prediction) -> None:
+        accepted = self.planner.accepted
         try:
             self.planner.on_prediction_message(msg, self._now())
-            self._say_restart()
         except PredictionRejected as e:
             # throttled per kind, so a second kind of fault is not hidden behind the first
             now = time.monotonic()
@@ -88,6 +91,13 @@ class MpcPlannerNode(Node):
                 self.last_warning[e.kind] = now
                 self.get_logger().warning(f'rejected prediction ({e.kind}, {self.planner.rejected[e.kind]} so far; '
                                           f'treated as no prediction): {e}')
+            return
+        self._say_restart()
+        if self.planner.accepted != accepted:
+            self.accepted_stamp = msg.header.stamp   # exact, for mpc/velocity_plan (the core keeps float seconds)
+            if self.params.config.plan_on_prediction:
+                self.control_timer.reset()   # the timer's next cycle a control period after this one
+                self._cycle()
 
     def _on_camera_info(self, msg: CameraInfo) -> None:
         camera = self.planner.camera
@@ -138,20 +148,17 @@ class MpcPlannerNode(Node):
             waiting = ' (kept until odometry arrives)' if self.planner.pending_odom_goal is not None else ''
             self.get_logger().info(f"new goal ({x:.2f}, {y:.2f}) in '{frame or config.robot_frame}'{waiting}")
 
-    def _on_timer(self) -> None:
+    def _cycle(self) -> None:
         now = self._now()
         plan = self.planner.step(now)
         self._say_restart()
         v, w = plan.command
         twist = Twist()
         twist.linear.x, twist.angular.z = v, w
-        if self.params.config.enable_stamped_cmd_vel:   # as Nav2's enable_stamped_cmd_vel
-            stamped = TwistStamped(twist=twist)
-            stamped.header.stamp = self.get_clock().now().to_msg()
-            stamped.header.frame_id = self.params.config.robot_frame
-            self.cmd_publisher.publish(stamped)
-        else:
-            self.cmd_publisher.publish(twist)
+        # one stamp for the cycle's cmd_vel, mpc/plan and mpc/velocity_plan: a command is found in the plans by it
+        header = Header(stamp=self.get_clock().now().to_msg(), frame_id=self.params.config.robot_frame)
+        stamped = self.params.config.enable_stamped_cmd_vel   # as Nav2's enable_stamped_cmd_vel
+        self.cmd_publisher.publish(TwistStamped(header=header, twist=twist) if stamped else twist)
         self.control_rate.tick(time.monotonic())
         self.command = (v, w)
         source = self.planner.pose_source(now)
@@ -159,8 +166,8 @@ class MpcPlannerNode(Node):
             self.get_logger().info('pose from odometry' if source == 'odometry' else
                                    'no fresh odometry: dead-reckoning the commands')
             self.pose_source = source
-        self.plan_publisher.publish(self._path(plan))
-        self.velocity_plan_publisher.publish(self._velocity_plan(plan))
+        self.plan_publisher.publish(self._path(plan, header))
+        self.velocity_plan_publisher.publish(self._velocity_plan(plan, header))
         if plan.status != self.status:   # say each change of state once, not every cycle
             rejected = sum(self.planner.rejected.values())
             line = (f'{STATUS_LINES.get(plan.status, plan.status)} (predictions accepted {self.planner.accepted}, '
@@ -195,10 +202,8 @@ class MpcPlannerNode(Node):
             self.get_logger().warning(f'{self.planner.restart_reason}: taking it as a new stream (watchdog, warm '
                                       'start and dead-reckoning times reset; goal kept)')
 
-    def _path(self, plan: Plan) -> Path:
-        path = Path()
-        path.header.stamp = self.get_clock().now().to_msg()
-        path.header.frame_id = self.params.config.robot_frame
+    def _path(self, plan: Plan, header: Header) -> Path:
+        path = Path(header=header)
         for x, y, yaw in [(0.0, 0.0, 0.0), *plan.poses.tolist()]:
             pose = PoseStamped()
             pose.header = path.header
@@ -207,12 +212,10 @@ class MpcPlannerNode(Node):
             path.poses.append(pose)
         return path
 
-
-    def _velocity_plan(self, plan: Plan) -> VelocityPlan:
-        msg = VelocityPlan()
-        msg.header.stamp = self.get_clock().now().to_msg()
-        msg.header.frame_id = self.params.config.robot_frame
-        msg.step = Duration(seconds=plan.model_dt).to_msg()
+    def _velocity_plan(self, plan: Plan, header: Header) -> VelocityPlan:
+        msg = VelocityPlan(header=header, step=Duration(seconds=plan.model_dt).to_msg())
+        if plan.prediction_stamp is not None:   # planned on the newest accepted prediction
+            msg.prediction_stamp = self.accepted_stamp
         msg.linear_x = [float(v) for v in plan.controls[:, 0]]
         msg.angular_z = [float(w) for w in plan.controls[:, 1]]
         return msg

@@ -15,7 +15,7 @@ import numpy as np
 
 from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConfigError
-from prom_predictor.inference import Backend
+from prom_predictor.inference import MODEL_FREE, Backend
 from prom_predictor.model_card import ModelCard
 from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
 from prom_predictor.stream import (
@@ -127,7 +127,7 @@ class OnlinePredictor:
         self.predictions += 1
         self.prediction_rate.tick(now)
         if self.config.self_evaluation:
-            self.evaluator.add_prediction(window.epoch, window.index, predicted[0])
+            self.evaluator.add_prediction(window.epoch, window.index, predicted[0], window.frames[0, -1])
             self.evaluator.score()
 
     def publish_failed(self, error: Exception | None) -> Problem | None:
@@ -158,7 +158,8 @@ class OnlinePredictor:
         """(level, message, key/values) of the diagnostic status; 'recently' counts run from the previous call."""
         cfg, c = self.config, self.counters
         dropped = sum(c.dropped.values())
-        ssim, psnr = self.evaluator.means() if cfg.self_evaluation else ([], [])
+        scores = self.evaluator.all_means() if cfg.self_evaluation else {}
+        (ssim, psnr), (copy_ssim, copy_psnr) = scores.get('model', ([], [])), scores.get('copy_last', ([], []))
         inf, e2e = self.inference_latency, self.end_to_end_latency
         status = health(HealthInputs(
             model_id=self.card.id, backend=self.backend.name, backend_choice=self.backend_choice,
@@ -169,6 +170,7 @@ class OnlinePredictor:
             skipped=self.mailbox.skipped, predictions=self.predictions,
             inference_p50=inf.percentile(50), inference_p99=inf.percentile(99),
             end_to_end_p50=e2e.percentile(50), end_to_end_p99=e2e.percentile(99), ssim=ssim, psnr=psnr,
+            copy_last_ssim=copy_ssim, copy_last_psnr=copy_psnr,
             backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
             dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before))
         self._dropped_before, self._held_before = dropped, c.held
@@ -178,3 +180,12 @@ class OnlinePredictor:
 def gap_problem(max_gap: float, card: ModelCard) -> str:
     return (f"parameter 'max_gap': {max_gap:g} s is shorter than the model's frame period "
             f'{card.frame_period:g} s, so every frame would reset the buffer; use at least that')
+
+
+def switch_problem(running: str, new: str) -> str:
+    """Why the backend cannot change from `running` to `new` at run time ('' when it can): a model-free backend
+    runs on the frame contract of the model_free parameters, a model backend on its card's, fixed at start-up."""
+    if (running in MODEL_FREE) == (new in MODEL_FREE):
+        return ''
+    return (f"parameter 'backend': cannot switch from {running} to {new} at run time (one needs a model, the other "
+            f'runs without one, on other frame settings): restart the node with backend:={new}')
