@@ -2,11 +2,12 @@
 
     predict --model models/prom_net_paper --video clip.mp4 --out runs/clip --horizon 5 10
     predict --model models/prom_net_paper --video frames/ --fps 15 --out runs/frames.avi   # a folder of images
+    predict --model models/prom_net_paper --bag robot_bag --topic /camera/image_raw --out runs/bag   # raw/compressed
 
 The footage is read by prom_common.footage at the model's frame size (grey or RGB, as the card says) and resampled
-to the model's frame period from the container's frame rate, as the node resamples a camera by stamps
-(stream.FrameStream). Every window of n_in frames with n_out true frames after it is predicted by the model (through
-an inference backend, as the node runs it), copy-last and optical flow (prom_predictor.baselines). Writes:
+to the model's frame period from the container's frame rate (a bag's: its stamps), as the node resamples a camera by
+stamps (stream.FrameStream). Every window of n_in frames with n_out true frames after it is predicted by the model
+(through an inference backend, as the node runs it), copy-last and optical flow (prom_predictor.baselines). Writes:
 `<out>.mp4` (or `.avi` when --out ends so): per --horizon k a row input t | model t+k | truth t+k, labelled, at the
 model's frame rate; `<out>_filmstrip.png`: the window with the most motion, rows inputs / truth / model / optical
 flow; `<out>.json`: per-horizon mean SSIM and PSNR of the three over every window, and the table is printed.
@@ -22,7 +23,7 @@ from typing import Any
 
 import numpy as np
 from prom_common.cli import run_cli
-from prom_common.footage import IMAGE_FOLDER_FPS, read_frames
+from prom_common.footage import IMAGE_FOLDER_FPS, is_bag, read_frames
 
 from prom_predictor import metrics
 from prom_predictor.baselines import CopyLast, OpticalFlow, Predictor
@@ -132,16 +133,17 @@ class VideoOut:
 
 def read_footage(args: argparse.Namespace, card: ModelCard) -> tuple[np.ndarray, float, dict[str, Any]]:
     """The footage at the model's size, (T, C, H, W) uint8, its frame rate, and what to record about it."""
-    if args.bag:
-        raise ConfigError('--bag: prom_common.footage cannot read rosbag2 files yet (issue 15, the footage reader); '
-                          'export the topic to a video or an image folder and pass it with --video')
-    path = Path(args.video)
-    frames, container_fps, original = read_frames(path, (card.width, card.height), card.channels == 1)
+    path = Path(args.bag or args.video)
+    if args.bag and not is_bag(path):
+        raise ConfigError(f'--bag {path}: not a rosbag2 (a folder with metadata.yaml, or a .mcap / .db3 file)')
+    frames, container_fps, original = read_frames(path, (card.width, card.height), card.channels == 1,
+                                                  topic=args.topic or '')
     fps = args.fps or container_fps or (IMAGE_FOLDER_FPS if path.is_dir() else 0.0)
     if not fps > 0:
         raise ConfigError(f'{path}: the container gives no frame rate; pass it with --fps')
-    return frames, fps, {'path': str(path), 'fps': fps, 'fps_from': 'option' if args.fps else
-                         'container' if container_fps else 'image folder default', 'frames': len(frames),
+    fps_from = 'option' if args.fps else 'bag stamps' if args.bag else 'container' if container_fps else \
+        'image folder default'
+    return frames, fps, {'path': str(path), 'fps': fps, 'fps_from': fps_from, 'frames': len(frames),
                          'original_size': list(original)}
 
 
@@ -154,8 +156,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument('--model', required=True, help='model card (card.json or its folder)')
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument('--video', help='a video file, or a folder of images (in name order)')
-    src.add_argument('--bag', help='a rosbag2 (with --topic): not readable yet')
-    p.add_argument('--topic', help="the bag's image topic")
+    src.add_argument('--bag', help='a rosbag2 (folder, .mcap or .db3): Image or CompressedImage on --topic')
+    p.add_argument('--topic', help="the bag's image topic, raw or its /compressed (default: the bag's only one)")
     p.add_argument('--fps', type=float, default=0.0, help="the footage's frame rate, if not the container's "
                    f'(image folders: {IMAGE_FOLDER_FPS:g})')
     p.add_argument('--horizon', type=int, nargs='+', metavar='K',
@@ -172,8 +174,6 @@ def _parser() -> argparse.ArgumentParser:
 def _main(argv: list[str]) -> int:
     p = _parser()
     args = p.parse_args(argv)
-    if args.bag and not args.topic:
-        p.error('--bag needs --topic')
     card = load_card(args.model)
     horizons = sorted(set(args.horizon or [card.n_out]))
     if not all(1 <= k <= card.n_out for k in horizons):

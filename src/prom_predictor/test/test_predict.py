@@ -10,7 +10,7 @@ import pytest
 from prom_predictor.filmstrip import GAP
 from prom_predictor.predict import main, output_paths, resample
 from prom_testing.fixture_model import write_fixture_model
-from prom_testing.footage import write_image_folder, write_video
+from prom_testing.footage import write_bag, write_image_folder, write_video
 
 N_IN, N_OUT, SIZE = 3, 4, 32
 
@@ -77,11 +77,22 @@ def test_an_image_folder_at_a_given_rate_and_an_avi_out(card, tmp_path):
     assert output_paths('runs/clip') == (out.__class__('runs/clip.mp4'), 'runs/clip')
 
 
+# Changed on purpose (issue 15): --bag was answered with "cannot read rosbag2 files yet"; the footage reader reads them.
+def test_a_robots_compressed_bag_is_predicted_from_its_stamps(card, tmp_path):
+    bag = write_bag(tmp_path / 'bag', panning(30), fps=15.0, compression='png', topic='/front/image_raw')
+    out = tmp_path / 'bag_run'
+    assert main(['--model', str(card), '--bag', str(bag), '--topic', '/front/image_raw', '--out', str(out)]) == 0
+    result = json.loads((tmp_path / 'bag_run.json').read_text())
+    assert result['footage']['fps'] == pytest.approx(15.0) and result['footage']['fps_from'] == 'bag stamps'
+    assert result['footage']['frames'] == 30 and result['footage']['resampled_frames'] == 20   # 2 s at 0.1 s
+    assert result['scores']['model'] == result['scores']['copy_last']
+
+
 @pytest.mark.parametrize('args, says', [
     (['--video', '{tmp}/missing.mp4'], 'does not exist'),
     (['--video', '{tmp}/short.avi'], 'needs at least 7 (0.7 s): use a longer clip'),
     (['--video', '{tmp}/short.avi', '--horizon', '5'], 'predicts 1 … 4 steps'),
-    (['--bag', '{tmp}/x.mcap', '--topic', '/camera/image_raw'], 'cannot read rosbag2 files yet'),
+    (['--bag', '{tmp}/short.avi'], 'not a rosbag2'),
     (['--video', '{tmp}/short.avi', '--model', '{tmp}'], 'no model card'),
 ])
 def test_bad_input_is_one_line_and_exit_code_one(card, tmp_path, capsys, args, says):
