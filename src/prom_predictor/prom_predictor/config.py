@@ -12,6 +12,7 @@ from prom_predictor.inference import AUTO, BACKENDS, MODEL_FREE, model_free_card
 from prom_predictor.model_card import ModelCard, load_card
 
 DEFAULT_MODEL = Path('models') / 'prom_net_paper' / 'card.json'
+IMAGE_TRANSPORTS = ('raw', 'compressed')
 
 
 @dataclass
@@ -41,6 +42,10 @@ class PredictorConfig:
         'start-up and take the fastest (changing it reloads the model); optical_flow needs no model (model_free.*, '
         'read at start-up)', choices=(AUTO, *BACKENDS)))
     threads: int = field(default=2, metadata=param('Inference threads (changing it reloads the model)', min=1, max=64))
+    image_transport: str = field(default='raw', metadata=param(
+        "How images arrive, as image_transport names it: raw = sensor_msgs/Image on camera/image_raw; compressed = "
+        'sensor_msgs/CompressedImage (jpeg, png) on camera/image_raw/compressed, decoded by OpenCV',
+        choices=IMAGE_TRANSPORTS, read_only=True))
     reliability: str = field(default='best_effort', metadata=param(
         'Image subscription reliability (REP-2003: sensor data is best effort)', choices=('best_effort', 'reliable'),
         read_only=True))

@@ -12,7 +12,7 @@ def test_defaults_are_valid_and_start_up_only_settings_are_read_only():
     assert cfg.backend == 'auto' and cfg.reliability == 'best_effort' and cfg.model == ''
     read_only = {f.name for f in param_fields(PredictorConfig) if f.spec.read_only}
     model_free = {f'model_free.{f.name}' for f in param_fields(ModelFreeConfig)}   # the frame contract: start-up
-    assert read_only == {'model', 'reliability', 'depth', *model_free}
+    assert read_only == {'model', 'image_transport', 'reliability', 'depth', *model_free}
 
 
 def test_a_model_free_backend_runs_on_the_model_free_parameters_and_reads_no_model(tmp_path):

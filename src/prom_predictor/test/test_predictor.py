@@ -100,6 +100,21 @@ def test_an_image_stamped_in_the_future_is_dropped_and_the_stream_goes_on(card):
     assert dict(core.health(now=0.3)[2])['dropped_future'] == '1'
 
 
+def test_compressed_images_are_decoded_like_raw_ones_and_a_corrupt_one_is_dropped(card):
+    from prom_common.image_encoding import encode_compressed
+
+    raw, compressed = _core(card), _core(card)
+    _feed(raw, 3)
+    for i in range(3):
+        fmt, data = encode_compressed(np.full((16, 16), 10 * i, np.uint8), 'mono8', 'png')
+        assert compressed.on_compressed(fmt, data, i * PERIOD_NS, 'cam', i * 0.1) is None
+    assert np.array_equal(compressed.mailbox.take(timeout=0).frames, raw.mailbox.take(timeout=0).frames)
+    problem = compressed.on_compressed('jpeg', b'\xff\xd8\xff not a jpeg', 3 * PERIOD_NS, 'cam', 0.3)
+    assert problem is not None and problem.kind == 'compressed' and 'OpenCV cannot decode' in problem.text
+    values = dict(compressed.health(now=0.35)[2])
+    assert values['dropped_compressed'] == '1' and values['images_accepted'] == '3'
+
+
 def _run(core: OnlinePredictor, count: int) -> tuple[dict[str, str], tuple[np.ndarray, np.ndarray]]:
     """`count` frames of a bright bar moving right 2 px a tick, each window predicted and published as the node's
     inference thread does; the diagnostic values after, and the last (predicted, latent)."""
