@@ -160,9 +160,11 @@ def test_fuzzed_input_never_stops_the_planner(probe, topic, kind, strategy, warn
         def fed(since: float) -> bool:
             if kind is Image:   # the tracker needs camera frames of its own
                 publisher.publish(camera_frame(probe))
-            if kind is Odometry or kind is PoseStamped:
+            if kind is Odometry or kind is PoseStamped or since > 0:
                 # the goal set at the start went into the frame of the first fuzzed odometry the planner took, and
-                # a fuzzed goal may have been taken: a reachable one, 2 m ahead of the good odometry fed from now
+                # a fuzzed goal may have been taken: a reachable one, 2 m ahead of the good odometry fed from now.
+                # After the fuzz, for every topic: on a loaded machine the fuzz can outlast the drive to the first
+                # goal, and a planner that has arrived rightly stands still; 2 m ahead of it, it must drive again
                 goal_publisher.publish(good_goal)
             return moving(twists_seen, since)
         try:
