@@ -173,9 +173,12 @@ def validation_split(train: Sequence[Video], spec: DataSpec) -> tuple[list[Video
     fit, held = [], []
     for v in train:
         fit_ranges, val_ranges = time_blocks(len(v), spec.val_fraction, window_gap(v, spec), [spec.seed, v.name])
+        if not fit_ranges:   # too short to give up a block and the gaps: it trains whole, validates nothing
+            fit.append(v)
+            continue
         fit += [segment(v, a, b) for a, b in fit_ranges]
         held += [segment(v, a, b) for a, b in val_ranges]
-    return fit, held, 'time'
+    return fit, held, 'time' if held else ''
 
 
 # ---- splits -------------------------------------------------------------------------------------------------------

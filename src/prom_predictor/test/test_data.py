@@ -281,3 +281,13 @@ def test_footage_is_named_by_its_listing_and_a_prom_sim_dataset_by_preset_seed_a
     sim = data_source(DataSpec(root=str(moved)))
     assert sim['kind'] == 'prom_sim' and sim['preset'] == 'arm' and sim['seed'] == 99
     assert len(sim['manifest_sha256']) == 64
+
+
+def test_a_video_too_short_for_a_validation_block_trains_whole():
+    """120 frames at 30 fps with 10+10 frames of 0.1 s: a validation block and its 60-frame gap would leave no
+    training frames, so the video trains whole and there is no validation part (not an empty training part)."""
+    spec = DataSpec(root='synthetic:8')
+    splits = load_splits(spec, 8)
+    assert len(splits.train) == 4 and all(len(v) == 120 for v in splits.train)
+    assert splits.val == [] and splits.val_by == ''
+    make_windows(splits.train, spec, spec.train_step)   # trainable
