@@ -79,6 +79,8 @@ def frame_stride(frame_period: float, fps: float) -> int:
 
 def _video_fps(videos: Sequence[Video]) -> float:
     rates = {float(v.fps) for v in videos}
+    if not rates:
+        raise ConfigError('no videos in this part of the data: add footage or change the split')
     if len(rates) != 1:
         raise ConfigError(f'the videos have different frame rates {sorted(rates)}; resample them to one rate first')
     return rates.pop()
