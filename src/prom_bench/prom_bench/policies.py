@@ -89,8 +89,6 @@ class MpcPolicy:
         self.settings = planner_config(card, env_config, without_critics)
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
-        if obstacles == 'prom_net_ego':   # its frames are seen from the planned poses: so is their background
-            self.settings = replace(self.settings, background_compensation=True)
         if obstacles == 'prom_net' and backend is None:
             raise ConfigError('mpc_prom_net needs an inference backend')
         if obstacles == 'prom_net_ego' and ego_model is None:
