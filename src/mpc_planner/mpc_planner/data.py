@@ -76,24 +76,14 @@ class ObstacleCostMap:
     origin: float                 # m, lower corner of the grid in x and in y
     resolution: float             # m per cell
 
-    def __post_init__(self) -> None:
-        K, G, _ = self.cost.shape
-        bordered = np.zeros((K, G + 2, G + 2), dtype=np.float32)   # a ring of free cells round each layer, so a
-        bordered[:, 1:-1, 1:-1] = self.cost                        # lookup clamps indices instead of masking them
-        self._bordered = bordered.reshape(-1)
-
     def lookup(self, x: np.ndarray, y: np.ndarray, steps: np.ndarray) -> np.ndarray:
-        """(K, N) positions and the (K,) cost-map step of each horizon step → (K, N) cost. Positions off the grid
-        (and NaN) land on the free border. The index arithmetic is exact in float32 (flat indices < 2^24)."""
+        """(K, N) positions and the (K,) cost-map step of each horizon step → (K, N) cost."""
         K, G, _ = self.cost.shape
-        S = G + 2
-        col = np.floor((x - self.origin) * (1.0 / self.resolution))                    # (K, N) float
-        row = np.floor((y - self.origin) * (1.0 / self.resolution))
-        for cell in (col, row):
-            np.fmax(cell, -1.0, out=cell)   # fmax/fmin: NaN → the bound
-            np.fmin(cell, float(G), out=cell)
-        flat = (row + (steps[:, None] * S + 1).astype(row.dtype)) * S + (col + 1)      # into the bordered layers
-        return self._bordered[flat.astype(np.intp)]
+        col = np.floor((x - self.origin) * (1.0 / self.resolution)).astype(np.intp)   # (K, N)
+        row = np.floor((y - self.origin) * (1.0 / self.resolution)).astype(np.intp)
+        inside = (col >= 0) & (col < G) & (row >= 0) & (row < G)
+        flat = np.where(inside, (steps[:, None] * G + row) * G + col, 0)   # flat index into cost; 0 where off the grid
+        return np.where(inside, self.cost.reshape(-1)[flat], np.float32(0.0))
 
 
 @dataclass

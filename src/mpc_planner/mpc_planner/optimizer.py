@@ -98,20 +98,18 @@ class Optimizer:
     def clip(u: np.ndarray, now: tuple[float, ...], low: tuple[float, ...], high: tuple[float, ...],
              max_change: tuple[float, ...]) -> np.ndarray:
         """(Q, K, N) controls, quantity q within [low[q], high[q]] and changing by at most max_change[q] per step,
-        from now[q] (in place). Clamping to the limits first, over the whole batch, and then to the rate band of each
-        step gives the same result as the other order (the two intervals always overlap: the previous step lies in
-        both), so only the rate limit runs step by step. Both quantities step together, and ufuncs, not np.clip,
-        whose wrapper costs more than the work."""
+        from now[q] (in place). Both quantities step together: half the calls, each over all their samples (ufuncs:
+        np.clip's wrapper costs more than the work)."""
         column = (lambda values: np.array(values, dtype=np.float32)[:, None])   # noqa: E731   (Q, 1)
         lo, hi, change = column(low), column(high), column(max_change)
-        np.minimum(u, hi[:, None], out=u)
-        np.maximum(u, lo[:, None], out=u)
         start = [min(max(n, a), b) for n, a, b in zip(now, low, high, strict=True)]
         previous = np.repeat(column(start), u.shape[2], axis=1)                      # (Q, N)
         for k in range(u.shape[1]):   # K steps
             step = u[:, k]
             np.minimum(step, previous + change, out=step)
             np.maximum(step, previous - change, out=step)
+            np.minimum(step, hi, out=step)
+            np.maximum(step, lo, out=step)
             previous = step
         return u
 
