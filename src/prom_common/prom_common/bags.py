@@ -185,10 +185,11 @@ def _pick_topic(path: Path, names: list[str], topic: str) -> str:
             if name in names:
                 return name
         raise FootageError(f"bag {path} has no sensor_msgs/Image topic '{topic}' (nor a CompressedImage one; its "
-                           f"image topics: {', '.join(names) or 'none'}): set the topic parameter")
+                           f"image topics: {', '.join(names) or 'none'}): set the topic parameter (--topic on the "
+                           'command line)')
     if len(names) != 1:
         raise FootageError(f"bag {path} has {len(names)} image topics ({', '.join(names)}): set the topic "
-                           'parameter to one of them' if names else
+                           'parameter (--topic on the command line) to one of them' if names else
                            f'bag {path} has no sensor_msgs/Image topic (raw or compressed): nothing to read')
     return names[0]
 

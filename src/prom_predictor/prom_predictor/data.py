@@ -62,6 +62,7 @@ class DataSpec:
     train_step: int = 1  # source frames between the starts of consecutive training windows
     test_step: int = 15  # ... of test windows (fewer, less correlated)
     cache_dir: str = ''
+    topic: str = ''  # the bags' image topic, raw or its /compressed ('' = each bag's only one)
 
     def to_json(self) -> dict[str, Any]:
         d = dict(self.__dict__)
@@ -116,7 +117,8 @@ def read_videos(spec: DataSpec, synthetic: int | None = None) -> list[Video]:
     if not Path(spec.root).exists():
         raise ConfigError(f'footage {spec.root} does not exist: pass a folder of videos, image folders or bags, or '
                           'make a dataset with `ros2 run prom_sim generate`')
-    return load_dataset(spec.root, size=(spec.width, spec.height), grey=spec.grey, cache_dir=spec.cache_dir or None)
+    return load_dataset(spec.root, size=(spec.width, spec.height), grey=spec.grey, cache_dir=spec.cache_dir or None,
+                        topic=spec.topic)
 
 
 def load_splits(spec: DataSpec, synthetic: int | None = None) -> Splits:

@@ -313,7 +313,7 @@ def trained_on(recorded: dict[str, Any], spec: DataSpec, synthetic: int | None) 
 # evaluate's split options: dest -> (DataSpec field, default when no model records one)
 SPLIT_OPTIONS = {'split': ('split', 'auto'), 'split_seed': ('seed', 0), 'test_fraction': ('test_fraction', 0.25),
                  'val_fraction': ('val_fraction', 0.15), 'held_out_goal': ('held_out_goal', DEFAULT_HELD_OUT_GOAL),
-                 'frame_period': ('frame_period', DataSpec.frame_period)}
+                 'frame_period': ('frame_period', DataSpec.frame_period), 'topic': ('topic', DataSpec.topic)}
 
 
 def _main(argv: list[str]) -> int:
@@ -321,6 +321,7 @@ def _main(argv: list[str]) -> int:
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument('--data', help='footage folder (as train reads it)')
     src.add_argument('--synthetic', type=int, metavar='N', help='N moving-squares clips instead (smoke tests)')
+    p.add_argument('--topic', help="the bags' image topic (default: the first model's, else each bag's only one)")
     p.add_argument('--part', choices=('test', 'val'), default='test',
                    help='score the test part, or the validation part (model choices are made on this one)')
     p.add_argument('--split', choices=SPLITS, help="default: the first model's, else auto")

@@ -68,6 +68,8 @@ def build_parser() -> argparse.ArgumentParser:
     src.add_argument('--data', help='footage: a folder the footage reader reads (videos, image folders, the ARM '
                      'layout of prom_sim generate)')
     src.add_argument('--synthetic', type=int, metavar='N', help='N moving-squares clips instead (smoke tests)')
+    p.add_argument('--topic', default='', help="the bags' image topic, raw or its /compressed (default: each bag's "
+                   'only one)')
     p.add_argument('--split', choices=SPLITS, default='auto',
                    help='trajectory: test on --test-fraction of the videos; time: on the last --test-fraction of '
                    'every video; goal: train on three goals, test on --held-out-goal; auto: trajectory when that is '
@@ -168,7 +170,8 @@ def data_spec(args: argparse.Namespace) -> DataSpec:
                     held_out_goal=parse_goal(args.held_out_goal), seed=args.split_seed,
                     test_fraction=args.test_fraction, val_fraction=args.val_fraction, height=args.size,
                     width=args.size, grey=not args.rgb, n_in=args.n_in, n_out=args.n_out,
-                    frame_period=args.frame_period, train_step=args.train_step, cache_dir=args.cache_dir)
+                    frame_period=args.frame_period, train_step=args.train_step, cache_dir=args.cache_dir,
+                    topic=args.topic)
 
 
 def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:

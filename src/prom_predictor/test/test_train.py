@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 import torch
 from prom_predictor.train import main
+from prom_testing.footage import merge_bags, scene, write_bag
 
 TINY = ['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25', '--batch', '4',
         '--threads', '1', '--log-every', '1']
@@ -269,3 +270,18 @@ def test_fine_tuning_refuses_options_the_card_contradicts(tiny_card, tmp_path, c
     assert main(['--synthetic', '8', '--steps', '1', '--fine-tune', str(tmp_path / 'nowhere'),
                  '--out', str(tmp_path / 'run')]) == 1
     assert 'no model card at' in capsys.readouterr().err
+
+
+def test_a_bag_with_two_cameras_needs_the_topic_and_trains_on_the_one_named(tmp_path, capsys):
+    front = write_bag(tmp_path / 'front', scene(80, 64, 48), fps=10.0, compression='jpeg', topic='/front/image_raw')
+    rear = write_bag(tmp_path / 'rear', scene(80, 64, 48, seed=1), fps=10.0, topic='/rear/image_raw')
+    merge_bags(tmp_path / 'data' / 'robot', [front, rear])
+    args = ['--data', str(tmp_path / 'data'), *TINY[2:], '--split', 'time', '--steps', '1']
+    assert main([*args, '--out', str(tmp_path / 'run')]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and '2 image topics (/front/image_raw/compressed, /rear/image_raw)' in err[0], err
+    assert '--topic' in err[0]
+    # the raw name finds its compressed topic, as image_transport names it
+    assert main([*args, '--topic', '/front/image_raw', '--out', str(tmp_path / 'run')]) == 0
+    state = _state(tmp_path / 'run')
+    assert state['step'] == 1 and state['data']['topic'] == '/front/image_raw'

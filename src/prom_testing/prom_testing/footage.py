@@ -79,6 +79,21 @@ def write_bag(path: Path, images: list[np.ndarray], fps: float = 30.0, *, compre
     return path
 
 
+def merge_bags(out: Path, bags: list[Path]) -> Path:
+    """One bag at `out` holding every topic of `bags` (such as two cameras, each written by `write_bag`)."""
+    from prom_common.bags import typestore
+    from rosbags.rosbag2 import Reader, StoragePlugin, Writer
+
+    store = typestore()
+    with Writer(out, version=9, storage_plugin=StoragePlugin.MCAP) as writer:
+        for bag in bags:
+            with Reader(bag) as reader:
+                copied = {c.id: writer.add_connection(c.topic, c.msgtype, typestore=store) for c in reader.connections}
+                for connection, stamp, raw in reader.messages():
+                    writer.write(copied[connection.id], stamp, raw)
+    return out
+
+
 def scene(count: int, width: int = 320, height: int = 240, seed: int = 0) -> list[np.ndarray]:
     """`count` BGR frames of camera-like footage: a smooth textured background panning one pixel a frame, a square
     moving across it, and a little sensor noise. Compresses and decodes like real footage, unlike `frames`."""
