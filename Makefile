@@ -8,7 +8,7 @@ export ROS_DOMAIN_ID ?= $(shell shuf -i 1-100 -n 1)
 export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 COLCON_FLAGS := --symlink-install --event-handlers console_cohesion- summary+
 
-.PHONY: setup build demo test lint unit integration clean
+.PHONY: setup build demo test lint unit integration clean real-footage
 
 setup:  ## venv + Debian packages + wheel fix, then the colcon build
 	scripts/bootstrap.sh
@@ -34,6 +34,9 @@ unit:  ## each package's own tests, through colcon test as on a ROS install
 
 integration:  ## several processes over real Fast DDS
 	$(ENV); python -m pytest tests -q -p no:cacheprovider
+
+real-footage:  ## real camera footage, had offline: vtest.avi from Debian's opencv-doc into data/real/ (DEB=path: a .deb at hand)
+	scripts/get_real_footage.sh "$(DEB)" data/real
 
 clean:
 	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log
