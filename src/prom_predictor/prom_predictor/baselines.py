@@ -77,6 +77,10 @@ class TorchPredictor:
         self.name, self.n_out, self.params = name, n_out, params
         self.warp: Predictor | None = None
 
+    @property
+    def needs_warp(self) -> bool:
+        return bool(getattr(getattr(self.model, 'cfg', None), 'ego_warp', False))
+
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         import torch
 
@@ -97,14 +101,28 @@ class TorchPredictor:
 
 class BackendPredictor:
     """A model card run by one inference backend (prom_predictor.inference), window by window at batch 1 as the node
-    runs it, so that evaluation scores exactly what the node would publish."""
+    runs it, so that evaluation scores exactly what the node would publish. A card conditioned on the ego-warped
+    frame also needs `warp`, the EgoWarp of the camera its frames come from."""
 
-    def __init__(self, backend: Any, n_out: int, name: str) -> None:
-        self.backend, self.n_out, self.name = backend, n_out, name
+    def __init__(self, backend: Any, card: Any, name: str) -> None:
+        self.backend, self.card, self.n_out, self.name = backend, card, card.n_out, name
+        self.warp: Predictor | None = None
+
+    @property
+    def needs_warp(self) -> bool:
+        return 'base' in self.card.conditioning
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         frames = np.ascontiguousarray(frames, np.float32)
-        return np.concatenate([self.backend.predict(frames[b:b + 1])[0] for b in range(len(frames))])
+        if self.needs_warp and self.warp is None:
+            raise ConfigError(f'{self.name} composites against the ego-warped frame: it needs the camera model')
+        out = []
+        for b in range(len(frames)):
+            window = frames[b:b + 1]
+            moved = None if motion is None or not self.card.conditioning else motion[b:b + 1]
+            base = self.warp.predict(window, moved) if self.needs_warp and self.warp is not None else None
+            out.append(self.backend.predict(window, moved, base)[0])
+        return np.concatenate(out)
 
 
 BASELINES: dict[str, Callable[[int], Predictor]] = {

@@ -136,7 +136,7 @@ def _mean(per_window: np.ndarray) -> list[float | None]:
 def backend_predictors(name: str, card: ModelCard, backends: list[str], threads: int) -> list[Predictor]:
     """One predictor `<name>@<backend>` per backend, the reference first (every other one is compared with it)."""
     names = [REFERENCE, *(b for b in backends if b != REFERENCE)]
-    return [BackendPredictor(load_backend(b, card, threads), card.n_out, f'{name}@{b}') for b in names]
+    return [BackendPredictor(load_backend(b, card, threads), card, f'{name}@{b}') for b in names]
 
 
 def accuracy_gate(reference: dict[str, Any], candidate: dict[str, Any]) -> dict[str, Any]:
@@ -263,8 +263,7 @@ def add_ego_warp(predictors: list[Predictor], spec: DataSpec, videos: list[Any])
     from prom_predictor.ego_warp import EgoWarp
 
     if not videos or not all(v.meta.get('ego') and v.meta.get('camera') for v in videos):
-        if any(getattr(getattr(p, 'model', None), 'cfg', None) is not None and
-               getattr(p.model.cfg, 'ego_warp', False) for p in predictors):   # type: ignore[attr-defined]
+        if any(getattr(p, 'needs_warp', False) for p in predictors):
             raise ConfigError('an ego-warp model needs moving-camera footage with a camera model in its manifest')
         return
     cameras = {json.dumps(v.meta['camera'], sort_keys=True) for v in videos}

@@ -8,15 +8,19 @@ inference backends run (OpenVINO IR; with --data an int8 ONNX), and the model ca
 A run folder means its best.pt (the lowest validation loss) when it has one, else its checkpoint.pt (the latest);
 name a file to take that one.
 
-The ONNX graph takes `frames` float32 (batch, n_in, C, H, W) in [0, 1] and returns `predicted` float32
-(batch, n_out, C, H, W) in [0, 1] and `latent` float32 (batch, *latent_shape), the encoder state after the last input
-frame; the batch axis is dynamic. With --data (the dataset the model was trained on, checked against the card's
-manifest hash) the int8 model is calibrated on training windows, and every backend is scored on the held-out split
-against float32 ONNX Runtime (evaluate.accuracy_gate); `backend:=auto` only picks one that passed. The card records
-shapes, dtypes, value ranges, the sha256 of every file, the parameter and FLOP counts, how the model was trained,
-(with --evaluation) its evaluation table, and each backend's files and accuracy. The card names its training data by
-content (data.source: a prom_sim preset, seed and manifest sha256, or the sha256 of a footage listing), and no
-absolute path of the training machine is left in it.
+The ONNX graph takes `frames` float32 (batch, n_in, C, H, W) in [0, 1] and returns `predicted` float32 (batch, n_out,
+C, H, W) in [0, 1] and `latent` float32 (batch, *latent_shape), the encoder state after the last input frame; the
+batch axis is dynamic. A model conditioned on the robot's motion also takes `motion` float32 (batch, n_in + n_out, 2),
+its (v m/s, w rad/s) by odometry at each input frame, then planned to each predicted frame, and an ego-warp model
+`base` float32 (batch, n_out, C, H, W), the last frame warped to each predicted frame's planned pose; the card's
+`conditioning` says so, in those terms (`conditioning`), and the backends are gated on the model's own (moving-camera)
+data with them. With --data (the dataset the model was trained on, checked against the card's manifest hash) the int8
+model is calibrated on training windows, and every backend is scored on the held-out split against float32 ONNX
+Runtime (evaluate.accuracy_gate); `backend:=auto` only picks one that passed. The card records shapes, dtypes, value
+ranges, the sha256 of every file, the parameter and FLOP counts, how the model was trained, (with --evaluation) its
+evaluation table, and each backend's files and accuracy. The card names its training data by content (data.source: a
+prom_sim preset, seed and manifest sha256, or the sha256 of a footage listing), and no absolute path of the training
+machine is left in it.
 """
 from __future__ import annotations
 
@@ -37,8 +41,16 @@ from safetensors.torch import save_file
 
 from prom_predictor.errors import ConfigError
 from prom_predictor.inference_graph import inference_graph
-from prom_predictor.model import build_model, config_from_dict, count_flops, count_params, load_model
-from prom_predictor.model_card import ModelCard, TensorSpec, load_card, without_machine_paths
+from prom_predictor.model import (
+    MOTION_SCALE,
+    PromNetConfig,
+    build_model,
+    config_from_dict,
+    count_flops,
+    count_params,
+    load_model,
+)
+from prom_predictor.model_card import CONDITIONS, ModelCard, TensorSpec, load_card, without_machine_paths
 from prom_predictor.train import BEST, load_checkpoint, run_checkpoint
 
 WEIGHTS = 'weights.safetensors'
@@ -55,18 +67,32 @@ INT8_SETTINGS: dict[str, Any] = {
     'op_types': ['Conv'], 'calibration': 'MinMax', 'calibration_windows': CALIBRATION_WINDOWS}
 
 
+def input_names(cfg: Any) -> list[str]:
+    """The model's inputs in order: 'frames', then what a PROM-Net config conditions it on ('motion', 'base')."""
+    return ['frames', *(['motion'] if getattr(cfg, 'motion', False) else []),
+            *(['base'] if getattr(cfg, 'ego_warp', False) else [])]
+
+
 def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, height: int, width: int,
                 rearranged: bool = True) -> None:
-    """`model` as ONNX; PROM-Net as inference_graph rearranges it (same function, fewer FLOPs) unless told not to."""
+    """`model` as ONNX; PROM-Net as inference_graph rearranges it (same function, fewer FLOPs) unless told not to.
+    A conditioned model takes its `motion` (and `base`) inputs after the frames."""
     model = inference_graph(model.eval()) if rearranged else model.eval()
-    example = torch.rand(1, n_in, channels, height, width)
+    cfg = getattr(model, 'cfg', None)
+    names = input_names(cfg)
+    n_out = int(getattr(cfg, 'n_out', 0))
+    examples = {'frames': torch.rand(1, n_in, channels, height, width),
+                'motion': torch.rand(1, n_in + n_out, 2) - 0.5, 'base': torch.rand(1, n_out, channels, height, width)}
     # The TorchScript-based exporter: the recurrences unroll into a static graph (n_in + n_out steps), which ONNX
     # Runtime runs without loops; only the batch axis stays symbolic. torch calls this exporter legacy; it is used
     # because its graph is checked against torch here (test_export, and the shipped model's test), not for speed.
     with warnings.catch_warnings():
         warnings.simplefilter('ignore', DeprecationWarning)
-        torch.onnx.export(model, (example,), str(path), input_names=['frames'], output_names=['predicted', 'latent'],
-                          dynamic_axes={'frames': {0: 'batch'}, 'predicted': {0: 'batch'}, 'latent': {0: 'batch'}},
+        warnings.simplefilter('ignore', torch.jit.TracerWarning)   # the shape checks of forward, true when traced
+        torch.onnx.export(model, tuple(examples[n] for n in names), str(path), input_names=names,
+                          output_names=['predicted', 'latent'],
+                          dynamic_axes={**{n: {0: 'batch'} for n in names}, 'predicted': {0: 'batch'},
+                                        'latent': {0: 'batch'}},
                           opset_version=OPSET, dynamo=False)
 
 
@@ -81,19 +107,20 @@ def export_openvino(onnx_path: Path, xml_path: Path) -> None:
     ov.save_model(ov.convert_model(str(onnx_path)), str(xml_path), compress_to_fp16=False)
 
 
-def export_int8(onnx_path: Path, out: Path, calibration: np.ndarray) -> None:
-    """Static int8 quantisation of `onnx_path` (INT8_SETTINGS), its activation ranges taken from `calibration`
-    (N, n_in, C, H, W) float32 windows of training data."""
+def export_int8(onnx_path: Path, out: Path, calibration: dict[str, np.ndarray]) -> None:
+    """Static int8 quantisation of `onnx_path` (INT8_SETTINGS), its activation ranges taken from `calibration`:
+    per input name, N windows of training data (frames (N, n_in, C, H, W) float32, and what the model is
+    conditioned on)."""
     from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_static
     from onnxruntime.quantization.shape_inference import quant_pre_process
 
     class Windows(CalibrationDataReader):
         def __init__(self) -> None:
-            self._windows = iter(calibration)
+            self._windows = iter(range(len(calibration['frames'])))
 
         def get_next(self) -> dict[str, np.ndarray] | None:
-            window = next(self._windows, None)
-            return None if window is None else {'frames': window[None]}
+            i = next(self._windows, None)
+            return None if i is None else {name: values[i:i + 1] for name, values in calibration.items()}
 
     with tempfile.TemporaryDirectory() as scratch:
         prepared = Path(scratch) / 'prepared.onnx'
@@ -141,23 +168,34 @@ def splits(spec: Any) -> Any:
     return load_splits(spec, synthetic)
 
 
-def calibration_windows(spec: Any, count: int = CALIBRATION_WINDOWS) -> np.ndarray:
-    """`count` input windows (N, n_in, C, H, W) float32 in [0, 1], evenly spaced over the training split."""
-    from prom_predictor.data import make_windows
+def calibration_windows(spec: Any, cfg: Any = None, count: int = CALIBRATION_WINDOWS) -> dict[str, np.ndarray]:
+    """`count` input windows evenly spaced over the training split, per input of the model `cfg` describes: frames
+    (N, n_in, C, H, W) float32 in [0, 1], and for a conditioned model their motion and warped last frames, made as
+    training makes them."""
+    from prom_predictor.data import bases_of, make_windows, motion_of
 
     source = make_windows(splits(spec).train, spec, spec.train_step)
-    picks = np.linspace(0, len(source) - 1, min(count, len(source))).round().astype(int)
-    return np.stack([source[int(i)][:spec.n_in] for i in picks]).astype(np.float32) / 255.0
+    picks = [int(i) for i in np.linspace(0, len(source) - 1, min(count, len(source))).round().astype(int)]
+    frames = np.stack([source[i][:spec.n_in] for i in picks]).astype(np.float32) / 255.0
+    names = input_names(cfg)
+    out = {'frames': frames}
+    if 'motion' in names:
+        motion = motion_of(source, picks)
+        out['motion'] = motion.numpy()
+        if 'base' in names:
+            out['base'] = bases_of(source, picks, torch.from_numpy(frames), motion).numpy().astype(np.float32)
+    return out
 
 
 def gate_backends(card: ModelCard, spec: Any, threads: int = 2) -> dict[str, Any]:
     """Every backend of `card` scored on the held-out split of `spec` against float32 ONNX Runtime; the verdicts are
     written into card.backends[name]['accuracy'] and the whole evaluation (evaluate's result) is returned."""
-    from prom_predictor.evaluate import backend_predictors, backend_report, score
+    from prom_predictor.evaluate import add_ego_warp, backend_predictors, backend_report, score
     from prom_predictor.inference import REFERENCE
 
     test_videos = splits(spec).test
     predictors = backend_predictors('model', card, [REFERENCE, *card.backends], threads)
+    add_ego_warp(predictors, spec, test_videos)   # moving-camera footage: an ego-warp model's base frames
     result = {'split': spec.split, **score(predictors, spec, test_videos)}
     report = backend_report(result, 'model')
     for name, verdict in report.items():
@@ -203,24 +241,66 @@ def portable_data(data: dict[str, Any]) -> dict[str, Any]:
     return data
 
 
+def conditioning(cfg: Any, frame_period: float, camera: dict[str, Any] | None = None) -> dict[str, dict[str, Any]]:
+    """The card's `conditioning`: per input besides the frames, what it holds, in which units, frames and time step
+    ({} for a model of frames alone). `camera`: the training footage's camera (manifest form), recorded for the
+    ego warp."""
+    if not isinstance(cfg, PromNetConfig) or not cfg.motion:
+        return {}
+    n_in, n_out = cfg.n_in, cfg.n_out
+    out: dict[str, dict[str, Any]] = {'motion': {
+        'summary': "the robot's (v, w): odometry at each input frame, then planned to each predicted frame",
+        'shape': [n_in + n_out, 2], 'columns': ['v', 'w'], 'units': ['m/s', 'rad/s'],
+        'frame': 'base_link (REP-103: v forward, w counter-clockwise positive)', 'frame_period': frame_period,
+        'past': {'rows': [0, n_in], 'what': "odometry (the twist of nav_msgs/Odometry) at each input frame's stamp"},
+        'future': {'rows': [n_in, n_in + n_out],
+                   'what': 'planned: the nominal plan (prom_msgs/VelocityPlan on mpc/velocity_plan) on the way to '
+                           'predicted frame k, the control in force at the middle of (t + k·frame_period, '
+                           't + (k + 1)·frame_period], t the newest input frame '
+                           '(prom_common.floor_warp.plan_velocities)'},
+        'scale': list(MOTION_SCALE)}}   # the model divides (v, w) by these
+    if cfg.ego_warp:
+        out['base'] = {
+            'summary': "the last input frame warped to each predicted frame's planned pose through the ground plane",
+            'shape': [n_out, cfg.channels, cfg.height, cfg.width], 'units': 'frame values in [0, 1]',
+            'what': 'prom_predictor.ego_warp.EgoWarp(camera at the model size, frame_period).predict(frames, motion): '
+                    'the poses the future rows of motion reach (prom_common.floor_warp.future_poses), the floor '
+                    'homography below the horizon and the rotation homography above it',
+            'needs': 'the camera intrinsics (sensor_msgs/CameraInfo) and its mounting on the robot: height, pitch '
+                     'and x offset (the parameters camera_height, camera_pitch, camera_x_offset)',
+            **({'trained_camera': camera} if camera else {})}
+    assert set(out) <= set(CONDITIONS)
+    return out
+
+
 def build_card(name: str, arch: dict[str, Any], training: dict[str, Any], model: torch.nn.Module,
-               evaluation: dict[str, Any]) -> ModelCard:
+               evaluation: dict[str, Any], camera: dict[str, Any] | None = None) -> ModelCard:
     training = without_machine_paths(dict(training, data=portable_data(training['data'])))
     evaluation = without_machine_paths(evaluation)
     latent_shape = _latent_shape(model, arch)
     n_in, n_out, c, h, w = arch['n_in'], arch['n_out'], arch['channels'], arch['height'], arch['width']
+    frame_period = float(training['data']['frame_period'])
+    conditions = conditioning(config_from_dict(arch), frame_period, camera)
+    # the motion's range: what the model saw in training, about ±MOTION_SCALE (prom_sim's ego: 0.3 m/s, 2 rad/s)
+    specs = {'motion': TensorSpec('motion', ['batch', n_in + n_out, 2], 'float32', [-2.0, 2.0]),
+             'base': TensorSpec('base', ['batch', n_out, c, h, w], 'float32', [0.0, 1.0])}
     return ModelCard(
         id=name, name=name, arch=arch, n_in=n_in, n_out=n_out, height=h, width=w, channels=c,
-        frame_period=float(training['data']['frame_period']), latent_shape=latent_shape, weights=WEIGHTS, onnx=ONNX,
-        inputs=[TensorSpec('frames', ['batch', n_in, c, h, w], 'float32', [0.0, 1.0])],
+        frame_period=frame_period, latent_shape=latent_shape, weights=WEIGHTS, onnx=ONNX,
+        inputs=[TensorSpec('frames', ['batch', n_in, c, h, w], 'float32', [0.0, 1.0]),
+                *(specs[k] for k in CONDITIONS if k in conditions)],
         outputs=[TensorSpec('predicted', ['batch', n_out, c, h, w], 'float32', [0.0, 1.0]),
                  TensorSpec('latent', ['batch', *latent_shape], 'float32', [-1.0, 1.0])],
-        training=training, params=count_params(model), flops=count_flops(model, n_in, c, h, w), evaluation=evaluation)
+        training=training, params=count_params(model), flops=count_flops(model, n_in, c, h, w), evaluation=evaluation,
+        conditioning=conditions)
 
 
 def _latent_shape(model: torch.nn.Module, arch: dict[str, Any]) -> list[int]:
+    n_in, n_out, c, h, w = arch['n_in'], arch['n_out'], arch['channels'], arch['height'], arch['width']
+    conditions = {'motion': torch.zeros(1, n_in + n_out, 2), 'base': torch.zeros(1, n_out, c, h, w)}
     with torch.no_grad():
-        _, latent = model(torch.zeros(1, arch['n_in'], arch['channels'], arch['height'], arch['width']))
+        _, latent = model(torch.zeros(1, n_in, c, h, w),
+                          *(conditions[k] for k in input_names(getattr(model, 'cfg', None))[1:]))
     return list(latent.shape[1:])
 
 
@@ -236,12 +316,20 @@ def load_source(source: Path) -> tuple[torch.nn.Module, dict[str, Any], dict[str
         cfg = config_from_dict(state['arch'])
     except (KeyError, ValueError) as e:
         raise ConfigError(f'{source} is not a prom_predictor training checkpoint: {e}') from None
-    if getattr(cfg, 'motion', False):
-        raise ConfigError(f'{source} is conditioned on motion: the ONNX export and the node do not take '
-                          'motion inputs yet; evaluate it from the checkpoint')
     model = build_model(cfg)
     model.load_state_dict(state['model'])
     return model.eval(), state['arch'], training_record(state, 'best' if source.name == BEST else 'latest'), {}
+
+
+def trained_camera(spec: Any) -> dict[str, Any] | None:
+    """The camera of the training footage (its manifest's, when all its videos share one); None without --data."""
+    if spec is None or spec.root.startswith('synthetic:'):
+        return None
+    from prom_common.footage import read_manifest
+
+    cameras = {json.dumps(v['camera'], sort_keys=True) for v in read_manifest(Path(spec.root)).values()
+               if v.get('camera')}
+    return json.loads(cameras.pop()) if len(cameras) == 1 else None
 
 
 def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any], data: Path | None = None,
@@ -264,12 +352,12 @@ def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any], d
         save_file({k: v.contiguous() for k, v in model.state_dict().items()}, str(staging / WEIGHTS),
                   metadata={'arch': json.dumps(arch)})
         export_onnx(model, staging / ONNX, cfg.n_in, cfg.channels, cfg.height, cfg.width)
-        card = build_card(name, arch, training, model, previous | evaluation)
+        card = build_card(name, arch, training, model, previous | evaluation, trained_camera(spec))
         export_openvino(staging / ONNX, staging / OPENVINO_IR[0])
         card.backends['openvino'] = {'files': list(OPENVINO_IR), 'precision': 'f32'}
         card.backends['torch'] = {'files': [WEIGHTS]}  # eager PromNet: its accuracy is recorded with the others
         if spec is not None:
-            export_int8(staging / ONNX, staging / INT8_ONNX, calibration_windows(spec))
+            export_int8(staging / ONNX, staging / INT8_ONNX, calibration_windows(spec, cfg))
             card.backends['onnxruntime_int8'] = {'files': [INT8_ONNX], 'quantisation': INT8_SETTINGS}
         card.root = staging
         card.record_files()

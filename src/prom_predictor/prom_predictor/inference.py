@@ -1,7 +1,11 @@
 """Inference backends: run one model card's prediction on a window of frames. Plain Python (no rclpy).
 
 A backend takes `frames` float32 (1, n_in, C, H, W) in [0, 1] and returns `predicted` float32 (1, n_out, C, H, W)
-and `latent` float32 (1, *latent_shape), the ONNX contract of the model card. Backends are registered by name; none
+and `latent` float32 (1, *latent_shape), the ONNX contract of the model card. A card with `conditioning` also needs
+`motion` float32 (1, n_in + n_out, 2), the robot's (v m/s, w rad/s) measured at each input frame then planned to each
+predicted one, and for an ego-warp model `base` float32 (1, n_out, C, H, W), the last frame warped to each predicted
+frame's planned pose (prom_predictor.ego_warp); a backend refuses to run such a model without them
+(ConditioningError), and a model without conditioning ignores them. Backends are registered by name; none
 but `torch` imports torch. `load_backend` checks at start-up, with one prediction on a blank window, that the model
 serves exactly what its card promises, so a mismatch is a clear error before the first camera frame.
 `choose_backend` is `backend:=auto`: it times the backends whose accuracy the card vouches for on this CPU and keeps
@@ -22,10 +26,10 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from prom_predictor.errors import ModelCardError
+from prom_predictor.errors import ConditioningError, ModelCardError
 from prom_predictor.model_card import ModelCard
 
-INPUT, OUTPUTS = 'frames', ('predicted', 'latent')
+OUTPUTS = ('predicted', 'latent')
 DEFAULT_LOADER = 'prom_predictor.model:load_model'
 # A card is data: its loader may only name code of these packages (the test fixture model lives in prom_testing).
 LOADER_PACKAGES = ('prom_predictor', 'prom_testing')
@@ -34,9 +38,31 @@ LOADER_PACKAGES = ('prom_predictor', 'prom_testing')
 class Backend(Protocol):
     name: str
 
-    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """frames (1, n_in, C, H, W) → (predicted (1, n_out, C, H, W), latent (1, *latent_shape)), float32."""
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+        """frames (1, n_in, C, H, W) → (predicted (1, n_out, C, H, W), latent (1, *latent_shape)), float32; motion
+        and base as the card's `conditioning` asks (ignored without it)."""
         ...
+
+
+def model_inputs(card: ModelCard, frames: np.ndarray, motion: np.ndarray | None = None,
+                 base: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """The inputs of the card's model by name, frames first, then what it is conditioned on; ConditioningError when
+    one it needs is missing or has the wrong shape."""
+    batch = len(frames)
+    wanted = {'motion': (batch, card.n_in + card.n_out, 2),
+              'base': (batch, card.n_out, card.channels, card.height, card.width)}
+    given = {'motion': motion, 'base': base}
+    feed = {'frames': frames}
+    for name in card.input_names[1:]:
+        value = given[name]
+        if value is None or tuple(value.shape) != wanted[name]:
+            what = card.conditioning[name].get('summary', name)
+            got = 'none' if value is None else f'shape {tuple(value.shape)}'
+            raise ConditioningError(f'model {card.id} is conditioned on {name} ({what}): it needs {name} of shape '
+                                    f'{wanted[name]}, got {got}')
+        feed[name] = np.ascontiguousarray(value, np.float32)
+    return feed
 
 
 REFERENCE = 'onnxruntime'  # float32 ONNX Runtime: every other backend's accuracy is measured against it
@@ -54,10 +80,12 @@ class OnnxRuntimeBackend:
         if not card.onnx and path is None:
             raise ModelCardError(f'model card {card.root / "card.json"} has no ONNX file: run '
                                  '`ros2 run prom_predictor export` or use backend:=torch')
-        self._session = _ort_session(path or card.onnx_path, threads, spinning)
+        self._card = card
+        self._session = _ort_session(path or card.onnx_path, threads, card.input_names, spinning)
 
-    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        predicted, latent = self._session.run(list(OUTPUTS), {INPUT: frames})
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+        predicted, latent = self._session.run(list(OUTPUTS), model_inputs(self._card, frames, motion, base))
         return predicted, latent
 
 
@@ -66,10 +94,12 @@ class OnnxRuntimeInt8Backend(OnnxRuntimeBackend):
     name = 'onnxruntime_int8'
 
     def __init__(self, card: ModelCard, threads: int, spinning: bool = False, path: Any = None) -> None:
-        self._session = _ort_session(path or card.path(_backend_file(card, self.name, '.onnx')), threads, spinning)
+        self._card = card
+        self._session = _ort_session(path or card.path(_backend_file(card, self.name, '.onnx')), threads,
+                                     card.input_names, spinning)
 
 
-def _ort_session(path: Any, threads: int, spinning: bool = False) -> Any:
+def _ort_session(path: Any, threads: int, inputs: list[str], spinning: bool = False) -> Any:
     import onnxruntime as ort
 
     options = ort.SessionOptions()
@@ -84,14 +114,16 @@ def _ort_session(path: Any, threads: int, spinning: bool = False) -> Any:
         session = ort.InferenceSession(str(path), options, providers=['CPUExecutionProvider'])
     except Exception as e:  # noqa: BLE001 - onnxruntime raises its own untyped errors for a bad file
         raise ModelCardError(f'ONNX Runtime cannot load {path}: {e}') from None
-    _check_names(path, [i.name for i in session.get_inputs()], [o.name for o in session.get_outputs()])
+    _check_names(path, inputs, [i.name for i in session.get_inputs()], [o.name for o in session.get_outputs()])
     return session
 
 
-def _check_names(path: Any, inputs: list[str], outputs: list[str]) -> None:
-    if inputs != [INPUT] or not set(OUTPUTS) <= set(outputs):
-        raise ModelCardError(f'{path} takes {inputs} and returns {outputs}; the node needs input '
-                             f"'{INPUT}' and outputs {list(OUTPUTS)} (re-export the model)")
+def _check_names(path: Any, wanted: list[str], inputs: list[str], outputs: list[str]) -> None:
+    """The file takes the inputs its card names (frames, then what the model is conditioned on) and returns the
+    outputs the node reads."""
+    if inputs != wanted or not set(OUTPUTS) <= set(outputs):
+        raise ModelCardError(f'{path} takes {inputs} and returns {outputs}; its card needs inputs {wanted} and '
+                             f'outputs {list(OUTPUTS)} (re-export the model)')
 
 
 def _backend_file(card: ModelCard, backend: str, suffix: str) -> str:
@@ -120,12 +152,15 @@ class OpenVinoBackend:
                 'INFERENCE_PRECISION_HINT': 'f32'})
         except Exception as e:  # noqa: BLE001 - OpenVINO raises RuntimeError subclasses of its own
             raise ModelCardError(f'OpenVINO cannot load {xml}: {e}') from None
-        _check_names(xml, [i.any_name for i in compiled.inputs], [o.any_name for o in compiled.outputs])
+        _check_names(xml, card.input_names, [i.any_name for i in compiled.inputs],
+                     [o.any_name for o in compiled.outputs])
+        self._card = card
         self._request = compiled.create_infer_request()
         self._outputs = [compiled.output(name) for name in OUTPUTS]
 
-    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        out = self._request.infer({INPUT: frames})
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+        out = self._request.infer(model_inputs(self._card, frames, motion, base))
         # copies: the request reuses its output buffers on the next call, and callers keep predictions around
         predicted, latent = (np.array(out[port]) for port in self._outputs)
         return predicted, latent
@@ -152,10 +187,13 @@ class TorchBackend:
             raise ModelCardError(f'torch backend: cannot import {module_name}:{function} ({e}); '
                                  'use backend:=onnxruntime') from None
         self._model = load(card)
+        self._card = card
 
-    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+        inputs = [self._torch.from_numpy(x) for x in model_inputs(self._card, frames, motion, base).values()]
         with self._torch.inference_mode():
-            predicted, latent = self._model(self._torch.from_numpy(frames))
+            predicted, latent = self._model(*inputs)
         return predicted.numpy(), latent.numpy()
 
 
@@ -171,7 +209,8 @@ class OpticalFlowBackend:
         cv2.setNumThreads(threads)
         self._flow = OpticalFlow(card.n_out)
 
-    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
         return self._flow.predict(frames), np.zeros((len(frames), 0), np.float32)
 
 
@@ -191,6 +230,12 @@ AUTO_CANDIDATES = (OnnxRuntimeBackend.name, OnnxRuntimeInt8Backend.name, OpenVin
 
 def window_shape(card: ModelCard) -> tuple[int, int, int, int, int]:
     return (1, card.n_in, card.channels, card.height, card.width)
+
+
+def blank_conditions(card: ModelCard) -> dict[str, np.ndarray]:
+    """Standing still: zero motion, and the (blank) last frame as every warped one, for what the card needs."""
+    shapes = {'motion': (1, card.n_in + card.n_out, 2), 'base': (1, card.n_out, card.channels, card.height, card.width)}
+    return {name: np.zeros(shapes[name], np.float32) for name in card.input_names[1:]}
 
 
 def model_free_card(backend: str, n_in: int, n_out: int, frame_period: float, width: int, height: int,
@@ -215,7 +260,7 @@ def load_backend(name: str, card: ModelCard, threads: int) -> Backend:
     backend = BACKENDS[name](card, threads)
     where = f'{name} backend for {card.root / "card.json"}'
     try:
-        predicted, latent = backend.predict(np.zeros(window_shape(card), np.float32))
+        predicted, latent = backend.predict(np.zeros(window_shape(card), np.float32), **blank_conditions(card))
     except Exception as e:  # noqa: BLE001 - a model that cannot run a window of the card's size is a card mismatch
         raise ModelCardError(f'{where}: the model cannot run a window of shape {window_shape(card)} '
                              f'(card and model disagree): {e}') from None
@@ -287,11 +332,12 @@ def choose_backend(card: ModelCard, threads: int, rounds: int = 15, warmup: int 
                 raise
             skipped[name] = str(e)
     frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
+    conditions = blank_conditions(card)
     times: dict[str, list[float]] = {name: [] for name in loaded}
     for round_ in range(warmup + rounds):
         for name, backend in loaded.items():
             start = time.perf_counter()
-            backend.predict(frames)
+            backend.predict(frames, **conditions)
             if round_ >= warmup:
                 times[name].append(time.perf_counter() - start)
     timings = {name: round(float(np.median(t)) * 1000, 3) for name, t in times.items()}

@@ -37,6 +37,9 @@ class PromNetInference(nn.Module):
         super().__init__()
         if not model.cfg.skip64 or model.cfg.output != 'composite':
             raise ValueError('the inference graph is written for skip64=True, output=composite (the shipped model)')
+        if model.cfg.motion:
+            raise ValueError('the inference graph is written for a model of frames alone, not one conditioned on '
+                             'motion')
         self.model = model.eval()
         self.cfg = model.cfg
 
@@ -100,6 +103,7 @@ class PromNetInference(nn.Module):
 
 def inference_graph(model: nn.Module) -> nn.Module:
     """What `export` writes to ONNX for `model`: the rearranged graph where it applies, else the model itself."""
-    if isinstance(model, PromNet) and model.cfg.skip64 and model.cfg.output == 'composite':
+    # A model conditioned on motion is exported as it is: the rearrangement is written for the frames alone.
+    if isinstance(model, PromNet) and model.cfg.skip64 and model.cfg.output == 'composite' and not model.cfg.motion:
         return PromNetInference(model)
     return model

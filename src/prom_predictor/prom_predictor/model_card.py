@@ -2,7 +2,9 @@
 
 A card sits beside its files (`models/<name>/card.json`, `weights.safetensors`, `model.onnx`, and what other
 inference backends need, e.g. an int8 ONNX or an OpenVINO IR) and names them by relative path with their sha256, so a
-node can refuse a card whose files were swapped or truncated. `backends` says which files each extra backend runs and
+node can refuse a card whose files were swapped or truncated. `conditioning` says what else a model takes besides the
+frames (the robot's motion, the ego-warped frame), in which units, frames and time step; empty for a model of frames
+alone, and absent from the cards written before it. `backends` says which files each extra backend runs and
 how its accuracy compared with float32 ONNX Runtime on held-out data. The tensor specs say what the ONNX file takes
 and returns, so the model runs with ONNX Runtime alone. Cards and every file they name are data (JSON, safetensors,
 ONNX protobuf, OpenVINO XML and raw weights): loading them never unpickles anything.
@@ -22,6 +24,7 @@ from typing import Any
 from prom_predictor.errors import ModelCardError
 
 CARD_FORMAT = 'prom-model-card/1'
+CONDITIONS = ('motion', 'base')   # the inputs besides the frames a card may name in `conditioning`, in input order
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,8 @@ class ModelCard:
     evaluation: dict[str, Any] = field(default_factory=dict)
     # backend name -> {'files': [relative paths], 'accuracy': evaluate.accuracy_gate's verdict on held-out data}
     backends: dict[str, dict[str, Any]] = field(default_factory=dict)
+    # input name ('motion', 'base') -> what it holds (export.conditioning); {} = conditioned on the frames alone
+    conditioning: dict[str, dict[str, Any]] = field(default_factory=dict)
     format: str = CARD_FORMAT
     root: Path = field(default=Path('.'), compare=False, repr=False)  # the card's folder; not serialised
 
@@ -72,6 +77,11 @@ class ModelCard:
     def backend_files(self, backend: str) -> list[str]:
         """The relative paths a backend runs from ([] when the card has none for it)."""
         return list(self.backends.get(backend, {}).get('files', []))
+
+    @property
+    def input_names(self) -> list[str]:
+        """The model's inputs in order: 'frames', then what it is conditioned on ('motion', then 'base')."""
+        return ['frames', *(name for name in CONDITIONS if name in self.conditioning)]
 
     def record_files(self) -> None:
         """Hash the weights, the ONNX file and every backend's files into `files`; derive `id` from the weights."""
@@ -181,6 +191,13 @@ def _check_values(card: ModelCard, path: Path) -> None:
         raise ModelCardError(f'model card {path}: frame_period must be a positive number of seconds, got {fp!r}')
     if not card.latent_shape or not all(isinstance(d, int) and d > 0 for d in card.latent_shape):
         raise ModelCardError(f'model card {path}: latent_shape must be positive integers, got {card.latent_shape!r}')
+    if not isinstance(card.conditioning, dict) or set(card.conditioning) - set(CONDITIONS) or not all(
+            isinstance(c, dict) for c in card.conditioning.values()):
+        raise ModelCardError(f'model card {path}: "conditioning" must map inputs among {", ".join(CONDITIONS)} to '
+                             f'what they hold, got {card.conditioning!r}')
+    if 'base' in card.conditioning and 'motion' not in card.conditioning:
+        raise ModelCardError(f'model card {path}: conditioned on "base" (the ego-warped frame) but not on "motion", '
+                             'which that frame is warped by')
     if not isinstance(card.backends, dict) or not all(
             isinstance(b, dict) and isinstance(b.get('files', []), list) for b in card.backends.values()):
         raise ModelCardError(f'model card {path}: "backends" must map backend names to {{"files": [...], ...}}')

@@ -8,13 +8,15 @@ import numpy as np
 import onnxruntime as ort
 import pytest
 import torch
-from prom_predictor.errors import ConfigError, ModelCardError
+from prom_predictor.errors import ConditioningError, ConfigError, ModelCardError
 from prom_predictor.evaluate import main as evaluate_main
 from prom_predictor.export import data_spec, export
 from prom_predictor.export import main as export_main
+from prom_predictor.inference import BACKENDS, load_backend
 from prom_predictor.model import load_model
 from prom_predictor.model_card import load_card
 from prom_predictor.train import main as train_main
+from prom_testing.footage import write_ego_folder
 
 
 @pytest.fixture(scope='module')
@@ -155,3 +157,82 @@ def test_one_clip_of_footage_trains_and_exports_with_its_listing_as_provenance(t
     (tmp_path / 'moved' / 'street' / 'day' / 'extra.avi').write_bytes(b'another clip')
     with pytest.raises(ConfigError, match='listing is not that of the data'):
         export(run, tmp_path / 'model3', 'walkers', {}, tmp_path / 'moved')
+
+
+# ---- a model conditioned on the robot's motion and the ego-warped frame, on moving-camera footage ------------------
+
+@pytest.fixture(scope='module')
+def ego_exported(tmp_path_factory):
+    root = tmp_path_factory.mktemp('ego_export')
+    footage = write_ego_folder(root / 'footage')   # a textured floor seen from a robot driving arcs, with odometry
+    assert train_main(['--data', str(footage), '--ego-warp', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25',
+                       '--batch', '4', '--steps', '2', '--threads', '1', '--out', str(root / 'run')]) == 0
+    assert export_main(['--checkpoint', str(root / 'run'), '--out', str(root / 'model'), '--data', str(footage),
+                        '--threads', '1', '--backend-report', str(root / 'backends')]) == 0
+    return root / 'model'
+
+
+def _conditioned_window(card, batch, seed=0):
+    rng = np.random.default_rng(seed)
+    frames = rng.random((batch, card.n_in, card.channels, card.height, card.width), dtype=np.float32)
+    motion = (rng.random((batch, card.n_in + card.n_out, 2), dtype=np.float32) - 0.5) * np.float32([0.6, 3.0])
+    base = rng.random((batch, card.n_out, card.channels, card.height, card.width), dtype=np.float32)
+    return frames, motion, base
+
+
+def test_the_card_of_a_conditioned_model_says_what_it_takes_in_which_units_and_time_step(ego_exported):
+    card = load_card(ego_exported)
+    assert card.input_names == ['frames', 'motion', 'base']
+    assert [(t.name, t.shape) for t in card.inputs] == [
+        ('frames', ['batch', 3, 1, 64, 64]), ('motion', ['batch', 5, 2]), ('base', ['batch', 2, 1, 64, 64])]
+    motion = card.conditioning['motion']
+    assert motion['units'] == ['m/s', 'rad/s'] and motion['frame_period'] == card.frame_period == 0.1
+    assert motion['past']['rows'] == [0, 3] and motion['future']['rows'] == [3, 5]
+    assert 'odometry' in motion['past']['what'] and 'velocity_plan' in motion['future']['what']
+    base = card.conditioning['base']
+    assert base['shape'] == [2, 1, 64, 64] and 'camera_height' in base['needs']
+    assert base['trained_camera']['extrinsics']['position'] == [0.0, 0.0, 0.3]   # the footage's mounting
+    session = ort.InferenceSession(str(card.onnx_path), providers=['CPUExecutionProvider'])
+    assert [i.name for i in session.get_inputs()] == ['frames', 'motion', 'base']
+
+
+@pytest.mark.parametrize('batch', [1, 3])
+def test_onnx_runtime_matches_torch_with_motion_and_base(ego_exported, batch):
+    card = load_card(ego_exported)
+    frames, motion, base = _conditioned_window(card, batch, seed=batch)
+    session = ort.InferenceSession(str(card.onnx_path), providers=['CPUExecutionProvider'])
+    predicted, latent = session.run(['predicted', 'latent'], {'frames': frames, 'motion': motion, 'base': base})
+    with torch.no_grad():
+        want = load_model(card)(*(torch.from_numpy(x) for x in (frames, motion, base)))
+    assert predicted.shape == (batch, card.n_out, card.channels, card.height, card.width)
+    assert np.abs(predicted - want[0].numpy()).max() < 1e-5
+    assert np.abs(latent - want[1].numpy()).max() < 1e-5
+    moved = session.run(['latent'], {'frames': frames, 'motion': motion[:, ::-1].copy(), 'base': base})[0]
+    assert np.abs(moved - latent).max() > 1e-3, 'the exported graph reads the motion (the encoder state does)'
+    other = session.run(['predicted'], {'frames': frames, 'motion': motion, 'base': 1.0 - base})[0]
+    assert np.abs(other - predicted).max() > 0.1, 'and composites against the base it is given'
+
+
+def test_the_backends_of_a_conditioned_model_are_gated_on_moving_camera_windows(ego_exported):
+    card = load_card(ego_exported)
+    assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
+    for name in ('openvino', 'torch'):
+        assert card.backends[name]['accuracy']['passed'], name
+    report = json.loads((ego_exported.parent / 'backends.json').read_text())
+    assert report['n_windows'] >= 1 and report['backends'] == {n: e['accuracy'] for n, e in card.backends.items()}
+    assert 'ego_warp' in report['models']   # scored with the footage's camera: the windows moved
+
+
+@pytest.mark.parametrize('name', [b for b in BACKENDS if b != 'optical_flow'])
+def test_every_backend_runs_a_conditioned_model_and_refuses_it_without_motion_or_base(ego_exported, name):
+    card = load_card(ego_exported)
+    backend = load_backend(name, card, 1)
+    frames, motion, base = _conditioned_window(card, 1)
+    predicted, _ = backend.predict(frames, motion, base)
+    assert predicted.shape == (1, card.n_out, card.channels, card.height, card.width)
+    with pytest.raises(ConditioningError, match=r'on motion .* needs motion of shape \(1, 5, 2\), got none'):
+        backend.predict(frames)
+    with pytest.raises(ConditioningError, match=r'needs base of shape \(1, 2, 1, 64, 64\), got none'):
+        backend.predict(frames, motion)
+    with pytest.raises(ConditioningError, match=r'got shape \(1, 4, 2\)'):
+        backend.predict(frames, motion[:, :4], base)

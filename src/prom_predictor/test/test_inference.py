@@ -142,7 +142,7 @@ def test_an_onnx_file_with_other_tensor_names_is_refused(card, tmp_path):
     (tmp_path / 'model.onnx').write_bytes(card.onnx_path.with_name('renamed.onnx').read_bytes())
     other.record_files()
     other.save(tmp_path / 'card.json')
-    with pytest.raises(ModelCardError, match="needs input 'frames'"):
+    with pytest.raises(ModelCardError, match=r"needs inputs \['frames'\]"):
         load_backend('onnxruntime', load_card(tmp_path), 1)
 
 

@@ -53,3 +53,25 @@ def test_nonsense_values_are_refused(tmp_path):
     (tmp_path / 'card.json').write_text('{not json')
     with pytest.raises(ModelCardError, match='cannot read model card'):
         load_card(tmp_path)
+
+
+def test_a_card_from_before_conditioning_loads_as_a_model_of_frames_alone(tmp_path):
+    card = _card(tmp_path)
+    data = json.loads((tmp_path / 'card.json').read_text())
+    del data['conditioning']   # as every card written before it
+    (tmp_path / 'card.json').write_text(json.dumps(data))
+    loaded = load_card(tmp_path)
+    assert loaded == card and loaded.conditioning == {} and loaded.input_names == ['frames']
+
+
+@pytest.mark.parametrize('conditioning, match', [
+    ({'speed': {}}, 'must map inputs among motion, base'),
+    ({'motion': 'odometry'}, 'must map inputs among motion, base'),
+    ({'base': {}}, 'but not on "motion"'),
+])
+def test_a_conditioning_the_node_cannot_feed_is_refused(tmp_path, conditioning, match):
+    _card(tmp_path)
+    data = json.loads((tmp_path / 'card.json').read_text())
+    (tmp_path / 'card.json').write_text(json.dumps(dict(data, conditioning=conditioning)))
+    with pytest.raises(ModelCardError, match=match):
+        load_card(tmp_path)

@@ -85,7 +85,7 @@ def write_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n_out
 
         export_openvino(folder / 'model.onnx', folder / OPENVINO_IR[0])
         calibration = np.random.default_rng(0).random((4, n_in, channels, height, width), dtype=np.float32)
-        export_int8(folder / 'model.onnx', folder / INT8_ONNX, calibration)
+        export_int8(folder / 'model.onnx', folder / INT8_ONNX, {'frames': calibration})
         card.backends = {'openvino': {'files': list(OPENVINO_IR)}, 'onnxruntime_int8': {'files': [INT8_ONNX]},
                          'torch': {'files': [WEIGHTS]}}
     card.record_files()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from prom_common.footage import MANIFEST_FORMAT
@@ -81,3 +82,48 @@ def scene(count: int, width: int = 320, height: int = 240, seed: int = 0) -> lis
         bgr.reshape(-1)[:2] = (i // 256, i % 256)
         out.append(bgr)
     return out
+
+
+EGO_COLUMNS = ['t', 'x', 'y', 'yaw', 'odom_x', 'odom_y', 'odom_yaw', 'odom_v', 'odom_w', 'cmd_v', 'cmd_w']
+EGO_DRIVES = {'straight': (0.3, 0.0), 'left': (0.2, 0.8), 'right': (0.2, -0.8), 'turn': (0.05, 1.5)}   # (v, w)
+
+
+def floor_view(camera: Any, pose: tuple[float, float, float]) -> np.ndarray:
+    """(H, W) uint8: a smooth floor texture as a camera on a robot at `pose` (x, y, yaw in the world) sees it; a flat
+    grey sky above the horizon."""
+    H, W = camera.height, camera.width
+    u, v = np.meshgrid(np.arange(W, dtype=float), np.arange(H, dtype=float))
+    xy = camera.pixel_to_floor(np.column_stack([u.ravel(), v.ravel()]))
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    wx, wy = pose[0] + c * xy[:, 0] - s * xy[:, 1], pose[1] + s * xy[:, 0] + c * xy[:, 1]
+    image = 128 + 80 * np.sin(4.0 * wx) * np.cos(3.0 * wy)
+    return np.where(np.isfinite(image), image, 128).reshape(H, W).astype(np.uint8)
+
+
+def write_ego_folder(root: Path, count: int = 40, width: int = 64, height: int = 48, fps: float = 10.0) -> Path:
+    """A moving-camera ARM folder as prom_sim's ego preset writes it (manifest format 2: each video's camera with its
+    mounting, and the ego's per-frame pose, odometry and command): a textured floor seen from a robot driving each
+    of EGO_DRIVES at constant (v, w), one video each, `count` frames."""
+    from prom_common.camera import CameraModel
+    from prom_common.floor_warp import future_poses
+    from prom_common.footage import camera_to_manifest
+
+    camera = CameraModel.from_fov(width, height, 100.0, position=(0.0, 0.0, 0.3), pitch=0.1396,
+                                  frame_id='camera_optical_frame')
+    entries = []
+    for kind, (v, w) in EGO_DRIVES.items():
+        poses = np.vstack([np.zeros((1, 3)), future_poses(np.tile([v, w], (count - 1, 1)), 1.0 / fps)])
+        relative = f'floor/{kind}/{kind}_0.avi'
+        write_video(root / relative, [cv2_bgr(floor_view(camera, tuple(p))) for p in poses], fps)
+        rows = [[i / fps, *p, *p, v, w, v, w] for i, p in enumerate(poses.tolist())]
+        entries.append({'path': relative, 'environment': 'floor', 'trajectory_type': kind, 'fps': fps,
+                        'frames': count, 'width': width, 'height': height,
+                        'camera': camera_to_manifest(camera, 'ego base_link'),
+                        'ego': {'driver': kind, 'columns': EGO_COLUMNS, 'frames': rows}})
+    (root / 'manifest.json').write_text(json.dumps({'format': MANIFEST_FORMAT, 'preset': 'test_ego', 'seed': 0,
+                                                    'videos': entries}, indent=1))
+    return root
+
+
+def cv2_bgr(grey: np.ndarray) -> np.ndarray:
+    return np.repeat(grey[:, :, None], 3, axis=2)
