@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from prom_common.camera import mounting_field
 from prom_common.params import param
 
 from mpc_planner.critics import (
@@ -133,12 +134,9 @@ class PlannerConfig:
 
     # --- camera mounting on the robot (intrinsics come from /camera/camera_info); the defaults are prom_sim's
     # camera (0.3 m high, pitched 8° down), which the shipped model was trained on
-    camera_height: float = field(default=0.3, metadata=param('Camera optical centre above the floor (m)',
-                                                             min=0.01, max=10.0))
-    camera_pitch: float = field(default=0.1396, metadata=param('Camera pitch, positive looking down (rad)',
-                                                            min=-1.5, max=1.5))
-    camera_x_offset: float = field(default=0.0, metadata=param('Camera ahead of the robot centre (m)',
-                                                               min=-5.0, max=5.0))
+    camera_height: float = mounting_field('camera_height')
+    camera_pitch: float = mounting_field('camera_pitch')
+    camera_x_offset: float = mounting_field('camera_x_offset')
 
     # --- foreground model
     foreground_threshold: int = field(default=30, metadata=param(

@@ -8,11 +8,30 @@ with the centre of the top-left pixel at (0, 0). `K` all zeros means uncalibrate
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
 from prom_common.errors import CameraModelError
+from prom_common.params import param
+
+# The camera's mounting on the robot as the nodes that need it declare it (mpc_planner, prom_predictor), one list of
+# defaults for both: prom_sim's camera (0.3 m high, pitched 8° down), which the shipped models were trained on.
+MOUNTING = {
+    'camera_height': (0.3, param('Camera optical centre above the floor (m)', min=0.01, max=10.0)),
+    'camera_pitch': (0.1396, param('Camera pitch, positive looking down (rad)', min=-1.5, max=1.5)),
+    'camera_x_offset': (0.0, param('Camera ahead of the robot centre (m)', min=-5.0, max=5.0)),
+}
+
+
+def mounting_field(name: str, purpose: str = '') -> Any:
+    """The config dataclass field of the mounting parameter `name` (a key of MOUNTING), its description led by
+    `purpose` (what the node uses it for)."""
+    default, metadata = MOUNTING[name]
+    spec = metadata['param']
+    description = purpose + spec.description[0].lower() + spec.description[1:] if purpose else spec.description
+    return field(default=default, metadata={'param': replace(spec, description=description)})
 
 
 @dataclass(frozen=True)

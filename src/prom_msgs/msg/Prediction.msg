@@ -30,3 +30,18 @@ string model_id
 # Stamps of the input frames the prediction was made from, oldest first (len = the model's n_in).
 # Lets a consumer check the input spacing and pair predictions with the frames they extrapolate.
 builtin_interfaces/Time[] input_stamps
+
+# The robot's motion the prediction was conditioned on, for a model conditioned on it (its model card's
+# `conditioning`); empty for a model without conditioning (and for backend:=optical_flow).
+# (len(input_stamps) + len(frames)) rows of (v, w), row-major: v forward in m/s, w counter-clockwise in rad/s, both
+# in the robot frame (base_link, REP-103). Rows 0 .. n_in-1: the odometry at each input frame (input_stamps[i]);
+# rows n_in .. n_in+n_out-1: the planned velocity on the way to each predicted frame (frames[k]), from the newest
+# prom_msgs/VelocityPlan resampled to the frame period. Rows the predictor had nothing for (no odometry near that
+# frame, no fresh plan) are zeros: the robot taken as standing, which its /diagnostics count.
+# Non-empty motion means the predicted frames are seen from the poses the planned rows reach, not from the pose at
+# header.stamp: mpc_planner then compensates its background for the robot's own motion along them.
+float32[] motion
+
+# header.stamp of the prom_msgs/VelocityPlan the planned rows of motion came from; zero when none was used (a model
+# without conditioning, or no fresh plan: those rows are then zeros).
+builtin_interfaces/Time plan_stamp

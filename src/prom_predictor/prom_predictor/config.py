@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from prom_common.camera import mounting_field
 from prom_common.params import param
 
 from prom_predictor.errors import ModelCardError
@@ -62,6 +63,15 @@ class PredictorConfig:
         'No image for this long (node clock) → diagnostics WARN', min=0.1, max=3600.0))
     stats_window: int = field(default=200, metadata=param(
         'Predictions the latency percentiles and SSIM/PSNR means are taken over', min=10, max=100000))
+    motion_timeout: float = field(default=0.5, metadata=param(
+        "Models conditioned on motion: odometry farther than this (s) from an input frame's stamp, or a velocity plan "
+        "stamped farther than this from the newest frame's, is not used; zeros (standing still) stand in, and "
+        'diagnostics say so', min=0.01, max=10.0))
+    # the camera's mounting, as mpc_planner declares it (the same names and defaults): an ego-warp model warps the
+    # last frame through it and camera_info's intrinsics
+    camera_height: float = mounting_field('camera_height', 'Ego-warp models: ')
+    camera_pitch: float = mounting_field('camera_pitch', 'Ego-warp models: ')
+    camera_x_offset: float = mounting_field('camera_x_offset', 'Ego-warp models: ')
     model_free: ModelFreeConfig = field(default_factory=ModelFreeConfig)
 
     def validate(self) -> None:

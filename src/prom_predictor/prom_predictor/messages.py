@@ -10,6 +10,7 @@ from sensor_msgs.msg import Image
 from std_msgs.msg import Header
 
 from prom_msgs.msg import Prediction
+from prom_predictor.conditioning import Conditions
 from prom_predictor.filmstrip import to_mono8
 from prom_predictor.stream import Window
 
@@ -24,10 +25,13 @@ def image_message(pixels: np.ndarray, stamp: int, frame_id: str) -> Image:
 
 
 def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray, frame_period_ns: int,
-                       model_id: str, frame_id: str) -> Prediction:
+                       model_id: str, frame_id: str, conditions: Conditions | None = None) -> Prediction:
     """predicted (1, n_out, C, H, W) in [0, 1], latent (1, *latent_shape) → Prediction; frames[k] is stamped
     window.stamp_ns + (k + 1)·frame_period (mono8 for a grey model, rgb8 for an RGB one). An empty latent (a
-    model-free backend's, (1, 0)) goes out as latent [] with latent_shape []."""
+    model-free backend's, (1, 0)) goes out as latent [] with latent_shape []. The motion a conditioned model was
+    given goes out row-major in `motion`, with its plan's stamp; none: motion [] and plan_stamp zero."""
+    conditions = conditions or Conditions()
+    motion = conditions.motion
     frames = predicted[0]
     if frames.shape[1] == 1:
         pixels = to_mono8(frames)  # (n_out, H, W)
@@ -41,4 +45,6 @@ def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray
         latent=np.ascontiguousarray(latent[0], np.float32).ravel(),
         latent_shape=list(latent.shape[1:]) if latent.size else [],
         model_id=model_id,
-        input_stamps=[to_time(s) for s in window.stamps_ns])
+        input_stamps=[to_time(s) for s in window.stamps_ns],
+        motion=np.zeros(0, np.float32) if motion is None else np.ascontiguousarray(motion[0], np.float32).ravel(),
+        plan_stamp=to_time(conditions.plan_stamp_ns))

@@ -1,4 +1,5 @@
 """prom_predictor node: camera/image_raw → PROM-Net → prom/prediction, prom/prediction_image, /diagnostics.
+A model conditioned on the robot's motion also reads odom and mpc/velocity_plan, an ego-warp model camera/camera_info.
 
 Wiring only: images and parameters become calls on the plain-Python core (`predictor.OnlinePredictor`), its results
 become messages. Inference runs on its own thread fed by a single-slot mailbox, so the subscription keeps receiving
@@ -13,17 +14,19 @@ from typing import Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
-from prom_common.stamps import ns_from_seconds, ns_of, to_time
+from prom_common.stamps import ns_from_seconds, ns_of, seconds, to_time
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSPolicyKind, QoSProfile, ReliabilityPolicy
-from sensor_msgs.msg import Image
+from rclpy.qos import HistoryPolicy, QoSPolicyKind, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header
 
-from prom_msgs.msg import Prediction
+from prom_msgs.msg import Prediction, VelocityPlan
+from prom_predictor.conditioning import Conditions
 from prom_predictor.config import PredictorConfig, open_card
 from prom_predictor.errors import PromError
 from prom_predictor.filmstrip import filmstrip
@@ -63,19 +66,39 @@ class PredictorNode(Node):
         self._log_choice(choice)
         self.core = OnlinePredictor(cfg, self.card, backend, choice)
         self.period_ns = self.core.stream.period_ns
+        conditioning = self.core.conditioning
+        if conditioning.needs_motion:   # sensor-data QoS (REP-2003), as mpc_planner subscribes to odom
+            self.create_subscription(Odometry, 'odom', self._on_odometry, qos_profile_sensor_data)
+            self.create_subscription(VelocityPlan, 'mpc/velocity_plan', self._on_plan, qos_profile_sensor_data)
+        if conditioning.needs_camera:   # beside the image topic, as mpc_planner reads it
+            self.create_subscription(CameraInfo, 'camera/camera_info', self._on_camera_info, qos_profile_sensor_data)
         self._rate_timer = self._make_rate_timer(cfg.predict_rate)
         self._worker: threading.Thread | None = threading.Thread(target=self._predict_loop, name='inference',
                                                                  daemon=True)
         self._worker.start()
         what = 'no model' if cfg.backend in MODEL_FREE else f'model {self.card.id}'
+        given = f', conditioned on {", ".join(self.card.input_names[1:])}' if self.card.conditioning else ''
         self.get_logger().info(f'{what} ({self.card.n_in}→{self.card.n_out} frames of '
                                f'{self.card.width}×{self.card.height}×{self.card.channels}, every '
-                               f'{self.card.frame_period:g} s) on {backend.name} with {cfg.threads} thread(s)')
+                               f'{self.card.frame_period:g} s{given}) on {backend.name} with {cfg.threads} thread(s)')
 
     # --- images in -------------------------------------------------------------------------------------------------
     def _on_image(self, msg: Image) -> None:
         self._warn(self.core.on_image(msg.encoding, msg.height, msg.width, msg.step, msg.data, bool(msg.is_bigendian),
                                       ns_of(msg.header.stamp), msg.header.frame_id, self._now()))
+
+    # --- what a conditioned model is given ---------------------------------------------------------------------------
+    def _on_odometry(self, msg: Odometry) -> None:
+        twist = msg.twist.twist
+        self._warn_if('odometry', self.core.conditioning.on_odometry(ns_of(msg.header.stamp), twist.linear.x,
+                                                                       twist.angular.z))
+
+    def _on_plan(self, msg: VelocityPlan) -> None:
+        self._warn_if('plan', self.core.conditioning.on_plan(ns_of(msg.header.stamp), seconds(msg.step),
+                                                               msg.linear_x, msg.angular_z))
+
+    def _on_camera_info(self, msg: CameraInfo) -> None:
+        self._warn_if('camera_info', self.core.conditioning.on_camera_info(list(msg.k), msg.width, msg.height))
 
     def _on_incompatible_qos(self, info: Any) -> None:
         """A camera publisher that can never be matched: say once what to change (usually `reliability`)."""
@@ -107,10 +130,10 @@ class PredictorNode(Node):
                 error = e
             self._warn(self.core.publish_failed(error))
 
-    def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray) -> None:
+    def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, conditions: Conditions) -> None:
         frame_id = self.core.frame_id
         self.prediction_pub.publish(prediction_message(window, predicted, latent, self.period_ns, self.card.id,
-                                                       frame_id))
+                                                       frame_id, conditions))
         self.core.published(window, predicted, self._now())
         if self.core.config.publish_filmstrip:
             strip = filmstrip(window.frames[0], predicted[0])
@@ -174,6 +197,9 @@ class PredictorNode(Node):
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds / 1e9
+
+    def _warn_if(self, kind: str, text: str) -> None:
+        self._warn(Problem(kind, text) if text else None)
 
     def _warn(self, problem: Problem | None) -> None:
         if problem is None:

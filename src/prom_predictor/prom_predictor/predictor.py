@@ -1,8 +1,9 @@
 """The predictor the node drives, in plain Python: images in, windows to inference, predictions and health out.
 
 It owns everything the node counts and measures (input counters, rates, latencies, the online self-evaluation, the
-last errors) and builds the diagnostic status from them, as `mpc_planner.planner.MpcPlanner` does for the planner;
-the node only turns messages and parameters into calls on it and its results back into messages.
+last errors) and, for a conditioned model, what it is conditioned on (`conditioning.EgoConditioning`), and builds the
+diagnostic status from them, as `mpc_planner.planner.MpcPlanner` does for the planner; the node only turns messages
+and parameters into calls on it and its results back into messages.
 """
 from __future__ import annotations
 
@@ -11,9 +12,12 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from prom_common.camera import MOUNTING
+from prom_common.diagnostics import OK, WARN
 
+from prom_predictor.conditioning import Conditions, EgoConditioning
 from prom_predictor.config import PredictorConfig
-from prom_predictor.errors import ConfigError
+from prom_predictor.errors import ConditioningError, ConfigError
 from prom_predictor.inference import MODEL_FREE, Backend
 from prom_predictor.model_card import ModelCard
 from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
@@ -46,6 +50,7 @@ class OnlinePredictor:
         self.config, self.card, self.backend = config, card, backend
         self.backend_choice = backend_choice  # open_backend's line: auto's timings, or an unchecked backend's warning
         self.stream = FrameStream(card.n_in, card.frame_period, config.max_gap)
+        self.conditioning = EgoConditioning(card, config.motion_timeout, mounting(config))
         self.counters = InputCounters()
         self.mailbox = LatestWindowMailbox()
         self.scheduler = PredictionScheduler(self.mailbox, config.predict_rate)
@@ -94,18 +99,25 @@ class OnlinePredictor:
         return None
 
     # --- inference (its own thread) --------------------------------------------------------------------------------
-    def infer(self, window: Window) -> tuple[np.ndarray, np.ndarray] | Problem:
-        """(predicted (1, n_out, C, H, W), latent) of a window, or the Problem that stopped it."""
+    def infer(self, window: Window) -> tuple[np.ndarray, np.ndarray, Conditions] | Problem:
+        """(predicted (1, n_out, C, H, W), latent, the conditions it was given) of a window, or the Problem that
+        stopped it."""
         start = time.monotonic()
         try:
-            predicted, latent = self.backend.predict(window.frames)
+            conditions = self.conditioning.conditions(window.frames, window.stamps_ns)
+        except ConditioningError as e:
+            return Problem('camera_info', f'no prediction: {e}')
+        try:
+            # a model of frames alone is called as before: predict(frames)
+            given = {} if conditions.motion is None else {'motion': conditions.motion, 'base': conditions.base}
+            predicted, latent = self.backend.predict(window.frames, **given)
             if not (np.isfinite(predicted).all() and np.isfinite(latent).all()):
                 raise ValueError('the model returned NaN or inf')
         except Exception as e:  # noqa: BLE001 - a failing model is reported in diagnostics, the node goes on
             self.backend_error = f'{type(e).__name__}: {e}'
             return Problem('inference', f'prediction failed: {self.backend_error}')
         self.inference_latency.add(time.monotonic() - start)
-        return predicted, latent
+        return predicted, latent, conditions
 
     def published(self, window: Window, predicted: np.ndarray, now: float) -> None:
         """A prediction went out: counted, timed from its newest image's arrival, queued for self-evaluation."""
@@ -133,6 +145,9 @@ class OnlinePredictor:
             self.backend, self.backend_choice = backend, backend_choice
         self.stream.max_gap = config.max_gap
         self.scheduler.rate = config.predict_rate
+        self.conditioning.motion_timeout = config.motion_timeout
+        if changed & set(MOUNTING):
+            self.conditioning.set_mounting(mounting(config))
         if 'stats_window' in changed:
             self._reset_stats(config.stats_window)
 
@@ -161,7 +176,15 @@ class OnlinePredictor:
             backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
             dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before))
         self._dropped_before, self._held_before = dropped, c.held
-        return status
+        level, message, values = status
+        warning, conditioning = self.conditioning.health()
+        if warning and level == OK:
+            level, message = WARN, warning
+        return level, message, [*values, *conditioning]
+
+
+def mounting(config: PredictorConfig) -> tuple[float, float, float]:
+    return config.camera_height, config.camera_pitch, config.camera_x_offset
 
 
 def gap_problem(max_gap: float, card: ModelCard) -> str:

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 from prom_common.stamps import ns_of as stamp_ns
+from prom_predictor.conditioning import Conditions
 from prom_predictor.filmstrip import GAP, filmstrip
 from prom_predictor.messages import diagnostic_status, prediction_message
 from prom_predictor.stream import Window
@@ -22,6 +23,18 @@ def test_prediction_message_stamps_frames_from_the_newest_input():
     assert np.frombuffer(bytes(msg.frames[-1].data), np.uint8)[-1] == 255
     assert list(msg.latent_shape) == [32, 2, 2] and list(msg.latent) == list(range(128))
     assert [stamp_ns(t) for t in msg.input_stamps] == stamps and msg.model_id == 'net-abc'
+    assert list(msg.motion) == [] and stamp_ns(msg.plan_stamp) == 0   # a model without conditioning
+
+
+def test_the_motion_a_prediction_was_conditioned_on_goes_out_row_major_with_its_plans_stamp():
+    window = Window(np.zeros((1, 2, 1, 4, 4), np.float32), [10**9, 11 * 10**8], 0, 1)
+    motion = np.array([[[0.1, -0.2], [0.15, -0.25], [0.3, 0.5], [0.3, 0.25], [0.25, 0.0]]], np.float32)  # 2 + 3
+    conditions = Conditions(motion, np.zeros((1, 3, 1, 4, 4), np.float32), plan_stamp_ns=1_050_000_000)
+    msg = prediction_message(window, np.zeros((1, 3, 1, 4, 4), np.float32), np.zeros((1, 1), np.float32),
+                             10**8, 'ego', 'cam', conditions)
+    np.testing.assert_array_equal(np.asarray(msg.motion, np.float32).reshape(-1, 2), motion[0])
+    assert len(msg.motion) == 2 * (len(msg.input_stamps) + len(msg.frames))
+    assert stamp_ns(msg.plan_stamp) == 1_050_000_000
 
 
 def test_no_latent_goes_out_as_an_empty_latent_with_an_empty_shape():

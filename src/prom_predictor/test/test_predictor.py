@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from prom_common.camera import CameraModel
+from prom_predictor.conditioning import Conditions
 from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConfigError
 from prom_predictor.inference import load_backend, model_free_card
 from prom_predictor.model_card import load_card
 from prom_predictor.predictor import OnlinePredictor, Problem, switch_problem
 from prom_predictor.self_eval import ERROR, OK, WARN
-from prom_testing.fixture_model import write_fixture_model
+from prom_testing.fixture_model import write_ego_fixture_model, write_fixture_model
 
 PERIOD_NS = 100_000_000
 
@@ -38,7 +40,7 @@ def test_a_full_buffer_is_predicted_published_and_counted(card):
     assert _feed(core, 3) == [None] * 3
     window = core.mailbox.take(timeout=0)
     assert window is not None and window.stamp_ns == 2 * PERIOD_NS
-    predicted, latent = core.infer(window)
+    predicted, latent, _ = core.infer(window)
     np.testing.assert_allclose(predicted[0, 0], window.frames[0, -1], atol=1e-6)   # the fixture copies the newest
     core.published(window, predicted, now=0.25)
     assert core.publish_failed(None) is None
@@ -100,7 +102,7 @@ def test_an_image_stamped_in_the_future_is_dropped_and_the_stream_goes_on(card):
     assert dict(core.health(now=0.3)[2])['dropped_future'] == '1'
 
 
-def _run(core: OnlinePredictor, count: int) -> tuple[dict[str, str], tuple[np.ndarray, np.ndarray]]:
+def _run(core: OnlinePredictor, count: int) -> tuple[dict[str, str], tuple[np.ndarray, np.ndarray, Conditions]]:
     """`count` frames of a bright bar moving right 2 px a tick, each window predicted and published as the node's
     inference thread does; the diagnostic values after, and the last (predicted, latent)."""
     for i in range(count):
@@ -126,7 +128,7 @@ def test_self_evaluation_scores_copy_last_on_the_same_frames_and_says_whether_th
 def test_the_optical_flow_backend_runs_the_core_with_no_model_and_no_latent():
     card = model_free_card('optical_flow', n_in=3, n_out=2, frame_period=0.1, width=16, height=16, channels=1)
     core = OnlinePredictor(PredictorConfig(backend='optical_flow'), card, load_backend('optical_flow', card, 1))
-    values, (predicted, latent) = _run(core, 12)
+    values, (predicted, latent, _) = _run(core, 12)
     assert predicted.shape == (1, 2, 1, 16, 16) and latent.shape == (1, 0)
     assert values['model_id'] == 'optical_flow' and values['backend'] == 'optical_flow'
     assert values['copy_last_ssim_h2'] != 'nan' and values['beats_copy_last_h2'] in ('yes', 'no')
@@ -140,3 +142,46 @@ def test_the_backend_switches_at_run_time_only_on_the_same_side_of_model_or_no_m
     why = switch_problem(running, new)
     assert (why == '') is allowed
     assert allowed or f'restart the node with backend:={new}' in why
+
+
+@pytest.fixture(scope='module')
+def ego_card(tmp_path_factory):
+    return load_card(write_ego_fixture_model(tmp_path_factory.mktemp('ego'), n_in=3, n_out=2, size=16))
+
+
+def test_a_conditioned_model_predicts_on_the_odometry_and_plan_it_heard_and_says_so(ego_card):
+    core = _core(ego_card)
+    camera = CameraModel.from_fov(16, 16, 100.0)
+    for i in range(30):   # odometry at 100 Hz, driving at 0.2 m/s
+        assert core.conditioning.on_odometry(i * PERIOD_NS // 10, 0.2, 0.1) == ''
+    assert core.conditioning.on_plan(2 * PERIOD_NS, 0.1, [0.25] * 10, [-0.5] * 10) == ''
+    _feed(core, 3)
+    window = core.mailbox.take(timeout=0)
+    result = core.infer(window)
+    assert isinstance(result, Problem) and result.kind == 'camera_info'   # an ego-warp model waits for it
+    assert core.health(now=0.3)[:2] == (WARN, 'waiting for camera_info: the ego-warp model cannot predict without it')
+    assert core.conditioning.on_camera_info(list(camera.K), 16, 16) == ''
+    predicted, latent, conditions = core.infer(window)
+    assert predicted.shape == (1, 2, 1, 16, 16)
+    assert conditions.motion is not None and conditions.base is not None
+    np.testing.assert_allclose(conditions.motion[0], [[0.2, 0.1]] * 3 + [[0.25, -0.5]] * 2)
+    assert conditions.plan_stamp_ns == 2 * PERIOD_NS and conditions.missing == ()
+    core.published(window, predicted, now=0.25)
+    level, message, values = core.health(now=0.3)
+    values = dict(values)
+    assert (level, message) == (OK, 'predicting')
+    assert values['conditioning'] == 'motion, base' and values['motion_source'] == 'odometry and plan'
+    assert values['odometry_received'] == '30' and values['plan_received'] == '1'
+
+
+def test_a_conditioned_model_without_odometry_or_plan_predicts_standing_still_with_a_warning(ego_card):
+    core = _core(ego_card, motion_timeout=0.2)
+    assert core.conditioning.on_camera_info(list(CameraModel.from_fov(16, 16, 100.0).K), 16, 16) == ''
+    _feed(core, 3)
+    window = core.mailbox.take(timeout=0)
+    predicted, _, conditions = core.infer(window)
+    core.published(window, predicted, now=0.25)
+    assert conditions.motion is not None and not conditions.motion.any() and conditions.missing == ('odometry', 'plan')
+    level, message, values = core.health(now=0.3)
+    assert level == WARN and message.startswith('no fresh odometry and no plan: predicting as if the robot stood still')
+    assert dict(values)['predictions_without_odometry'] == '1'

@@ -91,3 +91,37 @@ def write_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n_out
     card.record_files()
     card.save(folder / 'card.json')
     return load_card(folder).root / 'card.json'
+
+
+def write_ego_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n_out: int = 10, size: int = 64,
+                            width_mult: float = 0.25, name: str = 'fixture_ego_warp', backends: bool = False) -> Path:
+    """An untrained ego-warp PROM-Net (conditioned on motion and the ego-warped frame) exported into `folder` as
+    `export` writes a trained one (with `backends`, also the OpenVINO IR and the torch weights as backends; never the
+    int8 model, which needs data): its mask starts at ≈ 0.98 on the warped frame, so it predicts about what the ego
+    warp does. The card's path."""
+    import json
+
+    import torch
+    from prom_predictor.export import ONNX, OPENVINO_IR, WEIGHTS, build_card, export_onnx, export_openvino
+    from prom_predictor.model import PromNetConfig, build_model, config_to_dict
+    from safetensors.torch import save_file
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    cfg = PromNetConfig(n_in=n_in, n_out=n_out, height=size, width=size, width_mult=width_mult, motion=True,
+                        ego_warp=True)
+    torch.manual_seed(0)
+    model = build_model(cfg).eval()
+    arch = config_to_dict(cfg)
+    save_file({k: v.contiguous() for k, v in model.state_dict().items()}, str(folder / WEIGHTS),
+              metadata={'arch': json.dumps(arch)})
+    export_onnx(model, folder / ONNX, n_in, cfg.channels, size, size)
+    training = {'data': {'frame_period': 0.1}, 'note': 'untrained test fixture: about the ego warp of the last frame'}
+    card = build_card(name, arch, training, model, {})
+    if backends:
+        export_openvino(folder / ONNX, folder / OPENVINO_IR[0])
+        card.backends = {'openvino': {'files': list(OPENVINO_IR)}, 'torch': {'files': [WEIGHTS]}}
+    card.root = folder
+    card.record_files()
+    card.save(folder / 'card.json')
+    return load_card(folder).root / 'card.json'
