@@ -24,6 +24,9 @@ class PredictedFrames:
     frames: np.ndarray            # (K, H, W) uint8 grey
     latent: np.ndarray            # (C, h, w) float32, the encoder state (unused by the critics so far); (0,) if none
     model_id: str = ''
+    # (K, 2) v, w the robot was planned to drive on the way to each frame, which the predictor was conditioned on
+    # (Prediction.motion's planned rows): the frames are seen from the poses they reach. None: not conditioned
+    planned: np.ndarray | None = None
 
 
 @dataclass

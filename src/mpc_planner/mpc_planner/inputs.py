@@ -47,4 +47,17 @@ def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:
                                      f'{frames[0].shape[1]}×{frames[0].shape[0]}: all frames must have one size',
                                      'image')
     latent = np.asarray(msg.latent, dtype=np.float32).reshape(shape or (0,))
-    return PredictedFrames(seconds(msg.header.stamp), period, np.stack(frames), latent, str(msg.model_id))
+    return PredictedFrames(seconds(msg.header.stamp), period, np.stack(frames), latent, str(msg.model_id),
+                           planned_motion(msg, len(frames)))
+
+
+def planned_motion(msg: Any, horizon: int) -> np.ndarray | None:
+    """(K, 2) the planned rows of a Prediction's `motion` ((n_in + K) rows of v, w); None when it is empty (a
+    prediction not conditioned on motion)."""
+    motion = np.asarray(getattr(msg, 'motion', ()), dtype=np.float64)
+    if not motion.size:
+        return None
+    if motion.size % 2 or motion.size // 2 <= horizon or not np.isfinite(motion).all():
+        raise PredictionRejected(f'motion of {motion.size} values is not (input frames + {horizon}) finite rows of '
+                                 '(v, w): see prom_msgs/Prediction.msg', 'motion')
+    return motion.reshape(-1, 2)[-horizon:]

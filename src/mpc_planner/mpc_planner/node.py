@@ -186,6 +186,7 @@ class MpcPlannerNode(Node):
             'control_rate_hz': self.control_rate.rate(time.monotonic()),
             'linear_x': self.command[0], 'angular_z': self.command[1],
             'predictions_accepted': planner.accepted,
+            'predictions_conditioned_on_motion': planner.conditioned,   # frames from the planned poses: compensated
             'predictions_rejected': sum(n for kind, n in planner.rejected.items() if kind != 'odometry'),
             **{f'rejected_{kind}': n for kind, n in sorted(planner.rejected.items())},
             'restarts': planner.restarts,

@@ -80,7 +80,8 @@ class PromNetPredictor:
     tone-shifted by the network, and a crisp camera background would light up that blur as foreground; it also costs
     no second image subscription and no resize or time alignment. With `background_compensation` (and `ego`), the
     remembered frames are warped by the robot's own motion: to the view of the first predicted frame for the median,
-    and that background to each predicted frame's planned view."""
+    and that background to each predicted frame's planned view. A prediction conditioned on the planned motion (its
+    `planned`) is compensated so whatever the setting: its frames are seen from those views."""
 
     name = 'prom_net'
 
@@ -97,7 +98,7 @@ class PromNetPredictor:
         frames = prediction.frames                                   # (K, H, W)
         K, H, W = frames.shape
         cam = camera.scaled_to(W, H)
-        compensated = self.config.background_compensation and ego is not None
+        compensated = (self.config.background_compensation or prediction.planned is not None) and ego is not None
         if compensated:
             assert ego is not None
             views = [_compose(ego.pose, ego.future[k]) for k in range(K)]   # each frame's view, odometry frame

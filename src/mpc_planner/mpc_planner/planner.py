@@ -98,6 +98,7 @@ class MpcPlanner:
         self.detour: tuple[int, np.ndarray | None] | None = None   # (id of the cost map, world carrot or None)
         self.forecast_pose = np.zeros(3)      # world pose of the frame the forecast is in
         self.accepted = 0
+        self.conditioned = 0                  # accepted predictions conditioned on the robot's planned motion
         self.rejected: dict[str, int] = {}     # per kind of check that failed
         self.clock = -np.inf                  # newest node time seen (step or prediction)
         self.restarts = 0                     # new streams taken after the clock or the stamps went back
@@ -210,8 +211,12 @@ class MpcPlanner:
         if self.optimizer is None:
             c = self.config
             self.optimizer = Optimizer(c, self.critics.values(), c.time_steps, c.model_dt)
-        ego = EgoMotion(self.pose_at(prediction.stamp), self._planned_poses(prediction.stamp, prediction.frame_period,
-                                                                             len(prediction.frames)))
+        if prediction.planned is not None:   # the frames are seen from where the plan they were made for goes
+            self.conditioned += 1
+            future = future_poses(prediction.planned, prediction.frame_period)
+        else:
+            future = self._planned_poses(prediction.stamp, prediction.frame_period, len(prediction.frames))
+        ego = EgoMotion(self.pose_at(prediction.stamp), future)
         self.forecast = self.predictor.forecast(prediction, self.camera, ego)
         if self.forecast is None:
             self.cost_map = None

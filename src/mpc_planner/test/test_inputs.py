@@ -55,6 +55,22 @@ def test_bad_predictions_are_rejected_with_the_reason(bad, reason):
         decode_prediction(bad, CONFIG)
 
 
+def test_the_planned_motion_a_prediction_was_conditioned_on_is_decoded_with_it():
+    assert decode_prediction(message(), CONFIG).planned is None                   # no motion field: not conditioned
+    assert decode_prediction(message(motion=[]), CONFIG).planned is None          # empty: not conditioned
+    rows = np.column_stack([np.arange(14) / 10, -np.arange(14) / 20])              # 4 input frames + 10 planned
+    p = decode_prediction(message(motion=rows.ravel().tolist()), CONFIG)
+    assert p.planned is not None and p.planned.shape == (10, 2)
+    np.testing.assert_allclose(p.planned, rows[4:])
+
+
+@pytest.mark.parametrize('motion', [[0.1] * 21, [0.1] * 20, [0.1] * 13 + [float('nan')] * 15])
+def test_motion_that_is_not_input_plus_planned_rows_of_v_w_is_rejected(motion):
+    with pytest.raises(PredictionRejected, match='not \\(input frames \\+ 10\\) finite rows') as e:
+        decode_prediction(message(motion=motion), CONFIG)
+    assert e.value.kind == 'motion'
+
+
 def test_truncated_image_data_is_rejected():
     msg = message()
     msg.frames[3].data = msg.frames[3].data[:100]

@@ -7,10 +7,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from mpc_planner.config import PlannerConfig
-from mpc_planner.data import CameraFrame
+from mpc_planner.data import CameraFrame, ObstacleForecast
 from mpc_planner.obstacles import OraclePredictor
 from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner
+from prom_common.floor_warp import future_poses
 from prom_testing.boxes import Box, camera_64, drive, prediction, render
 
 CAMERA = camera_64()
@@ -308,3 +309,34 @@ def test_a_plan_that_comes_out_nan_is_zero_velocity_never_a_nan_command():
     p.optimizer.optimize = broken   # type: ignore[method-assign]
     run = drive(p, CAMERA, lambda t: [], cycles=3)
     assert run.statuses == ['non_finite'] * 3 and not run.commands.any()
+
+
+class Recording:
+    """An obstacle predictor that sees nothing and records where the planner says the camera is for each frame."""
+    name = 'recording'
+
+    def __init__(self) -> None:
+        self.egos: list = []
+
+    def observe(self, frame, camera) -> None:
+        pass
+
+    def forecast(self, prediction, camera, ego=None):
+        self.egos.append(ego)
+        return ObstacleForecast.empty(prediction.stamp, prediction.frame_period, len(prediction.frames))
+
+
+def test_a_prediction_conditioned_on_a_plan_is_placed_where_that_plan_goes_not_where_the_planner_would():
+    recording = Recording()
+    p = MpcPlanner(PlannerConfig(goal_x=3.0, samples=200), recording)
+    p.set_camera(CAMERA.K, CAMERA.width, CAMERA.height)
+    p.on_odometry(0.0, (0.0, 0.0, 0.0), 0.0, 0.0)
+    frames = prediction(CAMERA, [[]] * 10, 0.0)
+    p.on_prediction(frames, now=0.0)                                     # not conditioned: the planner's own plan
+    p.step(0.05)
+    planned = np.tile([0.2, 0.5], (len(frames.frames), 1))              # what the predictor was told the robot does
+    p.on_prediction(replace(prediction(CAMERA, [[]] * 10, 0.1), planned=planned), now=0.1)
+    assert recording.egos[0].future.shape == recording.egos[1].future.shape == (10, 3)
+    assert not recording.egos[0].future.any()                           # before its first plan the robot stands
+    np.testing.assert_allclose(recording.egos[1].future, future_poses(planned, frames.frame_period))
+    assert (p.accepted, p.conditioned) == (2, 1)
