@@ -16,15 +16,15 @@ from hypothesis import strategies as st
 from nav_msgs.msg import Odometry
 from prom_predictor.model_card import load_card
 from prom_testing.boxes import render
-from prom_testing.fixture_model import write_fixture_model
+from prom_testing.fixture_model import write_ego_fixture_model, write_fixture_model
 from prom_testing.harness import NodeProcess
 from rclpy.qos import qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
 from test_mpc_planner_node import CAMERA, Feeder, moving
 from test_mpc_planner_node import PARAMS as PLANNER
-from test_prom_predictor import BASE_NS, PERIOD_NS, image
+from test_prom_predictor import BASE_NS, PERIOD_NS, H, W, image
 
-from prom_msgs.msg import Prediction
+from prom_msgs.msg import Prediction, VelocityPlan
 
 MAX_EXAMPLES = 150
 FUZZ = settings(max_examples=MAX_EXAMPLES, deadline=None, database=None,
@@ -65,6 +65,9 @@ def predictions(draw: st.DrawFn) -> Prediction:
     msg.latent_shape = shape
     msg.latent = draw(st.lists(st.floats(width=32), max_size=300))
     msg.model_id = draw(st.text(max_size=10))
+    if draw(st.booleans()):   # the motion a conditioned model was given: any length, NaN/inf
+        msg.motion = draw(st.lists(st.floats(width=32), max_size=60))
+        msg.plan_stamp = draw(stamps())
     return msg
 
 
@@ -133,6 +136,51 @@ def test_fuzzed_images_never_stop_the_predictor(probe, tmp_path):
             return len(predictions) > start
         served.i = 0
         assert probe.wait_until(served, 20, interval=0.03), node.output()
+        no_traceback(node)
+        assert node.interrupt() == 0, node.output()
+
+
+@st.composite
+def velocity_plans(draw: st.DrawFn) -> VelocityPlan:
+    msg = VelocityPlan()
+    msg.header.stamp = draw(stamps())
+    msg.step = Duration(sec=draw(st.integers(-5, 5)), nanosec=draw(st.integers(0, 999_999_999)))
+    msg.linear_x = draw(st.lists(st.floats(width=32), max_size=40))
+    msg.angular_z = draw(st.lists(st.floats(width=32), max_size=40))
+    return msg
+
+
+@pytest.fixture(scope='module')
+def ego_card(tmp_path_factory):
+    return load_card(write_ego_fixture_model(tmp_path_factory.mktemp('ego'), n_in=3, n_out=2, size=16))
+
+
+@pytest.mark.parametrize('topic, kind, strategy', [
+    ('/odom', Odometry, odometries()),
+    ('/mpc/velocity_plan', VelocityPlan, velocity_plans()),
+    ('/camera/camera_info', CameraInfo, camera_infos()),
+], ids=['odom', 'velocity_plan', 'camera_info'])
+def test_fuzzed_motion_input_never_stops_a_conditioned_predictor(probe, ego_card, topic, kind, strategy):
+    """An ego-warp model's node fuzzed on what it is conditioned on: still running, and predicting on good input."""
+    predictions = probe.collect(Prediction, '/prom/prediction')
+    with NodeProcess('prom_predictor', params={'model': str(ego_card.root / 'card.json'), 'backend': 'onnxruntime',
+                                               'threads': 1}) as node:
+        publisher = probe.publisher(kind, topic, 10)
+        images, infos = probe.publisher(Image, '/camera/image_raw', 10), probe.publisher(CameraInfo,
+                                                                                         '/camera/camera_info', 10)
+        assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
+        fuzz(publisher, strategy)
+        no_traceback(node)
+        assert probe.wait_until(lambda: 'dropped' in node.output(), 5), f'the fuzzed {topic} never arrived'
+        good = CameraInfo(width=W, height=H, k=[100.0, 0.0, (W - 1) / 2, 0.0, 100.0, (H - 1) / 2, 0.0, 0.0, 1.0])
+
+        def served() -> bool:
+            served.i += 1
+            infos.publish(good)
+            images.publish(image(served.i, BASE_NS * 2 + served.i * PERIOD_NS))
+            return any(len(p.motion) == 2 * (ego_card.n_in + ego_card.n_out) for p in predictions)
+        served.i = 0
+        assert probe.wait_until(served, 30, interval=0.03), node.output()
         no_traceback(node)
         assert node.interrupt() == 0, node.output()
 
