@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from prom_common.camera import mounting_field
 from prom_common.params import param
 
 from mpc_planner.critics import (
@@ -133,12 +134,9 @@ class PlannerConfig:
 
     # --- camera mounting on the robot (intrinsics come from /camera/camera_info); the defaults are prom_sim's
     # camera (0.3 m high, pitched 8° down), which the shipped model was trained on
-    camera_height: float = field(default=0.3, metadata=param('Camera optical centre above the floor (m)',
-                                                             min=0.01, max=10.0))
-    camera_pitch: float = field(default=0.1396, metadata=param('Camera pitch, positive looking down (rad)',
-                                                            min=-1.5, max=1.5))
-    camera_x_offset: float = field(default=0.0, metadata=param('Camera ahead of the robot centre (m)',
-                                                               min=-5.0, max=5.0))
+    camera_height: float = mounting_field('camera_height')
+    camera_pitch: float = mounting_field('camera_pitch')
+    camera_x_offset: float = mounting_field('camera_x_offset')
 
     # --- foreground model
     foreground_threshold: int = field(default=30, metadata=param(
@@ -147,7 +145,9 @@ class PlannerConfig:
         'Frames in the background estimate (a per-pixel median over them)', min=1, max=500, read_only=True))
     background_compensation: bool = field(default=False, metadata=param(
         'Warp the background frames by the robot\'s own motion (odometry, then the plan) through the ground plane '
-        'before the median, and to each predicted frame\'s planned pose: a background for a moving camera'))
+        'before the median, and to each predicted frame\'s planned pose: a background for a moving camera. Always done '
+        'for a prediction conditioned on the planned motion (non-empty Prediction.motion); this setting is for the '
+        'others'))
     min_blob_pixels: int = field(default=3, metadata=param('Foreground blobs smaller than this are noise (pixels)',
                                                            min=1, max=10000))
     track_frames: int = field(default=5, metadata=param(
