@@ -50,6 +50,7 @@ class MpcPlannerNode(Node):
         self.status = ''
         self.restarts = 0                           # planner restarts already logged
         self.last_warning: dict[str, float] = {}   # per kind of rejection: steady time of its last warning
+        self.before_clock = 0   # predictions that came before the simulated clock started (use_sim_time)
         self.pose_source = ''
         self.accepted_stamp = Time()                # header.stamp of the newest accepted prediction
         self.cmd_publisher = self.create_publisher(TwistStamped if config.enable_stamped_cmd_vel else Twist,
@@ -81,6 +82,9 @@ class MpcPlannerNode(Node):
             self.planner.set_goal(config.goal_x, config.goal_y)
 
     def _on_prediction(self, msg: Prediction) -> None:
+        if self._now() == 0.0:   # use_sim_time before the first /clock: no time to place it in yet, not a fault
+            self.before_clock += 1
+            return
         accepted = self.planner.accepted
         try:
             self.planner.on_prediction_message(msg, self._now())
@@ -188,6 +192,7 @@ class MpcPlannerNode(Node):
             'predictions_accepted': planner.accepted,
             'predictions_conditioned_on_motion': planner.conditioned,   # frames from the planned poses: compensated
             'predictions_rejected': sum(n for kind, n in planner.rejected.items() if kind != 'odometry'),
+            'predictions_before_clock': self.before_clock,
             **{f'rejected_{kind}': n for kind, n in sorted(planner.rejected.items())},
             'restarts': planner.restarts,
             'pose_source': self.pose_source or 'none yet',
