@@ -27,7 +27,8 @@ from typing import Any
 
 from prom_bringup.stack import nodes
 from prom_common.cli import run_cli
-from prom_testing.end_to_end import EndToEndError, Setup, cpu_model, markdown, run, video
+from prom_common.machine import cpu_model
+from prom_testing.end_to_end import EndToEndError, Setup, markdown, run, video
 from prom_testing.harness import Probe
 
 REPO = Path(__file__).resolve().parents[2]

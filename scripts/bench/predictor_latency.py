@@ -34,6 +34,7 @@ os.environ.setdefault('ROS_DOMAIN_ID', str(random.Random(os.getpid()).randint(10
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 from prom_common.cli import run_cli  # noqa: E402
+from prom_common.machine import cpu_model  # noqa: E402
 from prom_predictor.config import resolve_model_path  # noqa: E402
 from prom_predictor.errors import ModelCardError  # noqa: E402
 from prom_predictor.inference import (  # noqa: E402
@@ -379,7 +380,7 @@ def _main(argv: list[str]) -> int:
                   f'p99 {e2e["p99"]:.2f} ms; {node["predictions"]} predictions, {node["skipped_windows"]} skipped')
     result = {
         'command': shlex.join(['python', 'scripts/bench/predictor_latency.py', *argv]),
-        'machine': {'cpu': _cpu(), 'cores': os.cpu_count(), 'vector_extensions': _vector_extensions(),
+        'machine': {'cpu': cpu_model(), 'cores': os.cpu_count(), 'vector_extensions': _vector_extensions(),
                     'load_average_at_start': load_at_start, 'load_average_at_end': os.getloadavg(),
                     'python': platform.python_version()},
         'model': {'id': card.id, 'origin': origin, 'params': card.params, 'flops_per_prediction': card.flops,
@@ -487,16 +488,6 @@ def _vector_extensions() -> list[str]:
     wanted = ('avx2', 'fma', 'avx512f', 'avx512_vnni', 'avx512_bf16', 'avx_vnni', 'amx_tile', 'amx_bf16', 'amx_int8',
               'asimd', 'asimddp', 'sve', 'i8mm', 'bf16')
     return [f for f in wanted if f in flags] or ['none of ' + ', '.join(wanted[:3])]
-
-
-def _cpu() -> str:
-    try:
-        for line in Path('/proc/cpuinfo').read_text().splitlines():
-            if line.startswith('model name'):
-                return line.split(':', 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor()
 
 
 if __name__ == '__main__':

@@ -14,6 +14,8 @@ import numpy as np
 from prom_common.camera import CameraModel
 from prom_common.floor_warp import warp
 
+from mpc_planner.optimizer import relative_pose
+
 
 class BackgroundModel:
     """Per-pixel median of the last `capacity` frames."""
@@ -40,13 +42,6 @@ class BackgroundModel:
         return self._estimate
 
 
-def relative(pose: np.ndarray, frame: np.ndarray) -> tuple[float, float, float]:
-    """`pose` seen from `frame` (both (3,) x, y, yaw in one frame)."""
-    c, s = np.cos(frame[2]), np.sin(frame[2])
-    dx, dy = pose[0] - frame[0], pose[1] - frame[1]
-    return float(c * dx + s * dy), float(c * dy - s * dx), float(pose[2] - frame[2])
-
-
 class MovingBackground:
     """Per-pixel median of the last `capacity` frames, each warped from the pose it was seen from to the pose the
     background is wanted at (poses in one frame, e.g. odometry)."""
@@ -66,7 +61,7 @@ class MovingBackground:
         """(H, W) float32 background as seen from `pose`, `camera` at the frames' size; None before a frame."""
         if not self.frames:
             return None
-        views = [warp(frame, camera, relative(pose, seen)) for frame, seen in self.frames]
+        views = [warp(frame, camera, tuple(relative_pose(pose, seen))) for frame, seen in self.frames]
         return np.median(np.stack(views), axis=0).astype(np.float32)
 
 

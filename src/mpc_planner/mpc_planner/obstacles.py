@@ -26,8 +26,8 @@ from mpc_planner.foreground import (
     blob_bottom_centre,
     foreground_mask,
     ground_contacts,
-    relative,
 )
+from mpc_planner.optimizer import relative_pose
 
 # Frames the background must hold before foreground means anything (before that the robot waits).
 MIN_BACKGROUND_FRAMES = 5
@@ -107,7 +107,7 @@ class PromNetPredictor:
                 return None
             first = self.moving.estimate(views[0], cam)
             assert first is not None
-            backgrounds = [first] + [warp(first, cam, relative(views[k], views[0])) for k in range(1, K)]
+            backgrounds = [first] + [warp(first, cam, tuple(relative_pose(views[k], views[0]))) for k in range(1, K)]
         else:
             self.background.update(frames[0])
             if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):

@@ -7,6 +7,7 @@ the planner (a background that moves with the camera).
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import cv2
@@ -26,11 +27,19 @@ def future_poses(velocities: np.ndarray, dt: float) -> np.ndarray:
     return poses
 
 
+@functools.lru_cache(maxsize=8)
+def _pixel_grid(width: int, height: int) -> np.ndarray:
+    """(3, H·W) homogeneous pixel centres, row by row, built once per image size (read-only)."""
+    u, v = np.meshgrid(np.arange(width, dtype=np.float64), np.arange(height, dtype=np.float64))
+    pixels = np.stack([u.ravel(), v.ravel(), np.ones(width * height)])
+    pixels.setflags(write=False)
+    return pixels
+
+
 def warp_maps(camera: CameraModel, move: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray]:
     """cv2.remap maps (H, W) float32 for the image after `move`: each pixel's source in the image before it."""
     H, W = camera.height, camera.width
-    u, v = np.meshgrid(np.arange(W, dtype=np.float64), np.arange(H, dtype=np.float64))
-    pixels = np.stack([u.ravel(), v.ravel(), np.ones(H * W)])                              # (3, H·W) after
+    pixels = _pixel_grid(W, H)                                                             # (3, H·W) after
     floor = np.linalg.inv(camera.floor_homography(move)) @ pixels
     far = np.linalg.inv(camera.rotation_homography(move[2])) @ pixels
     below = (pixels[1] > camera.horizon_row())[None]

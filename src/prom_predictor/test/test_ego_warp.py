@@ -5,16 +5,14 @@ import numpy as np
 from prom_common.camera import CameraModel
 from prom_common.floor_warp import future_poses, warp
 from prom_predictor.ego_warp import EgoWarp
+from prom_testing.boxes import floor_under_pixels
 
 
 def floor_view(camera: CameraModel, pose: tuple[float, float, float]) -> np.ndarray:
     """(H, W) float32 image of a smooth floor texture seen from a robot at `pose` (world frame); grey above the
     horizon."""
     H, W = camera.height, camera.width
-    u, v = np.meshgrid(np.arange(W, dtype=float), np.arange(H, dtype=float))
-    xy = camera.pixel_to_floor(np.column_stack([u.ravel(), v.ravel()]))
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    wx, wy = pose[0] + c * xy[:, 0] - s * xy[:, 1], pose[1] + s * xy[:, 0] + c * xy[:, 1]
+    _, (wx, wy) = floor_under_pixels(camera, pose)
     image = 0.5 + 0.25 * np.sin(4.0 * wx) * np.cos(3.0 * wy)
     return np.where(np.isfinite(image), image, 0.5).reshape(H, W).astype(np.float32)
 

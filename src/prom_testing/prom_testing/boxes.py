@@ -46,18 +46,27 @@ def render(camera: CameraModel, boxes: Sequence[Box]) -> np.ndarray:
     return image
 
 
+def floor_under_pixels(camera: CameraModel, pose: Sequence[float]) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
+    """For every pixel, row by row: the floor point it sees, (H·W, 2) in the robot frame (NaN at or above the
+    horizon), and its world x, y with the robot at `pose` (x, y, yaw): what a texture fixed in the world is drawn
+    from."""
+    H, W = camera.height, camera.width
+    u, v = np.meshgrid(np.arange(W, dtype=float), np.arange(H, dtype=float))
+    xy = camera.pixel_to_floor(np.column_stack([u.ravel(), v.ravel()]))
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    return xy, (pose[0] + c * xy[:, 0] - s * xy[:, 1], pose[1] + s * xy[:, 0] + c * xy[:, 1])
+
+
 def render_textured(camera: CameraModel, pose: Sequence[float], boxes: Sequence[Box] = ()) -> np.ndarray:
     """(H, W) uint8 frame from a robot at `pose` (x, y, yaw, world frame) of a floor with a smooth texture fixed in
     the world (±50 grey levels: a moving camera sees it move), and `boxes` given in the world frame. The texture
     fades out beyond 3 m, where a real camera's pixels would average it (point-sampled, it would alias there)."""
     H, W = camera.height, camera.width
-    u, v = np.meshgrid(np.arange(W, dtype=float), np.arange(H, dtype=float))
-    xy = camera.pixel_to_floor(np.column_stack([u.ravel(), v.ravel()]))
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    wx, wy = pose[0] + c * xy[:, 0] - s * xy[:, 1], pose[1] + s * xy[:, 0] + c * xy[:, 1]
+    xy, (wx, wy) = floor_under_pixels(camera, pose)
     fade = np.exp(-(np.hypot(xy[:, 0], xy[:, 1]) / 3.0) ** 4)
     floor = (FLOOR + 50.0 * fade * np.sin(5.0 * wx) * np.cos(4.0 * wy)).reshape(H, W)
     seen = []
+    c, s = np.cos(pose[2]), np.sin(pose[2])
     for box in boxes:   # into the robot frame, facing the camera
         dx, dy = box.x - pose[0], box.y - pose[1]
         seen.append(Box(c * dx + s * dy, -s * dx + c * dy, box.width, box.height))

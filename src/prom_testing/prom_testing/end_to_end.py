@@ -306,19 +306,6 @@ def _ahead(distance: float) -> Any:
     return goal
 
 
-def cpu_model() -> str:
-    """The CPU's name as Linux reports it (/proc/cpuinfo), else what platform knows."""
-    import platform
-
-    try:
-        for line in Path('/proc/cpuinfo').read_text().splitlines():
-            if line.startswith('model name'):
-                return line.split(':', 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
 def markdown(results: Sequence[dict[str, Any]]) -> str:
     """The table the script prints: one row per configuration."""
     def hop(r: dict[str, Any], name: str) -> str:

@@ -121,11 +121,10 @@ EGO_DRIVES = {'straight': (0.3, 0.0), 'left': (0.2, 0.8), 'right': (0.2, -0.8), 
 def floor_view(camera: Any, pose: tuple[float, float, float]) -> np.ndarray:
     """(H, W) uint8: a smooth floor texture as a camera on a robot at `pose` (x, y, yaw in the world) sees it; a flat
     grey sky above the horizon."""
+    from prom_testing.boxes import floor_under_pixels
+
     H, W = camera.height, camera.width
-    u, v = np.meshgrid(np.arange(W, dtype=float), np.arange(H, dtype=float))
-    xy = camera.pixel_to_floor(np.column_stack([u.ravel(), v.ravel()]))
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    wx, wy = pose[0] + c * xy[:, 0] - s * xy[:, 1], pose[1] + s * xy[:, 0] + c * xy[:, 1]
+    _, (wx, wy) = floor_under_pixels(camera, pose)
     image = 128 + 80 * np.sin(4.0 * wx) * np.cos(3.0 * wy)
     return np.where(np.isfinite(image), image, 128).reshape(H, W).astype(np.uint8)
 
