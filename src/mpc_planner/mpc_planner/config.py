@@ -80,6 +80,9 @@ class PlannerConfig:
                                                            min=1e-4, max=100.0))
     vx_std: float = field(default=0.2, metadata=param('Sampling noise of linear velocity (m/s)', min=0.0, max=5.0))
     wz_std: float = field(default=0.4, metadata=param('Sampling noise of angular velocity (rad/s)', min=0.0, max=10.0))
+    noise_knot_steps: int = field(default=3, metadata=param(
+        'The sampling noise is drawn every this many steps and interpolated linearly between them (smooth candidates '
+        'and a third of the random numbers); 1: independent at every step, as Nav2', min=1, max=50))
     vx_max: float = field(default=0.5, metadata=param('Forward speed limit (m/s)', min=0.0, max=5.0))
     vx_min: float = field(default=-0.1, metadata=param('Reverse speed limit (m/s, ≤ 0)', min=-5.0, max=0.0))
     wz_max: float = field(default=1.5, metadata=param('Turn rate limit (rad/s)', min=0.0, max=10.0))

@@ -5,6 +5,7 @@ Shapes: N samples, K horizon steps, H × W image pixels, M points. Times are sec
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -80,13 +81,29 @@ class ObstacleCostMap:
     resolution: float             # m per cell
 
     def lookup(self, x: np.ndarray, y: np.ndarray, steps: np.ndarray) -> np.ndarray:
-        """(K, N) positions and the (K,) cost-map step of each horizon step → (K, N) cost."""
+        """(K, N) positions and the (K,) cost-map step of each horizon step → (K, N) cost. Indices are clipped onto
+        a zero border round the grid rather than masked: np.where does not vectorise and was half the cost."""
         K, G, _ = self.cost.shape
-        col = np.floor((x - self.origin) * (1.0 / self.resolution)).astype(np.intp)   # (K, N)
-        row = np.floor((y - self.origin) * (1.0 / self.resolution)).astype(np.intp)
-        inside = (col >= 0) & (col < G) & (row >= 0) & (row < G)
-        flat = np.where(inside, (steps[:, None] * G + row) * G + col, 0)   # flat index into cost; 0 where off the grid
-        return np.where(inside, self.cost.reshape(-1)[flat], np.float32(0.0))
+        scale, shift = np.float32(1.0 / self.resolution), np.float32(1.0 - self.origin / self.resolution)
+        cell = []
+        for u in (x, y):   # cell index + 1 in the bordered grid, ≥ 0, so truncation is floor
+            c = u * scale
+            c += shift
+            np.clip(c, 0.0, G + 1.0, out=c)
+            cell.append(c.astype(np.int32))
+        col, flat = cell
+        flat *= G + 2
+        flat += col
+        flat += (steps.astype(np.int32) * (G + 2) ** 2)[:, None]
+        return self._bordered[flat]
+
+    @cached_property
+    def _bordered(self) -> np.ndarray:
+        """The cost with a border of zero cells round each layer, flattened: (K · (G + 2)²,)."""
+        K, G, _ = self.cost.shape
+        bordered = np.zeros((K, G + 2, G + 2), dtype=np.float32)
+        bordered[:, 1:-1, 1:-1] = self.cost
+        return bordered.reshape(-1)
 
 
 @dataclass
@@ -99,6 +116,8 @@ class Trajectories:
     x: np.ndarray                 # (K, N) m, pose after each step
     y: np.ndarray                 # (K, N)
     yaw: np.ndarray               # (K, N) rad
+    cos_yaw: np.ndarray           # (K, N) cos and sin of yaw
+    sin_yaw: np.ndarray
 
 
 @dataclass

@@ -15,19 +15,26 @@ from mpc_planner.critics import Critic, CriticData
 from mpc_planner.data import ObstacleCostMap, ObstacleForecast, Plan, RobotState, Trajectories
 
 
-def rollout(vx: np.ndarray, wz: np.ndarray, model_dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(K, N) controls → (K, N) x, y, yaw after each step, starting from the origin."""
+def rollout(vx: np.ndarray, wz: np.ndarray, model_dt: float) -> Trajectories:
+    """(K, N) controls → their poses after each step, starting from the origin. Each heading's cos and sin are taken
+    once: at the end of step k for the goal-angle critic, at the start of step k + 1 for the position."""
     yaw = accumulate(wz * model_dt)                                      # after each step
-    yaw_start = yaw - wz * model_dt                                      # at the start of each step
+    cos, sin = np.cos(yaw), np.sin(yaw)
     step = vx * model_dt
-    return accumulate(step * np.cos(yaw_start)), accumulate(step * np.sin(yaw_start)), yaw
+    xy = np.zeros((2,) + step.shape, dtype=step.dtype)                   # (2, K, N) x and y moves, then positions
+    xy[0, 0] = step[0]                                                   # step 0 starts at yaw 0
+    np.multiply(step[1:], cos[:-1], out=xy[0, 1:])
+    np.multiply(step[1:], sin[:-1], out=xy[1, 1:])
+    accumulate(xy, axis=1)
+    return Trajectories(vx, wz, xy[0], xy[1], yaw, cos, sin)
 
 
-def accumulate(u: np.ndarray) -> np.ndarray:
-    """Cumulative sum over the steps (axis 0, in place): one vector add per step over all samples, 3× faster than
+def accumulate(u: np.ndarray, axis: int = 0) -> np.ndarray:
+    """Cumulative sum over the steps (`axis`, in place): one vector add per step over all samples, 3× faster than
     np.cumsum, which does not vectorise."""
-    for k in range(1, len(u)):
-        np.add(u[k - 1], u[k], out=u[k])
+    steps = np.moveaxis(u, axis, 0)
+    for k in range(1, len(steps)):
+        np.add(steps[k - 1], steps[k], out=steps[k])
     return u
 
 
@@ -44,6 +51,18 @@ def relative_pose(pose: np.ndarray, frame: np.ndarray) -> np.ndarray:
     return np.array(to_frame(pose[0], pose[1], pose[2], frame))
 
 
+def knot_weights(horizon: int, every: int) -> np.ndarray:
+    """(K, M) weights that spread noise drawn at M knots, one every `every` steps, linearly over the K steps, each row
+    of unit norm so that every step's noise keeps its standard deviation. every = 1: independent at each step."""
+    position = np.arange(horizon) / every
+    knots = int(np.ceil(position[-1])) + 1
+    weights = np.zeros((horizon, knots))
+    first, frac = np.floor(position).astype(int), position - np.floor(position)
+    weights[np.arange(horizon), first] = 1.0 - frac
+    weights[np.arange(horizon), np.minimum(first + 1, knots - 1)] += frac
+    return (weights / np.linalg.norm(weights, axis=1, keepdims=True)).astype(np.float32)
+
+
 PRIMITIVE_TURNS = (0.5, 1.0, 1.5)   # s of turning at the limit before driving on, in the turn primitives
 
 
@@ -56,6 +75,7 @@ class Optimizer:
         self.horizon = horizon
         self.model_dt = model_dt
         self.rng = np.random.default_rng(config.seed)
+        self.knots = knot_weights(horizon, config.noise_knot_steps)      # (K, M)
         self.vx = np.zeros(horizon, dtype=np.float32)    # (K,) the warm start: last cycle's optimum
         self.wz = np.zeros(horizon, dtype=np.float32)
 
@@ -76,8 +96,8 @@ class Optimizer:
         start itself and sample 1 is "brake as hard as allowed", so both are always on the table; with
         `turn_primitives`, so are six "turn hard left or right, then go" manoeuvres. Noise around the warm start
         almost never draws those, and they are the way out when something comes at the robot or blocks its way."""
-        c, N, K = self.config, self.config.samples, self.horizon
-        noise = self.rng.standard_normal((2, K, N), dtype=np.float32)
+        c, N = self.config, self.config.samples
+        noise = self.knots @ self.rng.standard_normal((2, self.knots.shape[1], N), dtype=np.float32)   # (2, K, N)
         vx, wz = noise[0], noise[1]
         vx *= np.float32(c.vx_std)
         vx += self.vx[:, None]
@@ -98,18 +118,18 @@ class Optimizer:
     def clip(u: np.ndarray, now: tuple[float, ...], low: tuple[float, ...], high: tuple[float, ...],
              max_change: tuple[float, ...]) -> np.ndarray:
         """(Q, K, N) controls, quantity q within [low[q], high[q]] and changing by at most max_change[q] per step,
-        from now[q] (in place). Both quantities step together: half the calls, each over all their samples (ufuncs:
-        np.clip's wrapper costs more than the work)."""
+        from now[q] (in place). The limits are applied once over the batch, then the change step by step, both
+        quantities together: within the limits, the change limit cannot leave them (each step lies between the
+        previous one and a value within them), so the order is immaterial."""
         column = (lambda values: np.array(values, dtype=np.float32)[:, None])   # noqa: E731   (Q, 1)
         lo, hi, change = column(low), column(high), column(max_change)
+        np.clip(u, lo[:, :, None], hi[:, :, None], out=u)
         start = [min(max(n, a), b) for n, a, b in zip(now, low, high, strict=True)]
         previous = np.repeat(column(start), u.shape[2], axis=1)                      # (Q, N)
         for k in range(u.shape[1]):   # K steps
             step = u[:, k]
             np.minimum(step, previous + change, out=step)
             np.maximum(step, previous - change, out=step)
-            np.minimum(step, hi, out=step)
-            np.maximum(step, lo, out=step)
             previous = step
         return u
 
@@ -119,9 +139,9 @@ class Optimizer:
         """One MPPI cycle. `forecast_frame`: the robot's pose at the forecast's stamp, in the current robot frame;
         `forecast_steps`: (K,) forecast step matching each horizon step's time."""
         vx, wz = self.sample(state)                                      # (K, N) each
-        x, y, yaw = rollout(vx, wz, self.model_dt)
-        forecast_x, forecast_y, forecast_yaw = to_frame(x, y, yaw, forecast_frame.astype(np.float32))
-        data = CriticData(batch=Trajectories(vx, wz, x, y, yaw), state=state, model_dt=self.model_dt,
+        batch = rollout(vx, wz, self.model_dt)
+        forecast_x, forecast_y, forecast_yaw = to_frame(batch.x, batch.y, batch.yaw, forecast_frame.astype(np.float32))
+        data = CriticData(batch=batch, state=state, model_dt=self.model_dt,
                           goal=goal.astype(np.float32), forecast=forecast, cost_map=cost_map, forecast_x=forecast_x,
                           forecast_y=forecast_y, forecast_yaw=forecast_yaw, forecast_steps=forecast_steps,
                           path_start=np.zeros(2, np.float32) if path_start is None else path_start.astype(np.float32))
@@ -132,5 +152,5 @@ class Optimizer:
         weights = (weights / weights.sum()).astype(np.float32)
         self.vx, self.wz = vx @ weights, wz @ weights                    # (K,) each
         controls = np.stack([self.vx, self.wz], axis=-1).astype(np.float64)   # (K, 2)
-        px, py, pyaw = rollout(controls[:, :1], controls[:, 1:], self.model_dt)
-        return Plan(controls, np.concatenate([px, py, pyaw], axis=-1), self.model_dt)
+        poses = rollout(controls[:, :1], controls[:, 1:], self.model_dt)
+        return Plan(controls, np.concatenate([poses.x, poses.y, poses.yaw], axis=-1), self.model_dt)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from mpc_planner.config import ALL_CRITICS, PlannerConfig
 from mpc_planner.critics import CriticConfig, CriticData, GoalCritic, SmoothnessCritic, make_critics
-from mpc_planner.data import ObstacleForecast, RobotState, Trajectories
+from mpc_planner.data import ObstacleForecast, RobotState
 from mpc_planner.errors import UnknownComponentError
 from mpc_planner.obstacles import build_cost_map
 from mpc_planner.optimizer import rollout
@@ -28,12 +28,13 @@ def critic_input(controls: dict[str, tuple[float, float]], goal=(2.0, 0.0), fore
     wz = np.array([[controls[n][1]] * K for n in names], dtype=np.float32).T
     for name, amount in (jitter or {}).items():
         vx[:, names.index(name)] += amount * np.array([(-1) ** k for k in range(K)], dtype=np.float32)
-    x, y, yaw = rollout(vx, wz, DT)
+    batch = rollout(vx, wz, DT)
     cost_map = None if forecast is None else build_cost_map(forecast.points, forecast.stamp, forecast.frame_period,
                                                             CONFIG)
-    data = CriticData(batch=Trajectories(vx, wz, x, y, yaw), state=state, model_dt=DT,
-                      goal=np.array(goal, dtype=np.float32), forecast=forecast, cost_map=cost_map, forecast_x=x,
-                      forecast_y=y, forecast_yaw=yaw, forecast_steps=np.arange(K), path_start=np.zeros(2, np.float32))
+    data = CriticData(batch=batch, state=state, model_dt=DT,
+                      goal=np.array(goal, dtype=np.float32), forecast=forecast, cost_map=cost_map, forecast_x=batch.x,
+                      forecast_y=batch.y, forecast_yaw=batch.yaw, forecast_steps=np.arange(K),
+                      path_start=np.zeros(2, np.float32))
     return data, names
 
 

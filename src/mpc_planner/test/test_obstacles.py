@@ -89,9 +89,9 @@ def test_cost_map_is_lethal_within_the_robot_radius_and_fades_across_the_inflati
     cost_map = build_cost_map(forecast.points, forecast.stamp, forecast.frame_period, CONFIG)
     r, band = CONFIG.robot_radius, CONFIG.inflation_radius
     xs = np.array([[1.0, 1.0 - r + 0.06, 1.0 - r - band / 2, 1.0 - r - band - 0.1]])
-    cost = cost_map.lookup(xs, np.zeros_like(xs), np.zeros(4, dtype=np.intp))[0]
+    cost = cost_map.lookup(xs, np.zeros_like(xs), np.zeros(1, dtype=np.intp))[0]
     assert cost[0] == 1.0 and cost[1] == 1.0 and 0.0 < cost[2] < 1.0 and cost[3] == 0.0
-    assert cost_map.lookup(xs, np.zeros_like(xs), np.ones(4, dtype=np.intp)).max() == 0.0   # empty step
+    assert cost_map.lookup(xs, np.zeros_like(xs), np.ones(1, dtype=np.intp)).max() == 0.0   # empty step
     far = np.array([[100.0]])
     assert cost_map.lookup(far, far, np.zeros(1, dtype=np.intp))[0, 0] == 0.0              # off the grid
 
