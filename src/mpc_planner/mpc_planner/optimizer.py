@@ -51,16 +51,32 @@ def relative_pose(pose: np.ndarray, frame: np.ndarray) -> np.ndarray:
     return np.array(to_frame(pose[0], pose[1], pose[2], frame))
 
 
-def knot_weights(horizon: int, every: int) -> np.ndarray:
-    """(K, M) weights that spread noise drawn at M knots, one every `every` steps, linearly over the K steps, each row
-    of unit norm so that every step's noise keeps its standard deviation. every = 1: independent at each step."""
-    position = np.arange(horizon) / every
-    knots = int(np.ceil(position[-1])) + 1
-    weights = np.zeros((horizon, knots))
-    first, frac = np.floor(position).astype(int), position - np.floor(position)
-    weights[np.arange(horizon), first] = 1.0 - frac
-    weights[np.arange(horizon), np.minimum(first + 1, knots - 1)] += frac
-    return (weights / np.linalg.norm(weights, axis=1, keepdims=True)).astype(np.float32)
+class KnotNoise:
+    """Gaussian noise drawn at knots `every` steps apart and interpolated linearly between them over K steps, each
+    step's weights normalised so that its noise keeps a unit standard deviation. every = 1: independent at each
+    step. Step k = s·j + r lies between knots j and j + 1 (s = every), so the interpolation is s multiply-adds over all
+    segments at once: no matrix product, which would wake BLAS threads that spin beside other processes."""
+
+    def __init__(self, horizon: int, every: int) -> None:
+        self.horizon, self.every = horizon, every
+        self.segments = -(-horizon // every)                            # S: the last knot is S
+        frac = np.arange(every) / every
+        norm = np.sqrt((1.0 - frac) ** 2 + frac ** 2)
+        self.left = ((1.0 - frac) / norm).astype(np.float32)           # (s,) weight of knot j
+        self.right = (frac / norm).astype(np.float32)                  # (s,) weight of knot j + 1
+
+    @property
+    def knots(self) -> int:
+        return self.segments + 1
+
+    def __call__(self, knots: np.ndarray) -> np.ndarray:
+        """(Q, S + 1, N) noise at the knots → (Q, K, N) at the steps."""
+        Q, _, N = knots.shape
+        out = np.empty((Q, self.segments, self.every, N), dtype=np.float32)
+        for r in range(self.every):
+            np.multiply(knots[:, :-1], self.left[r], out=out[:, :, r])
+            out[:, :, r] += self.right[r] * knots[:, 1:]
+        return out.reshape(Q, -1, N)[:, :self.horizon]
 
 
 PRIMITIVE_TURNS = (0.5, 1.0, 1.5)   # s of turning at the limit before driving on, in the turn primitives
@@ -75,7 +91,7 @@ class Optimizer:
         self.horizon = horizon
         self.model_dt = model_dt
         self.rng = np.random.default_rng(config.seed)
-        self.knots = knot_weights(horizon, config.noise_knot_steps)      # (K, M)
+        self.noise = KnotNoise(horizon, config.noise_knot_steps)
         self.vx = np.zeros(horizon, dtype=np.float32)    # (K,) the warm start: last cycle's optimum
         self.wz = np.zeros(horizon, dtype=np.float32)
 
@@ -97,7 +113,7 @@ class Optimizer:
         `turn_primitives`, so are six "turn hard left or right, then go" manoeuvres. Noise around the warm start
         almost never draws those, and they are the way out when something comes at the robot or blocks its way."""
         c, N = self.config, self.config.samples
-        noise = self.knots @ self.rng.standard_normal((2, self.knots.shape[1], N), dtype=np.float32)   # (2, K, N)
+        noise = self.noise(self.rng.standard_normal((2, self.noise.knots, N), dtype=np.float32))   # (2, K, N)
         vx, wz = noise[0], noise[1]
         vx *= np.float32(c.vx_std)
         vx += self.vx[:, None]

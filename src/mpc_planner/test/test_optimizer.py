@@ -3,7 +3,7 @@ import numpy as np
 from mpc_planner.config import PlannerConfig
 from mpc_planner.critics import fast_arccos
 from mpc_planner.data import ObstacleCostMap, RobotState
-from mpc_planner.optimizer import Optimizer, knot_weights, rollout
+from mpc_planner.optimizer import KnotNoise, Optimizer, rollout
 
 RNG = np.random.default_rng(3)
 
@@ -36,10 +36,15 @@ def test_clip_keeps_every_sample_within_the_limits_and_the_change_limit_as_clipp
 
 
 def test_knot_noise_keeps_the_standard_deviation_of_every_step_and_is_smooth():
-    assert np.array_equal(knot_weights(30, 1), np.eye(30, dtype=np.float32))
-    weights = knot_weights(30, 3)
-    assert weights.shape == (30, 11)
-    assert np.allclose(np.linalg.norm(weights, axis=1), 1.0, atol=1e-6)
+    knots = RNG.standard_normal((2, 31, 5)).astype(np.float32)
+    assert np.array_equal(KnotNoise(30, 1)(knots)[:, :30], knots[:, :30])   # every step its own draw
+    interpolate = KnotNoise(30, 4)
+    assert interpolate.knots == 9
+    noise = interpolate(knots[:, :9])
+    assert noise.shape == (2, 30, 5)
+    assert np.allclose(noise[:, ::4], knots[:, :8])                            # on a knot: its draw
+    # halfway between two knots: their mean, scaled back to unit variance (by √2)
+    assert np.allclose(noise[:, 2::4], (knots[:, :8] + knots[:, 1:9])[:, :noise[:, 2::4].shape[1]] / np.sqrt(2))
     optimizer = Optimizer(PlannerConfig(samples=20000, vx_std=0.2, wz_std=0.4, vx_min=-5.0, vx_max=5.0, wz_max=10.0,
                                         ax_max=20.0, az_max=50.0, turn_primitives=False), [], 30, 0.1)
     vx, wz = optimizer.sample(RobotState())
