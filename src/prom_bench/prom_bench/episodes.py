@@ -68,6 +68,9 @@ class Episode:
     forecast_chances: list[int] = field(default_factory=list)
     forecast_hits: list[int] = field(default_factory=list)
     family: str = ''
+    # per horizon step, the share of predictions whose frame the predictor's fallback held from the last input
+    # (copy-last, where it had scored better than the model); [] for a policy without a predictor
+    held_last: list[float] = field(default_factory=list)
 
     @property
     def success(self) -> bool:
@@ -140,9 +143,11 @@ def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] 
     outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
     log = getattr(policy, 'forecast_log', None)
     chances, hits = ([], []) if log is None else forecast_hits(log, truth, dt, math.radians(env.camera.hfov_deg) / 2)
+    held = getattr(policy, 'held_last', None)
     return Episode(policy.name, seed, outcome, round(float(info['time']), 2), round(clearance, 3),
                    round(bearing, 1), round(path, 3), round(float(info['distance_to_goal']), 3),
-                   round(time.perf_counter() - start, 2), chances, hits)
+                   round(time.perf_counter() - start, 2), chances, hits,
+                   held_last=[] if not held else [round(float(h), 3) for h in np.mean(held, axis=0)])
 
 
 def wilson(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
@@ -168,7 +173,15 @@ def summarise(episodes: list[Episode]) -> dict[str, Any]:
             'mean_time_to_goal_s': mean(times), 'mean_min_clearance_m': mean([e.min_clearance_m for e in episodes]),
             'mean_path_length_m': mean([e.path_length_m for e in episodes]),
             'forecast_hit_rate': forecast_rates(episodes),
+            'held_last_share': held_share(episodes),
             'wall_s': round(sum(e.wall_s for e in episodes), 1)}
+
+
+def held_share(episodes: list[Episode]) -> list[float] | None:
+    """Per horizon step, the mean share of frames the predictor's fallback held from the last input; None for a
+    policy without a predictor (or episodes logged before it was recorded)."""
+    rows = [e.held_last for e in episodes if e.held_last]
+    return [round(float(v), 3) for v in np.mean(rows, axis=0)] if rows else None
 
 
 def forecast_rates(episodes: list[Episode]) -> dict[str, Any] | None:

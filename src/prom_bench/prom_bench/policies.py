@@ -2,11 +2,12 @@
 
 Every MPC policy gets a prediction on the same cadence (one per model tick once n_in frames are buffered) and the
 same wheel odometry the prom_sim node publishes, so only where the obstacles come from differs:
-`prom_net` (the network's frames, as the node runs it), `prom_net_ego` (an ego-motion-aware network's frames:
-it is told the odometry over its inputs and the planner's nominal plan), `optical_flow` (the camera frames
-extrapolated by flow), `constant_velocity` and `reactive` (blob in the camera frames, moved on or held), `oracle`
-(the crossers' true future), `oracle_in_view` (the same for crossers the camera sees now), `blind` (no obstacle
-critics); `straight` ignores everything.
+`prom_net` (the network's frames, as the node publishes them: through the node's core, `OnlinePredictor`, with its
+self-evaluation and its fallback to copy-last), `prom_net_ego` (an ego-motion-aware network's frames: it is told the
+odometry over its inputs and the planner's nominal plan), `optical_flow` (the camera frames extrapolated by flow:
+the node's `backend:=optical_flow`, through the same core), `constant_velocity` and `reactive` (blob in the camera
+frames, moved on or held), `oracle` (the crossers' true future), `oracle_in_view` (the same for crossers the camera
+sees now), `blind` (no obstacle critics); `straight` ignores everything.
 """
 from __future__ import annotations
 
@@ -22,12 +23,13 @@ from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner, apply, transform_between
 from prom_common.errors import ConfigError
 from prom_common.floor_warp import plan_velocities
-from prom_predictor.baselines import OpticalFlow, TorchPredictor
+from prom_predictor.baselines import TorchPredictor
 from prom_predictor.config import PredictorConfig
 from prom_predictor.ego_warp import EgoWarp
 from prom_predictor.filmstrip import to_mono8
-from prom_predictor.inference import Backend
+from prom_predictor.inference import Backend, load_backend, model_free_card
 from prom_predictor.model_card import ModelCard
+from prom_predictor.predictor import OnlinePredictor, Problem
 from prom_predictor.stream import FrameStream, decode_image, to_model_input
 from prom_sim.env import SimEnv, SimEnvConfig
 from prom_sim.robot import BASE_RADIUS
@@ -96,12 +98,19 @@ class MpcPolicy:
         self.ego_model = ego_model
         self.odometry: dict[int, tuple[float, float]] = {}   # stamp ns → measured (v, w), for the window's frames
         self.last_plan: tuple[float, Plan] | None = None      # (time, plan) of the last step
-        self.flow = OpticalFlow(card.n_out) if obstacles == 'optical_flow' else None
+        self.online: OnlinePredictor | None = None   # prom_net, optical_flow: the node's core, new each episode
+        if obstacles == 'optical_flow':
+            free = model_free_card('optical_flow', card.n_in, card.n_out, card.frame_period, card.width, card.height,
+                                   card.channels)
+            self.frame_backend: tuple[ModelCard, Backend] | None = (free, load_backend('optical_flow', free, 1))
+        else:
+            self.frame_backend = (card, backend) if obstacles == 'prom_net' and backend is not None else None
         self.planner = MpcPlanner(self.settings)
         self.stream = FrameStream(card.n_in, card.frame_period, PredictorConfig().max_gap)
         self.blank = np.zeros((card.n_out, card.height, card.width), np.uint8)   # (K, H, W) for timing-only
         self.latent = np.zeros(card.latent_shape, np.float32)
         self.forecast_log: list[tuple[float, np.ndarray, ObstacleForecast]] = []
+        self.held_last: list[np.ndarray] = []   # per prediction, the horizons the fallback held (OnlinePredictor)
 
     def reset(self, env: SimEnv, info: dict[str, Any]) -> None:
         gx, gy = info['goal']   # world frame = the ego's start frame (it starts at the origin facing +x)
@@ -118,7 +127,9 @@ class MpcPolicy:
         self.planner = MpcPlanner(config, predictor)
         self.planner.set_camera(cam.K, cam.width, cam.height)
         self.stream.reset()
-        self.forecast_log = []
+        if self.frame_backend is not None:
+            self.online = OnlinePredictor(PredictorConfig(), *self.frame_backend)
+        self.forecast_log, self.held_last = [], []
         self.odometry, self.last_plan = {}, None
         if self.ego_model is not None:
             self.ego_model.warp = EgoWarp(cam.scaled_to(self.card.width, self.card.height), self.card.frame_period,
@@ -130,23 +141,30 @@ class MpcPolicy:
         self.planner.on_odometry(now, odometry[:3], float(odometry[3]), float(odometry[4]))
         self.odometry[round(now * 1e9)] = (float(odometry[3]), float(odometry[4]))
         h, w = obs.shape[:2]
-        image = decode_image('rgb8', h, w, w * 3, obs.tobytes())                          # (H, W, 3) in [0, 1]
-        frame = to_model_input(image, card.channels, card.height, card.width)             # (C, h, w)
-        window = self.stream.push(round(now * 1e9), frame).window
-        if self.obstacles in ('constant_velocity', 'reactive'):   # the frames the network sees, as mono8
-            self.planner.observe(CameraFrame(now, to_mono8(frame[None])[0]))
+        if self.online is not None:   # the node's core: resampling, inference, self-evaluation, fallback
+            self.online.on_image('rgb8', h, w, w * 3, obs.tobytes(), False, round(now * 1e9), 'camera', now)
+            window = self.online.mailbox.take(timeout=0)
+        else:
+            image = decode_image('rgb8', h, w, w * 3, obs.tobytes())                      # (H, W, 3) in [0, 1]
+            frame = to_model_input(image, card.channels, card.height, card.width)         # (C, h, w)
+            window = self.stream.push(round(now * 1e9), frame).window
+            if self.obstacles in ('constant_velocity', 'reactive'):   # the frames the network sees, as mono8
+                self.planner.observe(CameraFrame(now, to_mono8(frame[None])[0]))
         if window is not None:
             stamp = window.stamp_ns / 1e9
-            if self.obstacles == 'prom_net':
-                assert self.backend is not None
-                predicted, latent = self.backend.predict(window.frames)                 # (1, K, C, h, w), (1, ...)
-                frames, latent_state = to_mono8(predicted[0]), latent[0]
+            if self.online is not None:
+                result = self.online.infer(window)
+                if isinstance(result, Problem):
+                    raise RuntimeError(result.text)
+                predicted, latent, conditions = result
+                sent, held = self.online.fallback(window, predicted, conditions)
+                self.held_last.append(held)
+                self.online.published(window, predicted, now)
+                frames, latent_state = to_mono8(sent[0]), latent[0] if latent.size else self.latent
             elif self.obstacles == 'prom_net_ego':
                 assert self.ego_model is not None
                 predicted = self.ego_model.predict(window.frames, self._motion(window.stamps_ns, now))
                 frames, latent_state = to_mono8(predicted[0]), self.latent
-            elif self.flow is not None:
-                frames, latent_state = to_mono8(self.flow.predict(window.frames)[0]), self.latent
             else:
                 frames, latent_state = self.blank, self.latent
                 if self.obstacles in ORACLES:

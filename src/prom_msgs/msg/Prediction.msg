@@ -45,3 +45,8 @@ float32[] motion
 # header.stamp of the prom_msgs/VelocityPlan the planned rows of motion came from; zero when none was used (a model
 # without conditioning, or no fresh plan: those rows are then zeros).
 builtin_interfaces/Time plan_stamp
+
+# Per frame, whether it is not the model's: the predictor's fallback (fallback_to_copy_last) held the newest input
+# frame there (for a model conditioned on motion, that frame warped along the plan) because, on the recent frames,
+# copy-last has predicted that horizon better than the model. Always len(frames); all false when the fallback is off.
+bool[] held_last

@@ -62,6 +62,13 @@ class PredictorConfig:
     self_evaluation: bool = field(default=True, metadata=param(
         'Score each prediction, and copy-last on the same frames, per horizon (SSIM/PSNR) once the real frames '
         'arrive'))
+    fallback_to_copy_last: bool = field(default=True, metadata=param(
+        "At each horizon where the model's running mean SSIM (self_evaluation, over stats_window) is below "
+        "copy-last's, publish the newest input frame instead (Prediction.held_last says where): on footage it does "
+        'not know, the node then does no worse than doing nothing; the model keeps being scored and takes over again '
+        'where it does better'))
+    fallback_min_scores: int = field(default=10, metadata=param(
+        'Scores a horizon needs before fallback_to_copy_last judges it', min=1, max=100000))
     diagnostics_period: float = field(default=1.0, metadata=param(
         'Seconds between /diagnostics messages', min=0.1, max=60.0))
     input_timeout: float = field(default=2.0, metadata=param(

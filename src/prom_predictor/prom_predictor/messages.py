@@ -25,11 +25,13 @@ def image_message(pixels: np.ndarray, stamp: int, frame_id: str) -> Image:
 
 
 def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray, frame_period_ns: int,
-                       model_id: str, frame_id: str, conditions: Conditions | None = None) -> Prediction:
+                       model_id: str, frame_id: str, conditions: Conditions | None = None,
+                       held_last: np.ndarray | None = None) -> Prediction:
     """predicted (1, n_out, C, H, W) in [0, 1], latent (1, *latent_shape) → Prediction; frames[k] is stamped
     window.stamp_ns + (k + 1)·frame_period (mono8 for a grey model, rgb8 for an RGB one). An empty latent (a
     model-free backend's, (1, 0)) goes out as latent [] with latent_shape []. The motion a conditioned model was
-    given goes out row-major in `motion`, with its plan's stamp; none: motion [] and plan_stamp zero."""
+    given goes out row-major in `motion`, with its plan's stamp; none: motion [] and plan_stamp zero. `held_last`
+    (n_out,) bool: the frames that are the last input held (the predictor's fallback); None: none."""
     conditions = conditions or Conditions()
     motion = conditions.motion
     frames = predicted[0]
@@ -47,4 +49,5 @@ def prediction_message(window: Window, predicted: np.ndarray, latent: np.ndarray
         model_id=model_id,
         input_stamps=[to_time(s) for s in window.stamps_ns],
         motion=np.zeros(0, np.float32) if motion is None else np.ascontiguousarray(motion[0], np.float32).ravel(),
-        plan_stamp=to_time(conditions.plan_stamp_ns))
+        plan_stamp=to_time(conditions.plan_stamp_ns),
+        held_last=[False] * len(pixels) if held_last is None else [bool(h) for h in held_last])

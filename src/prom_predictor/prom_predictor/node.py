@@ -140,11 +140,12 @@ class PredictorNode(Node):
 
     def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, conditions: Conditions) -> None:
         frame_id = self.core.frame_id
-        self.prediction_pub.publish(prediction_message(window, predicted, latent, self.period_ns, self.card.id,
-                                                       frame_id, conditions))
+        out, held_last = self.core.fallback(window, predicted, conditions)
+        self.prediction_pub.publish(prediction_message(window, out, latent, self.period_ns, self.card.id,
+                                                       frame_id, conditions, held_last))
         self.core.published(window, predicted, self._now())
         if self.core.config.publish_filmstrip:
-            strip = filmstrip(window.frames[0], predicted[0])
+            strip = filmstrip(window.frames[0], out[0])
             self.filmstrip_pub.publish(image_message(strip, window.stamp_ns, frame_id))
 
     # --- diagnostics -----------------------------------------------------------------------------------------------

@@ -7,7 +7,9 @@
 The footage is read by prom_common.footage at the model's frame size (grey or RGB, as the card says) and resampled
 to the model's frame period from the container's frame rate (a bag's: its stamps), as the node resamples a camera by
 stamps (stream.FrameStream). Every window of n_in frames with n_out true frames after it is predicted by the model
-(through an inference backend, as the node runs it), copy-last and optical flow (prom_predictor.baselines). Writes:
+(through an inference backend, as the node runs it), copy-last and optical flow (prom_predictor.baselines);
+`model_fallback` is what the node publishes with its default fallback_to_copy_last: the model, with copy-last at the
+horizons where, on the footage so far, copy-last has scored better (the same online self-evaluation). Writes:
 `<out>.mp4` (or `.avi` when --out ends so): per --horizon k a row input t | model t+k | truth t+k, labelled, at the
 model's frame rate; `<out>_filmstrip.png`: the window with the most motion, rows inputs / truth / model / optical
 flow; `<out>.json`: per-horizon mean SSIM and PSNR of the three over every window, and the table is printed.
@@ -27,15 +29,17 @@ from prom_common.footage import IMAGE_FOLDER_FPS, is_bag, read_frames
 
 from prom_predictor import metrics
 from prom_predictor.baselines import CopyLast, OpticalFlow, Predictor
+from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConfigError
 from prom_predictor.filmstrip import filmstrip
 from prom_predictor.inference import AUTO, BACKENDS, MODEL_FREE, REFERENCE, open_backend
 from prom_predictor.model_card import ModelCard, load_card
+from prom_predictor.self_eval import SelfEvaluator
 from prom_predictor.stream import FrameStream
 
 VIDEO_CODECS = {'.mp4': 'mp4v', '.avi': 'MJPG'}
 LABEL_HEIGHT = 18  # pixels of the caption strip above each tile
-PREDICTORS = ('model', 'copy_last', 'optical_flow')
+PREDICTORS = ('model', 'model_fallback', 'copy_last', 'optical_flow')
 
 
 def resample(count: int, fps: float, frame_period: float) -> tuple[list[int], int]:
@@ -194,6 +198,9 @@ def _main(argv: list[str]) -> int:
     if choice:
         print(f'predict: backend {choice}', file=sys.stderr)
     baselines: dict[str, Predictor] = {'copy_last': CopyLast(n_out), 'optical_flow': OpticalFlow(n_out)}
+    defaults = PredictorConfig()
+    evaluator = SelfEvaluator(n_out, defaults.stats_window)   # the node's fallback, replayed in time order
+    fell_back = np.zeros(n_out)
     video_path, prefix = output_paths(args.out)
     scale = args.scale or max(1, -(-192 // card.height))
     video = VideoOut(video_path, 1.0 / period)
@@ -208,6 +215,13 @@ def _main(argv: list[str]) -> int:
         for w in tqdm(range(windows), desc='predict', unit='window', file=sys.stderr, disable=None):
             inputs, truth = unit[w:w + n_in], unit[w + n_in:w + n_in + n_out]            # (n_in | n_out, C, H, W)
             predicted = {'model': backend.predict(np.ascontiguousarray(inputs[None]))[0][0]}
+            newest = w + n_in - 1                                                       # its tick on the grid
+            evaluator.observe(0, newest, inputs[-1])
+            evaluator.score()
+            holding = evaluator.fallback_horizons(defaults.fallback_min_scores)
+            fell_back += holding
+            predicted['model_fallback'] = np.where(holding[:, None, None, None], inputs[-1][None], predicted['model'])
+            evaluator.add_prediction(0, newest, predicted['model'], inputs[-1])
             predicted |= {name: b.predict(inputs[None])[0] for name, b in baselines.items()}
             for name, frames_ahead in predicted.items():
                 scores.add(name, np.clip(frames_ahead, 0.0, 1.0), truth)
@@ -234,12 +248,13 @@ def _main(argv: list[str]) -> int:
         'windows': windows,
         'horizons_s': [round((k + 1) * period, 6) for k in range(n_out)],
         'scores': {name: scores.means(name) for name in PREDICTORS},
+        'fallback_share': [round(float(f) / windows, 4) for f in fell_back],
         'filmstrip_window_start_s': round(strip_at * period, 6),
         'outputs': {'video': str(video_path), 'video_horizons': horizons, 'filmstrip': str(strip_path)},
     }
     result['model_beats'] = {other: [None if m is None or o is None else m > o for m, o in
                                      zip(result['scores']['model']['ssim'], result['scores'][other]['ssim'],
-                                         strict=True)] for other in PREDICTORS[1:]}
+                                         strict=True)] for other in PREDICTORS[2:]}
     json_path = Path(prefix + '.json')
     json_path.write_text(json.dumps(result, indent=2) + '\n')
     print(report(result))

@@ -59,6 +59,7 @@ class OnlinePredictor:
         self._reset_stats(config.stats_window)
         self.input_rate, self.prediction_rate = RateMeter(), RateMeter()
         self.predictions = 0
+        self.held_last = np.zeros(card.n_out, dtype=bool)   # horizons the last prediction held from the last frame
         self.backend_error = ''
         self.publish_error, self.publish_errors = '', 0
         self.last_image = float('-inf')         # node time of the newest image
@@ -132,6 +133,22 @@ class OnlinePredictor:
         self.inference_latency.add(time.monotonic() - start)
         return predicted, latent, conditions
 
+    def fallback(self, window: Window, predicted: np.ndarray, conditions: Conditions) -> tuple[np.ndarray, np.ndarray]:
+        """What goes out, and the (n_out,) horizons held from the last frame: with `fallback_to_copy_last`, where
+        copy-last has scored better than the model (self-evaluation), the newest input frame (for a conditioned
+        model its ego-warped `base`, copy-last for a moving camera) replaces the model's. `published` still gets the
+        model's own frames, so that the model keeps being scored and takes those horizons back when it does better."""
+        cfg = self.config
+        held = np.zeros(predicted.shape[1], dtype=bool)
+        if cfg.fallback_to_copy_last and cfg.self_evaluation:
+            held = self.evaluator.fallback_horizons(cfg.fallback_min_scores)
+        self.held_last = held
+        if not held.any():
+            return predicted, held
+        out = predicted.copy()
+        out[0, held] = window.frames[0, -1] if conditions.base is None else conditions.base[0, held]
+        return out, held
+
     def published(self, window: Window, predicted: np.ndarray, now: float) -> None:
         """A prediction went out: counted, timed from its newest image's arrival, queued for self-evaluation."""
         self.end_to_end_latency.add(time.monotonic() - window.received)
@@ -187,7 +204,8 @@ class OnlinePredictor:
             end_to_end_p50=e2e.percentile(50), end_to_end_p99=e2e.percentile(99), ssim=ssim, psnr=psnr,
             copy_last_ssim=copy_ssim, copy_last_psnr=copy_psnr,
             backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
-            dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before))
+            dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before,
+            fallback=[bool(f) for f in self.held_last] if cfg.fallback_to_copy_last and cfg.self_evaluation else None))
         self._dropped_before, self._held_before = dropped, c.held
         level, message, values = status
         warning, conditioning = self.conditioning.health()

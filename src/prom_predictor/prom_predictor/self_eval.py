@@ -3,7 +3,9 @@
 `SelfEvaluator` keeps each recent prediction until the real frames it was about arrive on the model's frame grid,
 then scores it per horizon (SSIM, PSNR from prom_predictor.metrics), and copy-last (the prediction's newest input
 frame, held) on the same frames, and keeps running means of both over the last `window` scores: whether the model
-adds anything over doing nothing, per horizon. `LatencyStats` and `RateMeter` give latency percentiles and event
+adds anything over doing nothing, per horizon. `fallback_horizons` turns that into where the node publishes copy-last
+instead of the model (`fallback_to_copy_last`): the model's own predictions keep being scored, so it takes over
+again once it does better. `LatencyStats` and `RateMeter` give latency percentiles and event
 rates; `health` turns all of it into the level, message and key/value pairs of one diagnostic status.
 """
 from __future__ import annotations
@@ -103,6 +105,16 @@ class SelfEvaluator:
         with self._lock:
             return {name: self._means(name) for name in SCORED}
 
+    def fallback_horizons(self, min_scores: int) -> np.ndarray:
+        """(n_out,) bool: the horizons where, over at least `min_scores` scores, the model's mean SSIM is below
+        copy-last's (PSNR where the frames are too small for SSIM): there copy-last is the better prediction."""
+        with self._lock:
+            counts = [len(d) for d in self._ssim['model']]
+            (model_ssim, model_psnr), (copy_ssim, copy_psnr) = self._means('model'), self._means('copy_last')
+        ssim_known = ~np.isnan(model_ssim) & ~np.isnan(copy_ssim)
+        worse = np.where(ssim_known, np.less(model_ssim, copy_ssim), np.less(model_psnr, copy_psnr))
+        return worse & (np.array(counts) >= min_scores)
+
     def _means(self, of: str) -> tuple[list[float], list[float]]:
         return ([float(np.mean(d)) if d else float('nan') for d in self._ssim[of]],
                 [float(np.mean(d)) if d else float('nan') for d in self._psnr[of]])
@@ -166,6 +178,7 @@ class HealthInputs:
     dropped_recently: int = 0  # dropped since the previous status
     held_recently: int = 0  # ticks filled by repeating a frame since the previous status
     backend_choice: str = ''  # how the backend was chosen (auto: every candidate's start-up timing)
+    fallback: list[bool] | None = None  # per horizon, copy-last published instead of the model; None: fallback off
 
 
 def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
@@ -205,6 +218,10 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
         *[(f'copy_last_ssim_h{k + 1}', f'{v:.4f}') for k, v in enumerate(h.copy_last_ssim)],
         *[(f'copy_last_psnr_h{k + 1}_db', f'{v:.2f}') for k, v in enumerate(h.copy_last_psnr)],
     ]
+    if h.fallback is not None:
+        held = [k + 1 for k, f in enumerate(h.fallback) if f]
+        values += [('fallback_horizons', ' '.join(f'h{k}' for k in held) or 'none'),
+                   ('horizons_falling_back', f'{len(held)}/{len(h.fallback)}')]
     if h.ssim and h.copy_last_ssim:
         verdicts = beats(h.ssim, h.copy_last_ssim)
         known = [v for v in verdicts if v != 'unknown']

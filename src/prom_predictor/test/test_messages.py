@@ -66,3 +66,12 @@ def test_diagnostic_status_is_as_diagnostic_updater_writes_it():
     status = diagnostic_status('prom_predictor: prediction', 'net-abc', 1, 'no image', [('input_rate_hz', '0.00')])
     assert status.level == b'\x01' and status.name == 'prom_predictor: prediction' and status.hardware_id == 'net-abc'
     assert [(kv.key, kv.value) for kv in status.values] == [('input_rate_hz', '0.00')]
+
+
+def test_the_frames_the_fallback_held_are_flagged():
+    window = Window(np.zeros((1, 2, 1, 4, 4), np.float32), [0, 10], 0, 1)
+    msg = prediction_message(window, np.zeros((1, 3, 1, 4, 4), np.float32), np.zeros((1, 1), np.float32), 10, 'm',
+                             '', held_last=np.array([False, True, True]))
+    assert list(msg.held_last) == [False, True, True]
+    assert list(prediction_message(window, np.zeros((1, 3, 1, 4, 4), np.float32), np.zeros((1, 1), np.float32), 10,
+                                   'm', '').held_last) == [False] * 3

@@ -47,6 +47,7 @@ def test_predict_scores_every_window_and_writes_the_video_the_filmstrip_and_the_
     assert result['windows'] == 30 - N_IN - N_OUT + 1 and result['horizons_s'] == [0.1, 0.2, 0.3, 0.4]
     model, copy, flow = (result['scores'][n] for n in ('model', 'copy_last', 'optical_flow'))
     assert model == copy, 'the fixture is copy-last: scored on the same windows, it scores the same'
+    assert result['scores']['model_fallback'] == model and result['fallback_share'] == [0.0] * N_OUT   # never worse
     assert all(a > b for a, b in zip(copy['ssim'], copy['ssim'][1:], strict=False)), 'copy-last falls with horizon'
     # the texture moves 3 px a tick: flow carries it on, copy-last leaves it where it was
     assert all(f > c + 0.02 for f, c in zip(flow['ssim'], copy['ssim'], strict=True)), (flow, copy)

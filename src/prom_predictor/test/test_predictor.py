@@ -200,3 +200,42 @@ def test_a_conditioned_model_without_odometry_or_plan_predicts_standing_still_wi
     level, message, values = core.health(now=0.3)
     assert level == WARN and message.startswith('no fresh odometry and no plan: predicting as if the robot stood still')
     assert dict(values)['predictions_without_odometry'] == '1'
+
+
+class _Blank:
+    """A backend whose every prediction is a black frame: far worse than copy-last on a lit scene."""
+    name = 'blank'
+
+    def predict(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return np.zeros((1, 2, *frames.shape[2:]), np.float32), np.zeros((1, 1), np.float32)
+
+
+def _published(core: OnlinePredictor, count: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """As the node's inference thread: each window predicted, passed through the fallback, published; per window
+    (the newest input, what went out, the horizons held)."""
+    out = []
+    for i in range(count):   # a bright bar creeping right, half a pixel a tick
+        image = np.full((16, 16), 20, np.uint8)
+        image[4:12, i // 2:i // 2 + 4] = 230
+        core.on_image('mono8', 16, 16, 16, image.tobytes(), False, i * PERIOD_NS, 'cam', i * 0.1)
+        if (window := core.mailbox.take(timeout=0)) is not None:
+            predicted, _, conditions = core.infer(window)
+            sent, held = core.fallback(window, predicted, conditions)
+            core.published(window, predicted, now=i * 0.1)
+            out.append((window.frames[0, -1], sent, held))
+    return out
+
+
+def test_a_model_worse_than_copy_last_is_replaced_by_the_last_frame_once_scored_and_still_scored(card):
+    core = OnlinePredictor(PredictorConfig(fallback_min_scores=5), card, _Blank())
+    runs = _published(core, 20)
+    newest, sent, held = runs[0]
+    assert not held.any() and sent.max() == 0.0                       # nothing scored yet: the model's frames
+    newest, sent, held = runs[-1]
+    assert held.all() and np.array_equal(sent[0], np.stack([newest] * 2))   # the last frame, held
+    values = dict(core.health(now=2.0)[2])
+    assert values['fallback_horizons'] == 'h1 h2'
+    assert float(values['ssim_h1']) < float(values['copy_last_ssim_h1'])     # the model's own frames were scored
+    off = OnlinePredictor(PredictorConfig(fallback_to_copy_last=False, fallback_min_scores=5), card, _Blank())
+    assert not any(held.any() for _, _, held in _published(off, 20))
+    assert 'fallback_horizons' not in dict(off.health(now=2.0)[2])

@@ -148,3 +148,16 @@ def test_health_values_carry_counts_latencies_and_per_horizon_scores():
     assert values['inference_p50_ms'] == '4.00' and values['end_to_end_p99_ms'] == '12.00'
     assert values['ssim_h2'] == '0.8000' and values['psnr_h1_db'] == '30.00' and values['skipped_windows'] == '3'
     assert values['publish_errors'] == '0' and dict(health(_inputs(publish_errors=4))[2])['publish_errors'] == '4'
+
+
+def test_copy_last_takes_over_the_horizons_where_it_has_scored_better_once_enough_are_scored():
+    still = lambda t: _scene(0)   # noqa: E731 - nothing moves: copy-last is perfect
+    dimmed = lambda base: np.stack([0.9 * _scene(0) + 0.05] * 3)   # noqa: E731
+    evaluator = _evaluate(dimmed, still, bases=range(5, 9))       # 4 scores per horizon
+    assert evaluator.fallback_horizons(min_scores=4).tolist() == [True] * 3
+    assert evaluator.fallback_horizons(min_scores=5).tolist() == [False] * 3   # too few to judge
+    perfect = _evaluate(lambda base: np.stack([_scene(base + h) for h in (1, 2, 3)]), _scene)
+    assert perfect.fallback_horizons(min_scores=1).tolist() == [False] * 3
+    values = dict(health(_inputs(fallback=[True, False, True]))[2])
+    assert values['fallback_horizons'] == 'h1 h3' and values['horizons_falling_back'] == '2/3'
+    assert 'fallback_horizons' not in dict(health(_inputs())[2])
