@@ -50,7 +50,7 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--environment', default=BenchConfig.environment, help='prom_sim environment (look)')
     parser.add_argument('--model', default=str(SHIPPED_MODEL), help='model card of mpc_prom_net')
     parser.add_argument('--ego-model', default=BenchConfig.ego_model,
-                        help='mpc_prom_net_ego: checkpoint or card of an ego-motion-aware PROM-Net')
+                        help='mpc_prom_net_ego: the model card (export) of an ego-motion-aware PROM-Net')
     parser.add_argument('--episodes', type=int, default=BenchConfig.episodes)
     parser.add_argument('--seed', type=int, default=BenchConfig.seed, help='first seed; episodes use seed, seed+1..')
     parser.add_argument('--max-steps', type=int, default=BenchConfig.max_steps, help='0.1 s steps per episode')
@@ -73,7 +73,8 @@ def main(argv: list[str]) -> int:
     policies = names(args.policies or ','.join(p for p in POLICIES if p != 'mpc_prom_net_ego' or args.ego_model),
                      POLICIES, 'policy')
     if 'mpc_prom_net_ego' in policies and not args.ego_model:
-        raise ConfigError('mpc_prom_net_ego needs --ego-model (a checkpoint or card of an ego-motion-aware PROM-Net)')
+        raise ConfigError('mpc_prom_net_ego needs --ego-model (the model card of an ego-motion-aware PROM-Net, '
+                          'from export)')
     without = tuple(names(args.without_critics, ALL_CRITICS, 'critic'))
     config = BenchConfig(family=args.family, environment=args.environment, episodes=3 if args.quick else args.episodes,
                          seed=args.seed, max_steps=150 if args.quick else args.max_steps, threads=args.threads,

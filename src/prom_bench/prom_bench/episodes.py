@@ -48,7 +48,7 @@ class BenchConfig:
     max_steps: int = 300      # 30 s: straight needs 14 s, a planner that yields needs more
     threads: int = 1          # ONNX Runtime intra-op threads
     without_critics: tuple[str, ...] = ()  # critics left out of every MPC policy (an ablation)
-    ego_model: str = ''       # mpc_prom_net_ego's model: a checkpoint or card of an ego-motion-aware PROM-Net
+    ego_model: str = ''       # mpc_prom_net_ego's model: the card of an ego-motion-aware PROM-Net (`export`)
 
 
 @dataclass
@@ -207,20 +207,17 @@ class Runner:
         self.without_critics = config.without_critics
         uses_network = 'mpc_prom_net' in policies
         self.backend: Backend | None = load_backend('onnxruntime', card, config.threads) if uses_network else None
-        self.ego_model = None
+        self.ego: tuple[ModelCard, Backend] | None = None
         if 'mpc_prom_net_ego' in policies:
-            import torch
-            from prom_predictor.baselines import load_predictor
-
-            torch.set_num_threads(config.threads)
-            self.ego_model = load_predictor('prom_net_ego', config.ego_model)
+            ego_card = load_card(config.ego_model)
+            self.ego = ego_card, load_backend('onnxruntime', ego_card, config.threads)
         self.env = SimEnv(self.env_config)
         self.policies: dict[str, Policy] = {}
 
     def episode(self, name: str, seed: int) -> Episode:
         if name not in self.policies:
             self.policies[name] = make_policy(name, self.card, self.backend, self.env_config, self.without_critics,
-                                              self.ego_model)
+                                              self.ego)
         scenario = self.family.make(seed)
         episode = run_episode(self.env, self.policies[name], seed, scenario.options, scenario.hold_s)
         episode.family = self.family.name

@@ -3,9 +3,10 @@
 Every MPC policy gets a prediction on the same cadence (one per model tick once n_in frames are buffered) and the
 same wheel odometry the prom_sim node publishes, so only where the obstacles come from differs:
 `prom_net` (the network's frames, as the node publishes them: through the node's core, `OnlinePredictor`, with its
-self-evaluation and its fallback to copy-last), `prom_net_ego` (an ego-motion-aware network's frames: it is told the
-odometry over its inputs and the planner's nominal plan), `optical_flow` (the camera frames extrapolated by flow:
-the node's `backend:=optical_flow`, through the same core), `constant_velocity` and `reactive` (blob in the camera
+self-evaluation and its fallback to copy-last), `prom_net_ego` (an ego-motion-aware network's frames, through the same
+core: its `EgoConditioning` is told the odometry, the camera's intrinsics and the planner's nominal plan, as the
+node's subscriptions tell it), `optical_flow` (the camera frames extrapolated by flow: the node's
+`backend:=optical_flow`, through the same core), `constant_velocity` and `reactive` (blob in the camera
 frames, moved on or held), `oracle` (the crossers' true future), `oracle_in_view` (the same for crossers the camera
 sees now), `blind` (no obstacle critics); `straight` ignores everything.
 """
@@ -17,15 +18,12 @@ from typing import Any, Protocol
 
 import numpy as np
 from mpc_planner.config import PlannerConfig
-from mpc_planner.data import CameraFrame, ObstacleForecast, Plan, PredictedFrames
+from mpc_planner.data import CameraFrame, ObstacleForecast, PredictedFrames
 from mpc_planner.obstacles import ObstaclePredictor, OraclePredictor, make_predictor
 from mpc_planner.optimizer import relative_pose
 from mpc_planner.planner import MpcPlanner, apply, transform_between
 from prom_common.errors import ConfigError
-from prom_common.floor_warp import plan_velocities
-from prom_predictor.baselines import TorchPredictor
 from prom_predictor.config import PredictorConfig
-from prom_predictor.ego_warp import EgoWarp
 from prom_predictor.filmstrip import to_mono8
 from prom_predictor.inference import Backend, load_backend, model_free_card
 from prom_predictor.model_card import ModelCard
@@ -83,7 +81,7 @@ class MpcPolicy:
     """MpcPlanner in the loop, fed one prediction per model tick and the wheel odometry every control step."""
 
     def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
-                 without_critics: tuple[str, ...] = (), ego_model: TorchPredictor | None = None) -> None:
+                 without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None) -> None:
         self.name = f'mpc_{obstacles}'
         self.obstacles = obstacles
         self.card = card
@@ -93,18 +91,21 @@ class MpcPolicy:
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
         if obstacles == 'prom_net' and backend is None:
             raise ConfigError('mpc_prom_net needs an inference backend')
-        if obstacles == 'prom_net_ego' and ego_model is None:
+        if obstacles == 'prom_net_ego' and ego is None:
             raise ConfigError('mpc_prom_net_ego needs an ego-motion-aware model (--ego-model)')
-        self.ego_model = ego_model
-        self.odometry: dict[int, tuple[float, float]] = {}   # stamp ns → measured (v, w), for the window's frames
-        self.last_plan: tuple[float, Plan] | None = None      # (time, plan) of the last step
-        self.online: OnlinePredictor | None = None   # prom_net, optical_flow: the node's core, new each episode
+        if ego is not None and (ego[0].n_out, ego[0].frame_period) != (card.n_out, card.frame_period):
+            raise ConfigError(f'--ego-model: {ego[0].id} predicts {ego[0].n_out} frames {ego[0].frame_period:g} s '
+                              f'apart, the planner is set for {card.n_out} at {card.frame_period:g} s ({card.id})')
+        self.online: OnlinePredictor | None = None   # the frame sources: the node's core, new each episode
+        self.frame_backend: tuple[ModelCard, Backend] | None = None
         if obstacles == 'optical_flow':
             free = model_free_card('optical_flow', card.n_in, card.n_out, card.frame_period, card.width, card.height,
                                    card.channels)
-            self.frame_backend: tuple[ModelCard, Backend] | None = (free, load_backend('optical_flow', free, 1))
-        else:
-            self.frame_backend = (card, backend) if obstacles == 'prom_net' and backend is not None else None
+            self.frame_backend = (free, load_backend('optical_flow', free, 1))
+        elif obstacles == 'prom_net' and backend is not None:
+            self.frame_backend = (card, backend)
+        elif obstacles == 'prom_net_ego':
+            self.frame_backend = ego
         self.planner = MpcPlanner(self.settings)
         self.stream = FrameStream(card.n_in, card.frame_period, PredictorConfig().max_gap)
         self.blank = np.zeros((card.n_out, card.height, card.width), np.uint8)   # (K, H, W) for timing-only
@@ -127,21 +128,20 @@ class MpcPolicy:
         self.planner = MpcPlanner(config, predictor)
         self.planner.set_camera(cam.K, cam.width, cam.height)
         self.stream.reset()
-        if self.frame_backend is not None:
-            self.online = OnlinePredictor(PredictorConfig(), *self.frame_backend)
+        if self.frame_backend is not None:   # the node's parameters for prom_sim's camera, and its camera_info
+            settings = PredictorConfig(camera_height=cam.position[2], camera_pitch=cam.pitch,
+                                       camera_x_offset=cam.position[0])
+            self.online = OnlinePredictor(settings, *self.frame_backend)
+            self.online.conditioning.on_camera_info(np.asarray(cam.K).ravel().tolist(), cam.width, cam.height)
         self.forecast_log, self.held_last = [], []
-        self.odometry, self.last_plan = {}, None
-        if self.ego_model is not None:
-            self.ego_model.warp = EgoWarp(cam.scaled_to(self.card.width, self.card.height), self.card.frame_period,
-                                          self.card.n_out)
 
     def act(self, env: SimEnv, obs: np.ndarray, info: dict[str, Any]) -> tuple[float, float]:
         card, now = self.card, float(info['time'])
         odometry = np.asarray(info['odometry'], dtype=np.float64)   # (x, y, yaw, v, w), as prom_sim publishes it
         self.planner.on_odometry(now, odometry[:3], float(odometry[3]), float(odometry[4]))
-        self.odometry[round(now * 1e9)] = (float(odometry[3]), float(odometry[4]))
         h, w = obs.shape[:2]
-        if self.online is not None:   # the node's core: resampling, inference, self-evaluation, fallback
+        if self.online is not None:   # the node's core: resampling, conditioning, inference, self-evaluation, fallback
+            self.online.conditioning.on_odometry(round(now * 1e9), float(odometry[3]), float(odometry[4]))
             self.online.on_image('rgb8', h, w, w * 3, obs.tobytes(), False, round(now * 1e9), 'camera', now)
             window = self.online.mailbox.take(timeout=0)
         else:
@@ -161,10 +161,6 @@ class MpcPolicy:
                 self.held_last.append(held)
                 self.online.published(window, predicted, now)
                 frames, latent_state = to_mono8(sent[0]), latent[0] if latent.size else self.latent
-            elif self.obstacles == 'prom_net_ego':
-                assert self.ego_model is not None
-                predicted = self.ego_model.predict(window.frames, self._motion(window.stamps_ns, now))
-                frames, latent_state = to_mono8(predicted[0]), self.latent
             else:
                 frames, latent_state = self.blank, self.latent
                 if self.obstacles in ORACLES:
@@ -175,22 +171,10 @@ class MpcPolicy:
                 to_world = transform_between(np.asarray(info['ego_pose'], dtype=np.float64), self.planner.pose_at(now))
                 self.forecast_log.append((stamp, apply(to_world, self.planner.forecast_pose), self.planner.forecast))
         plan = self.planner.step(now)
-        self.last_plan = (now, plan)
+        if self.online is not None:   # the planner node's mpc/velocity_plan, stamped with the cycle's time
+            v, w = plan.controls.T.tolist()
+            self.online.conditioning.on_plan(round(now * 1e9), plan.model_dt, v, w)
         return plan.command
-
-    def _motion(self, stamps_ns: list[int], now: float) -> np.ndarray:
-        """(1, n_in + n_out, 2): the odometry at each input frame, then the planner's nominal plan resampled to the
-        predicted frames (zeros before the first plan: the robot is standing)."""
-        times = np.fromiter(self.odometry, dtype=np.int64)            # control steps so far, in order
-        nearest = [int(times[np.argmin(np.abs(times - s))]) for s in stamps_ns]
-        past = [self.odometry[t] for t in nearest]
-        if self.last_plan is None:
-            future = np.zeros((self.card.n_out, 2), np.float32)
-        else:
-            when, plan = self.last_plan
-            future = plan_velocities(plan.controls, plan.model_dt, now - when, self.card.frame_period,
-                                     self.card.n_out)
-        return np.concatenate([np.asarray(past, np.float32), future])[None]
 
     def _set_oracle_future(self, env: SimEnv, info: dict[str, Any], in_view_only: bool) -> None:
         """Crossers' true poses at stamp + k·frame_period, k = 1..K, in the ego frame now (what a perfect
@@ -207,9 +191,9 @@ class MpcPolicy:
 
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
-                without_critics: tuple[str, ...] = (), ego_model: TorchPredictor | None = None) -> Policy:
+                without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None) -> Policy:
     if name == 'straight':
         return StraightPolicy()
     if name.startswith('mpc_') and name in POLICIES:
-        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego_model)
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego)
     raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")

@@ -9,8 +9,10 @@ import math
 import pytest
 from prom_bench.episodes import BenchConfig, Episode, read_log, run, run_episode, summarise, wilson
 from prom_bench.policies import make_policy
-from prom_predictor.model_card import ModelCard
+from prom_predictor.inference import load_backend
+from prom_predictor.model_card import ModelCard, load_card
 from prom_sim.env import SimEnv, SimEnvConfig
+from prom_testing.fixture_model import write_ego_fixture_model
 
 GOAL = (1.5, 0.0)
 # A robot starting 0.9 m left of the ego's path at x = 1 m and driving straight across it: the ego, driving at
@@ -56,6 +58,21 @@ def test_a_held_ego_does_not_move_for_the_hold(env, card):
     free = run_episode(env, make_policy('straight', card, None, env.config), 0, CLEAR)
     assert episode.outcome == 'goal'
     assert episode.time_s == pytest.approx(free.time_s + 2.0, abs=0.25)
+
+
+def test_an_ego_model_is_told_the_odometry_camera_and_plan_as_the_node_tells_it(env, card, tmp_path):
+    # an ego-warp model (untrained: about the last frame warped along the plan) through the node's core: what it was
+    # conditioned on reached it from the simulator's odometry and camera and from the planner's own plan
+    ego = load_card(write_ego_fixture_model(tmp_path / 'ego', n_in=card.n_in, n_out=card.n_out))
+    policy = make_policy('mpc_prom_net_ego', card, None, env.config, ego=(ego, load_backend('onnxruntime', ego, 1)))
+    episode = run_episode(env, policy, 0, CLEAR)
+    assert episode.outcome == 'goal', episode
+    online = policy.online
+    assert online is not None and online.predictions > 0
+    told = online.conditioning
+    assert told.received['camera_info'] == 1 and told.received['odometry'] > 0 and told.received['plan'] > 0
+    assert told.without['plan'] <= 1, 'after the first plan, every prediction was made along the planned motion'
+    assert told.without['odometry'] == 0 and told.waiting == 0
 
 
 def test_summary_rates_count_outcomes_with_wilson_intervals():
