@@ -49,6 +49,7 @@ class BenchConfig:
     threads: int = 1          # ONNX Runtime intra-op threads
     without_critics: tuple[str, ...] = ()  # critics left out of every MPC policy (an ablation)
     ego_model: str = ''       # mpc_prom_net_ego's model: the card of an ego-motion-aware PROM-Net (`export`)
+    fallback: bool = True     # the frame sources' fallback_to_copy_last (the predictor node's default: on)
 
 
 @dataclass
@@ -205,6 +206,7 @@ class Runner:
                                        crossers=self.family.crossers, max_steps=config.max_steps)
         self.card = card
         self.without_critics = config.without_critics
+        self.fallback = config.fallback
         uses_network = 'mpc_prom_net' in policies
         self.backend: Backend | None = load_backend('onnxruntime', card, config.threads) if uses_network else None
         self.ego: tuple[ModelCard, Backend] | None = None
@@ -217,7 +219,7 @@ class Runner:
     def episode(self, name: str, seed: int) -> Episode:
         if name not in self.policies:
             self.policies[name] = make_policy(name, self.card, self.backend, self.env_config, self.without_critics,
-                                              self.ego)
+                                              self.ego, self.fallback)
         scenario = self.family.make(seed)
         episode = run_episode(self.env, self.policies[name], seed, scenario.options, scenario.hold_s)
         episode.family = self.family.name

@@ -81,7 +81,8 @@ class MpcPolicy:
     """MpcPlanner in the loop, fed one prediction per model tick and the wheel odometry every control step."""
 
     def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
-                 without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None) -> None:
+                 without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
+                 fallback: bool = True) -> None:
         self.name = f'mpc_{obstacles}'
         self.obstacles = obstacles
         self.card = card
@@ -97,6 +98,7 @@ class MpcPolicy:
             raise ConfigError(f'--ego-model: {ego[0].id} predicts {ego[0].n_out} frames {ego[0].frame_period:g} s '
                               f'apart, the planner is set for {card.n_out} at {card.frame_period:g} s ({card.id})')
         self.online: OnlinePredictor | None = None   # the frame sources: the node's core, new each episode
+        self.fallback = fallback                      # its fallback_to_copy_last
         self.frame_backend: tuple[ModelCard, Backend] | None = None
         if obstacles == 'optical_flow':
             free = model_free_card('optical_flow', card.n_in, card.n_out, card.frame_period, card.width, card.height,
@@ -130,7 +132,7 @@ class MpcPolicy:
         self.stream.reset()
         if self.frame_backend is not None:   # the node's parameters for prom_sim's camera, and its camera_info
             settings = PredictorConfig(camera_height=cam.position[2], camera_pitch=cam.pitch,
-                                       camera_x_offset=cam.position[0])
+                                       camera_x_offset=cam.position[0], fallback_to_copy_last=self.fallback)
             self.online = OnlinePredictor(settings, *self.frame_backend)
             self.online.conditioning.on_camera_info(np.asarray(cam.K).ravel().tolist(), cam.width, cam.height)
         self.forecast_log, self.held_last = [], []
@@ -191,9 +193,10 @@ class MpcPolicy:
 
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
-                without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None) -> Policy:
+                without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
+                fallback: bool = True) -> Policy:
     if name == 'straight':
         return StraightPolicy()
     if name.startswith('mpc_') and name in POLICIES:
-        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego)
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego, fallback)
     raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")

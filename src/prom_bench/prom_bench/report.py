@@ -20,7 +20,8 @@ def entry(config: BenchConfig, episodes: dict[str, list[Episode]], command: str,
     most = max(len(rows) for rows in episodes.values())
     return {'family': config.family, 'environment': config.environment, 'episodes': most,
             'seeds': f'{config.seed}..{config.seed + most - 1}', 'max_steps': config.max_steps,
-            'without_critics': list(config.without_critics), 'command': command, 'date': date, 'wall_s': wall_s,
+            'without_critics': list(config.without_critics), 'fallback': config.fallback, 'command': command,
+            'date': date, 'wall_s': wall_s,
             'model': model,
             'policies': {name: {'summary': summarise(rows),
                                 'episodes': [{**asdict(e), 'success': e.success} for e in rows]}
