@@ -32,6 +32,7 @@ from prom_testing.end_to_end import EndToEndError, Setup, markdown, run, video
 from prom_testing.harness import Probe
 
 REPO = Path(__file__).resolve().parents[2]
+LOGS = REPO / 'runs' / 'end_to_end'   # each node's output of the last run, per configuration
 SETUPS = (('320x240', 'mono8'), ('1280x720', 'bgr8'))
 
 
@@ -71,27 +72,36 @@ def main(argv: list[str]) -> int:
     setups = [Setup.parse(args.size, args.encoding)] if args.size else [Setup.parse(*s) for s in SETUPS]
     planner, predictor = parameters(args.planner), parameters(args.predictor)
     command = 'python scripts/bench/end_to_end.py ' + shlex.join(argv)
-    results = []
+    results: list[dict[str, Any]] = []
+    failed: list[dict[str, str]] = []
     probe = Probe('end_to_end_probe')
     try:
         with tempfile.TemporaryDirectory() as tmp:
             stack = nodes({'source': str(video(Path(tmp))), 'wait_for_subscribers': '1'})   # as the stack runs them
-            for setup in setups:
+            for setup in setups:   # a configuration that fails is recorded with its error; the next still runs
                 print(f'{setup.name}: {args.frames} frames at 30 Hz (~{args.frames / 30 / 60:.1f} min) ...',
                       file=sys.stderr, flush=True)
-                results.append(run(probe, stack, setup, args.frames, planner, predictor))
+                try:
+                    results.append(run(probe, stack, setup, args.frames, planner, predictor, logs=LOGS))
+                except EndToEndError as e:
+                    print(f'end_to_end: {setup.name} failed: {e} (node logs: {LOGS})', file=sys.stderr, flush=True)
+                    failed.append({'configuration': setup.name, 'error': str(e)})
     finally:
         probe.close()
     out = {'command': command.strip(), 'date': datetime.datetime.now().astimezone().isoformat(timespec='seconds'),
-           'host': platform.node(), 'cpu_model': cpu_model(), 'cpus': os.cpu_count(), 'configurations': results}
+           'host': platform.node(), 'cpu_model': cpu_model(), 'cpus': os.cpu_count(), 'configurations': results,
+           'failed': failed}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(out, indent=1) + '\n')
-    print(markdown(results))
+    if results:
+        print(markdown(results))
     print(f'written: {args.out}', file=sys.stderr)
     bad = [f"{r['configuration']}: {name} exited {code}" for r in results for name, code in r['exit_codes'].items()
            if code != 0] + [f"{r['configuration']}: traceback in {name}" for r in results for name in r['tracebacks']]
+    bad += [f"{f['configuration']}: {f['error']}" for f in failed]
     if bad:
-        print(f'end_to_end: error: not every node stopped cleanly ({"; ".join(bad)})', file=sys.stderr)
+        print(f'end_to_end: error: a configuration failed or a node did not stop cleanly ({"; ".join(bad)})',
+              file=sys.stderr)
         return 1
     return 0
 

@@ -206,6 +206,19 @@ class Watch:
                 raise EndToEndError(f'no new {name} for {now - self.changed[name]:.0f} s ({n} so far)')
 
 
+def stalled_at(record: Record) -> str:
+    """The prom_predictor's and mpc_planner's last diagnostic counters, as one line."""
+    parts = []
+    for name in ('prom_predictor', 'mpc_planner'):
+        status = last_status(record.diagnostics, STATUS[name]) or {}
+        keys = ('images_received', 'images_accepted', 'images_dropped', 'buffer_resets', 'held_ticks', 'predictions',
+                'skipped_windows', 'inference_p99_ms') if name == 'prom_predictor' else (
+                'predictions_accepted', 'predictions_rejected')
+        parts.append(f"{name} last said {status.get('message', 'nothing')!r} "
+                     + ' '.join(f'{k}={status[k]}' for k in keys if k in status))
+    return '; '.join(parts)
+
+
 def video(folder: Path) -> Path:
     """The footage camera_replay loops: 3 s of `footage.scene` at VIDEO_SIZE, lossless."""
     from prom_testing import footage
@@ -215,11 +228,13 @@ def video(folder: Path) -> Path:
 
 
 def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_params: dict[str, Any] | None = None,
-        predictor_params: dict[str, Any] | None = None) -> dict[str, Any]:
+        predictor_params: dict[str, Any] | None = None, logs: Path | None = None) -> dict[str, Any]:
     """Stream `frames` camera frames through the stack in `setup` and account for them (see `account`).
 
     `specs`: the nodes as prom_bringup's stack starts them (`prom_bringup.stack.nodes`: package, executable, name,
-    parameter file, overrides) with camera_replay playing `video()`; the measurement's own overrides go on top."""
+    parameter file, overrides) with camera_replay playing `video()`; the measurement's own overrides go on top.
+    `logs`: a folder for each node's output (`<configuration>-<node>.log`), written however the run ends; an
+    EndToEndError then also names the predictor's last counters, so that a stall says where it stopped."""
     goals = probe.publisher(PoseStamped, '/goal_pose')
     by_name = {spec.name: spec for spec in specs}
     overrides = {
@@ -274,8 +289,14 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
             time.sleep(2.5)   # the last predictions and commands, and a diagnostics period with the final counters
             check_alive({n: p for n, p in procs.items() if n != 'camera_replay'})
             final = {name: last_status(record.diagnostics, status) or {} for name, status in STATUS.items()}
+        except EndToEndError as e:
+            raise EndToEndError(f'{e}; {stalled_at(record)}') from None
         finally:   # whichever way out (an error, Ctrl-C): every node asked to stop, killed if it does not
             codes = stop(procs) | codes
+            if logs is not None:
+                logs.mkdir(parents=True, exist_ok=True)
+                for name, proc in procs.items():
+                    (logs / f'{setup.name}-{name}.log').write_text(proc.output())
         tracebacks = [name for name, proc in procs.items() if 'Traceback' in proc.output()]
     result = account(record)
     predictor, planner_status = final['prom_predictor'], final['mpc_planner']
