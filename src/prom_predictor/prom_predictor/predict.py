@@ -34,7 +34,7 @@ from prom_predictor.errors import ConfigError
 from prom_predictor.filmstrip import filmstrip
 from prom_predictor.inference import AUTO, BACKENDS, MODEL_FREE, REFERENCE, open_backend
 from prom_predictor.model_card import ModelCard, load_card
-from prom_predictor.self_eval import SelfEvaluator
+from prom_predictor.self_eval import SelfEvaluator, hold_last
 from prom_predictor.stream import FrameStream
 
 VIDEO_CODECS = {'.mp4': 'mp4v', '.avi': 'MJPG'}
@@ -220,7 +220,7 @@ def _main(argv: list[str]) -> int:
             evaluator.score()
             holding = evaluator.fallback_horizons(defaults.fallback_min_scores)
             fell_back += holding
-            predicted['model_fallback'] = np.where(holding[:, None, None, None], inputs[-1][None], predicted['model'])
+            predicted['model_fallback'] = hold_last(predicted['model'], holding, inputs[-1])
             evaluator.add_prediction(0, newest, predicted['model'], inputs[-1])
             predicted |= {name: b.predict(inputs[None])[0] for name, b in baselines.items()}
             for name, frames_ahead in predicted.items():

@@ -21,7 +21,7 @@ from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConditioningError, ConfigError
 from prom_predictor.inference import MODEL_FREE, Backend
 from prom_predictor.model_card import ModelCard
-from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
+from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health, hold_last
 from prom_predictor.stream import (
     BadFrame,
     FrameStream,
@@ -143,11 +143,8 @@ class OnlinePredictor:
         if cfg.fallback_to_copy_last and cfg.self_evaluation:
             held = self.evaluator.fallback_horizons(cfg.fallback_min_scores)
         self.held_last = held
-        if not held.any():
-            return predicted, held
-        out = predicted.copy()
-        out[0, held] = window.frames[0, -1] if conditions.base is None else conditions.base[0, held]
-        return out, held
+        last = window.frames[0, -1] if conditions.base is None else conditions.base[0]
+        return hold_last(predicted[0], held, last)[None], held
 
     def published(self, window: Window, predicted: np.ndarray, now: float) -> None:
         """A prediction went out: counted, timed from its newest image's arrival, queued for self-evaluation."""

@@ -120,6 +120,16 @@ class SelfEvaluator:
                 [float(np.mean(d)) if d else float('nan') for d in self._psnr[of]])
 
 
+def hold_last(predicted: np.ndarray, held: np.ndarray, last: np.ndarray) -> np.ndarray:
+    """`predicted` (n_out, C, H, W) with the `held` horizons replaced by `last`: the newest input frame (C, H, W),
+    or per horizon (n_out, C, H, W) for a conditioned model's ego-warped base."""
+    if not held.any():
+        return predicted
+    out = predicted.copy()
+    out[held] = last if last.ndim == predicted.ndim - 1 else last[held]
+    return out
+
+
 def beats(model_ssim: list[float], copy_last_ssim: list[float]) -> list[str]:
     """Per horizon, whether the model's mean SSIM is above copy-last's on the same frames: 'yes', 'no', or
     'unknown' (nothing scored yet, or frames too small for SSIM)."""
