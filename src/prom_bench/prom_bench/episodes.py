@@ -72,6 +72,11 @@ class Episode:
     # per horizon step, the share of predictions whose frame the predictor's fallback held from the last input
     # (copy-last, where it had scored better than the model); [] for a policy without a predictor
     held_last: list[float] = field(default_factory=list)
+    # per horizon step in HIT_STEPS, over every forecast: its obstacle points within HIT_RANGE of the ego, and how
+    # many of them lie within HIT_MARGIN of a crosser's outline where it truly was k steps later (the rest are
+    # phantoms, which make a planner brake or detour)
+    forecast_points: list[int] = field(default_factory=list)
+    forecast_points_near: list[int] = field(default_factory=list)
 
     @property
     def success(self) -> bool:
@@ -118,6 +123,31 @@ def forecast_hits(log: list[tuple[float, np.ndarray, ObstacleForecast]],
     return chances, hits
 
 
+def forecast_precision(log: list[tuple[float, np.ndarray, ObstacleForecast]],
+                       truth: dict[int, tuple[np.ndarray, np.ndarray]], dt: float) -> tuple[list[int], list[int]]:
+    """(points, near) per HIT_STEPS: of each forecast's obstacle points at step k within HIT_RANGE of the ego, how
+    many come within HIT_MARGIN of any crosser's outline where it truly was k frame periods later."""
+    points_in, near = [0] * len(HIT_STEPS), [0] * len(HIT_STEPS)
+    for stamp, pose, forecast in log:
+        i = round(stamp / dt)
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        for j, k in enumerate(HIT_STEPS):
+            later = i + round(k * forecast.frame_period / dt)
+            if k > forecast.horizon or later not in truth or i not in truth:
+                continue
+            points = forecast.points[k - 1]                                            # (P, 2) robot frame
+            points = points[np.hypot(points[:, 0], points[:, 1]) <= HIT_RANGE] if len(points) else points
+            if len(points) == 0:
+                continue
+            world = pose[:2] + points @ np.array([[c, s], [-s, c]])                    # (P, 2) world
+            crossers = truth[later][1]
+            points_in[j] += len(points)
+            if len(crossers):
+                gap = np.hypot(world[:, None, 0] - crossers[None, :, 0], world[:, None, 1] - crossers[None, :, 1])
+                near[j] += int((gap.min(axis=1) <= BASE_RADIUS + HIT_MARGIN).sum())
+    return points_in, near
+
+
 def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] | None = None,
                 hold_s: float = 0.0) -> Episode:
     """One episode of `policy` on `env.reset(seed=seed, options=options)` until the goal, a contact or max_steps.
@@ -144,11 +174,13 @@ def run_episode(env: SimEnv, policy: Policy, seed: int, options: dict[str, Any] 
     outcome = 'collision' if info['collision'] else 'goal' if info.get('reached_goal') else 'timeout'
     log = getattr(policy, 'forecast_log', None)
     chances, hits = ([], []) if log is None else forecast_hits(log, truth, dt, math.radians(env.camera.hfov_deg) / 2)
+    points, near = ([], []) if log is None else forecast_precision(log, truth, dt)
     held = getattr(policy, 'held_last', None)
     return Episode(policy.name, seed, outcome, round(float(info['time']), 2), round(clearance, 3),
                    round(bearing, 1), round(path, 3), round(float(info['distance_to_goal']), 3),
                    round(time.perf_counter() - start, 2), chances, hits,
-                   held_last=[] if not held else [round(float(h), 3) for h in np.mean(held, axis=0)])
+                   held_last=[] if not held else [round(float(h), 3) for h in np.mean(held, axis=0)],
+                   forecast_points=points, forecast_points_near=near)
 
 
 def wilson(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
@@ -174,6 +206,7 @@ def summarise(episodes: list[Episode]) -> dict[str, Any]:
             'mean_time_to_goal_s': mean(times), 'mean_min_clearance_m': mean([e.min_clearance_m for e in episodes]),
             'mean_path_length_m': mean([e.path_length_m for e in episodes]),
             'forecast_hit_rate': forecast_rates(episodes),
+            'forecast_precision': precision(episodes),
             'held_last_share': held_share(episodes),
             'wall_s': round(sum(e.wall_s for e in episodes), 1)}
 
@@ -194,6 +227,19 @@ def forecast_rates(episodes: list[Episode]) -> dict[str, Any] | None:
     return {'chances': {f'h{k}': int(c) for k, c in zip(HIT_STEPS, chances, strict=True)},
             **{f'h{k}': round(float(h / c), 3) if c else None for k, h, c in zip(HIT_STEPS, hits, chances,
                                                                                   strict=True)}}
+
+
+def precision(episodes: list[Episode]) -> dict[str, Any] | None:
+    """Per horizon step, the share of forecast obstacle points (within HIT_RANGE) that were near a real crosser;
+    None without forecast points (or for episodes logged before it was recorded)."""
+    rows = [e for e in episodes if e.forecast_points]
+    if not rows:
+        return None
+    points = np.sum([e.forecast_points for e in rows], axis=0)
+    near = np.sum([e.forecast_points_near for e in rows], axis=0)
+    return {'points': {f'h{k}': int(p) for k, p in zip(HIT_STEPS, points, strict=True)},
+            **{f'h{k}': round(float(n / p), 3) if p else None for k, n, p in zip(HIT_STEPS, near, points,
+                                                                                 strict=True)}}
 
 
 class Runner:

@@ -95,6 +95,17 @@ def markdown(results: dict[str, Any]) -> str:
                 cells = ['–' if rate[f'h{k}'] is None else f"{rate[f'h{k}']:.0%}" for k in HIT_STEPS]
                 lines.append(f'| `{fam}` | `{name}` | ' + ' | '.join(cells) + ' |')
             lines.append('')
+        precise = [(r['family'], name, p['summary'].get('forecast_precision')) for r in runs
+                   for name, p in r['policies'].items() if p['summary'].get('forecast_precision')]
+        if precise:
+            lines += [f'Forecast precision (of the obstacle points within {HIT_RANGE:g} m at step k, the share within '
+                      f'{HIT_MARGIN} m of a crosser where it truly was k frames later; the rest are phantoms):', '',
+                      '| family | policy | ' + ' | '.join(f'k = {k}' for k in HIT_STEPS) + ' |',
+                      '|---|---|' + '---|' * len(HIT_STEPS)]
+            for fam, name, rate in precise:
+                cells = ['–' if rate[f'h{k}'] is None else f"{rate[f'h{k}']:.0%}" for k in HIT_STEPS]
+                lines.append(f'| `{fam}` | `{name}` | ' + ' | '.join(cells) + ' |')
+            lines.append('')
     lines += ['Commands:', '']
     lines += [f"- `{r['command']}` ({r['date']}, {r['wall_s']:.0f} s wall, model `{r['model']['id']}`)"
               for r in results['runs']]

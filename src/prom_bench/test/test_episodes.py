@@ -6,8 +6,20 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
-from prom_bench.episodes import BenchConfig, Episode, read_log, run, run_episode, summarise, wilson
+from mpc_planner.data import ObstacleForecast
+from prom_bench.episodes import (
+    HIT_STEPS,
+    BenchConfig,
+    Episode,
+    forecast_precision,
+    read_log,
+    run,
+    run_episode,
+    summarise,
+    wilson,
+)
 from prom_bench.policies import make_policy
 from prom_predictor.inference import load_backend
 from prom_predictor.model_card import ModelCard, load_card
@@ -51,6 +63,20 @@ def test_a_crossing_hits_straight_but_not_the_mpc_with_the_true_future(env, card
     assert oracle.outcome == 'goal' and oracle.min_clearance_m > 0.1
     assert oracle.forecast_chances and oracle.forecast_hits[0] == oracle.forecast_chances[0], \
         'the true future puts an obstacle where the crosser is'
+    assert oracle.forecast_points[0] > 0 and oracle.forecast_points_near == oracle.forecast_points, \
+        'every point of the true future is on a crosser: no phantom'
+    assert summarise([oracle])['forecast_precision']['h1'] == 1.0
+
+
+def test_precision_counts_points_away_from_every_crosser_as_phantoms():
+    # the ego at (1, 0) facing +y; one crosser at world (1, 2), still; a forecast with a point on it (2 m ahead of
+    # the ego), one 1 m to the ego's right (world (2, 0): a phantom) and one 5 m ahead (outside HIT_RANGE)
+    ego, crosser = np.array([1.0, 0.0, math.pi / 2]), np.array([[1.0, 2.0, 0.0]])
+    layer = np.array([[2.0, 0.0], [0.0, -1.0], [5.0, 0.0]])
+    forecast = ObstacleForecast(1.0, 0.1, [layer] * max(HIT_STEPS), np.zeros(10), np.zeros(10))
+    truth = {i: (ego, crosser) for i in range(0, 40)}
+    points, near = forecast_precision([(1.0, ego, forecast)], truth, 0.1)
+    assert points == [2] * len(HIT_STEPS) and near == [1] * len(HIT_STEPS)
 
 
 def test_a_held_ego_does_not_move_for_the_hold(env, card):
