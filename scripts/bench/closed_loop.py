@@ -111,7 +111,8 @@ def main(argv: list[str]) -> int:
                 datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
                 round(time.perf_counter() - started, 1),
                 {'id': card.id, 'name': card.name, 'frame_period_s': card.frame_period, 'n_in': card.n_in,
-                 'n_out': card.n_out})
+                 'n_out': card.n_out, **({'ego_model': load_card(args.ego_model).id}
+                                         if 'mpc_prom_net_ego' in episodes else {})})
     results = merge(Path(args.out), new) if not args.quick else {'benchmark': 'closed_loop', 'runs': [new]}
     table = markdown(results)
     print(table)

@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """The closed loop through the real nodes over DDS, against the in-process benchmark on the same episodes.
 
-Per seed: prom_sim (the family's scenario, /clock, odom) → prom_predictor (shipped model, sim time) → mpc_planner
-(sim time, prom_sim's goal remapped onto goal_pose) → cmd_vel back, three processes; the end comes from
-prom_sim/episode. The same seeds run in process (mpc_prom_net, from the committed log when it has them).
+Per seed: prom_sim (the family's scenario, /clock, odom, camera_info) → prom_predictor (the shipped model or
+`--model CARD`, sim time) → mpc_planner (sim time, prom_sim's goal remapped onto goal_pose; its velocity plan back to
+a predictor conditioned on it) → cmd_vel back, three processes; the end comes from prom_sim/episode. The same seeds
+run in process (mpc_prom_net, or mpc_prom_net_ego for an ego-motion-aware card; from the committed log when it has
+them).
 
     source scripts/env.sh && python scripts/bench/closed_loop_ros.py --family ahead --seeds 5   # ~3 min
+    python scripts/bench/closed_loop_ros.py --model models/prom_net_ego --out docs/results/closed_loop_ros_ego.json
 
 Writes docs/results/closed_loop_ros.json; the nodes' logs of the last run go to runs/closed_loop_ros/.
 """
@@ -114,10 +117,13 @@ def main(argv: list[str]) -> int:
         raise ConfigError('--seeds must be at least 1')
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     card = load_card(args.model)
-    config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps)
+    ego = bool(card.conditioning)   # an ego-motion-aware card: in process it is mpc_prom_net_ego's model
+    policy = 'mpc_prom_net_ego' if ego else 'mpc_prom_net'
+    config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps,
+                         ego_model=args.model if ego else '')
     log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / f'{config.environment}-{config.family}.jsonl')
     log.parent.mkdir(parents=True, exist_ok=True)
-    in_process = run(config, card, ['mpc_prom_net'], log=log)['mpc_prom_net']
+    in_process = run(config, load_card(SHIPPED_MODEL) if ego else card, [policy], log=log)[policy]
     rows = []
     logs = REPO / 'runs' / 'closed_loop_ros'   # the nodes' logs of the last run, for a look when they disagree
     logs.mkdir(parents=True, exist_ok=True)
@@ -131,7 +137,7 @@ def main(argv: list[str]) -> int:
         print(f"seed {seed}: over DDS {ros['outcome']} ({ros.get('time', '–')} s), in process {local.outcome} "
               f'({local.time_s} s)', flush=True)
     same = sum(r['same_end'] for r in rows)
-    result = {'benchmark': 'closed_loop_ros', 'family': args.family, 'model': card.id,
+    result = {'benchmark': 'closed_loop_ros', 'family': args.family, 'model': card.id, 'in_process_policy': policy,
               'command': ' '.join(['python', 'scripts/bench/closed_loop_ros.py', *argv]),
               'date': datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
               'real_time_factor': args.real_time_factor, 'load_average_1min': round(os.getloadavg()[0], 2),

@@ -107,7 +107,8 @@ def markdown(results: dict[str, Any]) -> str:
                 lines.append(f'| `{fam}` | `{name}` | ' + ' | '.join(cells) + ' |')
             lines.append('')
     lines += ['Commands:', '']
-    lines += [f"- `{r['command']}` ({r['date']}, {r['wall_s']:.0f} s wall, model `{r['model']['id']}`)"
+    lines += [f"- `{r['command']}` ({r['date']}, {r['wall_s']:.0f} s wall, model `{r['model']['id']}`"
+              + (f", ego model `{r['model']['ego_model']}`" if 'ego_model' in r['model'] else '') + ')'
               for r in results['runs']]
     return '\n'.join(lines) + '\n'
 

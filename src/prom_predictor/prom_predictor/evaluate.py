@@ -9,8 +9,9 @@ validation part instead of the test part; the split (kind, seed, fractions) and 
 model's own, from its checkpoint or card, unless given. With `--backend NAME` (repeat, or `all`) each model card runs
 through that inference backend as the node would, and each backend's per-horizon SSIM and PSNR are compared with
 float32 ONNX Runtime's (`accuracy_gate`: the bound a backend must keep for `backend:=auto` to choose it). The
-position estimator (centroid of the foreground against each video's median background, on true and predicted frames
-alike) is described in docs/prom_net.md ("Evaluation")."""
+position estimator (a still camera: the centroid of the foreground against each video's median background, on true
+and predicted frames alike; a moving camera: the foreground blob nearest the crosser's projected true pose, against
+the window's inputs warped to each predicted frame's view) is described in docs/prom_net.md ("Evaluation")."""
 from __future__ import annotations
 
 import argparse
@@ -37,6 +38,54 @@ FG_MIN_PIXELS = 3
 def background(frames: np.ndarray) -> np.ndarray:
     """Static-camera background: per-pixel median over the video. frames (T, C, H, W) uint8 → (C, H, W) in [0, 1]."""
     return np.median(frames[::3], axis=0).astype(np.float32) / 255.0
+
+
+def moving_backgrounds(inputs: np.ndarray, motion: np.ndarray, camera: Any, frame_period: float, n_out: int
+                       ) -> np.ndarray:
+    """Moving-camera background of each predicted frame: the per-pixel median of the window's input frames, each
+    warped through the ground plane from where it was seen to where the camera is for that predicted frame (poses
+    from the window's motion: odometry between the inputs, then the plan). inputs (B, n_in, C, H, W) in [0, 1],
+    motion (B, n_in + n_out, 2) → (B, n_out, C, H, W)."""
+    from prom_common.floor_warp import future_poses, warp
+
+    B, n_in, C, H, W = inputs.shape
+    camera = camera.scaled_to(W, H)
+    out = np.empty((B, n_out, C, H, W), np.float32)
+    for b in range(B):
+        steps = np.concatenate([motion[b, :n_in - 1], motion[b, n_in:n_in + n_out]])    # frame j → j + 1
+        poses = np.concatenate([np.zeros((1, 3)), future_poses(steps, frame_period)])  # in frame 0's robot frame
+        seen = [np.ascontiguousarray(inputs[b, j].transpose(1, 2, 0)) for j in range(n_in)]
+        for k in range(n_out):
+            target = poses[n_in + k]
+            views = []
+            for j in range(n_in):
+                c, s_ = np.cos(poses[j, 2]), np.sin(poses[j, 2])
+                dx, dy = target[0] - poses[j, 0], target[1] - poses[j, 1]
+                move = (c * dx + s_ * dy, c * dy - s_ * dx, target[2] - poses[j, 2])     # target seen from j
+                views.append(warp(seen[j], camera, move).reshape(H, W, C))
+            out[b, k] = np.median(np.stack(views), axis=0).transpose(2, 0, 1)
+    return out
+
+
+def nearest_blob(frames: np.ndarray, bg: np.ndarray, near: np.ndarray, threshold: float = FG_THRESHOLD
+                 ) -> np.ndarray:
+    """Centroid (u, v) of the foreground blob nearest to `near` in each frame: on a moving camera the foreground
+    holds more than the crosser (a second crosser, the parallax of what stands up from the floor), so the blob that
+    is the crosser is the one nearest its true position, the association a tracker makes. frames (..., C, H, W),
+    bg of the same shape, near (..., 2) → (..., 2), NaN where near is unknown or no blob of FG_MIN_PIXELS exists."""
+    import cv2
+
+    diff = np.abs(frames - bg).mean(axis=-3)                                  # (..., H, W)
+    flat, where = diff.reshape(-1, *diff.shape[-2:]), near.reshape(-1, 2)
+    out = np.full((len(flat), 2), np.nan)
+    for i, (d, p) in enumerate(zip(flat, where, strict=True)):
+        if not np.isfinite(p).all():
+            continue
+        n, _, stats, centroids = cv2.connectedComponentsWithStats((d > threshold).astype(np.uint8), connectivity=8)
+        blobs = centroids[1:][stats[1:, cv2.CC_STAT_AREA] >= FG_MIN_PIXELS]
+        if len(blobs):
+            out[i] = blobs[np.argmin(np.hypot(*(blobs - p).T))]
+    return out.reshape(*near.shape)
 
 
 def foreground_position(frames: np.ndarray, bg: np.ndarray, threshold: float = FG_THRESHOLD) -> np.ndarray:
@@ -69,7 +118,11 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
           threshold: float = FG_THRESHOLD) -> dict[str, Any]:
     """Per-horizon means of every metric for each predictor over every test window; also the filmstrip window."""
     source = make_windows(videos, spec, spec.test_step)
-    backgrounds = [background(v.frames) for v in videos]
+    # A moving camera (every video with the manifest's ego motion and camera): the background of each predicted
+    # frame is warped from the window's inputs, and the truth is the crosser's projected pose; a still camera: each
+    # video's median, the same estimator on the true frame (its own bias cancels).
+    moving = bool(videos) and all(v.meta.get('ego') and v.meta.get('camera') for v in videos)
+    backgrounds = [] if moving else [background(v.frames) for v in videos]
     acc: dict[str, dict[str, list[np.ndarray]]] = {p.name: {k: [] for k in ('mse', 'psnr', 'ssim', 'pos', 'found')}
                                                    for p in predictors}
     visible: list[np.ndarray] = []
@@ -79,13 +132,20 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
         idx = list(range(start, min(start + batch, len(source))))
         windows = np.stack([source[i] for i in idx]).astype(np.float32) / 255.0  # (B, n_in + n_out, C, H, W)
         motion_of_windows = np.stack([source.motion(i) for i in idx])            # (B, n_in + n_out, 2)
-        bg = np.stack([backgrounds[source.locate(i)[0]] for i in idx])[:, None]  # (B, 1, C, H, W)
         inputs, target = windows[:, :spec.n_in], windows[:, spec.n_in:]
-        true_pos = foreground_position(target, bg, threshold)  # (B, n_out, 2)
-        visible.append(np.isfinite(true_pos[..., 0]))
         poses = np.stack([source.positions(i) for i in idx])[:, spec.n_in:]  # (B, n_out, 2) from the manifest
+        if moving:
+            bg = moving_backgrounds(inputs, motion_of_windows, source.camera(idx[0]), source.frame_period(idx[0]),
+                                    spec.n_out)                                   # (B, n_out, C, H, W)
+            last_bg = bg[:, 0]
+        else:
+            bg = np.stack([backgrounds[source.locate(i)[0]] for i in idx])[:, None]  # (B, 1, C, H, W)
+            last_bg = bg[:, 0]
+        true_pos = (nearest_blob(target, bg, poses, threshold) if moving
+                    else foreground_position(target, bg, threshold))  # (B, n_out, 2)
+        visible.append(np.isfinite(poses[..., 0]) if moving else np.isfinite(true_pos[..., 0]))
         estimator_vs_pose.append(np.linalg.norm(true_pos - poses, axis=-1).ravel())
-        last_pos = foreground_position(inputs[:, -1], bg[:, 0], threshold)  # (B, 2)
+        last_pos = foreground_position(inputs[:, -1], last_bg, threshold)  # (B, 2), for the filmstrip's choice
         motion.append(np.linalg.norm(true_pos[:, -1] - last_pos, axis=-1))
         for p in predictors:
             pred = np.clip(p.predict(inputs, motion_of_windows), 0.0, 1.0)
@@ -93,7 +153,11 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
             a['mse'].append(metrics.mse(pred, target).mean(axis=-1))  # (B, n_out), mean over channels
             a['psnr'].append(metrics.psnr(pred, target).mean(axis=-1))
             a['ssim'].append(metrics.ssim(pred, target).mean(axis=-1))
-            dist, found = position_error(pred, target, bg, threshold)
+            if moving:   # against the crosser's true pose, projected through the camera model
+                found_pos = nearest_blob(pred, np.broadcast_to(bg, pred.shape), poses, threshold)
+                dist, found = np.linalg.norm(found_pos - poses, axis=-1), np.isfinite(found_pos[..., 0])
+            else:
+                dist, found = position_error(pred, target, bg, threshold)
             a['pos'].append(dist)
             a['found'].append(found)
     seen = np.concatenate(visible)  # (N, n_out): the mover is visible in the true frame
@@ -112,6 +176,7 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
     film = int(np.nanargmax(np.where(np.isfinite(moves), moves, -1.0))) if len(moves) else 0
     return {'models': results, 'n_windows': len(source), 'filmstrip_window': film,
             'mover_visible_rate': round(float(seen.mean()), 4),
+            'position_truth': 'projected_pose' if moving else 'true_frame',
             'estimator_vs_manifest_px': {'median': _round(np.median(gaps)) if len(gaps) else None,
                                          'p90': _round(np.percentile(gaps, 90)) if len(gaps) else None,
                                          'n': int(len(gaps))}}
@@ -204,6 +269,14 @@ def markdown(result: dict[str, Any]) -> str:
     lines.append('Position-miss rate (no foreground found in the prediction where the mover is visible): ' + ', '.join(
         f'{name} {np.mean([r for r in m["position_miss_rate"] if r is not None]):.2f}'
         for name, m in result['models'].items()) + '.')
+    floor = result.get('estimator_vs_manifest_px', {})
+    if result.get('position_truth') == 'projected_pose':
+        lines += ['', 'Moving camera: the position error is measured against the crosser\'s true pose projected '
+                  'through the camera model: the centroid of the foreground blob nearest to it, the foreground of '
+                  'each predicted frame against the window\'s inputs warped to its planned view (median); the same '
+                  'estimator on the true frames lies '
+                  f"{floor.get('median') or float('nan'):.2f} px (median; 90th percentile "
+                  f"{floor.get('p90') or float('nan'):.2f} px) from that pose."]
     return '\n'.join(lines) + '\n'
 
 

@@ -104,3 +104,27 @@ def test_validation_and_test_parts_are_scored_apart_with_every_baseline_beside_t
     other = tmp_path / 'other'   # other data than the model's: its split settings do not apply
     assert main(['--synthetic', '12', '--threads', '1', '--model', f'prom_net={run}', '--out', str(other)]) == 0
     assert json.loads(other.with_suffix('.json').read_text())['data']['test_fraction'] == 0.25
+
+
+def test_on_a_moving_camera_the_background_of_each_predicted_frame_is_the_floor_seen_from_its_planned_pose():
+    from prom_common.camera import CameraModel
+    from prom_common.floor_warp import future_poses
+    from prom_predictor.evaluate import moving_backgrounds
+    from prom_testing.footage import floor_view
+
+    camera = CameraModel.from_fov(64, 48, 100.0, position=(0.0, 0.0, 0.3), pitch=0.1396)
+    n_in, n_out, dt = 6, 4, 0.1
+    motion = np.tile([0.3, 0.4], (n_in + n_out, 1))                       # driving forward and turning left
+    poses = np.vstack([np.zeros((1, 3)), future_poses(motion[:-1], dt)])   # each frame's pose
+    views = np.stack([floor_view(camera, tuple(p)) for p in poses]).astype(np.float32)[:, None] / 255.0
+    bg = moving_backgrounds(views[None, :n_in], motion[None], camera, dt, n_out)[0]     # (n_out, 1, H, W)
+    floor = slice(int(camera.horizon_row()) + 8, 48)                       # rows well below the horizon
+    error = np.abs(bg - views[n_in:])[:, 0, floor, 4:-4]
+    still = np.abs(np.median(views[:n_in], axis=0) - views[n_in:])[:, 0, floor, 4:-4]
+    assert np.median(error) < 0.01 and np.median(error) < 0.2 * np.median(still)
+    # a crosser in the true frame is found there, against that background (on the rows where the test texture is
+    # not finer than a pixel: near the horizon it aliases)
+    frame = views[n_in + 2].copy()
+    frame[0, 34:40, 20:26] = 1.0
+    found = foreground_position(frame[:, floor], bg[2][:, floor])
+    assert np.linalg.norm(found - [22.5, 36.5 - floor.start]) < 1.0
