@@ -163,11 +163,16 @@ class MpcPolicy:
                 self.held_last.append(held)
                 self.online.published(window, predicted, now)
                 frames, latent_state = to_mono8(sent[0]), latent[0] if latent.size else self.latent
+                # the planned rows of the motion it was conditioned on, as the planner reads Prediction.motion
+                planned = None if conditions.motion is None else \
+                    np.asarray(conditions.motion[0, -card.n_out:], dtype=np.float64)
             else:
-                frames, latent_state = self.blank, self.latent
+                frames, latent_state, planned = self.blank, self.latent, None
                 if self.obstacles in ORACLES:
                     self._set_oracle_future(env, info, in_view_only=self.obstacles == 'oracle_in_view')
-            self.planner.on_prediction(PredictedFrames(stamp, card.frame_period, frames, latent_state, card.id), now)
+            model_id = card.id if self.frame_backend is None else self.frame_backend[0].id
+            self.planner.on_prediction(PredictedFrames(stamp, card.frame_period, frames, latent_state, model_id,
+                                                       planned), now)
             if self.planner.forecast is not None and self.obstacles != 'blind':
                 # the points are in the robot frame at forecast_pose (odometry frame); put that pose in the world
                 to_world = transform_between(np.asarray(info['ego_pose'], dtype=np.float64), self.planner.pose_at(now))

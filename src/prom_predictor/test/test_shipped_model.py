@@ -1,6 +1,8 @@
-"""The shipped model (models/prom_net_paper) is what its card says, and ONNX Runtime gives what torch gives."""
+"""The shipped models (models/prom_net_paper, models/prom_net_ego) are what their cards say, and ONNX Runtime gives
+what torch gives."""
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -46,3 +48,32 @@ def test_every_shipped_backend_passed_the_accuracy_gate_on_the_held_out_split():
         assert verdict['passed'] and verdict['split'] == 'trajectory', name
         assert all(abs(d) <= 0.002 for d in verdict['ssim_delta']), name
         assert all(abs(d) <= 0.3 for d in verdict['psnr_delta_db']), name
+
+
+EGO = SHIPPED.parent / 'prom_net_ego'
+
+
+def test_the_ego_motion_aware_model_says_what_it_is_conditioned_on_and_runs_as_torch_does():
+    card = load_card(EGO)  # every file's sha256 checked
+    assert (card.n_in, card.n_out, card.channels, card.height, card.width, card.frame_period) == \
+        (10, 10, 1, 64, 64, 0.1)
+    assert card.input_names == ['frames', 'motion', 'base']
+    motion = card.conditioning['motion']
+    assert motion['units'] == ['m/s', 'rad/s'] and motion['frame_period'] == 0.1
+    assert motion['past']['rows'] == [0, 10] and motion['future']['rows'] == [10, 20]
+    assert card.training['data']['split'] == 'trajectory' and 'ego' in json.dumps(card.training['data'])
+    rng = np.random.default_rng(0)
+    frames = np.full((2, 10, 1, 64, 64), 0.6, np.float32)
+    for t in range(10):
+        frames[:, t, 0, 30:44, 10 + 2 * t:20 + 2 * t] = 0.15
+    frames = np.clip(frames + rng.normal(0, 0.02, frames.shape), 0, 1).astype(np.float32)
+    moving = np.tile(np.float32([0.25, 0.1]), (2, 20, 1))
+    base = np.repeat(frames[:, -1:], 10, axis=1)
+    session = ort.InferenceSession(str(card.onnx_path), providers=['CPUExecutionProvider'])
+    predicted, latent = session.run(['predicted', 'latent'], {'frames': frames, 'motion': moving, 'base': base})
+    with torch.no_grad():
+        t_predicted, t_latent = load_model(card)(torch.from_numpy(frames), torch.from_numpy(moving),
+                                                 torch.from_numpy(base))
+    assert predicted.shape == (2, 10, 1, 64, 64) and latent.shape == (2, 32, 8, 8)
+    assert np.abs(predicted - t_predicted.numpy()).max() < 1e-4
+    assert 0.0 <= predicted.min() and predicted.max() <= 1.0
