@@ -2,7 +2,6 @@
 what torch gives."""
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -61,7 +60,7 @@ def test_the_ego_motion_aware_model_says_what_it_is_conditioned_on_and_runs_as_t
     motion = card.conditioning['motion']
     assert motion['units'] == ['m/s', 'rad/s'] and motion['frame_period'] == 0.1
     assert motion['past']['rows'] == [0, 10] and motion['future']['rows'] == [10, 20]
-    assert card.training['data']['split'] == 'trajectory' and 'ego' in json.dumps(card.training['data'])
+    assert card.training['data']['split'] == 'trajectory' and card.training['data']['source']['preset'] == 'ego'
     rng = np.random.default_rng(0)
     frames = np.full((2, 10, 1, 64, 64), 0.6, np.float32)
     for t in range(10):
