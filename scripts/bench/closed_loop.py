@@ -64,6 +64,10 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--no-fallback', action='store_true',
                         help="the predicted-frame policies without the predictor node's fallback_to_copy_last (an "
                         'ablation; the node and the benchmark have it on)')
+    parser.add_argument('--obstacle-extrapolation', default=BenchConfig.extrapolation,
+                        choices=('constant_velocity', 'tracked', 'hold'),
+                        help="every MPC policy's mpc_planner obstacle_extrapolation (default: the planner's; "
+                        'another is an ablation, logged apart)')
     parser.add_argument('--quick', action='store_true', help='a smoke run: 3 episodes, 150 steps, not recorded')
     parser.add_argument('--report-only', action='store_true',
                         help='run nothing: report the episodes the log already has (each policy with its own count)')
@@ -82,9 +86,10 @@ def main(argv: list[str]) -> int:
     config = BenchConfig(family=args.family, environment=args.environment, episodes=3 if args.quick else args.episodes,
                          seed=args.seed, max_steps=150 if args.quick else args.max_steps, threads=args.threads,
                          without_critics=without, ego_model=args.ego_model,
-                         fallback=not args.no_fallback)
+                         fallback=not args.no_fallback, extrapolation=args.obstacle_extrapolation)
     card = load_card(args.model)
-    ablation = ('-without-' + '-'.join(without) if without else '') + ('' if config.fallback else '-no-fallback')
+    ablation = ('-without-' + '-'.join(without) if without else '') + ('' if config.fallback else '-no-fallback') \
+        + ('' if config.extrapolation == BenchConfig.extrapolation else f'-{config.extrapolation}')
     log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' /
                                        f'{config.environment}-{config.family}{ablation}.jsonl')
     if log is not None:

@@ -120,8 +120,10 @@ class PlannerConfig:
 
     # --- obstacles past the forecast, and out of view
     obstacle_extrapolation: str = field(default='constant_velocity', metadata=param(
-        "Obstacles after the forecast's last frame: moved on at the velocity seen over the forecast, or held",
-        choices=('constant_velocity', 'hold')))
+        "Obstacles after the forecast's last frame: moved on at the velocity seen over the forecast, at the velocity "
+        "of their track over the last forecasts' first frames (tracked; the forecast's where no track is long "
+        "enough yet), or held",
+        choices=('constant_velocity', 'tracked', 'hold')))
     memory_timeout: float = field(default=3.0, metadata=param(
         'Obstacles that left the camera view stay in the cost (odometry frame, moving on) this long after they '
         'were last forecast (s; 0: no memory)', min=0.0, max=60.0))

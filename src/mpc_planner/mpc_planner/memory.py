@@ -1,12 +1,14 @@
 """Obstacles past the forecast: their motion after its last frame, and a world-frame memory of those out of view.
 
 A forecast is split into obstacles (clusters of its points); each gets a velocity from where its cluster is at the
-forecast's first and last frames. Past the last frame an obstacle keeps that velocity (or is held, by configuration).
+forecast's first and last frames, or (`tracked`) from where it was at the first frames of the last forecasts. Past
+the last frame an obstacle keeps that velocity (or is held, by configuration).
 The memory keeps each obstacle of the last forecasts in the odometry frame; while it is out of the camera's view it
 stays in the cost, moved on at its velocity, until `memory_timeout` after it was last forecast.
 """
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -25,6 +27,7 @@ class Obstacle:
     velocity: np.ndarray          # (2,) m/s
     time: float                   # s, node clock
     seen: float                   # stamp of the forecast it last came from
+    origin: np.ndarray | None = None   # (2,) its cluster's centre at the forecast's first frame; None: no match
 
     def at(self, t: float, extrapolate: bool = True) -> np.ndarray:
         """(M, 2) points at time t (moved at the velocity, or held where they were)."""
@@ -61,15 +64,66 @@ def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
     out = []
     for index in clusters(forecast.points[-1]):
         points = forecast.points[-1][index]
-        velocity = np.zeros(2)
+        velocity, origin = np.zeros(2), None
         if first:
             centre = points.mean(axis=0)
             gaps = [float(np.hypot(*(centre - f))) for f in first]
             nearest = int(np.argmin(gaps))
             if gaps[nearest] <= MAX_OBSTACLE_SPEED * span + CLUSTER_LINK:
-                velocity = (centre - first[nearest]) / span
-        out.append(Obstacle(points, velocity, last_time, forecast.stamp))
+                velocity, origin = (centre - first[nearest]) / span, first[nearest]
+        out.append(Obstacle(points, velocity, last_time, forecast.stamp, origin))
     return out
+
+
+def first_frame_centres(forecast: ObstacleForecast) -> np.ndarray:
+    """(N, 2) centres of the obstacles (clusters) of the forecast's first frame, in its frame."""
+    first = forecast.points[0] if forecast.horizon else np.zeros((0, 2))
+    return np.array([first[i].mean(axis=0) for i in clusters(first)]).reshape(-1, 2)
+
+
+class ObstacleTracks:
+    """Where the obstacles of the last forecasts were at their first frame, in the odometry frame, so that each
+    obstacle of a new forecast can be given the velocity of its track: the chain of nearest first-frame centres back
+    through them, fitted by least squares (a tracker on the predictions, as the constant-velocity predictor tracks
+    camera frames). The forecast's own frames still say where it is for their second; the track says how it moves
+    on after them."""
+
+    MIN_POINTS = 3   # a velocity from fewer first frames is too noisy to move an obstacle on for seconds
+
+    def __init__(self, length: int) -> None:
+        self.history: deque[tuple[float, np.ndarray]] = deque(maxlen=length)   # (time, (N, 2) centres)
+
+    def clear(self) -> None:
+        self.history.clear()
+
+    def rebase(self, transform: np.ndarray) -> None:
+        """Express the tracks in a new frame, in which the old frame has pose `transform` (x, y, yaw)."""
+        c, s = np.cos(transform[2]), np.sin(transform[2])
+        rotation = np.array([[c, s], [-s, c]])
+        self.history = deque(((t, p @ rotation + transform[:2]) for t, p in self.history), maxlen=self.history.maxlen)
+
+    def velocity(self, centre: np.ndarray, time: float) -> np.ndarray | None:
+        """(2,) m/s of the track that ends at `centre` at `time` (odometry frame); None while it is too short."""
+        times, points = [time], [centre]
+        for when, centres in reversed(self.history):
+            if when >= times[-1] or len(centres) == 0:
+                break
+            gaps = np.hypot(*(centres - points[-1]).T)
+            nearest = int(np.argmin(gaps))
+            if gaps[nearest] > MAX_OBSTACLE_SPEED * (times[-1] - when) + CLUSTER_LINK:
+                break
+            times.append(when)
+            points.append(centres[nearest])
+        if len(times) < self.MIN_POINTS:
+            return None
+        t = np.asarray(times) - np.mean(times)
+        xy = np.stack(points)
+        return (t @ (xy - xy.mean(axis=0))) / float(t @ t)
+
+    def add(self, time: float, centres: np.ndarray) -> None:
+        if self.history and time <= self.history[-1][0]:
+            self.history.clear()   # time went back: a track across it would be made up
+        self.history.append((time, np.asarray(centres, dtype=np.float64).reshape(-1, 2)))
 
 
 class ObstacleMemory:

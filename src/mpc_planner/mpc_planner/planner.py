@@ -29,7 +29,7 @@ from mpc_planner.data import (
 )
 from mpc_planner.errors import PredictionRejected
 from mpc_planner.inputs import decode_prediction
-from mpc_planner.memory import Obstacle, ObstacleMemory, obstacles_of
+from mpc_planner.memory import Obstacle, ObstacleMemory, ObstacleTracks, first_frame_centres, obstacles_of
 from mpc_planner.obstacles import ObstaclePredictor, build_cost_map, make_predictor
 from mpc_planner.optimizer import Optimizer, relative_pose, to_frame
 from mpc_planner.route import RoutePlanner
@@ -38,6 +38,7 @@ from mpc_planner.route import RoutePlanner
 TRAIL_SECONDS = 2.0
 GOAL_UNCHANGED = 0.01   # m: a goal this close to the current one is the same goal
 OBSTACLE_MARGIN = 1.5   # m beyond the cost map from which an obstacle is still followed (it may come into it)
+TRACK_FORECASTS = 5     # forecasts whose first frames a tracked obstacle velocity is fitted over (0.5 s at 10 Hz)
 # A pose or goal farther than this from the origin, or odometry faster than MAX_SPEED (m/s, rad/s), is a broken
 # message: taken, it would put the goal or the robot ~1e38 m away, where the optimizer's float32 overflows.
 MAX_RANGE = 1e6
@@ -93,6 +94,7 @@ class MpcPlanner:
         self.forecast: ObstacleForecast | None = None
         self.remembered: list[Obstacle] = []  # out-of-view obstacles added to the newest forecast (world frame)
         self.memory = ObstacleMemory(config.memory_timeout)
+        self.tracks = ObstacleTracks(TRACK_FORECASTS)
         self.cost_map: ObstacleCostMap | None = None
         self.route = RoutePlanner(config.path_max_occupancy, config.detour_lookahead, config.robot_radius)
         self.detour: tuple[int, np.ndarray | None] | None = None   # (id of the cost map, world carrot or None)
@@ -245,13 +247,29 @@ class MpcPlanner:
         self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(
             [o.moved(to_world) for o in current], forecast.stamp, self._sees_from(self.forecast_pose))
         remembered = [o.moved(from_world) for o in self.remembered]   # in the forecast's frame
-        extrapolate = c.obstacle_extrapolation == 'constant_velocity'
+        if c.obstacle_extrapolation == 'tracked':
+            self._track(forecast, current, to_world)
+        extrapolate = c.obstacle_extrapolation != 'hold'
         points = []
         for k in range(max(layers, forecast.horizon)):
             t = forecast.stamp + (k + 1) * forecast.frame_period
             own = [forecast.points[k]] if k < forecast.horizon else [o.at(t, extrapolate) for o in current]
             points.append(np.concatenate([np.zeros((0, 2)), *own, *(o.at(t, extrapolate) for o in remembered)]))
         return build_cost_map(points, forecast.stamp, forecast.frame_period, c)
+
+    def _track(self, forecast: ObstacleForecast, current: list[Obstacle], to_world: np.ndarray) -> None:
+        """Give each current obstacle (forecast frame) the velocity of its track through the last forecasts' first
+        frames where that track is long enough, then add this forecast's first frame to the tracks."""
+        time = forecast.stamp + forecast.frame_period
+        c, s = np.cos(to_world[2]), np.sin(to_world[2])
+        rotation = np.array([[c, s], [-s, c]])                    # row vectors, forecast frame → odometry frame
+        for obstacle in current:
+            if obstacle.origin is None:
+                continue
+            velocity = self.tracks.velocity(obstacle.origin @ rotation + to_world[:2], time)
+            if velocity is not None:
+                obstacle.velocity = velocity @ rotation.T            # back into the forecast's frame
+        self.tracks.add(time, first_frame_centres(forecast) @ rotation + to_world[:2])
 
     def _sees_from(self, pose: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
         """(M, 2) world points → (M,) whether the camera, with the robot at `pose`, sees that spot of the floor
@@ -338,6 +356,7 @@ class MpcPlanner:
         self.prediction_stamp = -np.inf
         self.forecast, self.cost_map = None, None
         self.memory.clear()
+        self.tracks.clear()
         self.remembered = []
         self.odometry = None
         self.last_step = None
@@ -362,6 +381,7 @@ class MpcPlanner:
         self.forecast_pose = apply(transform, self.forecast_pose)
         self.trail = deque(((t, apply(transform, p), v, w) for t, p, v, w in self.trail), maxlen=self.trail.maxlen)
         self.memory.rebase(transform)
+        self.tracks.rebase(transform)
         rebase = getattr(self.predictor, 'rebase', None)
         if callable(rebase):
             rebase(transform)

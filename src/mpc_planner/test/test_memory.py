@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from mpc_planner.data import ObstacleForecast
-from mpc_planner.memory import Obstacle, ObstacleMemory, clusters, obstacles_of
+from mpc_planner.memory import Obstacle, ObstacleMemory, ObstacleTracks, clusters, first_frame_centres, obstacles_of
 
 
 def ring(centre: tuple[float, float], radius: float = 0.17) -> np.ndarray:
@@ -59,3 +59,30 @@ def test_rebase_moves_every_obstacle_into_the_new_frame():
     memory.rebase(np.array([2.0, 0.0, np.pi / 2]))   # the old frame sits at (2, 0), turned 90° left
     moved = memory.obstacles[0]
     assert moved.points[0] == pytest.approx([2.0, 1.0]) and moved.velocity == pytest.approx([0.0, 1.0])
+
+
+def test_a_track_over_the_forecasts_first_frames_gives_an_obstacle_the_velocity_its_frames_do_not_show():
+    # predictions that hold a crosser still in their frames while it really moves at (0, 0.25) m/s, every 0.1 s:
+    # the forecast's own velocity is zero, its track through the first frames says how it moves
+    tracks = ObstacleTracks(5)
+    for i in range(5):
+        where = (2.0, -0.5 + 0.025 * i)
+        forecast = ObstacleForecast(0.1 * i, 0.1, [ring(where)] * 10, np.zeros(10), np.zeros(10))
+        (obstacle,) = obstacles_of(forecast)
+        assert obstacle.velocity == pytest.approx([0.0, 0.0]) and obstacle.origin == pytest.approx(where)
+        velocity = tracks.velocity(obstacle.origin, 0.1 * i + 0.1)
+        assert (velocity is None) == (i < ObstacleTracks.MIN_POINTS - 1)
+        tracks.add(0.1 * i + 0.1, first_frame_centres(forecast))
+    assert velocity == pytest.approx([0.0, 0.25], abs=1e-9)
+    # a centre farther than an obstacle could have moved is a new track; time going back clears them
+    assert tracks.velocity(np.array([4.0, 2.0]), 0.6) is None
+    tracks.add(0.0, np.zeros((0, 2)))
+    assert len(tracks.history) == 1
+
+
+def test_tracks_rebase_with_the_world_frame():
+    tracks = ObstacleTracks(5)
+    for i in range(3):
+        tracks.add(0.1 * i, np.array([[1.0 + 0.03 * i, 0.0]]))
+    tracks.rebase(np.array([0.0, 0.0, np.pi / 2]))   # the old frame turned a quarter to the left in the new one
+    assert tracks.velocity(np.array([0.0, 1.09]), 0.3) == pytest.approx([0.0, 0.3], abs=1e-9)

@@ -226,6 +226,25 @@ def test_the_plan_reaches_past_the_forecast_and_obstacles_move_on_in_it():
     assert centre(9) - centre(29) == pytest.approx(0.3 * 2.0, abs=0.1), 'moved on at its velocity past the forecast'
 
 
+
+@pytest.mark.parametrize('extrapolation, moved', [('constant_velocity', 0.0), ('tracked', 0.3 * 2.0)])
+def test_tracked_extrapolation_moves_on_an_obstacle_that_each_prediction_holds_still(extrapolation, moved):
+    # predictions that keep a crossing box where it is now in all their frames (a predictor that under-moves it),
+    # while from one prediction to the next it really moves at 0.3 m/s: the forecast's own velocity is zero, its
+    # track over the predictions' first frames is not
+    p = planner(time_steps=30, model_dt=0.1, camera_pitch=0.0, obstacle_extrapolation=extrapolation)
+    t = ready(p)
+    for i in range(6):
+        t += 0.1
+        p.on_prediction(prediction(CAMERA, [[Box(1.5, 0.6 - 0.03 * i)] for _ in range(10)], stamp=t), t)
+    assert p.cost_map is not None
+
+    def centre(layer: int) -> float:
+        rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
+        return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
+    assert centre(9) - centre(29) == pytest.approx(moved, abs=0.1)
+
+
 def drive_with_oracle(config: PlannerConfig, obstacle_at, radius=0.2, cycles=160) -> tuple[np.ndarray, float, str]:
     """The planner with a perfect forecast of one round obstacle at obstacle_at(t) (world frame); the robot
     executes its commands exactly. → the poses, the smallest centre distance to the obstacle, the last status."""

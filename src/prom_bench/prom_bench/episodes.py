@@ -17,6 +17,7 @@ from typing import Any
 
 import cv2
 import numpy as np
+from mpc_planner.config import PlannerConfig
 from mpc_planner.data import ObstacleForecast
 from mpc_planner.optimizer import relative_pose
 from prom_predictor.inference import Backend, load_backend
@@ -50,6 +51,7 @@ class BenchConfig:
     without_critics: tuple[str, ...] = ()  # critics left out of every MPC policy (an ablation)
     ego_model: str = ''       # mpc_prom_net_ego's model: the card of an ego-motion-aware PROM-Net (`export`)
     fallback: bool = True     # the frame sources' fallback_to_copy_last (the predictor node's default: on)
+    extrapolation: str = PlannerConfig.obstacle_extrapolation   # every MPC policy's obstacle_extrapolation
 
 
 @dataclass
@@ -253,6 +255,7 @@ class Runner:
         self.card = card
         self.without_critics = config.without_critics
         self.fallback = config.fallback
+        self.extrapolation = config.extrapolation
         uses_network = 'mpc_prom_net' in policies
         self.backend: Backend | None = load_backend('onnxruntime', card, config.threads) if uses_network else None
         self.ego: tuple[ModelCard, Backend] | None = None
@@ -265,7 +268,7 @@ class Runner:
     def episode(self, name: str, seed: int) -> Episode:
         if name not in self.policies:
             self.policies[name] = make_policy(name, self.card, self.backend, self.env_config, self.without_critics,
-                                              self.ego, self.fallback)
+                                              self.ego, self.fallback, self.extrapolation)
         scenario = self.family.make(seed)
         episode = run_episode(self.env, self.policies[name], seed, scenario.options, scenario.hold_s)
         episode.family = self.family.name

@@ -68,12 +68,14 @@ class StraightPolicy:
         return STRAIGHT_SPEED, steer_to_goal(info)
 
 
-def planner_config(card: ModelCard, env_config: SimEnvConfig, without_critics: tuple[str, ...] = ()) -> PlannerConfig:
+def planner_config(card: ModelCard, env_config: SimEnvConfig, without_critics: tuple[str, ...] = (),
+                   extrapolation: str = PlannerConfig.obstacle_extrapolation) -> PlannerConfig:
     """The node's planner settings (PlannerConfig defaults), with the model's contract and the simulated robot's
-    speed limits: the same for every MPC policy."""
+    speed limits: the same for every MPC policy (an ablation may leave critics out or change the extrapolation)."""
     config = PlannerConfig(horizon=card.n_out, latent_shape=list(card.latent_shape),
                            frame_encoding='mono8' if card.channels == 1 else 'rgb8', vx_max=env_config.v_max,
-                           wz_max=min(PlannerConfig().wz_max, env_config.omega_max))
+                           wz_max=min(PlannerConfig().wz_max, env_config.omega_max),
+                           obstacle_extrapolation=extrapolation)
     return replace(config, critics=[c for c in config.critics if c not in without_critics])
 
 
@@ -82,12 +84,12 @@ class MpcPolicy:
 
     def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
                  without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
-                 fallback: bool = True) -> None:
+                 fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation) -> None:
         self.name = f'mpc_{obstacles}'
         self.obstacles = obstacles
         self.card = card
         self.backend = backend
-        self.settings = planner_config(card, env_config, without_critics)
+        self.settings = planner_config(card, env_config, without_critics, extrapolation)
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
         if obstacles == 'prom_net' and backend is None:
@@ -199,9 +201,9 @@ class MpcPolicy:
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
                 without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
-                fallback: bool = True) -> Policy:
+                fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation) -> Policy:
     if name == 'straight':
         return StraightPolicy()
     if name.startswith('mpc_') and name in POLICIES:
-        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego, fallback)
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego, fallback, extrapolation)
     raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")
