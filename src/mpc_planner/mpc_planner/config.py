@@ -120,8 +120,8 @@ class PlannerConfig:
 
     # --- obstacles past the forecast, and out of view
     obstacle_extrapolation: str = field(default='constant_velocity', metadata=param(
-        "Obstacles after the forecast's last frame: moved on at the velocity seen over the forecast, at the velocity "
-        "of their track over the last forecasts' first frames (tracked; the forecast's where no track is long "
+        "Obstacles after the forecast's last frame: moved on at the velocity seen over the forecast, along their "
+        "track over the last forecasts' first frames (tracked; the forecast's velocity where no track is long "
         "enough yet), or held",
         choices=('constant_velocity', 'tracked', 'hold')))
     memory_timeout: float = field(default=3.0, metadata=param(

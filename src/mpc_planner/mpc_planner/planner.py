@@ -259,7 +259,9 @@ class MpcPlanner:
 
     def _track(self, forecast: ObstacleForecast, current: list[Obstacle], to_world: np.ndarray) -> None:
         """Give each current obstacle (forecast frame) the velocity of its track through the last forecasts' first
-        frames where that track is long enough, then add this forecast's first frame to the tracks."""
+        frames where that track is long enough, and put it where that track has it at the forecast's end (from its
+        first-frame position: a prediction that under-moves it would leave it behind); then add this forecast's
+        first frame to the tracks."""
         time = forecast.stamp + forecast.frame_period
         c, s = np.cos(to_world[2]), np.sin(to_world[2])
         rotation = np.array([[c, s], [-s, c]])                    # row vectors, forecast frame → odometry frame
@@ -269,6 +271,9 @@ class MpcPlanner:
             velocity = self.tracks.velocity(obstacle.origin @ rotation + to_world[:2], time)
             if velocity is not None:
                 obstacle.velocity = velocity @ rotation.T            # back into the forecast's frame
+                # and where the track puts it at the forecast's end, from where the first frame has it
+                obstacle.points = obstacle.points - obstacle.points.mean(axis=0) + obstacle.origin \
+                    + obstacle.velocity * (obstacle.time - time)
         self.tracks.add(time, first_frame_centres(forecast) @ rotation + to_world[:2])
 
     def _sees_from(self, pose: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:

@@ -227,11 +227,12 @@ def test_the_plan_reaches_past_the_forecast_and_obstacles_move_on_in_it():
 
 
 
-@pytest.mark.parametrize('extrapolation, moved', [('constant_velocity', 0.0), ('tracked', 0.3 * 2.0)])
+@pytest.mark.parametrize('extrapolation, moved', [('constant_velocity', 0.0), ('tracked', 0.3 * 2.9)])
 def test_tracked_extrapolation_moves_on_an_obstacle_that_each_prediction_holds_still(extrapolation, moved):
     # predictions that keep a crossing box where it is now in all their frames (a predictor that under-moves it),
     # while from one prediction to the next it really moves at 0.3 m/s: the forecast's own velocity is zero, its
-    # track over the predictions' first frames is not
+    # track over the predictions' first frames is not, and past the forecast the box goes on from where the track
+    # has it (2.9 s after the first frame at layer 29), not from where the last frame left it
     p = planner(time_steps=30, model_dt=0.1, camera_pitch=0.0, obstacle_extrapolation=extrapolation)
     t = ready(p)
     for i in range(6):
