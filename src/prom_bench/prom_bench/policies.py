@@ -89,7 +89,9 @@ class MpcPolicy:
         self.obstacles = obstacles
         self.card = card
         self.backend = backend
-        self.settings = planner_config(card, env_config, without_critics, extrapolation)
+        # reactive is what a planner without prediction does: its obstacles are held, whatever the extrapolation
+        self.settings = planner_config(card, env_config, without_critics,
+                                       'hold' if obstacles == 'reactive' else extrapolation)
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
         if obstacles == 'prom_net' and backend is None:
