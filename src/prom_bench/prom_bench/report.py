@@ -85,33 +85,32 @@ def markdown(results: dict[str, Any]) -> str:
                 cells.append(f'{t} / {c}')
             lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
         lines.append('')
-        rated = [(r['family'], name, p['summary']['forecast_hit_rate']) for r in runs
-                 for name, p in r['policies'].items() if p['summary']['forecast_hit_rate']]
-        if rated:
-            lines += [f'Forecast hit rate (a crosser in view within {HIT_RANGE:g} m: step k put an obstacle within '
-                      f'{HIT_MARGIN} m of where it truly was k frames later):', '',
-                      '| family | policy | ' + ' | '.join(f'k = {k}' for k in HIT_STEPS) + ' |',
-                      '|---|---|' + '---|' * len(HIT_STEPS)]
-            for fam, name, rate in rated:
-                cells = ['–' if rate[f'h{k}'] is None else f"{rate[f'h{k}']:.0%}" for k in HIT_STEPS]
-                lines.append(f'| `{fam}` | `{name}` | ' + ' | '.join(cells) + ' |')
-            lines.append('')
-        precise = [(r['family'], name, p['summary'].get('forecast_precision')) for r in runs
-                   for name, p in r['policies'].items() if p['summary'].get('forecast_precision')]
-        if precise:
-            lines += [f'Forecast precision (of the obstacle points within {HIT_RANGE:g} m at step k, the share within '
-                      f'{HIT_MARGIN} m of a crosser where it truly was k frames later; the rest are phantoms):', '',
-                      '| family | policy | ' + ' | '.join(f'k = {k}' for k in HIT_STEPS) + ' |',
-                      '|---|---|' + '---|' * len(HIT_STEPS)]
-            for fam, name, rate in precise:
-                cells = ['–' if rate[f'h{k}'] is None else f"{rate[f'h{k}']:.0%}" for k in HIT_STEPS]
-                lines.append(f'| `{fam}` | `{name}` | ' + ' | '.join(cells) + ' |')
-            lines.append('')
+        lines += rate_table(runs, 'forecast_hit_rate',
+                            f'Forecast hit rate (a crosser in view within {HIT_RANGE:g} m: step k put an obstacle '
+                            f'within {HIT_MARGIN} m of where it truly was k frames later):')
+        lines += rate_table(runs, 'forecast_precision',
+                            f'Forecast precision (of the obstacle points within {HIT_RANGE:g} m at step k, the share '
+                            f'within {HIT_MARGIN} m of a crosser where it truly was k frames later; the rest are '
+                            'phantoms):')
     lines += ['Commands:', '']
     lines += [f"- `{r['command']}` ({r['date']}, {r['wall_s']:.0f} s wall, model `{r['model']['id']}`"
               + (f", ego model `{r['model']['ego_model']}`" if 'ego_model' in r['model'] else '') + ')'
               for r in results['runs']]
     return '\n'.join(lines) + '\n'
+
+
+def rate_table(runs: list[dict[str, Any]], key: str, title: str) -> list[str]:
+    """Family × policy rows of a per-horizon rate of the summaries (`key`), for the policies that have it."""
+    rated = [(r['family'], name, p['summary'].get(key)) for r in runs for name, p in r['policies'].items()
+             if p['summary'].get(key)]
+    if not rated:
+        return []
+    lines = [title, '', '| family | policy | ' + ' | '.join(f'k = {k}' for k in HIT_STEPS) + ' |',
+             '|---|---|' + '---|' * len(HIT_STEPS)]
+    for fam, name, rate in rated:
+        cells = ['–' if rate[f'h{k}'] is None else f"{rate[f'h{k}']:.0%}" for k in HIT_STEPS]
+        lines.append(f'| `{fam}` | `{name}` | ' + ' | '.join(cells) + ' |')
+    return [*lines, '']
 
 
 def plot(results: dict[str, Any], path: Path) -> None:
