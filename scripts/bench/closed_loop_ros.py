@@ -8,7 +8,8 @@ run in process (mpc_prom_net, or mpc_prom_net_ego for an ego-motion-aware card; 
 them).
 
     source scripts/env.sh && python scripts/bench/closed_loop_ros.py --family ahead --seeds 5   # ~3 min
-    python scripts/bench/closed_loop_ros.py --model models/prom_net_ego --out docs/results/closed_loop_ros_ego.json
+    python scripts/bench/closed_loop_ros.py --model models/prom_net_ego --obstacle-extrapolation tracked \
+        --out docs/results/closed_loop_ros_ego.json
 
 Writes docs/results/closed_loop_ros.json; the nodes' logs of the last run go to runs/closed_loop_ros/.
 """
@@ -63,7 +64,7 @@ def stop(process: subprocess.Popen) -> int:
 
 
 def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float, max_steps: int,
-                timeout: float, logs: Path) -> dict:
+                timeout: float, logs: Path, extrapolation: str = BenchConfig.extrapolation) -> dict:
     """One episode through the three nodes; prom_sim's episode report (outcome, time), or a timeout."""
     card = load_card(card_path)
     planner = planner_config(card, SimEnvConfig())
@@ -80,7 +81,8 @@ def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float
     # the listener first, so the episode report cannot be missed; the planner and predictor before the world moves
     processes = [
         start('mpc_planner', {'use_sim_time': True, 'vx_max': planner.vx_max, 'wz_max': planner.wz_max,
-                              'goal_x': 0.0, 'goal_y': 0.0, 'goal_tolerance': planner.goal_tolerance},
+                              'goal_x': 0.0, 'goal_y': 0.0, 'goal_tolerance': planner.goal_tolerance,
+                              'obstacle_extrapolation': extrapolation},
               {'goal_pose': '/prom_sim/goal'}, logs / f'{seed}-mpc_planner.log'),
         start('prom_predictor', {'use_sim_time': True, 'model': str(card_path), 'threads': 1,
                                  'publish_filmstrip': False}, {}, logs / f'{seed}-prom_predictor.log'),
@@ -109,6 +111,10 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--real-time-factor', type=float, default=0.5,
                         help='simulated seconds per wall second (below 1 leaves the nodes headroom on a busy CPU)')
     parser.add_argument('--max-steps', type=int, default=BenchConfig.max_steps)
+    parser.add_argument('--obstacle-extrapolation', default=BenchConfig.extrapolation,
+                        choices=('constant_velocity', 'tracked', 'hold'),
+                        help="the planner node's obstacle_extrapolation, and the in-process episodes' (their log is "
+                        "then the benchmark's for that ablation)")
     parser.add_argument('--log', default=None, help='in-process episode log (default: the benchmark\'s, '
                         'docs/results/closed_loop/<environment>-<family>.jsonl)')
     parser.add_argument('--out', default=str(REPO / 'docs' / 'results' / 'closed_loop_ros.json'))
@@ -120,8 +126,10 @@ def main(argv: list[str]) -> int:
     ego = bool(card.conditioning)   # an ego-motion-aware card: in process it is mpc_prom_net_ego's model
     policy = 'mpc_prom_net_ego' if ego else 'mpc_prom_net'
     config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps,
-                         ego_model=args.model if ego else '')
-    log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / f'{config.environment}-{config.family}.jsonl')
+                         ego_model=args.model if ego else '', extrapolation=args.obstacle_extrapolation)
+    ablation = '' if config.extrapolation == BenchConfig.extrapolation else f'-{config.extrapolation}'
+    log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' /
+               f'{config.environment}-{config.family}{ablation}.jsonl')
     log.parent.mkdir(parents=True, exist_ok=True)
     in_process = run(config, load_card(SHIPPED_MODEL) if ego else card, [policy], log=log)[policy]
     rows = []
@@ -130,7 +138,7 @@ def main(argv: list[str]) -> int:
     for seed in range(args.seeds):
         timeout = args.max_steps * 0.1 / args.real_time_factor + 60.0
         ros = ros_episode(args.family, seed, Path(args.model), args.real_time_factor, args.max_steps, timeout,
-                          logs)
+                          logs, config.extrapolation)
         local = in_process[seed]
         rows.append({'seed': seed, 'ros': ros, 'in_process': {'outcome': local.outcome, 'time': local.time_s},
                      'same_end': ros['outcome'] == local.outcome})
@@ -138,6 +146,7 @@ def main(argv: list[str]) -> int:
               f'({local.time_s} s)', flush=True)
     same = sum(r['same_end'] for r in rows)
     result = {'benchmark': 'closed_loop_ros', 'family': args.family, 'model': card.id, 'in_process_policy': policy,
+              'obstacle_extrapolation': config.extrapolation,
               'command': ' '.join(['python', 'scripts/bench/closed_loop_ros.py', *argv]),
               'date': datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
               'real_time_factor': args.real_time_factor, 'load_average_1min': round(os.getloadavg()[0], 2),
