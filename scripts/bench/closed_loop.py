@@ -88,10 +88,7 @@ def main(argv: list[str]) -> int:
                          without_critics=without, ego_model=args.ego_model,
                          fallback=not args.no_fallback, extrapolation=args.obstacle_extrapolation)
     card = load_card(args.model)
-    ablation = ('-without-' + '-'.join(without) if without else '') + ('' if config.fallback else '-no-fallback') \
-        + ('' if config.extrapolation == BenchConfig.extrapolation else f'-{config.extrapolation}')
-    log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' /
-                                       f'{config.environment}-{config.family}{ablation}.jsonl')
+    log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)
 

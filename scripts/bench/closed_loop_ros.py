@@ -127,9 +127,7 @@ def main(argv: list[str]) -> int:
     policy = 'mpc_prom_net_ego' if ego else 'mpc_prom_net'
     config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps,
                          ego_model=args.model if ego else '', extrapolation=args.obstacle_extrapolation)
-    ablation = '' if config.extrapolation == BenchConfig.extrapolation else f'-{config.extrapolation}'
-    log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' /
-               f'{config.environment}-{config.family}{ablation}.jsonl')
+    log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     log.parent.mkdir(parents=True, exist_ok=True)
     in_process = run(config, load_card(SHIPPED_MODEL) if ego else card, [policy], log=log)[policy]
     rows = []

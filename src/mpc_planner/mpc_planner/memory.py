@@ -35,9 +35,14 @@ class Obstacle:
 
     def moved(self, pose: np.ndarray) -> Obstacle:
         """The same obstacle in the frame in which the current frame has pose (x, y, yaw)."""
-        c, s = np.cos(pose[2]), np.sin(pose[2])
-        rotation = np.array([[c, s], [-s, c]])   # row vectors: p @ rotation rotates by +yaw
+        rotation = rotation_of(pose[2])
         return Obstacle(self.points @ rotation + pose[:2], self.velocity @ rotation, self.time, self.seen)
+
+
+def rotation_of(yaw: float) -> np.ndarray:
+    """(2, 2) for row vectors: p @ rotation_of(yaw) rotates p by +yaw (counter-clockwise)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([[c, s], [-s, c]])
 
 
 def clusters(points: np.ndarray, link: float = CLUSTER_LINK) -> list[np.ndarray]:
@@ -98,8 +103,7 @@ class ObstacleTracks:
 
     def rebase(self, transform: np.ndarray) -> None:
         """Express the tracks in a new frame, in which the old frame has pose `transform` (x, y, yaw)."""
-        c, s = np.cos(transform[2]), np.sin(transform[2])
-        rotation = np.array([[c, s], [-s, c]])
+        rotation = rotation_of(transform[2])
         self.history = deque(((t, p @ rotation + transform[:2]) for t, p in self.history), maxlen=self.history.maxlen)
 
     def velocity(self, centre: np.ndarray, time: float) -> np.ndarray | None:

@@ -29,7 +29,14 @@ from mpc_planner.data import (
 )
 from mpc_planner.errors import PredictionRejected
 from mpc_planner.inputs import decode_prediction
-from mpc_planner.memory import Obstacle, ObstacleMemory, ObstacleTracks, first_frame_centres, obstacles_of
+from mpc_planner.memory import (
+    Obstacle,
+    ObstacleMemory,
+    ObstacleTracks,
+    first_frame_centres,
+    obstacles_of,
+    rotation_of,
+)
 from mpc_planner.obstacles import ObstaclePredictor, build_cost_map, make_predictor
 from mpc_planner.optimizer import Optimizer, relative_pose, to_frame
 from mpc_planner.route import RoutePlanner
@@ -263,8 +270,7 @@ class MpcPlanner:
         first-frame position: a prediction that under-moves it would leave it behind); then add this forecast's
         first frame to the tracks."""
         time = forecast.stamp + forecast.frame_period
-        c, s = np.cos(to_world[2]), np.sin(to_world[2])
-        rotation = np.array([[c, s], [-s, c]])                    # row vectors, forecast frame → odometry frame
+        rotation = rotation_of(to_world[2])                       # row vectors, forecast frame → odometry frame
         for obstacle in current:
             if obstacle.origin is None:
                 continue

@@ -53,6 +53,15 @@ class BenchConfig:
     fallback: bool = True     # the frame sources' fallback_to_copy_last (the predictor node's default: on)
     extrapolation: str = PlannerConfig.obstacle_extrapolation   # every MPC policy's obstacle_extrapolation
 
+    @property
+    def log_name(self) -> str:
+        """The episode log's file name: `<environment>-<family>`, and what an ablation changed."""
+        return (f'{self.environment}-{self.family}'
+                + ('-without-' + '-'.join(self.without_critics) if self.without_critics else '')
+                + ('' if self.fallback else '-no-fallback')
+                + ('' if self.extrapolation == PlannerConfig.obstacle_extrapolation else f'-{self.extrapolation}')
+                + '.jsonl')
+
 
 @dataclass
 class Episode:

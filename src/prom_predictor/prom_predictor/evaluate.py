@@ -40,6 +40,11 @@ def background(frames: np.ndarray) -> np.ndarray:
     return np.median(frames[::3], axis=0).astype(np.float32) / 255.0
 
 
+def moving_camera(videos: list[Any]) -> bool:
+    """Whether the footage is a moving camera's: every video's manifest has the ego's motion and the camera."""
+    return bool(videos) and all(v.meta.get('ego') and v.meta.get('camera') for v in videos)
+
+
 def moving_backgrounds(inputs: np.ndarray, motion: np.ndarray, camera: Any, frame_period: float, n_out: int
                        ) -> np.ndarray:
     """Moving-camera background of each predicted frame: the per-pixel median of the window's input frames, each
@@ -121,7 +126,7 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
     # A moving camera (every video with the manifest's ego motion and camera): the background of each predicted
     # frame is warped from the window's inputs, and the truth is the crosser's projected pose; a still camera: each
     # video's median, the same estimator on the true frame (its own bias cancels).
-    moving = bool(videos) and all(v.meta.get('ego') and v.meta.get('camera') for v in videos)
+    moving = moving_camera(videos)
     backgrounds = [] if moving else [background(v.frames) for v in videos]
     acc: dict[str, dict[str, list[np.ndarray]]] = {p.name: {k: [] for k in ('mse', 'psnr', 'ssim', 'pos', 'found')}
                                                    for p in predictors}
@@ -137,15 +142,13 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
         if moving:
             bg = moving_backgrounds(inputs, motion_of_windows, source.camera(idx[0]), source.frame_period(idx[0]),
                                     spec.n_out)                                   # (B, n_out, C, H, W)
-            last_bg = bg[:, 0]
         else:
             bg = np.stack([backgrounds[source.locate(i)[0]] for i in idx])[:, None]  # (B, 1, C, H, W)
-            last_bg = bg[:, 0]
         true_pos = (nearest_blob(target, bg, poses, threshold) if moving
                     else foreground_position(target, bg, threshold))  # (B, n_out, 2)
         visible.append(np.isfinite(poses[..., 0]) if moving else np.isfinite(true_pos[..., 0]))
         estimator_vs_pose.append(np.linalg.norm(true_pos - poses, axis=-1).ravel())
-        last_pos = foreground_position(inputs[:, -1], last_bg, threshold)  # (B, 2), for the filmstrip's choice
+        last_pos = foreground_position(inputs[:, -1], bg[:, 0], threshold)  # (B, 2), for the filmstrip's choice
         motion.append(np.linalg.norm(true_pos[:, -1] - last_pos, axis=-1))
         for p in predictors:
             pred = np.clip(p.predict(inputs, motion_of_windows), 0.0, 1.0)
@@ -335,7 +338,7 @@ def add_ego_warp(predictors: list[Predictor], spec: DataSpec, videos: list[Any])
     given to the models that composite against it. One camera for all the videos."""
     from prom_predictor.ego_warp import EgoWarp
 
-    if not videos or not all(v.meta.get('ego') and v.meta.get('camera') for v in videos):
+    if not moving_camera(videos):
         if any(getattr(p, 'needs_warp', False) for p in predictors):
             raise ConfigError('an ego-warp model needs moving-camera footage with a camera model in its manifest')
         return
