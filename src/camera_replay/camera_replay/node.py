@@ -8,15 +8,15 @@ the node logs how many frames it sent and exits 0 (1 if the source broke during 
 """
 from __future__ import annotations
 
-import array
 import threading
 import time
 from collections import deque
 
+import numpy as np
 from builtin_interfaces.msg import Time
 from prom_common.diagnostics import OK, WARN, Diagnostics, RateMeter, Report
 from prom_common.errors import PromError
-from prom_common.image_encoding import encode
+from prom_common.image_encoding import message_data
 from prom_common.node import run_node
 from prom_common.params import bind_parameters
 from prom_common.stamps import to_time
@@ -35,21 +35,20 @@ MATCH_OTHERS_S = 2.0   # longest wait for camera_info and /clock subscribers onc
 
 
 def image_msg(out: OutputFrame, stamp: Time) -> Image:
-    msg = Image()
+    msg = Image(check_fields=True)   # checked, rclpy keeps the array.array as given (unchecked it copies it again)
     msg.header.stamp, msg.header.frame_id = stamp, out.frame_id
     msg.height, msg.width = int(out.image.shape[0]), int(out.image.shape[1])
     msg.encoding, msg.is_bigendian = out.encoding, 0
-    data, msg.step = encode(out.image)
-    msg.data = array.array('B', data)   # the array.array path skips rclpy's per-byte check
+    msg.data, msg.step = message_data(out.image)
     return msg
 
 
 def compressed_msg(out: OutputFrame, stamp: Time) -> CompressedImage:
     assert out.compressed is not None
-    msg = CompressedImage()
+    msg = CompressedImage(check_fields=True)
     msg.header.stamp, msg.header.frame_id = stamp, out.frame_id
     msg.format = out.compressed[0]
-    msg.data = array.array('B', out.compressed[1])
+    msg.data = message_data(np.frombuffer(out.compressed[1], np.uint8))[0]
     return msg
 
 

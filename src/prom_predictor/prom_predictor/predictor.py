@@ -27,10 +27,11 @@ from prom_predictor.stream import (
     FrameStream,
     InputCounters,
     LatestWindowMailbox,
+    Pixels,
     PredictionScheduler,
     Window,
-    decode_compressed_image,
-    decode_image,
+    decode_compressed_pixels,
+    decode_pixels,
     to_model_input,
 )
 
@@ -70,17 +71,17 @@ class OnlinePredictor:
     def on_image(self, encoding: str, height: int, width: int, step: int, data: bytes | bytearray | memoryview,
                  is_bigendian: bool, stamp_ns: int, frame_id: str, now: float) -> Problem | None:
         """One camera image: decoded, resampled onto the model's frame grid, a full window offered to inference."""
-        return self._take(lambda: decode_image(encoding, height, width, step, data, is_bigendian,
+        return self._take(lambda: decode_pixels(encoding, height, width, step, data, is_bigendian,
                                                self.config.float_max), stamp_ns, frame_id, now)
 
     def on_compressed(self, format: str, data: bytes | bytearray | memoryview, stamp_ns: int, frame_id: str,
                       now: float) -> Problem | None:
         """One CompressedImage (image_transport's `compressed`): decoded by OpenCV, then as `on_image`; one that
         does not decode is dropped and counted (`compressed`)."""
-        return self._take(lambda: decode_compressed_image(format, data, self.config.float_max), stamp_ns, frame_id,
+        return self._take(lambda: decode_compressed_pixels(format, data, self.config.float_max), stamp_ns, frame_id,
                           now)
 
-    def _take(self, decode: Callable[[], np.ndarray], stamp_ns: int, frame_id: str, now: float) -> Problem | None:
+    def _take(self, decode: Callable[[], Pixels], stamp_ns: int, frame_id: str, now: float) -> Problem | None:
         received = time.monotonic()
         self.counters.received += 1
         self.input_rate.tick(now)
@@ -91,8 +92,8 @@ class OnlinePredictor:
             if ahead > FUTURE_TOLERANCE:   # it would look like every later image came from the past
                 raise BadFrame('future', f'stamped {ahead:.3f} s ahead of this node\'s clock: do the camera and '
                                'this node use the same clock (use_sim_time)?')
-            image = decode()
-            result = self.stream.push(stamp_ns, to_model_input(image, card.channels, card.height, card.width))
+            pixels = decode()   # checked now; converted to a model frame only if it fills a tick
+            result = self.stream.push(stamp_ns, lambda: to_model_input(pixels, card.channels, card.height, card.width))
         except BadFrame as e:
             self.counters.dropped[e.kind] += 1
             return Problem(e.kind, f'dropped an image ({e.kind}): {e}')

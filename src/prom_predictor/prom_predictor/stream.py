@@ -6,8 +6,10 @@ Stamps are integer nanoseconds, so 30 Hz stamps land on 10 Hz ticks without floa
 """
 from __future__ import annotations
 
+import functools
 import threading
 from collections import Counter, deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import cv2
@@ -30,6 +32,31 @@ def decode_image(encoding: str, height: int, width: int, step: int, data: bytes 
                  is_bigendian: bool = False, float_max: float = 1.0) -> np.ndarray:
     """A sensor_msgs/Image's fields → float32 (H, W, C) in [0, 1], C = 1 (grey) or 3 (RGB order); BadFrame if the
     encoding is not accepted, the step or data length does not match, or a 32FC1 pixel is NaN/inf."""
+    return rgb(decode_pixels(encoding, height, width, step, data, is_bigendian, float_max))
+
+
+@dataclass(frozen=True)
+class Pixels:
+    """A decoded, checked image before it becomes a model frame: `raw` (H, W, C) as the encoding holds it (uint8 or
+    uint16, or float32 already in [0, 1]; BGR, alpha and all), `scale` its full scale (1.0 for float32), and `order`,
+    the channels that make it grey or RGB. `to_model_input` then scales it, shrinks it and only then reorders it,
+    copying a 64×64 image, not a 720p one, with the numbers it gave before (resizing treats each channel alone)."""
+    raw: np.ndarray
+    scale: float
+    order: tuple[int, ...]
+
+    def unit(self) -> np.ndarray:
+        """float32 (H, W, C) in [0, 1], channels as they came."""
+        if self.raw.dtype == np.float32:
+            return self.raw
+        image = self.raw.astype(np.float32)
+        np.divide(image, np.float32(self.scale), out=image)
+        return image
+
+
+def decode_pixels(encoding: str, height: int, width: int, step: int, data: bytes | bytearray | memoryview,
+                  is_bigendian: bool = False, float_max: float = 1.0) -> Pixels:
+    """As `decode_image`, before the channels are reordered."""
     if encoding not in ACCEPTED:
         raise BadFrame('encoding', f"encoding '{encoding}' is not accepted (use one of {', '.join(ACCEPTED)})")
     try:
@@ -39,10 +66,8 @@ def decode_image(encoding: str, height: int, width: int, step: int, data: bytes 
     return _unit_range(pixels, encoding, float_max)
 
 
-def decode_compressed_image(format: str, data: bytes | bytearray | memoryview, float_max: float = 1.0,
-                            ) -> np.ndarray:
-    """A sensor_msgs/CompressedImage's fields → float32 (H, W, C) in [0, 1] as `decode_image` gives; BadFrame
-    ('compressed') if OpenCV cannot decode it."""
+def decode_compressed_pixels(format: str, data: bytes | bytearray | memoryview, float_max: float = 1.0) -> Pixels:
+    """As `decode_compressed_image`, before the channels are reordered."""
     try:
         pixels, encoding = decode_compressed(format, data)
     except ImageDecodeError as e:
@@ -50,30 +75,42 @@ def decode_compressed_image(format: str, data: bytes | bytearray | memoryview, f
     return _unit_range(pixels, encoding, float_max)
 
 
-def _unit_range(pixels: np.ndarray, encoding: str, float_max: float) -> np.ndarray:
-    """Decoded pixels → float32 (H, W, C) in [0, 1], RGB order."""
+def _unit_range(pixels: np.ndarray, encoding: str, float_max: float) -> Pixels:
+    """Decoded pixels → Pixels; BadFrame('nonfinite') for a NaN/inf 32FC1 pixel."""
     height, width = pixels.shape[:2]
     spec = ENCODINGS[encoding]
     pixels = pixels.reshape(height, width, spec.channels)
     if spec.dtype == 'float32':
         if not np.isfinite(pixels).all():
             raise BadFrame('nonfinite', f'{int((~np.isfinite(pixels)).sum())} NaN/inf pixels in a 32FC1 image')
-        image = np.clip(pixels.astype(np.float32) / np.float32(float_max), 0.0, 1.0)
+        pixels, scale = np.clip(pixels.astype(np.float32) / np.float32(float_max), 0.0, 1.0), 1.0
     else:
-        image = pixels.astype(np.float32) / np.float32(SCALE[spec.dtype])
-    image = image[..., :3] if spec.channels == 4 else image
-    return image[..., ::-1] if spec.colour == 'bgr' else image
+        scale = SCALE[spec.dtype]
+    order = (0,) if spec.channels == 1 else (2, 1, 0) if spec.colour == 'bgr' else (0, 1, 2)
+    return Pixels(pixels, scale, order)
 
 
-def to_model_input(image: np.ndarray, channels: int, height: int, width: int) -> np.ndarray:
-    """float32 (H, W, 1 or 3) in [0, 1] → the model's frame float32 (channels, height, width), prepared as the
-    training frames are (prom_common.footage): resized first (area averaging when shrinking, bilinear when enlarging),
-    then grey by ITU-R 601 luma (OpenCV's RGB2GRAY weights) or kept RGB."""
+def rgb(pixels: Pixels) -> np.ndarray:
+    """float32 (H, W, 1 or 3) in [0, 1], RGB order."""
+    return _reordered(pixels.unit(), pixels.order)
+
+
+def _reordered(image: np.ndarray, order: tuple[int, ...]) -> np.ndarray:
+    return image if order == tuple(range(image.shape[2])) else image[..., list(order)]
+
+
+def to_model_input(image: np.ndarray | Pixels, channels: int, height: int, width: int) -> np.ndarray:
+    """float32 (H, W, 1 or 3) in [0, 1], or decoded Pixels → the model's frame float32 (channels, height, width),
+    prepared as the training frames are (prom_common.footage): resized first (area averaging when shrinking, bilinear
+    when enlarging), then grey by ITU-R 601 luma (OpenCV's RGB2GRAY weights) or kept RGB."""
+    pixels = image if isinstance(image, Pixels) else Pixels(image, 1.0, tuple(range(image.shape[2])))
+    image, order = pixels.unit(), pixels.order
     h, w = image.shape[:2]
     if (h, w) != (height, width):
         interpolation = cv2.INTER_AREA if (width < w or height < h) else cv2.INTER_LINEAR
         image = cv2.resize(np.ascontiguousarray(image), (width, height), interpolation=interpolation)
         image = image.reshape(height, width, -1)  # cv2 drops a single channel axis
+    image = _reordered(image, order)
     if channels == 1 and image.shape[2] == 3:
         image = (image @ np.array([0.299, 0.587, 0.114], np.float32))[:, :, None]
     elif channels == 3 and image.shape[2] == 1:
@@ -131,7 +168,7 @@ class FrameStream:
         self.epoch = 0
         self._next_tick = 0
         self._next_index = 0
-        self._last: tuple[int, np.ndarray] | None = None
+        self._last: tuple[int, Callable[[], np.ndarray]] | None = None   # the newest frame
         self._last_used = False
 
     @property
@@ -147,9 +184,11 @@ class FrameStream:
         self._last = None
         self.epoch += 1
 
-    def push(self, stamp_ns: int, frame: np.ndarray) -> PushResult:
-        """Offer one converted frame (C, H, W); BadFrame('duplicate') for a repeated stamp, BadFrame('out_of_order')
-        for a frame at most max_gap older than the newest one (the buffer is kept)."""
+    def push(self, stamp_ns: int, frame: np.ndarray | Callable[[], np.ndarray]) -> PushResult:
+        """Offer one frame (C, H, W), or a function that converts it: called once, only if the frame fills a tick
+        (a 30 Hz camera on a 10 Hz model: one image in three). BadFrame('duplicate') for a repeated stamp,
+        BadFrame('out_of_order') for a frame at most max_gap older than the newest one (the buffer is kept)."""
+        frame = _once(frame)
         result = PushResult()
         if self._last is not None:
             gap = stamp_ns - self._last[0]
@@ -167,9 +206,8 @@ class FrameStream:
                 self.reset()
         if self._last is None:
             self._next_tick, self._next_index = stamp_ns, 0
-            self._last = (stamp_ns, frame)
             self._last_used = False
-        last_stamp, last_frame = self._last
+        last_stamp, last_frame = self._last or (stamp_ns, frame)
         half_interval = (stamp_ns - last_stamp) // 2
         new_used = False
         while not new_used and stamp_ns >= self._next_tick - half_interval:
@@ -187,12 +225,17 @@ class FrameStream:
                                    self.epoch, ticks[-1].index)
         return result
 
-    def _append(self, stamp_ns: int, frame: np.ndarray, held: bool) -> Tick:
-        tick = Tick(self.epoch, self._next_index, stamp_ns, frame, held)
+    def _append(self, stamp_ns: int, frame: Callable[[], np.ndarray], held: bool) -> Tick:
+        tick = Tick(self.epoch, self._next_index, stamp_ns, frame(), held)
         self.ring_buffer.append(tick)
         self._next_tick += self.period_ns
         self._next_index += 1
         return tick
+
+
+def _once(frame: np.ndarray | Callable[[], np.ndarray]) -> Callable[[], np.ndarray]:
+    """The frame, from a function called at most once."""
+    return (lambda: frame) if isinstance(frame, np.ndarray) else functools.cache(frame)
 
 
 class LatestWindowMailbox:

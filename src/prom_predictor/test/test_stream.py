@@ -12,6 +12,7 @@ from prom_predictor.stream import (
     PredictionScheduler,
     Window,
     decode_image,
+    decode_pixels,
     to_model_input,
 )
 
@@ -54,6 +55,18 @@ def test_rgb_model_gets_rgb_order_from_bgr_and_row_padding_is_skipped():
     frame = to_model_input(decode_image('bgr8', 4, 3, 12, padded.tobytes()), channels=3, height=4, width=3)
     np.testing.assert_allclose(frame[2], 200 / 255)
     np.testing.assert_allclose(frame[:2], 0)
+
+
+@pytest.mark.parametrize('encoding', ['bgr8', 'bgra8', 'rgba8', 'mono16'])
+@pytest.mark.parametrize('channels', [1, 3])
+def test_a_large_image_is_shrunk_before_its_channels_are_reordered_with_the_same_numbers(encoding, channels):
+    """The node converts Pixels (resize first, 720p copies avoided); the frame must be the one the RGB image gives."""
+    rng = np.random.default_rng(0)
+    dtype, depth = ('<u2', 1) if encoding == 'mono16' else (np.uint8, len(encoding) - 1)
+    raw = rng.integers(0, 255, (72, 128, depth)).astype(dtype).tobytes()
+    args = (encoding, 72, 128, len(raw) // 72, raw)
+    np.testing.assert_array_equal(to_model_input(decode_pixels(*args), channels, 24, 32),
+                                  to_model_input(decode_image(*args), channels, 24, 32))
 
 
 def test_big_endian_mono16():
@@ -106,6 +119,19 @@ def test_30hz_camera_into_10hz_model_keeps_the_frame_nearest_each_tick():
     windows = [r.window for r in results if r.window is not None]
     assert len(windows) == len(stamps[::3]) - 3  # one per new tick once the 4-frame buffer is full
     assert windows[-1].stamps_ns == stamps[::3][-4:] and windows[-1].frames.shape == (1, 4, 1, 2, 2)
+
+
+def test_only_the_frames_that_fill_ticks_are_converted():
+    stream = FrameStream(n_in=4, frame_period=0.1, max_gap=0.5)
+    stamps = [1_000 * MS + round(i * 1e9 / 30) for i in range(31)]
+    converted: list[int] = []
+
+    def conversion(i):
+        return lambda: converted.append(i) or _frame(i)
+
+    ticks = [t for i, s in enumerate(stamps) for t in stream.push(s, conversion(i)).ticks]
+    assert converted == list(range(0, 31, 3))   # one image in three, each once
+    assert [float(t.frame[0, 0, 0]) for t in ticks] == [float(_frame(i)[0, 0, 0]) for i in range(0, 31, 3)]
 
 
 def test_jittered_camera_uses_the_nearer_frame_even_if_it_came_before_the_tick():

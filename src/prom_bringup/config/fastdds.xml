@@ -1,0 +1,36 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  Fast DDS transports for camera images on one machine (scripts/env.sh exports this file as
+  FASTRTPS_DEFAULT_PROFILES_FILE for Fast DDS 2.x, Jazzy's, and FASTDDS_DEFAULT_PROFILES_FILE for 3.x, unless they
+  are set already).
+
+  Fast DDS's default shared-memory segment is 512 KB per participant. A 1280×720 bgr8 image is 2.7 MB, so it cannot
+  sit whole in the writer's segment, and a best-effort (sensor-data) subscriber loses many frames: 188 of 300
+  arrived at 30 Hz with nothing else running (scripts/bench/large_images.py, docs/results/large_images.json). With
+  a 16 MB segment (five such frames) 300 of 300 did. The segment belongs to the publishing process: on a robot, the camera driver is the one that needs this
+  profile. UDPv4 stays for peers on other machines.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>prom_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>16777216</segment_size>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>prom_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="prom_large_images" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>prom_shm</transport_id>
+          <transport_id>prom_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
