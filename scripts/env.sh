@@ -6,10 +6,16 @@ export VIRTUAL_ENV=$_prom_root/.venv
 export PATH=$VIRTUAL_ENV/bin:$PATH
 export RMW_IMPLEMENTATION=${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}
 export MUJOCO_GL=${MUJOCO_GL:-egl}
-# Fast DDS: a shared-memory segment that holds whole camera images (src/prom_bringup/config/fastdds.xml says why);
-# 2.x (Jazzy) reads the FASTRTPS_ name, 3.x the FASTDDS_ one. A profile of your own wins.
-export FASTRTPS_DEFAULT_PROFILES_FILE=${FASTRTPS_DEFAULT_PROFILES_FILE:-$_prom_root/src/prom_bringup/config/fastdds.xml}
-export FASTDDS_DEFAULT_PROFILES_FILE=${FASTDDS_DEFAULT_PROFILES_FILE:-$FASTRTPS_DEFAULT_PROFILES_FILE}
+# Fast DDS: a 16 MB shared-memory segment per process, which holds whole camera images
+# (src/prom_bringup/config/fastdds.xml says why); 2.x (Jazzy) reads the FASTRTPS_ name, 3.x the FASTDDS_ one. A
+# profile of your own wins. Not where /dev/shm is small (a container's 64 MB): a full segment there is a crash.
+if [ -z "${FASTRTPS_DEFAULT_PROFILES_FILE:-}" ] && \
+   [ "$(df --output=avail -k /dev/shm 2>/dev/null | tail -n 1 | tr -d ' ')" -ge 1048576 ] 2>/dev/null; then
+  export FASTRTPS_DEFAULT_PROFILES_FILE=$_prom_root/src/prom_bringup/config/fastdds.xml
+fi
+if [ -n "${FASTRTPS_DEFAULT_PROFILES_FILE:-}" ]; then
+  export FASTDDS_DEFAULT_PROFILES_FILE=${FASTDDS_DEFAULT_PROFILES_FILE:-$FASTRTPS_DEFAULT_PROFILES_FILE}
+fi
 if [ -f "$_prom_root/ros2_ws/install/setup.bash" ]; then
   # shellcheck disable=SC1091
   source "$_prom_root/ros2_ws/install/setup.bash"
