@@ -107,6 +107,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--lr', type=float, default=1e-3)
     p.add_argument('--rmsprop-alpha', type=float, default=0.9,
                    help="RMSProp decay (0.9: Keras's default; the paper names no framework)")
+    p.add_argument('--mover-weight', type=float, default=0.0,
+                   help='weight the squared error 1 + W where the true frame differs from the last frame (with '
+                        '--ego-warp: from it warped by the ego-motion) by more than --mover-threshold; 0: plain MSE. '
+                        'The validation loss is the same objective')
+    p.add_argument('--mover-threshold', type=float, default=0.05, help='grey-level change (0-1) that counts as moved')
     p.add_argument('--clip-grad-norm', type=float, default=1.0, help='0 disables')
     p.add_argument('--seed', type=int, default=0, help='weights and data order')
     p.add_argument('--out', required=True, help='run folder: checkpoint, metrics.csv, TensorBoard events')
@@ -181,6 +186,18 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
         return FcLstmConfig(hidden=args.hidden, **common)
     return PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion or args.ego_warp,
                          ego_warp=args.ego_warp, **common)
+
+
+def objective(pred: torch.Tensor, target: torch.Tensor, base: torch.Tensor, mover_weight: float = 0.0,
+              threshold: float = 0.05) -> torch.Tensor:
+    """Per-window loss (B,) of predicted frames (B, n_out, C, H, W): the MSE, or with `mover_weight` > 0 the squared
+    error weighted 1 + mover_weight where the true frame differs from `base` (what doing nothing predicts: the last
+    frame, or it warped by the ego-motion) by more than `threshold`. Those pixels are what moves on its own (and
+    what the warp gets wrong); a crosser is a few per cent of them, so plain MSE learns to keep it nearly still."""
+    error = (pred - target).square()
+    if mover_weight > 0:
+        error = error * (1.0 + mover_weight * ((target - base).abs() > threshold).to(error.dtype))
+    return error.flatten(1).mean(1)
 
 
 def pick_device(name: str) -> torch.device:
@@ -350,14 +367,17 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
             out.mkdir(parents=True, exist_ok=True)
             save_checkpoint(ckpt_path, snapshot())
 
-    def forward(batch_source: WindowSource, idx: list[int], module: nn.Module) -> tuple[torch.Tensor, torch.Tensor]:
-        """(predicted, true) future frames of windows `idx`, (B, n_out, C, H, W)."""
+    def forward(batch_source: WindowSource, idx: list[int], module: nn.Module) -> torch.Tensor:
+        """The objective on windows `idx`, one value per window (B,): the MSE of the predicted future frames,
+        with --mover-weight the error where the scene changed beyond the base weighted up."""
         x = to_unit(batch_of(batch_source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
         conditions = [motion_of(batch_source, idx).to(device)] if getattr(cfg, 'motion', False) else []
+        base = x[:, cfg.n_in - 1:cfg.n_in]   # what doing nothing predicts: the last frame
         if getattr(cfg, 'ego_warp', False):   # the last frame warped along the plan: what the mask keeps
-            conditions.append(bases_of(batch_source, idx, x[:, :cfg.n_in], conditions[0]))
+            base = bases_of(batch_source, idx, x[:, :cfg.n_in], conditions[0])
+            conditions.append(base)
         pred, _ = module(x[:, :cfg.n_in], *conditions)
-        return pred, x[:, cfg.n_in:]
+        return objective(pred, x[:, cfg.n_in:], base, args.mover_weight, args.mover_threshold)
 
     def validate() -> float:
         """Mean MSE over every validation window (each process scores its share), the model in eval mode. A new
@@ -369,9 +389,9 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         mine = list(range(rank, len(val_source), world))
         with torch.no_grad():
             for start in range(0, len(mine), per_rank):
-                pred, target = forward(val_source, mine[start:start + per_rank], model)
-                total[0] += (pred - target).square().flatten(1).mean(1).sum().double()
-                total[1] += len(pred)
+                losses = forward(val_source, mine[start:start + per_rank], model)
+                total[0] += losses.sum().double()
+                total[1] += len(losses)
         if world > 1:
             dist.all_reduce(total)
         net.train()
@@ -433,8 +453,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
             while batch_in_epoch < batches_per_epoch and step < total_steps:
                 t0 = time.monotonic()
                 idx = order[batch_in_epoch * per_rank:(batch_in_epoch + 1) * per_rank]
-                pred, target = forward(source, idx, net)
-                loss = nn.functional.mse_loss(pred, target)
+                loss = forward(source, idx, net).mean()
                 opt.zero_grad(set_to_none=True)
                 loss.backward()
                 if args.clip_grad_norm > 0:

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from prom_predictor.train import main
+from prom_predictor.train import main, objective
 from prom_testing.footage import merge_bags, scene, write_bag
 
 TINY = ['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25', '--batch', '4',
@@ -20,6 +20,19 @@ TINY = ['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--wi
 
 def _state(run):
     return torch.load(run / 'checkpoint.pt', weights_only=True)
+
+
+def test_the_mover_weight_counts_errors_where_the_scene_moved_more_and_zero_is_plain_mse():
+    target = torch.zeros(2, 3, 1, 4, 4)
+    target[0, :, :, 1, 1] = 1.0                      # window 0: one pixel moved away from the base
+    base = torch.zeros(2, 1, 1, 4, 4)                # doing nothing: the last frame, all black
+    pred = torch.full_like(target, 0.1)              # the same error of 0.1 everywhere, window 0's pixel 0.9
+    plain = objective(pred, target, base)
+    torch.testing.assert_close(plain, (pred - target).square().flatten(1).mean(1))
+    weighted = objective(pred, target, base, mover_weight=4.0)
+    torch.testing.assert_close(weighted[1], plain[1])   # nothing moved: the MSE
+    moved_error = 3 * 0.9 ** 2                          # the moved pixel in each of the 3 frames
+    torch.testing.assert_close(weighted[0], plain[0] + 4.0 * moved_error / target[0].numel())
 
 
 def test_resume_gives_the_same_weights_as_an_uninterrupted_run(tmp_path):
