@@ -152,7 +152,8 @@ class PlannerConfig:
         'Warp the background frames by the robot\'s own motion (odometry, then the plan) through the ground plane '
         'before the median, and to each predicted frame\'s planned pose: a background for a moving camera. Always done '
         'for a prediction conditioned on the planned motion (non-empty Prediction.motion); this setting is for the '
-        'others'))
+        'others, and for the constant_velocity and reactive predictors\' camera frames (warped to the newest one\'s '
+        'view)'))
     min_blob_pixels: int = field(default=3, metadata=param('Foreground blobs smaller than this are noise (pixels)',
                                                            min=1, max=10000))
     track_frames: int = field(default=5, metadata=param(

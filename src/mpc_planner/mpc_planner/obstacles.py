@@ -145,6 +145,7 @@ class ConstantVelocityPredictor:
     def __init__(self, config: PlannerConfig) -> None:
         self.config = config
         self.background = BackgroundModel(config.background_frames)
+        self.moving = MovingBackground(config.background_frames)   # with background_compensation
         self.track: deque[tuple[float, np.ndarray]] = deque(maxlen=config.track_frames)  # (stamp, (2,) fixed frame)
         self.latest_points = np.zeros((0, 2))   # (M, 2) in the robot frame at latest_pose
         self.latest_pose = np.zeros(3)
@@ -166,17 +167,23 @@ class ConstantVelocityPredictor:
                                      self.latest_pose[2] + transform[2]])
 
     def observe(self, frame: CameraFrame, camera: CameraModel | None) -> None:
-        self.background.update(frame.image)
-        if camera is None or len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
+        pose = np.zeros(3) if frame.pose is None else np.asarray(frame.pose, dtype=np.float64)
+        # on a moving camera each remembered frame is warped to this one's view before the median
+        compensated = self.config.background_compensation and frame.pose is not None
+        model = self.moving if compensated else self.background
+        if compensated:
+            self.moving.update(frame.image, pose)
+        else:
+            self.background.update(frame.image)
+        if camera is None or len(model) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
             return
         if self.track and frame.stamp <= self.track[-1][0]:
             self.track.clear()   # time went back (a replay restarted): a velocity across it would be made up
         H, W = frame.image.shape
         cam = camera.scaled_to(W, H)
-        background = self.background.estimate()
+        background = self.moving.estimate(pose, cam) if compensated else self.background.estimate()
         assert background is not None
         mask = foreground_mask(frame.image, background, self.config.foreground_threshold, self.config.min_blob_pixels)
-        pose = np.zeros(3) if frame.pose is None else np.asarray(frame.pose, dtype=np.float64)
         self.latest_stamp, self.latest_pose = frame.stamp, pose
         self.latest_points = _on_floor(cam.pixel_to_floor(ground_contacts(mask)))
         bottom = blob_bottom_centre(mask)

@@ -74,6 +74,27 @@ def test_constant_velocity_keeps_a_static_obstacle_still_in_the_world_while_the_
         assert np.hypot(*(world - box)) < 0.05, f'step {k}: predicted at {world}, the box stands at {box}'
 
 
+@pytest.mark.parametrize('name', ['constant_velocity', 'reactive'])
+def test_the_camera_frame_predictors_compensate_the_background_for_a_moving_camera(name):
+    """The robot drives at 0.3 m/s over a textured floor; a box stands 2.5 m ahead. Without compensation the
+    floor's texture sliding under the camera is foreground; with it, only the box is."""
+    camera = camera_64(pitch=0.14)
+    box = np.array([2.5, 0.0])
+    latest = {}
+    for compensation in (False, True):
+        predictor = make_predictor(name, replace(CONFIG, background_compensation=compensation))
+        for i in range(20):
+            pose = np.array([0.03 * i, 0.0, 0.0])
+            boxes = [Box(*box)] if i >= 12 else []   # the floor alone first, then the box (world frame)
+            predictor.observe(CameraFrame(0.1 * i, render_textured(camera, pose, boxes), pose), camera)
+        forecast = predictor.forecast(prediction(camera, EMPTY, stamp=1.95), camera)
+        assert forecast is not None
+        latest[compensation] = forecast.points[0]
+    beyond_box = lambda points: points[np.hypot(*(points - (box - [0.57, 0])).T) > 0.3]   # noqa: E731
+    assert len(beyond_box(latest[False])) > 10, 'without compensation the texture looks like obstacles'
+    assert len(latest[True]) > 0 and len(beyond_box(latest[True])) == 0
+
+
 def test_oracle_puts_given_future_positions_into_the_forecast():
     predictor = make_predictor('oracle', CONFIG)
     centres = np.array([[[1.0 + 0.1 * k, 0.0]] for k in range(10)])         # (K, M=1, 2)

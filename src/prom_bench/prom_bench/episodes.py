@@ -52,6 +52,7 @@ class BenchConfig:
     ego_model: str = ''       # mpc_prom_net_ego's model: the card of an ego-motion-aware PROM-Net (`export`)
     fallback: bool = True     # the frame sources' fallback_to_copy_last (the predictor node's default: on)
     extrapolation: str = PlannerConfig.obstacle_extrapolation   # every MPC policy's obstacle_extrapolation
+    compensation: bool = PlannerConfig.background_compensation   # every MPC policy's background_compensation
 
     @property
     def log_name(self) -> str:
@@ -60,6 +61,8 @@ class BenchConfig:
                 + ('-without-' + '-'.join(self.without_critics) if self.without_critics else '')
                 + ('' if self.fallback else '-no-fallback')
                 + ('' if self.extrapolation == PlannerConfig.obstacle_extrapolation else f'-{self.extrapolation}')
+                + ('' if self.compensation == PlannerConfig.background_compensation else
+                   '-compensated' if self.compensation else '-uncompensated')
                 + '.jsonl')
 
 
@@ -265,6 +268,7 @@ class Runner:
         self.without_critics = config.without_critics
         self.fallback = config.fallback
         self.extrapolation = config.extrapolation
+        self.compensation = config.compensation
         uses_network = 'mpc_prom_net' in policies
         self.backend: Backend | None = load_backend('onnxruntime', card, config.threads) if uses_network else None
         self.ego: tuple[ModelCard, Backend] | None = None
@@ -277,7 +281,7 @@ class Runner:
     def episode(self, name: str, seed: int) -> Episode:
         if name not in self.policies:
             self.policies[name] = make_policy(name, self.card, self.backend, self.env_config, self.without_critics,
-                                              self.ego, self.fallback, self.extrapolation)
+                                              self.ego, self.fallback, self.extrapolation, self.compensation)
         scenario = self.family.make(seed)
         episode = run_episode(self.env, self.policies[name], seed, scenario.options, scenario.hold_s)
         episode.family = self.family.name

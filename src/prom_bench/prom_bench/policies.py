@@ -69,13 +69,15 @@ class StraightPolicy:
 
 
 def planner_config(card: ModelCard, env_config: SimEnvConfig, without_critics: tuple[str, ...] = (),
-                   extrapolation: str = PlannerConfig.obstacle_extrapolation) -> PlannerConfig:
+                   extrapolation: str = PlannerConfig.obstacle_extrapolation,
+                   compensation: bool = PlannerConfig.background_compensation) -> PlannerConfig:
     """The node's planner settings (PlannerConfig defaults), with the model's contract and the simulated robot's
-    speed limits: the same for every MPC policy (an ablation may leave critics out or change the extrapolation)."""
+    speed limits: the same for every MPC policy (an ablation may leave critics out or change the extrapolation or
+    the background compensation)."""
     config = PlannerConfig(horizon=card.n_out, latent_shape=list(card.latent_shape),
                            frame_encoding='mono8' if card.channels == 1 else 'rgb8', vx_max=env_config.v_max,
                            wz_max=min(PlannerConfig().wz_max, env_config.omega_max),
-                           obstacle_extrapolation=extrapolation)
+                           obstacle_extrapolation=extrapolation, background_compensation=compensation)
     return replace(config, critics=[c for c in config.critics if c not in without_critics])
 
 
@@ -84,14 +86,15 @@ class MpcPolicy:
 
     def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
                  without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
-                 fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation) -> None:
+                 fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation,
+                 compensation: bool = PlannerConfig.background_compensation) -> None:
         self.name = f'mpc_{obstacles}'
         self.obstacles = obstacles
         self.card = card
         self.backend = backend
         # reactive is what a planner without prediction does: its obstacles are held, whatever the extrapolation
         self.settings = planner_config(card, env_config, without_critics,
-                                       'hold' if obstacles == 'reactive' else extrapolation)
+                                       'hold' if obstacles == 'reactive' else extrapolation, compensation)
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
         if obstacles == 'prom_net' and backend is None:
@@ -203,9 +206,11 @@ class MpcPolicy:
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
                 without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
-                fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation) -> Policy:
+                fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation,
+                compensation: bool = PlannerConfig.background_compensation) -> Policy:
     if name == 'straight':
         return StraightPolicy()
     if name.startswith('mpc_') and name in POLICIES:
-        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego, fallback, extrapolation)
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego, fallback, extrapolation,
+                         compensation)
     raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")

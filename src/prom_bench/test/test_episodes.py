@@ -135,3 +135,19 @@ def test_a_run_resumes_from_its_log_and_a_torn_line_is_skipped(card, tmp_path):
     assert [e.seed for e in ran] == [2] and len(more['straight']) == 3
     assert [json.loads(line)['seed'] for line in log.read_text().splitlines()[:2]] == [0, 1]
     assert len(list(read_log(log))) == 3
+
+
+def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card):
+    from mpc_planner.config import PlannerConfig
+
+    assert BenchConfig(family='ahead').log_name == 'sim_lab-ahead.jsonl'
+    assert BenchConfig(family='ahead', extrapolation='tracked', compensation=True,
+                       fallback=False).log_name == 'sim_lab-ahead-no-fallback-tracked-compensated.jsonl'
+    env_config = SimEnvConfig(width=64, height=48)
+    for name in ('mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle'):
+        policy = make_policy(name, card, None, env_config, extrapolation='tracked', compensation=True)
+        assert policy.settings.background_compensation   # type: ignore[attr-defined]
+        held = name == 'mpc_reactive'   # reactive is held still whatever the extrapolation
+        assert policy.settings.obstacle_extrapolation == ('hold' if held else 'tracked')  # type: ignore[attr-defined]
+    default = make_policy('mpc_constant_velocity', card, None, env_config)
+    assert default.settings.background_compensation == PlannerConfig.background_compensation  # type: ignore[attr-defined]
