@@ -7,6 +7,7 @@ each remembered frame to the view it is wanted for (prom_common.floor_warp: exac
 """
 from __future__ import annotations
 
+import warnings
 from collections import deque
 
 import cv2
@@ -44,7 +45,10 @@ class BackgroundModel:
 
 class MovingBackground:
     """Per-pixel median of the last `capacity` frames, each warped from the pose it was seen from to the pose the
-    background is wanted at (poses in one frame, e.g. odometry)."""
+    background is wanted at (poses in one frame, e.g. odometry). A pixel that fewer than `MIN_VIEWS` of them saw
+    (the robot turned, or drove towards what they show) is unknown: NaN, never foreground."""
+
+    MIN_VIEWS = 3   # a median over fewer cannot outvote a mover that stood there in one of them
 
     def __init__(self, capacity: int) -> None:
         self.frames: deque[tuple[np.ndarray, np.ndarray]] = deque(maxlen=capacity)   # (H, W) uint8, (3,) pose
@@ -58,16 +62,22 @@ class MovingBackground:
         self.frames.append((frame, np.asarray(pose, dtype=np.float64)))
 
     def estimate(self, pose: np.ndarray, camera: CameraModel) -> np.ndarray | None:
-        """(H, W) float32 background as seen from `pose`, `camera` at the frames' size; None before a frame."""
+        """(H, W) float32 background as seen from `pose` (NaN where unknown), `camera` at the frames' size; None
+        before a frame."""
         if not self.frames:
             return None
-        views = [warp(frame, camera, tuple(relative_pose(pose, seen))) for frame, seen in self.frames]
-        return np.median(np.stack(views), axis=0).astype(np.float32)
+        views = np.stack([warp(frame.astype(np.float32), camera, tuple(relative_pose(pose, seen)), outside=np.nan)
+                          for frame, seen in self.frames])
+        seen_by = np.count_nonzero(~np.isnan(views), axis=0)
+        with warnings.catch_warnings():
+            warnings.simplefilter('ignore', RuntimeWarning)   # all-NaN pixels: unknown, as they should be
+            median = np.nanmedian(views, axis=0)
+        return np.where(seen_by >= min(self.MIN_VIEWS, len(self.frames)), median, np.nan).astype(np.float32)
 
 
 def foreground_mask(frame: np.ndarray, background: np.ndarray, threshold: int, min_blob_pixels: int) -> np.ndarray:
     """(H, W) bool: pixels that differ from the background by at least `threshold`, in blobs of at least
-    `min_blob_pixels` pixels."""
+    `min_blob_pixels` pixels (where the background is NaN, unknown, nothing is foreground)."""
     mask = (np.abs(frame.astype(np.float32) - background) >= threshold).astype(np.uint8)
     if min_blob_pixels > 1 and mask.any():
         n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
@@ -75,6 +85,33 @@ def foreground_mask(frame: np.ndarray, background: np.ndarray, threshold: int, m
         keep[0] = False   # label 0 is the background
         return keep[labels]
     return mask.astype(bool)
+
+
+def drop_low(mask: np.ndarray, camera: CameraModel, min_height: float) -> np.ndarray:
+    """(H, W) bool `mask` without what is lower than `min_height` (m), blob by blob and column by column: a blob's
+    pixels in one column, standing on the floor at their bottom edge, reach the height that their top edge sees over
+    that distance (`CameraModel.height_above`). Flat things on the floor (debris, markings, a stripe across the view,
+    shadows) stay below it; a robot or a person does not, gaps in its blob included. Columns whose bottom is at or
+    above the horizon are kept (they give no floor points anyway)."""
+    if min_height <= 0.0 or not mask.any():
+        return mask
+    H, W = mask.shape
+    _, labels = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+    rows, columns = np.nonzero(labels)
+    key = labels[rows, columns] * W + columns                   # one (blob, column) pair per key
+    top = np.full(int(labels.max() + 1) * W, H, np.intp)
+    bottom = np.full_like(top, -1)
+    np.minimum.at(top, key, rows)
+    np.maximum.at(bottom, key, rows)
+    pairs = np.flatnonzero(bottom >= 0)
+    u = (pairs % W).astype(np.float64)
+    contact = camera.pixel_to_floor(np.column_stack([u, bottom[pairs] + 0.5]))
+    height = camera.height_above(np.column_stack([u, top[pairs] - 0.5]), contact)
+    tall = np.zeros(len(top), bool)
+    tall[pairs] = ~np.isfinite(height) | (height >= min_height)
+    out = np.zeros_like(mask, dtype=bool)
+    out[rows, columns] = tall[key]
+    return out
 
 
 def ground_contacts(mask: np.ndarray) -> np.ndarray:

@@ -24,6 +24,7 @@ from mpc_planner.foreground import (
     BackgroundModel,
     MovingBackground,
     blob_bottom_centre,
+    drop_low,
     foreground_mask,
     ground_contacts,
 )
@@ -107,7 +108,8 @@ class PromNetPredictor:
                 return None
             first = self.moving.estimate(views[0], cam)
             assert first is not None
-            backgrounds = [first] + [warp(first, cam, tuple(relative_pose(views[k], views[0]))) for k in range(1, K)]
+            backgrounds = [first] + [warp(first, cam, tuple(relative_pose(views[k], views[0])), outside=np.nan)
+                                     for k in range(1, K)]
         else:
             self.background.update(frames[0])
             if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
@@ -117,8 +119,8 @@ class PromNetPredictor:
             backgrounds = [estimate] * K
         points, areas, bearings = [], np.zeros(K), np.zeros(K)
         for k in range(K):   # K = 10 frames of 64 × 64: per-frame numpy work, no per-pixel loop
-            mask = foreground_mask(frames[k], backgrounds[k], self.config.foreground_threshold,
-                                   self.config.min_blob_pixels)
+            mask = drop_low(foreground_mask(frames[k], backgrounds[k], self.config.foreground_threshold,
+                                                  self.config.min_blob_pixels), cam, self.config.min_obstacle_height)
             areas[k] = mask.sum()
             if areas[k]:
                 bearings[k] = float(cam.bearing_of_column(np.array([np.nonzero(mask)[1].mean()]))[0])
@@ -183,7 +185,8 @@ class ConstantVelocityPredictor:
         cam = camera.scaled_to(W, H)
         background = self.moving.estimate(pose, cam) if compensated else self.background.estimate()
         assert background is not None
-        mask = foreground_mask(frame.image, background, self.config.foreground_threshold, self.config.min_blob_pixels)
+        mask = drop_low(foreground_mask(frame.image, background, self.config.foreground_threshold,
+                                              self.config.min_blob_pixels), cam, self.config.min_obstacle_height)
         self.latest_stamp, self.latest_pose = frame.stamp, pose
         self.latest_points = _on_floor(cam.pixel_to_floor(ground_contacts(mask)))
         bottom = blob_bottom_centre(mask)

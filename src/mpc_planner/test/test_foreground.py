@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
-from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, foreground_mask, ground_contacts
+from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, drop_low, foreground_mask, ground_contacts
 from prom_testing.boxes import Box, camera_64, render
 
 
@@ -37,3 +37,20 @@ def test_specks_smaller_than_min_blob_pixels_are_not_foreground():
     frame[50:54, 30:34] = 0         # a 16-pixel blob
     mask = foreground_mask(frame, background, threshold=30, min_blob_pixels=3)
     assert not mask[40, 10] and mask[50:54, 30:34].all() and mask.sum() == 16
+
+
+def test_what_is_lower_than_min_obstacle_height_is_dropped_and_a_robot_is_kept():
+    """A 0.4 m box, a flat 2 cm patch on the floor (debris) and a painted stripe running across the view (a marking
+    whose blob is as tall as the box's, column by column only two pixels): only the box is an obstacle."""
+    camera = camera_64(pitch=0.14)
+    box, patch = Box(1.5, 0.4, height=0.4), Box(1.2, -0.3, width=0.3, height=0.02)
+    empty = render(camera, []).astype(np.float32)
+    frame = render(camera, [box, patch])
+    for u in range(30):                                         # from 1.06 m ahead (row 40) to 0.55 m (row 55)
+        frame[40 + u // 2:42 + u // 2, u] = 230
+    both = foreground_mask(frame, empty, threshold=30, min_blob_pixels=3)
+    only_box = foreground_mask(render(camera, [box]), empty, threshold=30, min_blob_pixels=3)
+    assert both.sum() > only_box.sum() > 0                       # the patch is foreground by itself
+    np.testing.assert_array_equal(drop_low(both, camera, 0.1), only_box)
+    np.testing.assert_array_equal(drop_low(both, camera, 0.0), both)   # 0: every blob
+    assert not drop_low(both, camera, 0.5).any()          # taller than the box: nothing is left

@@ -53,6 +53,13 @@ class BenchConfig:
     fallback: bool = True     # the frame sources' fallback_to_copy_last (the predictor node's default: on)
     extrapolation: str = PlannerConfig.obstacle_extrapolation   # every MPC policy's obstacle_extrapolation
     compensation: bool = PlannerConfig.background_compensation   # every MPC policy's background_compensation
+    min_obstacle_height: float = PlannerConfig.min_obstacle_height   # every MPC policy's min_obstacle_height
+
+    @property
+    def planner(self) -> dict[str, Any]:
+        """The PlannerConfig fields every MPC policy gets from this configuration."""
+        return {'obstacle_extrapolation': self.extrapolation, 'background_compensation': self.compensation,
+                'min_obstacle_height': self.min_obstacle_height}
 
     @property
     def log_name(self) -> str:
@@ -63,6 +70,8 @@ class BenchConfig:
                 + ('' if self.extrapolation == PlannerConfig.obstacle_extrapolation else f'-{self.extrapolation}')
                 + ('' if self.compensation == PlannerConfig.background_compensation else
                    '-compensated' if self.compensation else '-uncompensated')
+                + ('' if self.min_obstacle_height == PlannerConfig.min_obstacle_height else
+                   f'-min-height-{self.min_obstacle_height:g}')
                 + '.jsonl')
 
 
@@ -267,8 +276,7 @@ class Runner:
         self.card = card
         self.without_critics = config.without_critics
         self.fallback = config.fallback
-        self.extrapolation = config.extrapolation
-        self.compensation = config.compensation
+        self.planner = config.planner
         uses_network = 'mpc_prom_net' in policies
         self.backend: Backend | None = load_backend('onnxruntime', card, config.threads) if uses_network else None
         self.ego: tuple[ModelCard, Backend] | None = None
@@ -281,7 +289,7 @@ class Runner:
     def episode(self, name: str, seed: int) -> Episode:
         if name not in self.policies:
             self.policies[name] = make_policy(name, self.card, self.backend, self.env_config, self.without_critics,
-                                              self.ego, self.fallback, self.extrapolation, self.compensation)
+                                              self.ego, self.fallback, self.planner)
         scenario = self.family.make(seed)
         episode = run_episode(self.env, self.policies[name], seed, scenario.options, scenario.hold_s)
         episode.family = self.family.name

@@ -13,7 +13,9 @@ sees now), `blind` (no obstacle critics); `straight` ignores everything.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import replace
+from types import MappingProxyType
 from typing import Any, Protocol
 
 import numpy as np
@@ -69,15 +71,13 @@ class StraightPolicy:
 
 
 def planner_config(card: ModelCard, env_config: SimEnvConfig, without_critics: tuple[str, ...] = (),
-                   extrapolation: str = PlannerConfig.obstacle_extrapolation,
-                   compensation: bool = PlannerConfig.background_compensation) -> PlannerConfig:
+                   planner: Mapping[str, Any] = MappingProxyType({})) -> PlannerConfig:
     """The node's planner settings (PlannerConfig defaults), with the model's contract and the simulated robot's
-    speed limits: the same for every MPC policy (an ablation may leave critics out or change the extrapolation or
-    the background compensation)."""
+    speed limits: the same for every MPC policy (an ablation may leave critics out, or change other fields:
+    `planner`, PlannerConfig field → value)."""
     config = PlannerConfig(horizon=card.n_out, latent_shape=list(card.latent_shape),
                            frame_encoding='mono8' if card.channels == 1 else 'rgb8', vx_max=env_config.v_max,
-                           wz_max=min(PlannerConfig().wz_max, env_config.omega_max),
-                           obstacle_extrapolation=extrapolation, background_compensation=compensation)
+                           wz_max=min(PlannerConfig().wz_max, env_config.omega_max), **planner)
     return replace(config, critics=[c for c in config.critics if c not in without_critics])
 
 
@@ -86,15 +86,15 @@ class MpcPolicy:
 
     def __init__(self, obstacles: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
                  without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
-                 fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation,
-                 compensation: bool = PlannerConfig.background_compensation) -> None:
+                 fallback: bool = True, planner: Mapping[str, Any] = MappingProxyType({})) -> None:
         self.name = f'mpc_{obstacles}'
         self.obstacles = obstacles
         self.card = card
         self.backend = backend
         # reactive is what a planner without prediction does: its obstacles are held, whatever the extrapolation
         self.settings = planner_config(card, env_config, without_critics,
-                                       'hold' if obstacles == 'reactive' else extrapolation, compensation)
+                                       {**planner, 'obstacle_extrapolation': 'hold'} if obstacles == 'reactive'
+                                       else planner)
         if obstacles == 'blind':
             self.settings = replace(self.settings, critics=BLIND_CRITICS)
         if obstacles == 'prom_net' and backend is None:
@@ -206,11 +206,9 @@ class MpcPolicy:
 
 def make_policy(name: str, card: ModelCard, backend: Backend | None, env_config: SimEnvConfig,
                 without_critics: tuple[str, ...] = (), ego: tuple[ModelCard, Backend] | None = None,
-                fallback: bool = True, extrapolation: str = PlannerConfig.obstacle_extrapolation,
-                compensation: bool = PlannerConfig.background_compensation) -> Policy:
+                fallback: bool = True, planner: Mapping[str, Any] = MappingProxyType({})) -> Policy:
     if name == 'straight':
         return StraightPolicy()
     if name.startswith('mpc_') and name in POLICIES:
-        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego, fallback, extrapolation,
-                         compensation)
+        return MpcPolicy(name[4:], card, backend, env_config, without_critics, ego, fallback, planner)
     raise ConfigError(f"unknown policy '{name}': choose from {', '.join(POLICIES)}")

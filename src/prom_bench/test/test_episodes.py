@@ -141,12 +141,14 @@ def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card)
     from mpc_planner.config import PlannerConfig
 
     assert BenchConfig(family='ahead').log_name == 'sim_lab-ahead.jsonl'
-    assert BenchConfig(family='ahead', extrapolation='tracked', compensation=True,
-                       fallback=False).log_name == 'sim_lab-ahead-no-fallback-tracked-compensated.jsonl'
+    ablation = BenchConfig(family='ahead', extrapolation='tracked', compensation=True, fallback=False,
+                           min_obstacle_height=0.1)
+    assert ablation.log_name == 'sim_lab-ahead-no-fallback-tracked-compensated-min-height-0.1.jsonl'
     env_config = SimEnvConfig(width=64, height=48)
     for name in ('mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle'):
-        policy = make_policy(name, card, None, env_config, extrapolation='tracked', compensation=True)
+        policy = make_policy(name, card, None, env_config, planner=ablation.planner)
         assert policy.settings.background_compensation   # type: ignore[attr-defined]
+        assert policy.settings.min_obstacle_height == 0.1   # type: ignore[attr-defined]
         held = name == 'mpc_reactive'   # reactive is held still whatever the extrapolation
         assert policy.settings.obstacle_extrapolation == ('hold' if held else 'tracked')  # type: ignore[attr-defined]
     default = make_policy('mpc_constant_velocity', card, None, env_config)

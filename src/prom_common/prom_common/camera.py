@@ -147,6 +147,19 @@ class CameraModel:
             s = np.where(rays[2] < -1e-9, -pz / rays[2], np.nan)
         return np.column_stack([px + s * rays[0], py + s * rays[1]])
 
+    def height_above(self, uv: np.ndarray, floor: np.ndarray) -> np.ndarray:
+        """(M, 2) pixels and (M, 2) floor points (x, y, base frame) → (M,) height (m) of the point on each pixel's
+        ray that stands upright over its floor point's distance from the camera: how tall a thing touching the
+        floor there must be to reach that pixel. NaN where the ray does not get that far."""
+        uv = np.asarray(uv, dtype=np.float64).reshape(-1, 2)
+        floor = np.asarray(floor, dtype=np.float64).reshape(-1, 2)
+        rays = self.rotation_base_optical() @ np.linalg.solve(self.matrix, np.column_stack([uv, np.ones(len(uv))]).T)
+        px, py, pz = self.position
+        distance = np.hypot(floor[:, 0] - px, floor[:, 1] - py)
+        with np.errstate(divide='ignore', invalid='ignore'):
+            along = np.hypot(rays[0], rays[1])
+            return np.where(along > 1e-9, pz + distance / along * rays[2], np.nan)
+
     def floor_homography(self, move: tuple[float, float, float]) -> np.ndarray:
         """(3, 3) pixels now → pixels of the same floor points after the robot moves by `move` = (x, y, yaw) in its
         frame now: the ground-plane homography. Exact for floor pixels (below the horizon); at the horizon it meets

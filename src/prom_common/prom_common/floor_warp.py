@@ -49,10 +49,14 @@ def warp_maps(camera: CameraModel, move: tuple[float, float, float]) -> tuple[np
     return source[0].reshape(H, W).astype(np.float32), source[1].reshape(H, W).astype(np.float32)
 
 
-def warp(image: np.ndarray, camera: CameraModel, move: tuple[float, float, float]) -> np.ndarray:
-    """(H, W[, C]) image as the camera would see the static scene after `move` (edges replicated)."""
+def warp(image: np.ndarray, camera: CameraModel, move: tuple[float, float, float], outside: float | None = None
+         ) -> np.ndarray:
+    """(H, W[, C]) image as the camera would see the static scene after `move`. What the image did not see: its
+    edges replicated, or `outside` (NaN, for a float image, marks it unknown)."""
     map_u, map_v = warp_maps(camera, move)
-    return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    if outside is None:
+        return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=outside)
 
 
 def plan_velocities(controls: np.ndarray, model_dt: float, elapsed: float, frame_period: float, n_out: int

@@ -134,3 +134,11 @@ def test_rotation_homography_moves_distant_points_and_the_horizon_divides_floor_
     horizon = camera.horizon_row()
     assert np.isfinite(camera.pixel_to_floor(np.array([[160.0, horizon + 1.0]]))).all()
     assert np.isnan(camera.pixel_to_floor(np.array([[160.0, horizon - 1.0]]))).all()
+
+
+def test_height_above_a_floor_point_is_the_height_of_the_upright_point_its_pixel_sees() -> None:
+    camera = CameraModel.from_fov(320, 240, 100.0, position=(0.05, 0.1, 0.3), pitch=0.14)
+    floor = np.array([[1.0, 0.2], [2.0, -0.5], [3.0, 1.0]])
+    for height in (0.0, 0.05, 0.32, 0.6):   # below, at and above the camera
+        tops = camera.point_to_pixel(np.column_stack([floor, np.full(len(floor), height)]))
+        np.testing.assert_allclose(camera.height_above(tops, floor), height, atol=1e-9)
