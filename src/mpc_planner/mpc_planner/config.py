@@ -157,7 +157,8 @@ class PlannerConfig:
     min_blob_pixels: int = field(default=3, metadata=param('Foreground blobs smaller than this are noise (pixels)',
                                                            min=1, max=10000))
     min_obstacle_height: float = field(default=0.0, metadata=param(
-        'Foreground blobs that reach less than this high above the floor where they touch it are not obstacles: '
+        'Foreground that reaches less than this high above the floor where it touches it (blob by blob, column by '
+        'column) is not an obstacle: '
         'flat things (debris, markings, shadows) that the robot drives over (m, as Nav2\'s obstacle layer; 0: every '
         'blob)', min=0.0, max=2.0))
     track_frames: int = field(default=5, metadata=param(

@@ -65,6 +65,14 @@ def _compose(pose: np.ndarray, move: np.ndarray) -> np.ndarray:
     return np.array([x, y, pose[2] + move[2]]) if np.ndim(move) == 1 else np.array([x, y])
 
 
+def obstacle_mask(frame: np.ndarray, background: np.ndarray, camera: CameraModel, config: PlannerConfig
+                  ) -> np.ndarray:
+    """(H, W) bool: the foreground of `frame` against `background` that stands high enough to be an obstacle (the
+    planner's foreground_threshold, min_blob_pixels and min_obstacle_height), `camera` at the frame's size."""
+    return drop_low(foreground_mask(frame, background, config.foreground_threshold, config.min_blob_pixels), camera,
+                    config.min_obstacle_height)
+
+
 def area_growth_from_distance(points: list[np.ndarray], now_points: np.ndarray) -> np.ndarray:
     """(K,) apparent-area growth of obstacles given as floor points: area ∝ 1 / distance², relative to now."""
     def nearest(p: np.ndarray) -> float:
@@ -119,8 +127,7 @@ class PromNetPredictor:
             backgrounds = [estimate] * K
         points, areas, bearings = [], np.zeros(K), np.zeros(K)
         for k in range(K):   # K = 10 frames of 64 × 64: per-frame numpy work, no per-pixel loop
-            mask = drop_low(foreground_mask(frames[k], backgrounds[k], self.config.foreground_threshold,
-                                                  self.config.min_blob_pixels), cam, self.config.min_obstacle_height)
+            mask = obstacle_mask(frames[k], backgrounds[k], cam, self.config)
             areas[k] = mask.sum()
             if areas[k]:
                 bearings[k] = float(cam.bearing_of_column(np.array([np.nonzero(mask)[1].mean()]))[0])
@@ -185,8 +192,7 @@ class ConstantVelocityPredictor:
         cam = camera.scaled_to(W, H)
         background = self.moving.estimate(pose, cam) if compensated else self.background.estimate()
         assert background is not None
-        mask = drop_low(foreground_mask(frame.image, background, self.config.foreground_threshold,
-                                              self.config.min_blob_pixels), cam, self.config.min_obstacle_height)
+        mask = obstacle_mask(frame.image, background, cam, self.config)
         self.latest_stamp, self.latest_pose = frame.stamp, pose
         self.latest_points = _on_floor(cam.pixel_to_floor(ground_contacts(mask)))
         bottom = blob_bottom_centre(mask)

@@ -137,11 +137,14 @@ class CameraModel:
         xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         return self.point_to_pixel(np.column_stack([xy, np.zeros(len(xy))]))
 
+    def _rays(self, uv: np.ndarray) -> np.ndarray:
+        """(M, 2) pixels → (3, M) their rays' directions in the base frame (unnormalised)."""
+        uv = np.asarray(uv, dtype=np.float64).reshape(-1, 2)
+        return self.rotation_base_optical() @ np.linalg.solve(self.matrix, np.column_stack([uv, np.ones(len(uv))]).T)
+
     def pixel_to_floor(self, uv: np.ndarray) -> np.ndarray:
         """(M, 2) pixels → (M, 2) floor points (x, y) in the base frame; NaN at or above the horizon."""
-        uv = np.asarray(uv, dtype=np.float64).reshape(-1, 2)
-        rays = np.linalg.solve(self.matrix, np.column_stack([uv, np.ones(len(uv))]).T)  # (3, M) optical
-        rays = self.rotation_base_optical() @ rays                                      # (3, M) base
+        rays = self._rays(uv)
         px, py, pz = self.position
         with np.errstate(divide='ignore', invalid='ignore'):
             s = np.where(rays[2] < -1e-9, -pz / rays[2], np.nan)
@@ -151,9 +154,8 @@ class CameraModel:
         """(M, 2) pixels and (M, 2) floor points (x, y, base frame) → (M,) height (m) of the point on each pixel's
         ray that stands upright over its floor point's distance from the camera: how tall a thing touching the
         floor there must be to reach that pixel. NaN where the ray does not get that far."""
-        uv = np.asarray(uv, dtype=np.float64).reshape(-1, 2)
         floor = np.asarray(floor, dtype=np.float64).reshape(-1, 2)
-        rays = self.rotation_base_optical() @ np.linalg.solve(self.matrix, np.column_stack([uv, np.ones(len(uv))]).T)
+        rays = self._rays(uv)
         px, py, pz = self.position
         distance = np.hypot(floor[:, 0] - px, floor[:, 1] - py)
         with np.errstate(divide='ignore', invalid='ignore'):

@@ -54,9 +54,8 @@ def warp(image: np.ndarray, camera: CameraModel, move: tuple[float, float, float
     """(H, W[, C]) image as the camera would see the static scene after `move`. What the image did not see: its
     edges replicated, or `outside` (NaN, for a float image, marks it unknown)."""
     map_u, map_v = warp_maps(camera, move)
-    if outside is None:
-        return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=outside)
+    border = cv2.BORDER_REPLICATE if outside is None else cv2.BORDER_CONSTANT
+    return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=border, borderValue=outside or 0.0)
 
 
 def plan_velocities(controls: np.ndarray, model_dt: float, elapsed: float, frame_period: float, n_out: int
