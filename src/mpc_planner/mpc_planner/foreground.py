@@ -7,7 +7,6 @@ each remembered frame to the view it is wanted for (prom_common.floor_warp: exac
 """
 from __future__ import annotations
 
-import warnings
 from collections import deque
 
 import cv2
@@ -69,9 +68,11 @@ class MovingBackground:
         views = np.stack([warp(frame.astype(np.float32), camera, tuple(relative_pose(pose, seen)), outside=np.nan)
                           for frame, seen in self.frames])
         seen_by = np.count_nonzero(~np.isnan(views), axis=0)
-        with warnings.catch_warnings():
-            warnings.simplefilter('ignore', RuntimeWarning)   # all-NaN pixels: unknown, as they should be
-            median = np.nanmedian(views, axis=0)
+        # the median of each pixel's seen values (np.nanmedian's, at less than half its cost): sorted, NaN go last
+        ordered = np.sort(views, axis=0)
+        lower = np.take_along_axis(ordered, np.maximum(seen_by - 1, 0)[None] // 2, axis=0)[0]
+        upper = np.take_along_axis(ordered, seen_by[None] // 2, axis=0)[0]   # = lower for an odd count
+        median = (lower + upper) / np.float32(2.0)
         return np.where(seen_by >= min(self.MIN_VIEWS, len(self.frames)), median, np.nan).astype(np.float32)
 
 

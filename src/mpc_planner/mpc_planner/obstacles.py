@@ -291,21 +291,25 @@ def build_cost_map(points: list[np.ndarray], stamp: float, frame_period: float,
                    config: PlannerConfig) -> ObstacleCostMap:
     """Per layer k (obstacle points (M, 2) at stamp + (k + 1) · frame_period): distance of every cell to the nearest
     point → 1 within the robot radius, then a quadratic fall-off to 0 at robot_radius + inflation_radius (as Nav2's
-    inflation layer, in spirit)."""
-    G = int(round(config.costmap_size / config.costmap_resolution))
-    origin = -0.5 * G * config.costmap_resolution
+    inflation layer, in spirit). Each layer's distance transform covers only the box round its points that the
+    fall-off can reach: beyond it the cost is 0 anyway."""
+    resolution = config.costmap_resolution
+    G = int(round(config.costmap_size / resolution))
+    origin = -0.5 * G * resolution
+    reach = int(np.ceil((config.robot_radius + config.inflation_radius) / resolution))   # cells: farther, the cost is 0
     cost = np.zeros((len(points), G, G), dtype=np.float32)
-    for k, layer in enumerate(points):   # one distance transform on a G × G grid per layer
+    for k, layer in enumerate(points):   # one distance transform per layer, on the box its points can reach
         if len(layer) == 0:
             continue
-        ij = np.floor((layer - origin) / config.costmap_resolution).astype(np.intp)
+        ij = np.floor((layer - origin) / resolution).astype(np.intp)
         ij = ij[((ij >= 0) & (ij < G)).all(axis=1)]
         if len(ij) == 0:
             continue
-        free = np.ones((G, G), dtype=np.uint8)
-        free[ij[:, 1], ij[:, 0]] = 0
-        distance = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * config.costmap_resolution
+        lo, hi = np.maximum(ij.min(axis=0) - reach, 0), np.minimum(ij.max(axis=0) + reach + 1, G)
+        free = np.ones((hi[1] - lo[1], hi[0] - lo[0]), dtype=np.uint8)
+        free[ij[:, 1] - lo[1], ij[:, 0] - lo[0]] = 0
+        distance = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * resolution
         beyond = (distance - config.robot_radius) / max(config.inflation_radius, 1e-9)
         inflation = 0.8 * np.clip(1.0 - beyond, 0.0, 1.0) ** 2
-        cost[k] = np.where(distance <= config.robot_radius, 1.0, inflation)
-    return ObstacleCostMap(stamp, frame_period, cost, origin, config.costmap_resolution)
+        cost[k, lo[1]:hi[1], lo[0]:hi[0]] = np.where(distance <= config.robot_radius, 1.0, inflation)
+    return ObstacleCostMap(stamp, frame_period, cost, origin, resolution)

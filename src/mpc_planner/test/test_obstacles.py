@@ -117,6 +117,23 @@ def test_cost_map_is_lethal_within_the_robot_radius_and_fades_across_the_inflati
     assert cost_map.lookup(far, far, np.zeros(1, dtype=np.intp))[0, 0] == 0.0              # off the grid
 
 
+def test_cost_map_is_the_inflation_of_the_distance_to_the_nearest_point_in_every_cell():
+    """Each layer's distance transform covers only the box round its points: the cost everywhere on the grid must
+    still be that of the true distance to the nearest point (clusters apart, at the grid's edge, a lone point)."""
+    rng = np.random.default_rng(0)
+    layers = [np.concatenate([rng.normal((1.0, -0.5), 0.1, (20, 2)), rng.normal((-2.0, 2.0), 0.2, (15, 2))]),
+              np.array([[2.98, -2.99], [-2.99, 2.97]]), np.array([[0.0, 0.0]])]
+    cost_map = build_cost_map(layers, 0.0, 0.1, CONFIG)
+    res, G = CONFIG.costmap_resolution, cost_map.cost.shape[1]
+    for k, layer in enumerate(layers):
+        cells = np.floor((layer - cost_map.origin) / res).astype(int)                  # (M, 2) their cells (j, i)
+        j, i = np.arange(G)[None, :, None] - cells[:, 0], np.arange(G)[:, None, None] - cells[:, 1]  # (i, j, point)
+        distance = np.hypot(j, i).min(axis=-1) * res                           # between cell centres, whole cells
+        beyond = (distance - CONFIG.robot_radius) / CONFIG.inflation_radius
+        expected = np.where(distance <= CONFIG.robot_radius, 1.0, 0.8 * np.clip(1.0 - beyond, 0.0, 1.0) ** 2)
+        np.testing.assert_allclose(cost_map.cost[k], expected, atol=1e-5)
+
+
 def driving_predictions(config: PlannerConfig, boxes: list[Box], n: int = 12, v: float = 0.3
                         ) -> list[tuple[PredictedFrames, EgoMotion]]:
     """An ideal ego-aware predictor on a robot driving straight at `v` over a textured floor: prediction i (stamp
