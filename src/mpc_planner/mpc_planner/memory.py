@@ -2,7 +2,9 @@
 
 A forecast is split into obstacles (clusters of its points); each gets a velocity from where its cluster is at the
 forecast's first and last frames, or (`tracked`) from where it was at the first frames of the last forecasts. Past
-the last frame an obstacle keeps that velocity (or is held, by configuration).
+the last frame an obstacle keeps that velocity (or is held, by configuration). One that the forecast's first frame
+has and its last frame no longer does (the predicted frames lost it, or it leaves the view) is still an obstacle,
+where the first frame had it.
 The memory keeps each obstacle of the last forecasts in the odometry frame; while it is out of the camera's view it
 stays in the cost, moved on at its velocity, until `memory_timeout` after it was last forecast.
 """
@@ -61,22 +63,31 @@ def clusters(points: np.ndarray, link: float = CLUSTER_LINK) -> list[np.ndarray]
 
 def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
     """The obstacles of a forecast at its last frame, in its frame, each with the velocity of its cluster between
-    the first and the last frame (zero for a single-frame forecast or a cluster with no first-frame match)."""
+    the first and the last frame (zero for a single-frame forecast or a cluster with no first-frame match); and
+    those of its first frame that no cluster of the last frame continues (the prediction lost them, or they leave
+    the view), held at the first frame's time where it had them: a crosser that the prediction loses as it comes
+    alongside must not drop out of the cost and the memory."""
     K = forecast.horizon
     last_time = forecast.stamp + K * forecast.frame_period
     span = (K - 1) * forecast.frame_period
-    first = [forecast.points[0][i].mean(axis=0) for i in clusters(forecast.points[0])] if K > 1 else []
+    first = [forecast.points[0][i] for i in clusters(forecast.points[0])] if K > 1 else []
+    centres = [f.mean(axis=0) for f in first]
+    continued = set()
     out = []
     for index in clusters(forecast.points[-1]):
         points = forecast.points[-1][index]
         velocity, origin = np.zeros(2), None
-        if first:
+        if centres:
             centre = points.mean(axis=0)
-            gaps = [float(np.hypot(*(centre - f))) for f in first]
+            gaps = [float(np.hypot(*(centre - f))) for f in centres]
             nearest = int(np.argmin(gaps))
             if gaps[nearest] <= MAX_OBSTACLE_SPEED * span + CLUSTER_LINK:
-                velocity, origin = (centre - first[nearest]) / span, first[nearest]
+                velocity, origin = (centre - centres[nearest]) / span, centres[nearest]
+                continued.add(nearest)
         out.append(Obstacle(points, velocity, last_time, forecast.stamp, origin))
+    first_time = forecast.stamp + forecast.frame_period
+    out += [Obstacle(points, np.zeros(2), first_time, forecast.stamp, centre)
+            for i, (points, centre) in enumerate(zip(first, centres, strict=True)) if i not in continued]
     return out
 
 

@@ -33,6 +33,21 @@ def test_each_obstacle_gets_the_velocity_it_has_over_the_forecast():
     assert np.array_equal(obstacles[0].at(7.0, extrapolate=False), obstacles[0].points)
 
 
+def test_an_obstacle_the_prediction_loses_before_its_last_frame_is_still_an_obstacle():
+    # a crosser beside the robot that the predicted frames lose after the fourth (it leaves the view, or the
+    # network blurs it away), and a standing one that they keep: both are obstacles, the lost one where the first
+    # frame had it, at the first frame's time
+    beside, ahead = ring((0.4, -0.5)), ring((2.5, 1.0))
+    points = [np.concatenate([beside, ahead]) if k < 4 else ahead for k in range(10)]
+    obstacles = sorted(obstacles_of(ObstacleForecast(5.0, 0.1, points, np.zeros(10), np.zeros(10))),
+                       key=lambda o: o.points[:, 0].mean())
+    assert len(obstacles) == 2
+    lost = obstacles[0]
+    assert lost.points.mean(axis=0) == pytest.approx([0.4, -0.5]) and lost.time == pytest.approx(5.1)
+    assert lost.origin == pytest.approx([0.4, -0.5]) and lost.velocity == pytest.approx([0.0, 0.0])
+    assert obstacles[1].time == pytest.approx(6.0)
+
+
 def test_out_of_view_obstacles_are_kept_moving_and_forgotten_after_the_timeout():
     memory = ObstacleMemory(timeout=2.0)
     beside = Obstacle(ring((0.0, 1.0)), np.array([0.1, 0.0]), time=1.0, seen=0.0)
