@@ -47,6 +47,9 @@ class ObstacleForecast:
     area_growth: np.ndarray       # (K,) ≥ 0: growth of the obstacles' apparent area relative to now
     bearing: np.ndarray           # (K,) rad: direction of the obstacles' centroid (left positive); 0 where none
     pose: np.ndarray | None = None   # (3,) the frame of the points in the planner's start frame; None: at stamp
+    # seen in predicted frames, which can lose an obstacle between the first and the last (it blurs away, or leaves
+    # the view); False: the first frame's obstacles moved on (an extrapolation loses nothing, a jump is its velocity)
+    from_frames: bool = False
 
     @property
     def horizon(self) -> int:

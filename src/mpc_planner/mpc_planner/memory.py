@@ -3,8 +3,8 @@
 A forecast is split into obstacles (clusters of its points); each gets a velocity from where its cluster is at the
 forecast's first and last frames, or (`tracked`) from where it was at the first frames of the last forecasts. Past
 the last frame an obstacle keeps that velocity (or is held, by configuration). One that the forecast's first frame
-has and its last frame no longer does (the predicted frames lost it, or it leaves the view) is still an obstacle,
-where the first frame had it.
+has and its last frame has nothing near enough to be is still an obstacle, where the first frame had it, when the
+frames are predicted images (they lost it, or it leaves the view).
 The memory keeps each obstacle of the last forecasts in the odometry frame; while it is out of the camera's view it
 stays in the cost, moved on at its velocity, until `memory_timeout` after it was last forecast.
 """
@@ -63,32 +63,32 @@ def clusters(points: np.ndarray, link: float = CLUSTER_LINK) -> list[np.ndarray]
 
 def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
     """The obstacles of a forecast at its last frame, in its frame, each with the velocity of its cluster between
-    the first and the last frame (zero for a single-frame forecast or a cluster with no first-frame match); and
-    those of its first frame that no cluster of the last frame continues (the prediction lost them, or they leave
-    the view), held at the first frame's time where it had them: a crosser that the prediction loses as it comes
-    alongside must not drop out of the cost and the memory."""
+    the first and the last frame (zero for a single-frame forecast or a cluster with no first-frame match); and, in
+    a forecast from predicted frames, those of its first frame that no cluster of the last frame is near enough to
+    be (the prediction lost them, or they leave the view), held at the first frame's time where it had them: a
+    crosser that the prediction loses as it comes alongside must not drop out of the cost and the memory."""
     K = forecast.horizon
     last_time = forecast.stamp + K * forecast.frame_period
     span = (K - 1) * forecast.frame_period
+    reach = MAX_OBSTACLE_SPEED * span + CLUSTER_LINK   # the farthest a cluster can have moved over the forecast
     first = [forecast.points[0][i] for i in clusters(forecast.points[0])] if K > 1 else []
-    centres = [f.mean(axis=0) for f in first]
-    continued = set()
-    out = []
-    for index in clusters(forecast.points[-1]):
-        points = forecast.points[-1][index]
+    centres = np.array([f.mean(axis=0) for f in first]).reshape(-1, 2)
+    last = [forecast.points[-1][i] for i in clusters(forecast.points[-1])]
+    out, continued = [], np.zeros(len(first), bool)
+    for points in last:
         velocity, origin = np.zeros(2), None
-        if centres:
-            centre = points.mean(axis=0)
-            gaps = [float(np.hypot(*(centre - f))) for f in centres]
+        if len(first):
+            gaps = np.hypot(*(points.mean(axis=0) - centres).T)
+            continued |= gaps <= reach
             nearest = int(np.argmin(gaps))
-            if gaps[nearest] <= MAX_OBSTACLE_SPEED * span + CLUSTER_LINK:
-                velocity, origin = (centre - centres[nearest]) / span, centres[nearest]
-                continued.add(nearest)
+            if gaps[nearest] <= reach:
+                velocity, origin = (points.mean(axis=0) - centres[nearest]) / span, centres[nearest]
         out.append(Obstacle(points, velocity, last_time, forecast.stamp, origin))
+    if not forecast.from_frames:
+        return out
     first_time = forecast.stamp + forecast.frame_period
-    out += [Obstacle(points, np.zeros(2), first_time, forecast.stamp, centre)
-            for i, (points, centre) in enumerate(zip(first, centres, strict=True)) if i not in continued]
-    return out
+    return out + [Obstacle(first[i], np.zeros(2), first_time, forecast.stamp, centres[i])
+                  for i in np.flatnonzero(~continued)]
 
 
 def first_frame_centres(forecast: ObstacleForecast) -> np.ndarray:

@@ -138,7 +138,7 @@ class PromNetPredictor:
         # growth relative to the first predicted frame, over at least 1 % of the image so specks do not explode
         reference = max(areas[0], 0.01 * H * W)
         growth = np.clip((areas - areas[0]) / reference, 0.0, None)
-        return ObstacleForecast(prediction.stamp, prediction.frame_period, points, growth, bearings)
+        return ObstacleForecast(prediction.stamp, prediction.frame_period, points, growth, bearings, from_frames=True)
 
 
 class ConstantVelocityPredictor:

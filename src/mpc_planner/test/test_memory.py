@@ -33,19 +33,23 @@ def test_each_obstacle_gets_the_velocity_it_has_over_the_forecast():
     assert np.array_equal(obstacles[0].at(7.0, extrapolate=False), obstacles[0].points)
 
 
-def test_an_obstacle_the_prediction_loses_before_its_last_frame_is_still_an_obstacle():
+def test_an_obstacle_the_predicted_frames_lose_before_their_last_is_still_an_obstacle():
     # a crosser beside the robot that the predicted frames lose after the fourth (it leaves the view, or the
     # network blurs it away), and a standing one that they keep: both are obstacles, the lost one where the first
     # frame had it, at the first frame's time
     beside, ahead = ring((0.4, -0.5)), ring((2.5, 1.0))
     points = [np.concatenate([beside, ahead]) if k < 4 else ahead for k in range(10)]
-    obstacles = sorted(obstacles_of(ObstacleForecast(5.0, 0.1, points, np.zeros(10), np.zeros(10))),
-                       key=lambda o: o.points[:, 0].mean())
+    forecast = ObstacleForecast(5.0, 0.1, points, np.zeros(10), np.zeros(10), from_frames=True)
+    obstacles = sorted(obstacles_of(forecast), key=lambda o: o.points[:, 0].mean())
     assert len(obstacles) == 2
     lost = obstacles[0]
     assert lost.points.mean(axis=0) == pytest.approx([0.4, -0.5]) and lost.time == pytest.approx(5.1)
     assert lost.origin == pytest.approx([0.4, -0.5]) and lost.velocity == pytest.approx([0.0, 0.0])
     assert obstacles[1].time == pytest.approx(6.0)
+    # an extrapolation (constant velocity) whose track jumped: its last frame is its velocity, nothing was lost
+    jump = [ring((0.4 + 3.0 * 0.1 * (k + 1), -0.5)) for k in range(10)]
+    (moved,) = obstacles_of(ObstacleForecast(5.0, 0.1, jump, np.zeros(10), np.zeros(10)))
+    assert moved.time == pytest.approx(6.0)
 
 
 def test_out_of_view_obstacles_are_kept_moving_and_forgotten_after_the_timeout():
