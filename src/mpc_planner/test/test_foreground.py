@@ -1,8 +1,19 @@
 """Foreground model: the background estimate, the foreground mask and the ground contact of obstacles."""
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
-from mpc_planner.foreground import BackgroundModel, blob_bottom_centre, drop_low, foreground_mask, ground_contacts
+from mpc_planner.foreground import (
+    BackgroundModel,
+    MovingBackground,
+    blob_bottom_centre,
+    drop_low,
+    foreground_mask,
+    ground_contacts,
+)
+from mpc_planner.optimizer import relative_pose
+from prom_common.floor_warp import warp
 from prom_testing.boxes import Box, camera_64, render
 
 
@@ -54,3 +65,24 @@ def test_what_is_lower_than_min_obstacle_height_is_dropped_and_a_robot_is_kept()
     np.testing.assert_array_equal(drop_low(both, camera, 0.1), only_box)
     np.testing.assert_array_equal(drop_low(both, camera, 0.0), both)   # 0: every blob
     assert not drop_low(both, camera, 0.5).any()          # taller than the box: nothing is left
+
+
+def test_the_moving_background_is_the_median_of_what_each_pixel_saw():
+    """Each pixel's background is the median of the remembered views that saw it (even and odd counts alike), and
+    unknown (NaN) where fewer than MIN_VIEWS did: the views turn, so pixels near the edges are seen by fewer."""
+    camera = camera_64()
+    rng = np.random.default_rng(1)
+    for n in (1, 2, 4, 5):
+        background = MovingBackground(capacity=n)
+        poses = [np.array([0.05 * i, 0.0, 0.15 * (i - n // 2)]) for i in range(n)]
+        for pose in poses:
+            background.update(rng.integers(0, 256, (64, 64), dtype=np.uint8), pose)
+        here = np.array([0.1, 0.0, 0.05])
+        views = np.stack([warp(frame.astype(np.float32), camera, tuple(relative_pose(here, pose)), outside=np.nan)
+                          for frame, pose in background.frames])
+        seen_by = np.count_nonzero(~np.isnan(views), axis=0)
+        assert len(set(seen_by.ravel())) > 1 or n == 1, 'the turns leave some pixels to fewer views'
+        with np.errstate(all='ignore'), warnings.catch_warnings():
+            warnings.simplefilter('ignore', RuntimeWarning)
+            expected = np.where(seen_by >= min(MovingBackground.MIN_VIEWS, n), np.nanmedian(views, axis=0), np.nan)
+        np.testing.assert_array_equal(background.estimate(here, camera), expected.astype(np.float32))
