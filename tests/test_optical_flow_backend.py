@@ -58,12 +58,22 @@ def test_optical_flow_predictions_have_no_latent_and_the_planner_drives_on_them(
         status = last_status(diagnostics, 'mpc_planner: planning') or {}
         return int(status.get('predictions_accepted', 0)) >= 5 and any(t.linear.x > 0.05 for t in twists)
 
+    def self_evaluated() -> bool:   # the predictor's diagnostics (1 Hz) carry its first score of copy-last
+        status = last_status(diagnostics, 'prom_predictor: prediction') or {}
+        try:
+            return bool(np.isfinite(float(status.get('copy_last_ssim_h1', 'nan'))))
+        except ValueError:
+            return False
+
     with NodeProcess('prom_predictor', params=FLOW) as predictor, \
             NodeProcess('mpc_planner', params={'goal_x': 3.0, 'samples': 500}) as planner:
         camera = Camera(probe)
         try:
-            up = probe.wait_until(lambda: planning() or not (predictor.running() and planner.running()), 60)
-            assert up and planning(), predictor.output() + planner.output()
+            # both, before the nodes stop: on a loaded machine the planner can drive before the predictor's
+            # diagnostics have a score to report
+            up = probe.wait_until(lambda: (planning() and self_evaluated())
+                                  or not (predictor.running() and planner.running()), 60)
+            assert up and planning() and self_evaluated(), predictor.output() + planner.output()
         finally:
             camera.close()
         assert predictor.interrupt() == 0, predictor.output()
