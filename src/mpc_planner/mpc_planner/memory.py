@@ -4,7 +4,8 @@ A forecast is split into obstacles (clusters of its points); each gets a velocit
 forecast's first and last frames, or (`tracked`) from where it was at the first frames of the last forecasts. Past
 the last frame an obstacle keeps that velocity (or is held, by configuration). One that the forecast's first frame
 has and its last frame has nothing near enough to be is still an obstacle, where the first frame had it, when the
-frames are predicted images (they lost it, or it leaves the view).
+frames are predicted images (they lost it, or it leaves the view); the planner puts it into the frames' own cost
+layers as well as those past them.
 The memory keeps each obstacle of the last forecasts in the odometry frame; while it is out of the camera's view it
 stays in the cost, moved on at its velocity, until `memory_timeout` after it was last forecast.
 """
@@ -30,6 +31,7 @@ class Obstacle:
     time: float                   # s, node clock
     seen: float                   # stamp of the forecast it last came from
     origin: np.ndarray | None = None   # (2,) its cluster's centre at the forecast's first frame; None: no match
+    lost: bool = False            # only the forecast's first frame has it (see obstacles_of)
 
     def at(self, t: float, extrapolate: bool = True) -> np.ndarray:
         """(M, 2) points at time t (moved at the velocity, or held where they were)."""
@@ -78,16 +80,17 @@ def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
     for points in last:
         velocity, origin = np.zeros(2), None
         if len(first):
-            gaps = np.hypot(*(points.mean(axis=0) - centres).T)
+            centre = points.mean(axis=0)
+            gaps = np.hypot(*(centre - centres).T)
             continued |= gaps <= reach
             nearest = int(np.argmin(gaps))
             if gaps[nearest] <= reach:
-                velocity, origin = (points.mean(axis=0) - centres[nearest]) / span, centres[nearest]
+                velocity, origin = (centre - centres[nearest]) / span, centres[nearest]
         out.append(Obstacle(points, velocity, last_time, forecast.stamp, origin))
     if not forecast.from_frames:
         return out
     first_time = forecast.stamp + forecast.frame_period
-    return out + [Obstacle(first[i], np.zeros(2), first_time, forecast.stamp, centres[i])
+    return out + [Obstacle(first[i], np.zeros(2), first_time, forecast.stamp, centres[i], lost=True)
                   for i in np.flatnonzero(~continued)]
 
 

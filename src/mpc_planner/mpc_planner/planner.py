@@ -257,10 +257,12 @@ class MpcPlanner:
         if c.obstacle_extrapolation == 'tracked':
             self._track(forecast, current, to_world)
         extrapolate = c.obstacle_extrapolation != 'hold'
+        lost = [o for o in current if o.lost]   # the frames lost them: in the frames' own layers too
         points = []
         for k in range(max(layers, forecast.horizon)):
             t = forecast.stamp + (k + 1) * forecast.frame_period
-            own = [forecast.points[k]] if k < forecast.horizon else [o.at(t, extrapolate) for o in current]
+            own = [forecast.points[k], *(o.at(t, extrapolate) for o in lost)] if k < forecast.horizon \
+                else [o.at(t, extrapolate) for o in current]
             points.append(np.concatenate([np.zeros((0, 2)), *own, *(o.at(t, extrapolate) for o in remembered)]))
         return build_cost_map(points, forecast.stamp, forecast.frame_period, c)
 

@@ -227,6 +227,19 @@ def test_the_plan_reaches_past_the_forecast_and_obstacles_move_on_in_it():
 
 
 
+def test_an_obstacle_the_predicted_frames_lose_stays_in_their_own_layers():
+    # predicted frames that have a standing box for their first four frames and then lose it (the network blurs
+    # it away as it comes alongside): the layers of the frames that lost it still have it where the first frame
+    # did, as do those past the forecast
+    p = planner(time_steps=30, model_dt=0.1, camera_pitch=0.0)
+    t = ready(p) + 0.1
+    p.on_prediction(prediction(CAMERA, [[Box(1.5, 0.3)] if k < 4 else [] for k in range(10)], stamp=t), t)
+    assert p.cost_map is not None
+    cells = [np.argwhere(p.cost_map.cost[layer] >= 1.0).mean(axis=0) for layer in (0, 6, 9, 20)]
+    for layer_cells in cells[1:]:
+        assert layer_cells == pytest.approx(cells[0], abs=1.0), 'held where the first frame had it'
+
+
 @pytest.mark.parametrize('extrapolation, moved', [('constant_velocity', 0.0), ('tracked', 0.3 * 2.9)])
 def test_tracked_extrapolation_moves_on_an_obstacle_that_each_prediction_holds_still(extrapolation, moved):
     # predictions that keep a crossing box where it is now in all their frames (a predictor that under-moves it),
