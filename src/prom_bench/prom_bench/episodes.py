@@ -24,7 +24,7 @@ from prom_predictor.inference import Backend, load_backend
 from prom_predictor.model_card import ModelCard, load_card
 from prom_sim.env import SimEnv, SimEnvConfig
 from prom_sim.robot import BASE_RADIUS
-from prom_sim.scenarios import family, in_view
+from prom_sim.scenarios import HALF_FOV, family, in_view
 
 from prom_bench.policies import Policy, make_policy
 
@@ -36,6 +36,7 @@ cv2.ipp.setUseIPP(False)
 HIT_STEPS = (1, 5, 10)   # horizon steps the forecast is checked at (0.1, 0.5, 1 s ahead at the usual period)
 HIT_MARGIN = 0.25        # m beyond the crosser's outline that still counts as "it said the crosser would be there"
 HIT_RANGE = 3.0          # m: crossers farther away are out of the planner's cost map anyway
+OUT_OF_VIEW_DEG = math.degrees(HALF_FOV)   # a collision with the crosser's centre beyond this bearing: out of view
 
 
 @dataclass(frozen=True)
@@ -226,6 +227,8 @@ def summarise(episodes: list[Episode]) -> dict[str, Any]:
     return {'episodes': n, 'success_rate': rate('goal'), 'success_95': interval('goal'),
             'collision_rate': rate('collision'), 'collision_95': interval('collision'),
             'timeout_rate': rate('timeout'),
+            'collisions_out_of_view': sum(e.outcome == 'collision' and abs(e.bearing_at_closest_deg) > OUT_OF_VIEW_DEG
+                                          for e in episodes),
             'mean_time_to_goal_s': mean(times), 'mean_min_clearance_m': mean([e.min_clearance_m for e in episodes]),
             'mean_path_length_m': mean([e.path_length_m for e in episodes]),
             'forecast_hit_rate': forecast_rates(episodes),

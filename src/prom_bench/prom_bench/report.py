@@ -10,7 +10,15 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-from prom_bench.episodes import HIT_MARGIN, HIT_RANGE, HIT_STEPS, BenchConfig, Episode, summarise
+from prom_bench.episodes import (
+    HIT_MARGIN,
+    HIT_RANGE,
+    HIT_STEPS,
+    OUT_OF_VIEW_DEG,
+    BenchConfig,
+    Episode,
+    summarise,
+)
 
 RESULTS_BEGIN, RESULTS_END = '<!-- closed_loop results -->', '<!-- /closed_loop results -->'
 
@@ -85,6 +93,16 @@ def markdown(results: dict[str, Any]) -> str:
                 cells.append(f'{t} / {c}')
             lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
         lines.append('')
+        lines += [f'Episodes by outcome: goal / collision (of them, with the crosser\'s centre beyond the camera\'s '
+                  f'±{OUT_OF_VIEW_DEG:.0f}°) / time-out:', '',
+                  '| policy | ' + ' | '.join(f"`{r['family']}`" for r in runs) + ' |', '|---|' + '---|' * len(runs)]
+        for name in policies:
+            cells = []
+            for r in runs:
+                s = r['policies'].get(name, {}).get('summary')
+                cells.append('–' if s is None else outcome_cell(s))
+            lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
+        lines.append('')
         lines += rate_table(runs, 'forecast_hit_rate',
                             f'Forecast hit rate (a crosser in view within {HIT_RANGE:g} m: step k put an obstacle '
                             f'within {HIT_MARGIN} m of where it truly was k frames later):')
@@ -97,6 +115,14 @@ def markdown(results: dict[str, Any]) -> str:
               + (f", ego model `{r['model']['ego_model']}`" if 'ego_model' in r['model'] else '') + ')'
               for r in results['runs']]
     return '\n'.join(lines) + '\n'
+
+
+def outcome_cell(summary: dict[str, Any]) -> str:
+    """'goals / collisions (out of view) / time-outs' as counts of the summary's episodes."""
+    n = summary['episodes']
+    count = (lambda key: round(summary[key] * n))   # noqa: E731
+    return (f"{count('success_rate')} / {count('collision_rate')} ({summary['collisions_out_of_view']}) / "
+            f"{count('timeout_rate')}")
 
 
 def rate_table(runs: list[dict[str, Any]], key: str, title: str) -> list[str]:

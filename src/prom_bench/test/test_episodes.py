@@ -113,6 +113,13 @@ def test_summary_rates_count_outcomes_with_wilson_intervals():
     assert low < 0.5 < high
 
 
+def test_a_collision_with_the_crossers_centre_beyond_the_cameras_view_counts_as_out_of_view():
+    bearings = {'collision': [30.0, -70.0, 50.5], 'goal': [80.0]}
+    rows = [Episode('p', i, outcome, 10.0, 0.0, bearing, 3.0, 0.0, 1.0)
+            for i, (outcome, bearing) in enumerate((o, b) for o, bs in bearings.items() for b in bs)]
+    assert summarise(rows)['collisions_out_of_view'] == 2   # -70° and 50.5°, beyond ±50°; not the goal's
+
+
 def test_wilson_interval_matches_the_textbook_values():
     assert wilson(97, 100) == pytest.approx((0.9154, 0.9897), abs=1e-3)
     assert wilson(0, 20) == pytest.approx((0.0, 0.1611), abs=1e-3)

@@ -31,6 +31,7 @@ def test_a_family_rerun_replaces_its_entry_and_keeps_the_others(tmp_path):
     table = markdown(results)
     assert '| `mpc_oracle` | 75% [30%, 95%] / 25% | 50% [15%, 85%] / 25% |' in table
     assert '| `straight` | 0% [0%, 49%] / 100% | – |' in table
+    assert '| `mpc_oracle` | 3 / 1 (0) / 0 | 2 / 1 (0) / 1 |' in table, 'goals / collisions (out of view) / time-outs'
     assert readme_table(results) in table
     plot(results, tmp_path / 'closed_loop.png')
     assert (tmp_path / 'closed_loop.png').stat().st_size > 1000
