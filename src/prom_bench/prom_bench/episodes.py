@@ -217,6 +217,11 @@ def wilson(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def collided_out_of_view(outcome: str, bearing_deg: float) -> bool:
+    """A collision with the crosser's centre beyond the camera's half field of view at the closest approach."""
+    return outcome == 'collision' and abs(bearing_deg) > OUT_OF_VIEW_DEG
+
+
 def summarise(episodes: list[Episode]) -> dict[str, Any]:
     n = len(episodes)
     times = [e.time_s for e in episodes if e.success]
@@ -227,8 +232,7 @@ def summarise(episodes: list[Episode]) -> dict[str, Any]:
     return {'episodes': n, 'success_rate': rate('goal'), 'success_95': interval('goal'),
             'collision_rate': rate('collision'), 'collision_95': interval('collision'),
             'timeout_rate': rate('timeout'),
-            'collisions_out_of_view': sum(e.outcome == 'collision' and abs(e.bearing_at_closest_deg) > OUT_OF_VIEW_DEG
-                                          for e in episodes),
+            'collisions_out_of_view': sum(collided_out_of_view(e.outcome, e.bearing_at_closest_deg) for e in episodes),
             'mean_time_to_goal_s': mean(times), 'mean_min_clearance_m': mean([e.min_clearance_m for e in episodes]),
             'mean_path_length_m': mean([e.path_length_m for e in episodes]),
             'forecast_hit_rate': forecast_rates(episodes),

@@ -17,6 +17,7 @@ from prom_bench.episodes import (
     OUT_OF_VIEW_DEG,
     BenchConfig,
     Episode,
+    collided_out_of_view,
     summarise,
 )
 
@@ -99,8 +100,7 @@ def markdown(results: dict[str, Any]) -> str:
         for name in policies:
             cells = []
             for r in runs:
-                s = r['policies'].get(name, {}).get('summary')
-                cells.append('–' if s is None else outcome_cell(s))
+                cells.append(outcome_cell(r['policies'][name]) if name in r['policies'] else '–')
             lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
         lines.append('')
         lines += rate_table(runs, 'forecast_hit_rate',
@@ -117,12 +117,12 @@ def markdown(results: dict[str, Any]) -> str:
     return '\n'.join(lines) + '\n'
 
 
-def outcome_cell(summary: dict[str, Any]) -> str:
-    """'goals / collisions (out of view) / time-outs' as counts of the summary's episodes."""
-    n = summary['episodes']
-    count = (lambda key: round(summary[key] * n))   # noqa: E731
-    return (f"{count('success_rate')} / {count('collision_rate')} ({summary['collisions_out_of_view']}) / "
-            f"{count('timeout_rate')}")
+def outcome_cell(policy: dict[str, Any]) -> str:
+    """'goals / collisions (out of view) / time-outs', counted over a policy's episodes in a results entry."""
+    episodes = policy['episodes']
+    count = (lambda outcome: sum(e['outcome'] == outcome for e in episodes))   # noqa: E731
+    out = sum(collided_out_of_view(e['outcome'], e['bearing_at_closest_deg']) for e in episodes)
+    return f"{count('goal')} / {count('collision')} ({out}) / {count('timeout')}"
 
 
 def rate_table(runs: list[dict[str, Any]], key: str, title: str) -> list[str]:
