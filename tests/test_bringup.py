@@ -9,6 +9,7 @@ from prom_testing.harness import NodeProcess
 REPO = Path(__file__).resolve().parents[1]
 
 IMAGES = REPO / 'src/camera_replay/test/data/images'
+DDS_LEASE = 20.0   # s: Fast DDS's default participant lease duration
 
 
 def test_a_replay_that_ends_stops_the_stack_and_it_exits_zero():
@@ -28,8 +29,11 @@ def test_ctrl_c_stops_every_node_and_it_exits_zero(probe):
         assert probe.wait_until(lambda: {'prom_predictor', 'mpc_planner'} <= set(probe.node_names())
                                 and 'thread(s)' in stack.output() or not stack.running(), timeout=60), stack.output()
         assert stack.running(), stack.output()
-        assert stack.interrupt(timeout=30) == 0, stack.output()
-        assert probe.wait_until(lambda: not {'prom_predictor', 'mpc_planner'} & set(probe.node_names()), timeout=10)
+        assert stack.interrupt(timeout=30) == 0, stack.output()   # 0: every node exited, and exited 0
+        # and they left the ROS graph. A participant that shuts down says so at once; where that last message is
+        # lost (a loaded machine), the others drop it when its lease runs out: 20 s, Fast DDS's default
+        assert probe.wait_until(lambda: not {'prom_predictor', 'mpc_planner'} & set(probe.node_names()),
+                                timeout=DDS_LEASE + 5.0), probe.node_names()
         assert 'interrupted; stopping the others' in stack.output()
 
 
