@@ -133,6 +133,7 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
     visible: list[np.ndarray] = []
     estimator_vs_pose: list[np.ndarray] = []
     motion = []
+    environment = np.array([videos[source.locate(i)[0]].environment for i in range(len(source))])
     for start in range(0, len(source), batch):
         idx = list(range(start, min(start + batch, len(source))))
         windows = np.stack([source[i] for i in idx]).astype(np.float32) / 255.0  # (B, n_in + n_out, C, H, W)
@@ -173,13 +174,21 @@ def score(predictors: list[Predictor], spec: DataSpec, videos: list[Any], batch:
             'position_miss_rate': [round(float(1 - cat['found'][seen[:, h], h].mean()), 4) if seen[:, h].any()
                                    else None for h in range(seen.shape[1])],
         }
+    by_environment = {}
+    if len(set(environment)) > 1:   # the paper's Fig. 8/9: each environment on its own
+        for env in sorted(set(environment)):
+            rows = environment == env
+            by_environment[str(env)] = {
+                'n_windows': int(rows.sum()),
+                'models': {name: {k: _mean(np.concatenate(a[k])[rows]) for k in ('ssim', 'psnr')}
+                           for name, a in acc.items()}}
     gaps = np.concatenate(estimator_vs_pose)
     gaps = gaps[np.isfinite(gaps)]
     moves = np.concatenate(motion)
     film = int(np.nanargmax(np.where(np.isfinite(moves), moves, -1.0))) if len(moves) else 0
     return {'models': results, 'n_windows': len(source), 'filmstrip_window': film,
             'mover_visible_rate': round(float(seen.mean()), 4),
-            'position_truth': 'projected_pose' if moving else 'true_frame',
+            'position_truth': 'projected_pose' if moving else 'true_frame', 'by_environment': by_environment,
             'estimator_vs_manifest_px': {'median': _round(np.median(gaps)) if len(gaps) else None,
                                          'p90': _round(np.percentile(gaps, 90)) if len(gaps) else None,
                                          'n': int(len(gaps))}}
@@ -272,6 +281,16 @@ def markdown(result: dict[str, Any]) -> str:
     lines.append('Position-miss rate (no foreground found in the prediction where the mover is visible): ' + ', '.join(
         f'{name} {np.mean([r for r in m["position_miss_rate"] if r is not None]):.2f}'
         for name, m in result['models'].items()) + '.')
+    for key, title, fmt in METRICS[:2]:
+        if not result.get('by_environment'):
+            break
+        lines += ['', f'**{title} per environment** (windows: ' + ', '.join(
+            f'{env} {e["n_windows"]}' for env, e in result['by_environment'].items()) + ')', '',
+                  '| environment | model | ' + head.removeprefix('| model | '), '|---' + rule]
+        for env, e in result['by_environment'].items():
+            for name, m in e['models'].items():
+                cells = ['—' if v is None else fmt.format(v) for v in m[key]]
+                lines.append(f'| {env} | {name} | ' + ' | '.join(cells) + ' |')
     floor = result.get('estimator_vs_manifest_px', {})
     if result.get('position_truth') == 'projected_pose':
         lines += ['', 'Moving camera: the position error is measured against the crosser\'s true pose projected '
@@ -300,6 +319,30 @@ def plot_curves(result: dict[str, Any], key: str, ylabel: str, path: Path) -> No
         ', validation' if result.get('part') == 'val' else ''))
     ax.grid(alpha=0.3)
     ax.legend()
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_environments(result: dict[str, Any], path: Path) -> None:
+    """SSIM against horizon in each environment, one panel each (the paper's Fig. 8)."""
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    envs = result['by_environment']
+    period = result['data']['frame_period']
+    fig, axes = plt.subplots(1, len(envs), figsize=(3.2 * len(envs), 3.0), dpi=120, sharey=True, squeeze=False)
+    for ax, (env, e) in zip(axes[0], envs.items(), strict=True):
+        for name, m in e['models'].items():
+            ys = [np.nan if v is None else v for v in m['ssim']]
+            ax.plot([(h + 1) * period for h in range(len(ys))], ys, marker='o', markersize=3, label=name)
+        ax.set_title(f'{env} ({e["n_windows"]} windows)', fontsize=9)
+        ax.set_xlabel('horizon (s)')
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel('SSIM')
+    axes[0][-1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -477,6 +520,8 @@ def _main(argv: list[str]) -> int:
     plot_curves(result, 'ssim', 'SSIM', out.with_name(out.name + '_ssim.png'))
     plot_curves(result, 'psnr', 'PSNR (dB)', out.with_name(out.name + '_psnr.png'))
     plot_curves(result, 'position_error_px', 'position error (px)', out.with_name(out.name + '_position.png'))
+    if result['by_environment']:
+        plot_environments(result, out.with_name(out.name + '_environments.png'))
     source = make_windows(videos, spec, spec.test_step)
     window = source[result['filmstrip_window']].astype(np.float32)[None] / 255.0
     motion = source.motion(result['filmstrip_window'])[None]

@@ -128,3 +128,34 @@ def test_on_a_moving_camera_the_background_of_each_predicted_frame_is_the_floor_
     frame[0, 34:40, 20:26] = 1.0
     found = foreground_position(frame[:, floor], bg[2][:, floor])
     assert np.linalg.norm(found - [22.5, 36.5 - floor.start]) < 1.0
+
+
+def _write_clip(path, moving, n=120, size=32):
+    import cv2
+    path.parent.mkdir(parents=True, exist_ok=True)
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter.fourcc(*'FFV1'), 10, (size, size))
+    for t in range(n):
+        frame = np.full((size, size, 3), 50, np.uint8)
+        u = 2 + (t % 24 if moving else 10)
+        frame[12:18, u:u + 6] = 230
+        writer.write(frame)
+    writer.release()
+
+
+def test_arm_footage_is_scored_in_each_environment_apart(tmp_path):
+    # two environments in the ARM layout: in one the square moves, in the other it stands
+    for k in range(4):
+        _write_clip(tmp_path / 'data' / 'lab' / 'straight' / f'v{k}.avi', moving=True)
+        _write_clip(tmp_path / 'data' / 'yard' / 'straight' / f'v{k}.avi', moving=False)
+    out = tmp_path / 'res' / 'arm'
+    assert main(['--data', str(tmp_path / 'data'), '--split', 'time', '--test-step', '5', '--threads', '1',
+                 '--out', str(out)]) == 0
+    result = json.loads(out.with_suffix('.json').read_text())
+    envs = result['by_environment']
+    assert set(envs) == {'lab', 'yard'}
+    assert sum(e['n_windows'] for e in envs.values()) == result['n_windows']
+    still, moving = envs['yard']['models']['copy_last'], envs['lab']['models']['copy_last']
+    assert min(still['ssim']) > 0.99 > moving['ssim'][-1]   # copy-last is right where nothing moves, only there
+    table = out.with_suffix('.md').read_text()
+    assert '**SSIM ↑ per environment**' in table and '| yard | optical_flow |' in table
+    assert (tmp_path / 'res' / 'arm_environments.png').stat().st_size > 1000
