@@ -201,7 +201,8 @@ def _parse_size(text: str) -> tuple[int, int]:
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog='generate', description='Render a prom_sim dataset preset (ARM layout).')
-    p.add_argument('--preset', required=True, help=f'one of: {", ".join(sorted(PRESETS))}')
+    p.add_argument('--preset', required=True, help=f'one of: {", ".join(sorted(PRESETS))}; several joined by + '
+                   '(arm+paper) render the videos of each into one dataset')
     p.add_argument('--out', required=True, type=Path, help='output folder (created if missing)')
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--fps', type=float, default=None, help='frames per second (default: the preset\'s, 30; ego 10)')

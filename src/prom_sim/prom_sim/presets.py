@@ -7,6 +7,9 @@
 - `arm`: the ARM dataset's trajectory families (straight line, arc, incline left→right, incline right→left) at three
   depths from the camera, in four environments, 4 videos per cell.
 - `ego`: a moving camera: the observer is itself a robot driving among 0–2 crossers (prom_sim/ego_motion.py).
+
+Presets join with `+` (`arm+paper`: the videos of both, each drawn as in its own preset, so a video and its split
+side are the same in the union as alone).
 """
 from __future__ import annotations
 
@@ -145,16 +148,18 @@ PRESET_FPS = {'ego': EGO_FPS}   # the others: 30, the ARM dataset's
 def preset_specs(name: str, seed: int, fps: float | None = None, size: tuple[int, int] = (320, 240),
                  limit: int | None = None, max_duration: float | None = None,
                  ) -> list[VideoSpec | EgoVideoSpec]:
-    """The videos of preset `name`; `limit` keeps the first N (they cover every cell before repeating one),
-    `max_duration` shortens every video (for quick tests)."""
-    try:
-        make = PRESETS[name]
-    except KeyError:
-        raise PresetError(f'unknown preset {name!r}: choose one of {", ".join(sorted(PRESETS))}') from None
-    fps = PRESET_FPS.get(name, 30.0) if fps is None else fps
-    if fps <= 0 or size[0] < 16 or size[1] < 16:
+    """The videos of preset `name` (presets joined by `+`: each one's videos in turn); `limit` keeps the first N
+    (of one preset, they cover every cell before repeating one), `max_duration` shortens every video (quick tests)."""
+    parts = name.split('+')
+    unknown = [part for part in parts if part not in PRESETS]
+    if unknown or len(set(parts)) < len(parts):
+        raise PresetError(f'unknown or repeated preset {name!r}: choose one of {", ".join(sorted(PRESETS))}, or '
+                          "several joined by '+'") from None
+    if (fps is not None and fps <= 0) or size[0] < 16 or size[1] < 16:
         raise PresetError(f'fps must be > 0 and the size at least 16x16 (got fps={fps}, size={size[0]}x{size[1]})')
-    specs: list[VideoSpec | EgoVideoSpec] = list(make(seed, fps, size[0], size[1]))
+    specs: list[VideoSpec | EgoVideoSpec] = [
+        spec for part in parts
+        for spec in PRESETS[part](seed, PRESET_FPS.get(part, 30.0) if fps is None else fps, size[0], size[1])]
     if limit is not None:
         specs = specs[:max(limit, 0)]
     if max_duration is not None:

@@ -5,6 +5,7 @@ import hashlib
 import json
 import math
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -99,9 +100,16 @@ def test_arm_preset_covers_every_cell_four_times():
     assert len({s.path for s in specs}) == 192
 
 
-def test_unknown_preset_is_a_clear_error():
-    with pytest.raises(PresetError, match="unknown preset 'gazebo'.*arm, ego, paper"):
-        preset_specs('gazebo', seed=0)
+def test_presets_joined_by_plus_hold_each_ones_videos_as_drawn_alone():
+    union = preset_specs('arm+paper', seed=0)
+    assert union == preset_specs('arm', seed=0) + preset_specs('paper', seed=0)   # the same videos: paths, gains, seeds
+    assert len({s.path for s in union}) == len(union) == 272
+
+
+@pytest.mark.parametrize('name', ['gazebo', 'arm+gazebo', 'arm+arm'])
+def test_unknown_preset_is_a_clear_error(name):
+    with pytest.raises(PresetError, match=re.escape(f"unknown or repeated preset '{name}'") + '.*arm, ego, paper'):
+        preset_specs(name, seed=0)
 
 
 def test_unwritable_output_is_a_clear_error(tiny, tmp_path):
@@ -138,7 +146,7 @@ def test_command_line_errors_are_one_line_and_exit_1(tmp_path, capsys):
     from prom_common.cli import run_cli
     assert run_cli(main_cli, ['--preset', 'gazebo', '--out', str(tmp_path)]) == 1
     err = capsys.readouterr().err
-    assert err.count('\n') == 1 and "unknown preset 'gazebo'" in err
+    assert err.count('\n') == 1 and "unknown or repeated preset 'gazebo'" in err
     blocked = tmp_path / 'file'
     blocked.write_text('')
     assert run_cli(main_cli, ['--preset', 'paper', '--out', str(blocked / 'x'), '--limit', '1']) == 1
