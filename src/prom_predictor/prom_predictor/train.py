@@ -112,6 +112,10 @@ def build_parser() -> argparse.ArgumentParser:
                         '--ego-warp: from it warped by the ego-motion) by more than --mover-threshold; 0: plain MSE. '
                         'The validation loss is the same objective')
     p.add_argument('--mover-threshold', type=float, default=0.05, help='grey-level change (0-1) that counts as moved')
+    p.add_argument('--base-relative', type=float, default=0.0, metavar='EPS',
+                   help="weight each predicted frame's error by EPS / (EPS + the base's MSE on it): error relative to "
+                   'doing nothing (the last frame; with --ego-warp it warped), so the near horizons count as much '
+                   'as the far; 0: off. The validation loss is the same objective')
     p.add_argument('--clip-grad-norm', type=float, default=1.0, help='0 disables')
     p.add_argument('--seed', type=int, default=0, help='weights and data order')
     p.add_argument('--out', required=True, help='run folder: checkpoint, metrics.csv, TensorBoard events')
@@ -189,14 +193,21 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
 
 
 def objective(pred: torch.Tensor, target: torch.Tensor, base: torch.Tensor, mover_weight: float = 0.0,
-              threshold: float = 0.05) -> torch.Tensor:
+              threshold: float = 0.05, base_relative: float = 0.0) -> torch.Tensor:
     """Per-window loss (B,) of predicted frames (B, n_out, C, H, W): the MSE, or with `mover_weight` > 0 the squared
     error weighted 1 + mover_weight where the true frame differs from `base` (what doing nothing predicts: the last
     frame, or it warped by the ego-motion) by more than `threshold`. Those pixels are what moves on its own (and
-    what the warp gets wrong); a crosser is a few per cent of them, so plain MSE learns to keep it nearly still."""
+    what the warp gets wrong); a crosser is a few per cent of them, so plain MSE learns to keep it nearly still.
+    With `base_relative` = eps > 0 each predicted frame's error is then weighted eps / (eps + the base's MSE on that
+    frame), detached: error relative to what doing nothing gets, so that the near horizons, where the last frame is
+    nearly right and plain MSE hardly looks, weigh as much as the far ones."""
     error = (pred - target).square()
     if mover_weight > 0:
         error = error * (1.0 + mover_weight * ((target - base).abs() > threshold).to(error.dtype))
+    if base_relative > 0:
+        per_frame = error.flatten(2).mean(2)                                       # (B, n_out)
+        base_mse = (base - target).detach().square().flatten(2).mean(2)           # (B, n_out), base broadcast
+        return (per_frame * (base_relative / (base_relative + base_mse))).mean(1)
     return error.flatten(1).mean(1)
 
 
@@ -377,7 +388,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
             base = bases_of(batch_source, idx, x[:, :cfg.n_in], conditions[0])
             conditions.append(base)
         pred, _ = module(x[:, :cfg.n_in], *conditions)
-        return objective(pred, x[:, cfg.n_in:], base, args.mover_weight, args.mover_threshold)
+        return objective(pred, x[:, cfg.n_in:], base, args.mover_weight, args.mover_threshold, args.base_relative)
 
     def validate() -> float:
         """Mean MSE over every validation window (each process scores its share), the model in eval mode. A new

@@ -35,6 +35,18 @@ def test_the_mover_weight_counts_errors_where_the_scene_moved_more_and_zero_is_p
     torch.testing.assert_close(weighted[0], plain[0] + 4.0 * moved_error / target[0].numel())
 
 
+def test_base_relative_weighs_each_frame_by_how_far_doing_nothing_is_from_it():
+    target = torch.zeros(1, 2, 1, 4, 4)
+    target[0, 1] = 0.5                              # frame 1: the scene changed; frame 0: as the base
+    base = torch.zeros(1, 1, 1, 4, 4)
+    pred = torch.full_like(target, 0.1)             # MSE 0.01 on frame 0, 0.16 on frame 1
+    eps = 0.01
+    relative = objective(pred, target, base, base_relative=eps)
+    # frame 0: the base is exact (weight 1); frame 1: the base's MSE is 0.25 (weight 0.01 / 0.26)
+    torch.testing.assert_close(relative, torch.tensor([(0.4 ** 2 * eps / (eps + 0.25) + 0.01) / 2]))
+    assert relative < objective(pred, target, base)   # the far frame, which doing nothing gets wrong, counts less
+
+
 def test_resume_gives_the_same_weights_as_an_uninterrupted_run(tmp_path):
     straight, split = tmp_path / 'straight', tmp_path / 'split'
     assert main([*TINY, '--epochs', '9', '--steps', '6', '--out', str(straight)]) == 0
