@@ -1,16 +1,19 @@
-"""The shipped models (models/prom_net_paper, models/prom_net_ego) are what their cards say, and ONNX Runtime gives
-what torch gives."""
+"""The shipped models (models/prom_net_paper, models/prom_net_arm, models/prom_net_ego) are what their cards say, and
+ONNX Runtime gives what torch gives."""
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
 import onnxruntime as ort
+import pytest
 import torch
 from prom_predictor.model import load_model
 from prom_predictor.model_card import load_card
 
 SHIPPED = Path(__file__).resolve().parents[3] / 'models' / 'prom_net_paper'
+ARM = SHIPPED.parent / 'prom_net_arm'
 
 
 def test_card_matches_the_node_contract():
@@ -21,8 +24,23 @@ def test_card_matches_the_node_contract():
     assert {'trajectory', 'goal'} <= set(card.evaluation)
 
 
-def test_onnx_runtime_matches_torch_on_the_shipped_model():
-    card = load_card(SHIPPED)
+def test_the_arm_model_names_its_data_by_preset_and_is_the_shipped_one_fine_tuned():
+    card = load_card(ARM)  # every file's sha256 checked
+    assert (card.n_in, card.n_out, card.channels, card.height, card.width, card.frame_period) == \
+        (10, 10, 1, 64, 64, 0.1)
+    assert card.params == load_card(SHIPPED).params and not card.input_names[1:]   # frames alone
+    data = card.training['data']
+    assert data['source']['preset'] == 'arm+paper' and data['source']['seed'] == 0 and 'root' not in data
+    assert len(data['source']['manifest_sha256']) == 64 and data['split'] == 'trajectory'
+    assert card.training['fine_tuned_from']['name'] in ('prom_net_paper', 'prom_net_arm')
+    assert '/work/' not in json.dumps(card.training)   # no path of the machine that trained it
+    environments = card.evaluation['trajectory']['by_environment']
+    assert set(environments) == {'airstrip', 'atrium_day', 'atrium_night', 'pavement', 'sim_lab'}
+
+
+@pytest.mark.parametrize('folder', [SHIPPED, ARM], ids=lambda f: f.name)
+def test_onnx_runtime_matches_torch_on_the_shipped_model(folder):
+    card = load_card(folder)
     session = ort.InferenceSession(str(card.onnx_path), providers=['CPUExecutionProvider'])
     # Frames like the camera's: a smooth background and a dark blob, moving; plus noise so every pixel varies.
     rng = np.random.default_rng(0)
@@ -39,8 +57,9 @@ def test_onnx_runtime_matches_torch_on_the_shipped_model():
     assert 0.0 <= predicted.min() and predicted.max() <= 1.0
 
 
-def test_every_shipped_backend_passed_the_accuracy_gate_on_the_held_out_split():
-    card = load_card(SHIPPED)
+@pytest.mark.parametrize('folder', [SHIPPED, ARM], ids=lambda f: f.name)
+def test_every_shipped_backend_passed_the_accuracy_gate_on_the_held_out_split(folder):
+    card = load_card(folder)
     assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
     for name, entry in card.backends.items():
         verdict = entry['accuracy']
