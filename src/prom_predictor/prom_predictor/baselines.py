@@ -7,6 +7,7 @@ optical-flow baseline as a backend (`backend:=optical_flow`) without it.
 """
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol, cast
@@ -68,6 +69,18 @@ class OpticalFlow:
         return out
 
 
+_per_thread = threading.local()   # an OpenCV DIS object is not shared between threads
+
+
+def flow_extrapolation(frames: np.ndarray, n_out: int) -> np.ndarray:
+    """OpticalFlow's prediction of frames (B, n_in, C, H, W): what a flow-base PROM-Net composites against (its
+    `base` input, made from the frames by whoever runs the model: the backends, training, evaluation)."""
+    flow = getattr(_per_thread, 'flow', None)
+    if flow is None or flow.n_out != n_out:
+        flow = _per_thread.flow = OpticalFlow(n_out, name='flow_base')
+    return flow.predict(np.ascontiguousarray(frames, np.float32))
+
+
 class TorchPredictor:
     """A trained torch model (PROM-Net or FC-LSTM) whose forward returns (predicted, latent). A model with
     `ego_warp` also needs `warp`, the EgoWarp of the camera its frames come from."""
@@ -94,6 +107,8 @@ class TorchPredictor:
             if self.warp is None:
                 raise ConfigError(f'{self.name} composites against the ego-warped frame: it needs the camera model')
             conditions.append(torch.from_numpy(np.ascontiguousarray(self.warp.predict(frames, motion), np.float32)))
+        elif getattr(cfg, 'flow_base', False):
+            conditions.append(torch.from_numpy(flow_extrapolation(frames, self.n_out)))
         with torch.no_grad():
             predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)), *conditions)
         return predicted.numpy()
@@ -110,7 +125,7 @@ class BackendPredictor:
 
     @property
     def needs_warp(self) -> bool:
-        return 'base' in self.card.conditioning
+        return self.card.ego_warped
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         frames = np.ascontiguousarray(frames, np.float32)

@@ -47,7 +47,7 @@ class EgoConditioning:
     def __init__(self, card: ModelCard, motion_timeout: float, mounting: tuple[float, float, float]) -> None:
         self.card = card
         self.needs_motion = 'motion' in card.conditioning
-        self.needs_camera = 'base' in card.conditioning
+        self.needs_camera = card.ego_warped
         self.motion_timeout = motion_timeout
         self.mounting = mounting                              # camera_height, camera_pitch, camera_x_offset
         self._lock = threading.Lock()
@@ -160,7 +160,8 @@ class EgoConditioning:
     def health(self) -> tuple[str, list[tuple[str, str]]]:
         """(a warning, '' when none; key/values) for the node's diagnostic status."""
         if not self.needs_motion:
-            return '', [('conditioning', 'none')]
+            return '', [('conditioning', 'base: the frames extrapolated by optical flow' if self.card.base_from_frames
+                         else 'none')]
         with self._lock:
             received, rejected, without = dict(self.received), dict(self.rejected), dict(self.without)
             missing, waiting, intrinsics = self.last_missing, self.waiting, self._intrinsics

@@ -50,7 +50,7 @@ from prom_predictor.model import (
     count_params,
     load_model,
 )
-from prom_predictor.model_card import CONDITIONS, ModelCard, TensorSpec, load_card, without_machine_paths
+from prom_predictor.model_card import CONDITIONS, FLOW_BASE, ModelCard, TensorSpec, load_card, without_machine_paths
 from prom_predictor.train import BEST, load_checkpoint, run_checkpoint
 
 WEIGHTS = 'weights.safetensors'
@@ -70,7 +70,7 @@ INT8_SETTINGS: dict[str, Any] = {
 def input_names(cfg: Any) -> list[str]:
     """The model's inputs in order: 'frames', then what a PROM-Net config conditions it on ('motion', 'base')."""
     return ['frames', *(['motion'] if getattr(cfg, 'motion', False) else []),
-            *(['base'] if getattr(cfg, 'ego_warp', False) else [])]
+            *(['base'] if getattr(cfg, 'uses_base', False) else [])]
 
 
 def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, height: int, width: int,
@@ -172,6 +172,7 @@ def calibration_windows(spec: Any, cfg: Any = None, count: int = CALIBRATION_WIN
     """`count` input windows evenly spaced over the training split, per input of the model `cfg` describes: frames
     (N, n_in, C, H, W) float32 in [0, 1], and for a conditioned model their motion and warped last frames, made as
     training makes them."""
+    from prom_predictor.baselines import flow_extrapolation
     from prom_predictor.data import bases_of, make_windows, motion_of
 
     source = make_windows(splits(spec).train, spec, spec.train_step)
@@ -184,6 +185,8 @@ def calibration_windows(spec: Any, cfg: Any = None, count: int = CALIBRATION_WIN
         out['motion'] = motion.numpy()
         if 'base' in names:
             out['base'] = bases_of(source, picks, torch.from_numpy(frames), motion).numpy().astype(np.float32)
+    elif 'base' in names:   # a flow base: made from the frames
+        out['base'] = flow_extrapolation(frames, spec.n_out)
     return out
 
 
@@ -245,9 +248,18 @@ def conditioning(cfg: Any, frame_period: float, camera: dict[str, Any] | None = 
     """The card's `conditioning`: per input besides the frames, what it holds, in which units, frames and time step
     ({} for a model of frames alone). `camera`: the training footage's camera (manifest form), recorded for the
     ego warp."""
-    if not isinstance(cfg, PromNetConfig) or not cfg.motion:
+    if not isinstance(cfg, PromNetConfig) or not (cfg.motion or cfg.flow_base):
         return {}
     n_in, n_out = cfg.n_in, cfg.n_out
+    if cfg.flow_base:
+        return {'base': {
+            'summary': 'the last input frame extrapolated by dense optical flow to each predicted frame',
+            'shape': [n_out, cfg.channels, cfg.height, cfg.width], 'units': 'frame values in [0, 1]',
+            'source': FLOW_BASE,
+            'what': 'prom_predictor.baselines.flow_extrapolation(frames, n_out): OpenCV DIS flow (ultrafast preset) '
+                    'from the last frame back to the one before, the last frame remapped along k times that flow '
+                    'for predicted frame k',
+            'needs': 'nothing beyond the frames: every backend makes it from them'}}
     out: dict[str, dict[str, Any]] = {'motion': {
         'summary': "the robot's (v, w): odometry at each input frame, then planned to each predicted frame",
         'shape': [n_in + n_out, 2], 'columns': ['v', 'w'], 'units': ['m/s', 'rad/s'],

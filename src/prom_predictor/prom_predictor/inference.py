@@ -4,7 +4,8 @@ A backend takes `frames` float32 (1, n_in, C, H, W) in [0, 1] and returns `predi
 and `latent` float32 (1, *latent_shape), the ONNX contract of the model card. A card with `conditioning` also needs
 `motion` float32 (1, n_in + n_out, 2), the robot's (v m/s, w rad/s) measured at each input frame then planned to each
 predicted one, and for an ego-warp model `base` float32 (1, n_out, C, H, W), the last frame warped to each predicted
-frame's planned pose (prom_predictor.ego_warp); a backend refuses to run such a model without them
+frame's planned pose (prom_predictor.ego_warp); a backend refuses to run such a model without them. A flow-base
+model's `base` (the frames extrapolated by optical flow) is made by the backend itself from the frames
 (ConditioningError), and a model without conditioning ignores them. Backends are registered by name; none
 but `torch` imports torch. `load_backend` checks at start-up, with one prediction on a blank window, that the model
 serves exactly what its card promises, so a mismatch is a clear error before the first camera frame.
@@ -52,6 +53,10 @@ def model_inputs(card: ModelCard, frames: np.ndarray, motion: np.ndarray | None 
     batch = len(frames)
     wanted = {'motion': (batch, card.n_in + card.n_out, 2),
               'base': (batch, card.n_out, card.channels, card.height, card.width)}
+    if base is None and card.base_from_frames:   # a flow base is made here, from the frames, for every backend
+        from prom_predictor.baselines import flow_extrapolation
+
+        base = flow_extrapolation(frames, card.n_out)
     given = {'motion': motion, 'base': base}
     feed = {'frames': frames}
     for name in card.input_names[1:]:

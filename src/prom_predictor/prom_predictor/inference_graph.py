@@ -103,7 +103,8 @@ class PromNetInference(nn.Module):
 
 def inference_graph(model: nn.Module) -> nn.Module:
     """What `export` writes to ONNX for `model`: the rearranged graph where it applies, else the model itself."""
-    # A model conditioned on motion is exported as it is: the rearrangement is written for the frames alone.
-    if isinstance(model, PromNet) and model.cfg.skip64 and model.cfg.output == 'composite' and not model.cfg.motion:
+    # A model conditioned on motion or a base is exported as it is: the rearrangement is written for the frames alone.
+    if isinstance(model, PromNet) and model.cfg.skip64 and model.cfg.output == 'composite' and not model.cfg.motion \
+            and not model.cfg.uses_base:
         return PromNetInference(model)
     return model

@@ -11,7 +11,10 @@ velocity over the predicted ones), tiled into the 8×8 bottleneck as CDNA and SA
 well, each predicted frame is composited against the last frame warped by the planned ego-motion (prom_predictor.
 ego_warp: the ground-plane homography of the camera model, computed outside the network from the camera the frames
 come from), and the full-size skip reads that warped frame: the network only has to draw what the warp gets wrong,
-the movers. Plain torch."""
+the movers. With `flow_base` instead (a still or a moving camera, no motion needed), the frame composited against
+is the last frame extrapolated by dense optical flow (prom_predictor.baselines.flow_extrapolation, computed outside
+the network from the frames): sub-pixel motion, which the drawn frames blur, comes from the flow, and the network
+draws where the flow goes wrong. Plain torch."""
 from __future__ import annotations
 
 import json
@@ -48,9 +51,15 @@ class PromNetConfig:
     output: str = 'composite'  # 'frame': the decoder draws each frame (the paper); 'composite': see the module doc
     motion: bool = False  # conditioned on the robot's (v, w) per frame: measured over the inputs, planned after
     ego_warp: bool = False  # composite against the ego-warped last frame (a `base` input); needs motion, composite
+    flow_base: bool = False  # composite against the flow-extrapolated last frame (a `base` made from the frames)
 
     def ch(self, n: int) -> int:
         return max(1, round(n * self.width_mult))
+
+    @property
+    def uses_base(self) -> bool:
+        """The composite is against a `base` input (ego-warped or flow-extrapolated), not the last frame."""
+        return self.ego_warp or self.flow_base
 
     @property
     def latent_shape(self) -> list[int]:
@@ -67,6 +76,8 @@ class PromNetConfig:
             raise ValueError(f'output must be one of {", ".join(OUTPUTS)}, got {self.output!r}')
         if self.ego_warp and not (self.motion and self.output == 'composite' and self.skip64):
             raise ValueError('ego_warp needs motion, the composite output and skip64')
+        if self.flow_base and (self.ego_warp or self.output != 'composite' or not self.skip64):
+            raise ValueError('flow_base needs the composite output and skip64, and excludes ego_warp')
 
 
 @dataclass
@@ -139,7 +150,7 @@ class PromNet(nn.Module):
         else:
             self.up3 = nn.ConvTranspose2d(d3, out_ch, 4, stride=2, padding=1)
             self.head = nn.Identity()
-        if cfg.ego_warp:   # start by trusting the warp (mask ≈ 0.98): the network learns where it is wrong
+        if cfg.uses_base:   # start by trusting the base (mask ≈ 0.98): the network learns where it is wrong
             assert isinstance(self.head, nn.Conv2d) and self.head.bias is not None
             with torch.no_grad():
                 self.head.bias[cfg.channels:] = 4.0
@@ -149,11 +160,15 @@ class PromNet(nn.Module):
         """frames (B, n_in, C, H, W) in [0, 1] → predicted (B, n_out, C, H, W) in [0, 1], latent (B, 32, H/8, W/8).
         motion (B, n_in + n_out, 2): the robot's (v, w) in m/s and rad/s, measured while each input frame was taken,
         then planned on the way to each predicted one (required with cfg.motion, else ignored). base (B, n_out, C, H,
-        W): the last frame warped to each predicted frame's planned pose (required with cfg.ego_warp)."""
+        W): the last frame warped to each predicted frame's planned pose (required with cfg.ego_warp), or extrapolated
+        by optical flow (with cfg.flow_base). The inputs come in the card's order (frames, then motion, then base,
+        each only if the model takes it), so a model with a base and no motion takes its base second."""
+        if not self.cfg.motion and base is None:
+            motion, base = None, motion
         B, T, C, H, W = frames.shape
-        if self.cfg.ego_warp and (base is None or base.shape != (B, self.cfg.n_out, C, H, W)):
-            raise ValueError(f'this model composites against the ego-warped last frame: pass base '
-                             f'(B, {self.cfg.n_out}, {C}, {H}, {W})')
+        if self.cfg.uses_base and (base is None or base.shape != (B, self.cfg.n_out, C, H, W)):
+            raise ValueError(f'this model composites against the {"ego-warped" if self.cfg.ego_warp else "flow"} '
+                             f'last frame: pass base (B, {self.cfg.n_out}, {C}, {H}, {W})')
         tiled: Tensor | None = None
         if self.cfg.motion:
             if motion is None or motion.shape != (B, T + self.cfg.n_out, 2):
@@ -176,7 +191,7 @@ class PromNet(nn.Module):
         skip16 = s1[0]  # (B, e1, H/4, W/4)
         skip32 = pooled.reshape(B, T, *pooled.shape[1:])[:, -1]  # (B, c1, H/2, W/2)
         skip64 = full.reshape(B, T, *full.shape[1:])[:, -1]  # (B, c1, H, W)
-        if base is not None and self.cfg.ego_warp:   # the warped frames' features instead, one per predicted frame
+        if base is not None and self.cfg.uses_base:   # the base frames' features instead, one per predicted frame
             warped = torch.relu(self.conv1(base.reshape(B * self.cfg.n_out, C, H, W)))
             warped = warped.reshape(B, self.cfg.n_out, *warped.shape[1:])
         d1, d2 = s2, s1  # forecaster states start from the encoder's
@@ -190,10 +205,10 @@ class PromNet(nn.Module):
             d3 = self.dec3(torch.cat([y, skip32], dim=1), d3)
             y = self.up3(self.bn3(d3[0]))
             if self.cfg.skip64:  # (B, c1, H, W) + the last (or warped) frame's features → (B, C[+1], H, W)
-                y = self.head(torch.cat([torch.relu(y), warped[:, k] if self.cfg.ego_warp else skip64], dim=1))
+                y = self.head(torch.cat([torch.relu(y), warped[:, k] if self.cfg.uses_base else skip64], dim=1))
             if self.cfg.output == 'composite':  # mask · last (or warped) frame + (1 − mask) · drawn frame
                 mask = torch.sigmoid(y[:, C:])
-                kept = base[:, k] if base is not None and self.cfg.ego_warp else frames[:, -1]
+                kept = base[:, k] if base is not None and self.cfg.uses_base else frames[:, -1]
                 out.append(mask * kept + (1 - mask) * torch.sigmoid(y[:, :C]))
             else:
                 out.append(torch.sigmoid(y))  # (B, C, H, W)
@@ -277,7 +292,7 @@ def count_flops(model: nn.Module, n_in: int, channels: int, height: int, width: 
             cfg = getattr(model, 'cfg', None)
             conditions = [torch.zeros(1, n_in + cfg.n_out, 2)] if cfg is not None and getattr(cfg, 'motion', False) \
                 else []
-            if cfg is not None and getattr(cfg, 'ego_warp', False):
+            if cfg is not None and getattr(cfg, 'uses_base', False):
                 conditions.append(torch.zeros(1, cfg.n_out, channels, height, width))
             model(torch.zeros(1, n_in, channels, height, width), *conditions)
     finally:

@@ -25,6 +25,7 @@ from prom_predictor.errors import ModelCardError
 
 CARD_FORMAT = 'prom-model-card/1'
 CONDITIONS = ('motion', 'base')   # the inputs besides the frames a card may name in `conditioning`, in input order
+FLOW_BASE = 'optical_flow'   # conditioning.base.source of a base made from the frames (else the ego-warped frame)
 
 
 @dataclass(frozen=True)
@@ -77,6 +78,17 @@ class ModelCard:
     def backend_files(self, backend: str) -> list[str]:
         """The relative paths a backend runs from ([] when the card has none for it)."""
         return list(self.backends.get(backend, {}).get('files', []))
+
+    @property
+    def base_from_frames(self) -> bool:
+        """Its `base` is the frames extrapolated by optical flow, made by whoever runs it, not a conditioning input
+        from the robot's motion (prom_predictor.baselines.flow_extrapolation)."""
+        return self.conditioning.get('base', {}).get('source') == FLOW_BASE
+
+    @property
+    def ego_warped(self) -> bool:
+        """Its `base` is the last frame warped along the planned ego-motion (needs camera_info and motion)."""
+        return 'base' in self.conditioning and not self.base_from_frames
 
     @property
     def input_names(self) -> list[str]:
@@ -195,7 +207,7 @@ def _check_values(card: ModelCard, path: Path) -> None:
             isinstance(c, dict) for c in card.conditioning.values()):
         raise ModelCardError(f'model card {path}: "conditioning" must map inputs among {", ".join(CONDITIONS)} to '
                              f'what they hold, got {card.conditioning!r}')
-    if 'base' in card.conditioning and 'motion' not in card.conditioning:
+    if card.ego_warped and 'motion' not in card.conditioning:
         raise ModelCardError(f'model card {path}: conditioned on "base" (the ego-warped frame) but not on "motion", '
                              'which that frame is warped by')
     if not isinstance(card.backends, dict) or not all(

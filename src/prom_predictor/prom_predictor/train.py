@@ -30,6 +30,7 @@ from prom_common.cli import run_cli
 from torch import nn
 from torch.utils.data.distributed import DistributedSampler
 
+from prom_predictor.baselines import flow_extrapolation
 from prom_predictor.data import (
     DEFAULT_HELD_OUT_GOAL,
     SPLITS,
@@ -94,6 +95,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--ego-warp', action='store_true',
                    help='with --motion (implied): composite each predicted frame against the last frame warped by '
                    "the planned ego-motion through the manifest's camera model (prom_predictor.ego_warp)")
+    p.add_argument('--flow-base', action='store_true',
+                   help='composite each predicted frame against the last frame extrapolated by optical flow '
+                   '(prom_predictor.baselines.flow_extrapolation) instead of the last frame itself; with --fine-tune '
+                   'it may be added to a card without it (the weights are the same)')
     p.add_argument('--hidden', type=int, default=FcLstmConfig.hidden, help='FC-LSTM hidden units')
     p.add_argument('--rgb', action='store_true', help='colour frames (3 channels) instead of grey')
     p.add_argument('--size', type=int, default=64, help='frame height = width in pixels')
@@ -189,7 +194,7 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
     if args.arch == 'fc_lstm':
         return FcLstmConfig(hidden=args.hidden, **common)
     return PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion or args.ego_warp,
-                         ego_warp=args.ego_warp, **common)
+                         ego_warp=args.ego_warp, flow_base=args.flow_base, **common)
 
 
 def objective(pred: torch.Tensor, target: torch.Tensor, base: torch.Tensor, mover_weight: float = 0.0,
@@ -311,6 +316,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     ckpt_path, best_path = out / CHECKPOINT, out / BEST
     spec = data_spec(args)
     cfg = config_from_dict(card.arch) if card is not None else model_config(args)
+    if card is not None and args.flow_base and isinstance(cfg, PromNetConfig) and not cfg.flow_base:
+        cfg = dataclasses.replace(cfg, flow_base=True)   # a flow base added to the card's model: the same weights
     state: dict[str, Any] | None = None
     if args.resume:
         state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')
@@ -386,6 +393,9 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         base = x[:, cfg.n_in - 1:cfg.n_in]   # what doing nothing predicts: the last frame
         if getattr(cfg, 'ego_warp', False):   # the last frame warped along the plan: what the mask keeps
             base = bases_of(batch_source, idx, x[:, :cfg.n_in], conditions[0])
+            conditions.append(base)
+        elif getattr(cfg, 'flow_base', False):   # the last frame extrapolated by optical flow: what the mask keeps
+            base = torch.from_numpy(flow_extrapolation(x[:, :cfg.n_in].cpu().numpy(), cfg.n_out)).to(device)
             conditions.append(base)
         pred, _ = module(x[:, :cfg.n_in], *conditions)
         return objective(pred, x[:, cfg.n_in:], base, args.mover_weight, args.mover_threshold, args.base_relative)

@@ -2,9 +2,11 @@
 follow what happened."""
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 from prom_common.camera import CameraModel
+from prom_predictor.baselines import OpticalFlow
 from prom_predictor.conditioning import Conditions
 from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConfigError
@@ -162,6 +164,26 @@ def test_the_backend_switches_at_run_time_only_on_the_same_side_of_model_or_no_m
 @pytest.fixture(scope='module')
 def ego_card(tmp_path_factory):
     return load_card(write_ego_fixture_model(tmp_path_factory.mktemp('ego'), n_in=3, n_out=2, size=16))
+
+
+def test_a_flow_base_model_predicts_from_the_frames_alone_about_what_optical_flow_does(tmp_path):
+    card = load_card(write_ego_fixture_model(tmp_path, n_in=3, n_out=2, size=32, flow_base=True))
+    assert card.input_names == ['frames', 'base'] and card.base_from_frames and not card.ego_warped
+    core = _core(card)   # no odometry, plan or camera_info: its base is made from the frames
+    texture = cv2.GaussianBlur(np.random.default_rng(0).uniform(0, 255, (32, 32)), (0, 0), 2.0)
+    for i in range(3):   # a texture moving right a pixel per frame
+        image = np.ascontiguousarray(np.roll(texture, i, axis=1).astype(np.uint8))
+        assert core.on_image('mono8', 32, 32, 32, image.tobytes(), False, i * PERIOD_NS, 'cam', i * 0.1) is None
+    window = core.mailbox.take(timeout=0)
+    predicted, _, conditions = core.infer(window)
+    assert conditions.motion is None and conditions.base is None   # nothing from the robot; the backend made it
+    flow = OpticalFlow(2).predict(window.frames)
+    last = np.repeat(window.frames[:, -1:], 2, axis=1)
+    # the untrained mask keeps ≈ 0.98 of its base: the flow's frames, not the last one
+    assert np.abs(predicted - flow).mean() < 0.2 * np.abs(last - flow).mean()
+    sent, held = core.fallback(window, predicted, conditions)
+    assert not held.any() and np.array_equal(sent, predicted)
+    assert dict(core.health(now=0.3)[2])['conditioning'] == 'base: the frames extrapolated by optical flow'
 
 
 def test_a_conditioned_model_predicts_on_the_odometry_and_plan_it_heard_and_says_so(ego_card):

@@ -286,6 +286,22 @@ def test_fine_tuning_starts_from_the_cards_weights_and_architecture(tiny_card, t
     assert _val_losses(scratch)[0] != pytest.approx(start, rel=1e-3)   # from scratch it starts elsewhere
 
 
+def test_a_flow_base_added_when_fine_tuning_keeps_the_cards_weights_and_composites_against_the_flow(tiny_card,
+                                                                                                    tmp_path):
+    from prom_predictor.model_card import load_card
+
+    card_dir, source_best = tiny_card
+    card = load_card(card_dir)
+    assert not card.arch.get('flow_base', False)
+    run = tmp_path / 'flow'
+    assert main(['--synthetic', '8', '--batch', '4', '--threads', '1', '--steps', '1', '--fine-tune', str(card_dir),
+                 '--flow-base', '--out', str(run)]) == 0
+    state = _state(run)
+    assert state['arch'] == {**card.arch, 'flow_base': True} and state['fine_tuned_from']['id'] == card.id
+    # the same weights at step 0, now fed the flow's frames: another validation loss than the card's own
+    assert _val_losses(run)[0] != pytest.approx(source_best['best_val_loss'], rel=1e-4)
+
+
 def test_fine_tuning_refuses_options_the_card_contradicts(tiny_card, tmp_path, capsys):
     card_dir, _ = tiny_card
     assert main(['--synthetic', '8', '--size', '64', '--rgb', '--steps', '1', '--fine-tune', str(card_dir),

@@ -94,11 +94,13 @@ def write_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n_out
 
 
 def write_ego_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n_out: int = 10, size: int = 64,
-                            width_mult: float = 0.25, name: str = 'fixture_ego_warp', backends: bool = False) -> Path:
+                            width_mult: float = 0.25, name: str = 'fixture_ego_warp', backends: bool = False,
+                            flow_base: bool = False) -> Path:
     """An untrained ego-warp PROM-Net (conditioned on motion and the ego-warped frame) exported into `folder` as
     `export` writes a trained one (with `backends`, also the OpenVINO IR and the torch weights as backends; never the
     int8 model, which needs data): its mask starts at ≈ 0.98 on the warped frame, so it predicts about what the ego
-    warp does. The card's path."""
+    warp does. With `flow_base`, a flow-base PROM-Net instead (no motion; its base is the frames extrapolated by
+    optical flow), which predicts about what optical flow does. The card's path."""
     import json
 
     import torch
@@ -108,15 +110,16 @@ def write_ego_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    cfg = PromNetConfig(n_in=n_in, n_out=n_out, height=size, width=size, width_mult=width_mult, motion=True,
-                        ego_warp=True)
+    cfg = PromNetConfig(n_in=n_in, n_out=n_out, height=size, width=size, width_mult=width_mult, motion=not flow_base,
+                        ego_warp=not flow_base, flow_base=flow_base)
     torch.manual_seed(0)
     model = build_model(cfg).eval()
     arch = config_to_dict(cfg)
     save_file({k: v.contiguous() for k, v in model.state_dict().items()}, str(folder / WEIGHTS),
               metadata={'arch': json.dumps(arch)})
     export_onnx(model, folder / ONNX, n_in, cfg.channels, size, size)
-    training = {'data': {'frame_period': 0.1}, 'note': 'untrained test fixture: about the ego warp of the last frame'}
+    training = {'data': {'frame_period': 0.1}, 'note': 'untrained test fixture: about the '
+                + ('optical-flow extrapolation' if flow_base else 'ego warp') + ' of the last frame'}
     card = build_card(name, arch, training, model, {})
     if backends:
         export_openvino(folder / ONNX, folder / OPENVINO_IR[0])
