@@ -150,10 +150,15 @@ class PromNet(nn.Module):
         else:
             self.up3 = nn.ConvTranspose2d(d3, out_ch, 4, stride=2, padding=1)
             self.head = nn.Identity()
-        if cfg.uses_base:   # start by trusting the base (mask ≈ 0.98): the network learns where it is wrong
-            assert isinstance(self.head, nn.Conv2d) and self.head.bias is not None
-            with torch.no_grad():
-                self.head.bias[cfg.channels:] = 4.0
+        if cfg.uses_base:
+            self.trust_base()
+
+    def trust_base(self) -> None:
+        """Start by trusting the base (the mask's bias at 4: it keeps ≈ 0.98 of the base everywhere): the network
+        learns where the base is wrong."""
+        assert self.cfg.uses_base and isinstance(self.head, nn.Conv2d) and self.head.bias is not None
+        with torch.no_grad():
+            self.head.bias[self.cfg.channels:] = 4.0
 
     def forward(self, frames: Tensor, motion: Tensor | None = None, base: Tensor | None = None
                 ) -> tuple[Tensor, Tensor]:

@@ -22,7 +22,7 @@ import sys
 import time
 from dataclasses import asdict
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import torch
 import torch.distributed as dist
@@ -49,6 +49,7 @@ from prom_predictor.model import (
     ARCHS,
     OUTPUTS,
     FcLstmConfig,
+    PromNet,
     PromNetConfig,
     build_model,
     config_from_dict,
@@ -98,7 +99,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--flow-base', action='store_true',
                    help='composite each predicted frame against the last frame extrapolated by optical flow '
                    '(prom_predictor.baselines.flow_extrapolation) instead of the last frame itself; with --fine-tune '
-                   'it may be added to a card without it (the weights are the same)')
+                   "it may be added to a card without it (its weights, the mask's bias set to trust the flow)")
     p.add_argument('--hidden', type=int, default=FcLstmConfig.hidden, help='FC-LSTM hidden units')
     p.add_argument('--rgb', action='store_true', help='colour frames (3 channels) instead of grey')
     p.add_argument('--size', type=int, default=64, help='frame height = width in pixels')
@@ -366,6 +367,8 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         log(f'resumed {ckpt_path} at step {step} (epoch {epoch}, batch {batch_in_epoch})')
     elif card is not None:
         model.load_state_dict(load_model(card).state_dict())
+        if getattr(cfg, 'flow_base', False) and not card.arch.get('flow_base', False):
+            cast(PromNet, model).trust_base()   # a new flow base: start as the flow does, as from scratch
         log(f'fine-tuning {card.id} ({args.fine_tune})')
     commands.append(shlex.join(['train', *argv]))
     net: nn.Module = model

@@ -1,5 +1,5 @@
-"""The shipped models (models/prom_net_paper, models/prom_net_arm, models/prom_net_ego) are what their cards say, and
-ONNX Runtime gives what torch gives."""
+"""The shipped models (models/prom_net_paper, models/prom_net_arm, models/prom_net_flow, models/prom_net_ego) are what
+their cards say, and ONNX Runtime gives what torch gives."""
 from __future__ import annotations
 
 import json
@@ -14,6 +14,7 @@ from prom_predictor.model_card import load_card
 
 SHIPPED = Path(__file__).resolve().parents[3] / 'models' / 'prom_net_paper'
 ARM = SHIPPED.parent / 'prom_net_arm'
+FLOW = SHIPPED.parent / 'prom_net_flow'
 
 
 def test_card_matches_the_node_contract():
@@ -57,7 +58,28 @@ def test_onnx_runtime_matches_torch_on_the_shipped_model(folder):
     assert 0.0 <= predicted.min() and predicted.max() <= 1.0
 
 
-@pytest.mark.parametrize('folder', [SHIPPED, ARM], ids=lambda f: f.name)
+def test_the_flow_base_model_is_the_shipped_one_fine_tuned_and_makes_its_base_from_the_frames():
+    from prom_predictor.baselines import flow_extrapolation
+    from prom_predictor.inference import load_backend
+
+    card = load_card(FLOW)  # every file's sha256 checked
+    assert card.input_names == ['frames', 'base'] and card.base_from_frames and card.arch['flow_base']
+    assert card.params == load_card(SHIPPED).params and card.training['fine_tuned_from']['name'] == 'prom_net_paper'
+    data = card.training['data']
+    assert data['source']['preset'] == 'paper' and data['source']['seed'] == 0 and 'root' not in data
+    assert '/work/' not in json.dumps(card.training)
+    rng = np.random.default_rng(0)
+    frames = np.full((1, 10, 1, 64, 64), 0.7, np.float32)
+    for t in range(10):
+        frames[:, t, 0, 25:45, 20 + t:34 + t] = 0.1
+    frames = np.clip(frames + rng.normal(0, 0.02, frames.shape), 0, 1).astype(np.float32)
+    predicted, _ = load_backend('onnxruntime', card, 1).predict(frames)   # the backend makes the base itself
+    with torch.no_grad():
+        want, _ = load_model(card)(torch.from_numpy(frames), torch.from_numpy(flow_extrapolation(frames, 10)))
+    assert np.abs(predicted - want.numpy()).max() < 1e-4
+
+
+@pytest.mark.parametrize('folder', [SHIPPED, ARM, FLOW], ids=lambda f: f.name)
 def test_every_shipped_backend_passed_the_accuracy_gate_on_the_held_out_split(folder):
     card = load_card(folder)
     assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
