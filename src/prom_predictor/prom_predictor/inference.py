@@ -238,9 +238,11 @@ def window_shape(card: ModelCard) -> tuple[int, int, int, int, int]:
 
 
 def blank_conditions(card: ModelCard) -> dict[str, np.ndarray]:
-    """Standing still: zero motion, and the (blank) last frame as every warped one, for what the card needs."""
+    """Standing still: zero motion, and the (blank) last frame as every warped one, for what the card needs; a flow
+    base is left to the backend, which makes it from the frames as it will on every window."""
     shapes = {'motion': (1, card.n_in + card.n_out, 2), 'base': (1, card.n_out, card.channels, card.height, card.width)}
-    return {name: np.zeros(shapes[name], np.float32) for name in card.input_names[1:]}
+    return {name: np.zeros(shapes[name], np.float32) for name in card.input_names[1:]
+            if not (name == 'base' and card.base_from_frames)}
 
 
 def model_free_card(backend: str, n_in: int, n_out: int, frame_period: float, width: int, height: int,
@@ -263,6 +265,10 @@ def load_backend(name: str, card: ModelCard, threads: int) -> Backend:
     if name not in BACKENDS:
         raise ModelCardError(f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)} (or {AUTO})")
     backend = BACKENDS[name](card, threads)
+    if card.base_from_frames:   # its optical flow runs on the backend's threads too
+        import cv2
+
+        cv2.setNumThreads(threads)
     where = f'{name} backend for {card.root / "card.json"}'
     try:
         predicted, latent = backend.predict(np.zeros(window_shape(card), np.float32), **blank_conditions(card))

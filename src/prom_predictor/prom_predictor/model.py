@@ -76,8 +76,10 @@ class PromNetConfig:
             raise ValueError(f'output must be one of {", ".join(OUTPUTS)}, got {self.output!r}')
         if self.ego_warp and not (self.motion and self.output == 'composite' and self.skip64):
             raise ValueError('ego_warp needs motion, the composite output and skip64')
-        if self.flow_base and (self.ego_warp or self.output != 'composite' or not self.skip64):
-            raise ValueError('flow_base needs the composite output and skip64, and excludes ego_warp')
+        if self.flow_base and (self.ego_warp or self.motion or self.output != 'composite' or not self.skip64
+                               or self.n_in < 2):
+            raise ValueError('flow_base needs the composite output, skip64 and two input frames or more (the flow '
+                             'is taken between the last two), and excludes motion and ego_warp')
 
 
 @dataclass

@@ -193,9 +193,16 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
     common: dict[str, Any] = dict(n_in=args.n_in, n_out=args.n_out, height=args.size, width=args.size,
                                   channels=3 if args.rgb else 1)
     if args.arch == 'fc_lstm':
+        if args.flow_base or args.motion or args.ego_warp:
+            raise ConfigError('--flow-base, --motion and --ego-warp are PROM-Net options (--arch prom_net)')
         return FcLstmConfig(hidden=args.hidden, **common)
-    return PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion or args.ego_warp,
-                         ego_warp=args.ego_warp, flow_base=args.flow_base, **common)
+    cfg = PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion or args.ego_warp,
+                        ego_warp=args.ego_warp, flow_base=args.flow_base, **common)
+    try:
+        cfg.validate()
+    except ValueError as e:
+        raise ConfigError(str(e)) from None
+    return cfg
 
 
 def objective(pred: torch.Tensor, target: torch.Tensor, base: torch.Tensor, mover_weight: float = 0.0,
@@ -317,8 +324,12 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     ckpt_path, best_path = out / CHECKPOINT, out / BEST
     spec = data_spec(args)
     cfg = config_from_dict(card.arch) if card is not None else model_config(args)
-    if card is not None and args.flow_base and isinstance(cfg, PromNetConfig) and not cfg.flow_base:
-        cfg = dataclasses.replace(cfg, flow_base=True)   # a flow base added to the card's model: the same weights
+    if card is not None and args.flow_base and not getattr(cfg, 'flow_base', False):
+        try:   # a flow base added to the card's model: the same weights
+            cfg = dataclasses.replace(cast(PromNetConfig, cfg), flow_base=True)
+            cfg.validate()
+        except (TypeError, ValueError) as e:
+            raise ConfigError(f'--flow-base on {card.name}: {e}') from None
     state: dict[str, Any] | None = None
     if args.resume:
         state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')

@@ -326,3 +326,11 @@ def test_a_bag_with_two_cameras_needs_the_topic_and_trains_on_the_one_named(tmp_
     assert main([*args, '--topic', '/front/image_raw', '--out', str(tmp_path / 'run')]) == 0
     state = _state(tmp_path / 'run')
     assert state['step'] == 1 and state['data']['topic'] == '/front/image_raw'
+
+
+@pytest.mark.parametrize('options', [['--flow-base', '--motion'], ['--flow-base', '--n-in', '1'],
+                                     ['--flow-base', '--arch', 'fc_lstm']])
+def test_a_flow_base_it_cannot_have_is_refused_with_one_line(options, tmp_path, capsys):
+    assert main(['--synthetic', '8', '--steps', '1', *options, '--out', str(tmp_path / 'run')]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and ('flow_base' in err[0] or '--flow-base' in err[0]), err
