@@ -27,6 +27,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from prom_predictor.baselines import flow_extrapolation
 from prom_predictor.errors import ConditioningError, ModelCardError
 from prom_predictor.model_card import ModelCard
 
@@ -54,8 +55,6 @@ def model_inputs(card: ModelCard, frames: np.ndarray, motion: np.ndarray | None 
     wanted = {'motion': (batch, card.n_in + card.n_out, 2),
               'base': (batch, card.n_out, card.channels, card.height, card.width)}
     if base is None and card.base_from_frames:   # a flow base is made here, from the frames, for every backend
-        from prom_predictor.baselines import flow_extrapolation
-
         base = flow_extrapolation(frames, card.n_out)
     given = {'motion': motion, 'base': base}
     feed = {'frames': frames}

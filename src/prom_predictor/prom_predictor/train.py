@@ -324,12 +324,13 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     ckpt_path, best_path = out / CHECKPOINT, out / BEST
     spec = data_spec(args)
     cfg = config_from_dict(card.arch) if card is not None else model_config(args)
-    if card is not None and args.flow_base and not getattr(cfg, 'flow_base', False):
+    adds_flow_base = card is not None and args.flow_base and not card.arch.get('flow_base', False)
+    if adds_flow_base:
         try:   # a flow base added to the card's model: the same weights
             cfg = dataclasses.replace(cast(PromNetConfig, cfg), flow_base=True)
             cfg.validate()
         except (TypeError, ValueError) as e:
-            raise ConfigError(f'--flow-base on {card.name}: {e}') from None
+            raise ConfigError(f'--flow-base on {args.fine_tune}: {e}') from None
     state: dict[str, Any] | None = None
     if args.resume:
         state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')
@@ -378,7 +379,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         log(f'resumed {ckpt_path} at step {step} (epoch {epoch}, batch {batch_in_epoch})')
     elif card is not None:
         model.load_state_dict(load_model(card).state_dict())
-        if getattr(cfg, 'flow_base', False) and not card.arch.get('flow_base', False):
+        if adds_flow_base:
             cast(PromNet, model).trust_base()   # a new flow base: start as the flow does, as from scratch
         log(f'fine-tuning {card.id} ({args.fine_tune})')
     commands.append(shlex.join(['train', *argv]))
