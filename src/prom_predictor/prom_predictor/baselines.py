@@ -97,20 +97,20 @@ class TorchPredictor:
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         import torch
 
-        conditions = []
+        conditions: dict[str, torch.Tensor] = {}
         cfg = getattr(self.model, 'cfg', None)
         if getattr(cfg, 'motion', False):
             if motion is None:
                 raise ConfigError(f'{self.name} is conditioned on motion: score it on windows that carry it')
-            conditions = [torch.from_numpy(np.ascontiguousarray(motion, np.float32))]
+            conditions['motion'] = torch.from_numpy(np.ascontiguousarray(motion, np.float32))
         if getattr(cfg, 'ego_warp', False):
             if self.warp is None:
                 raise ConfigError(f'{self.name} composites against the ego-warped frame: it needs the camera model')
-            conditions.append(torch.from_numpy(np.ascontiguousarray(self.warp.predict(frames, motion), np.float32)))
+            conditions['base'] = torch.from_numpy(np.ascontiguousarray(self.warp.predict(frames, motion), np.float32))
         elif getattr(cfg, 'flow_base', False):
-            conditions.append(torch.from_numpy(flow_extrapolation(frames, self.n_out)))
+            conditions['base'] = torch.from_numpy(flow_extrapolation(frames, self.n_out))
         with torch.no_grad():
-            predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)), *conditions)
+            predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)), **conditions)
         return predicted.numpy()
 
 

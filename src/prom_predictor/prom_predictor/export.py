@@ -76,7 +76,7 @@ def input_names(cfg: Any) -> list[str]:
 def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, height: int, width: int,
                 rearranged: bool = True) -> None:
     """`model` as ONNX; PROM-Net as inference_graph rearranges it (same function, fewer FLOPs) unless told not to.
-    A conditioned model takes its `motion` (and `base`) inputs after the frames."""
+    A conditioned model takes its `motion` (and `base`) inputs after the frames, in input_names' order."""
     model = inference_graph(model.eval()) if rearranged else model.eval()
     cfg = getattr(model, 'cfg', None)
     names = input_names(cfg)
@@ -86,10 +86,12 @@ def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, he
     # The TorchScript-based exporter: the recurrences unroll into a static graph (n_in + n_out steps), which ONNX
     # Runtime runs without loops; only the batch axis stays symbolic. torch calls this exporter legacy; it is used
     # because its graph is checked against torch here (test_export, and the shipped model's test), not for speed.
+    # The conditions go by name (a dict as the last argument), in input_names' order.
+    args = (examples['frames'], {n: examples[n] for n in names[1:]}) if names[1:] else (examples['frames'],)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore', DeprecationWarning)
         warnings.simplefilter('ignore', torch.jit.TracerWarning)   # the shape checks of forward, true when traced
-        torch.onnx.export(model, tuple(examples[n] for n in names), str(path), input_names=names,
+        torch.onnx.export(model, args, str(path), input_names=names,
                           output_names=['predicted', 'latent'],
                           dynamic_axes={**{n: {0: 'batch'} for n in names}, 'predicted': {0: 'batch'},
                                         'latent': {0: 'batch'}},
@@ -312,7 +314,7 @@ def _latent_shape(model: torch.nn.Module, arch: dict[str, Any]) -> list[int]:
     conditions = {'motion': torch.zeros(1, n_in + n_out, 2), 'base': torch.zeros(1, n_out, c, h, w)}
     with torch.no_grad():
         _, latent = model(torch.zeros(1, n_in, c, h, w),
-                          *(conditions[k] for k in input_names(getattr(model, 'cfg', None))[1:]))
+                          **{k: conditions[k] for k in input_names(getattr(model, 'cfg', None))[1:]})
     return list(latent.shape[1:])
 
 

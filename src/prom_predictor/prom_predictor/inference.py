@@ -195,9 +195,9 @@ class TorchBackend:
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None
                 ) -> tuple[np.ndarray, np.ndarray]:
-        inputs = [self._torch.from_numpy(x) for x in model_inputs(self._card, frames, motion, base).values()]
+        inputs = {k: self._torch.from_numpy(x) for k, x in model_inputs(self._card, frames, motion, base).items()}
         with self._torch.inference_mode():
-            predicted, latent = self._model(*inputs)
+            predicted, latent = self._model(**inputs)
         return predicted.numpy(), latent.numpy()
 
 

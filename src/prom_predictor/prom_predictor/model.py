@@ -168,10 +168,7 @@ class PromNet(nn.Module):
         motion (B, n_in + n_out, 2): the robot's (v, w) in m/s and rad/s, measured while each input frame was taken,
         then planned on the way to each predicted one (required with cfg.motion, else ignored). base (B, n_out, C, H,
         W): the last frame warped to each predicted frame's planned pose (required with cfg.ego_warp), or extrapolated
-        by optical flow (with cfg.flow_base). The inputs come in the card's order (frames, then motion, then base,
-        each only if the model takes it), so a model with a base and no motion takes its base second."""
-        if not self.cfg.motion and base is None:
-            motion, base = None, motion
+        by optical flow (with cfg.flow_base). Pass the conditions by name (export.input_names gives a card's)."""
         B, T, C, H, W = frames.shape
         if self.cfg.uses_base and (base is None or base.shape != (B, self.cfg.n_out, C, H, W)):
             raise ValueError(f'this model composites against the {"ego-warped" if self.cfg.ego_warp else "flow"} '
@@ -297,11 +294,13 @@ def count_flops(model: nn.Module, n_in: int, channels: int, height: int, width: 
     try:
         with torch.no_grad(), FlopCounterMode(display=False) as counter:
             cfg = getattr(model, 'cfg', None)
-            conditions = [torch.zeros(1, n_in + cfg.n_out, 2)] if cfg is not None and getattr(cfg, 'motion', False) \
-                else []
-            if cfg is not None and getattr(cfg, 'uses_base', False):
-                conditions.append(torch.zeros(1, cfg.n_out, channels, height, width))
-            model(torch.zeros(1, n_in, channels, height, width), *conditions)
+            n_out = int(getattr(cfg, 'n_out', 0))
+            conditions = {}
+            if getattr(cfg, 'motion', False):
+                conditions['motion'] = torch.zeros(1, n_in + n_out, 2)
+            if getattr(cfg, 'uses_base', False):
+                conditions['base'] = torch.zeros(1, n_out, channels, height, width)
+            model(torch.zeros(1, n_in, channels, height, width), **conditions)
     finally:
         model.train(was_training)
     return int(counter.get_total_flops())

@@ -404,15 +404,14 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         """The objective on windows `idx`, one value per window (B,): the MSE of the predicted future frames,
         with --mover-weight the error where the scene changed beyond the base weighted up."""
         x = to_unit(batch_of(batch_source, idx)).to(device, non_blocking=True)  # (B, n_in + n_out, C, H, W)
-        conditions = [motion_of(batch_source, idx).to(device)] if getattr(cfg, 'motion', False) else []
+        conditions = {'motion': motion_of(batch_source, idx).to(device)} if getattr(cfg, 'motion', False) else {}
         base = x[:, cfg.n_in - 1:cfg.n_in]   # what doing nothing predicts: the last frame
         if getattr(cfg, 'ego_warp', False):   # the last frame warped along the plan: what the mask keeps
-            base = bases_of(batch_source, idx, x[:, :cfg.n_in], conditions[0])
-            conditions.append(base)
+            base = conditions['base'] = bases_of(batch_source, idx, x[:, :cfg.n_in], conditions['motion'])
         elif getattr(cfg, 'flow_base', False):   # the last frame extrapolated by optical flow: what the mask keeps
-            base = torch.from_numpy(flow_extrapolation(x[:, :cfg.n_in].cpu().numpy(), cfg.n_out)).to(device)
-            conditions.append(base)
-        pred, _ = module(x[:, :cfg.n_in], *conditions)
+            base = conditions['base'] = torch.from_numpy(
+                flow_extrapolation(x[:, :cfg.n_in].cpu().numpy(), cfg.n_out)).to(device)
+        pred, _ = module(x[:, :cfg.n_in], **conditions)
         return objective(pred, x[:, cfg.n_in:], base, args.mover_weight, args.mover_threshold, args.base_relative)
 
     def validate() -> float:

@@ -253,7 +253,7 @@ def test_a_flow_base_model_trains_exports_and_runs_on_every_backend_from_the_fra
     assert all(entry['accuracy']['passed'] for entry in card.backends.values()), card.backends
     frames = np.random.default_rng(0).random((1, 3, 1, 64, 64), dtype=np.float32)
     with torch.no_grad():
-        want, _ = load_model(card)(torch.from_numpy(frames), torch.from_numpy(flow_extrapolation(frames, 2)))
+        want, _ = load_model(card)(torch.from_numpy(frames), base=torch.from_numpy(flow_extrapolation(frames, 2)))
     for name in ('onnxruntime', *card.backends):   # each makes the base itself: the frames are all it needs
         predicted, _ = load_backend(name, card, 1).predict(frames)
         assert np.abs(predicted - want.numpy()).max() < (0.05 if name == 'onnxruntime_int8' else 1e-4), name

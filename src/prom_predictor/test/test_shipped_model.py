@@ -75,7 +75,7 @@ def test_the_flow_base_model_is_the_shipped_one_fine_tuned_and_makes_its_base_fr
     frames = np.clip(frames + rng.normal(0, 0.02, frames.shape), 0, 1).astype(np.float32)
     predicted, _ = load_backend('onnxruntime', card, 1).predict(frames)   # the backend makes the base itself
     with torch.no_grad():
-        want, _ = load_model(card)(torch.from_numpy(frames), torch.from_numpy(flow_extrapolation(frames, 10)))
+        want, _ = load_model(card)(torch.from_numpy(frames), base=torch.from_numpy(flow_extrapolation(frames, 10)))
     assert np.abs(predicted - want.numpy()).max() < 1e-4
 
 
