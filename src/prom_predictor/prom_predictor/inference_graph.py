@@ -5,6 +5,8 @@ so the parts that do not change between steps are computed once: the decoder's s
 state, the last frame's 32×32 and 64×64 features) are constant over the n_out steps, and the encoder's inputs are
 known for all frames up front, so E1's input half runs as one batched convolution. The zero initial states' halves
 are left out. 1.46 → 1.18 GFLOP for the shipped model; equal to PromNet to float32 rounding (test_inference_graph).
+A model conditioned on motion (tiled into E2 and D1) or compositing against a base (the base frames' features in
+the head, one per predicted frame, computed for all of them at once) is rearranged the same way.
 `export` writes this graph to ONNX; training and the torch backend keep the plain PromNet. Plain torch.
 """
 from __future__ import annotations
@@ -15,7 +17,7 @@ import torch
 from torch import Tensor, nn
 from torch.nn import functional as F  # noqa: N812 - torch's own convention
 
-from prom_predictor.model import ConvLSTMCell, PromNet
+from prom_predictor.model import MOTION_SCALE, ConvLSTMCell, PromNet
 
 
 def _gates(z: Tensor, c: Tensor, hidden: int) -> tuple[Tensor, Tensor]:
@@ -37,18 +39,24 @@ class PromNetInference(nn.Module):
         super().__init__()
         if not model.cfg.skip64 or model.cfg.output != 'composite':
             raise ValueError('the inference graph is written for skip64=True, output=composite (the shipped model)')
-        if model.cfg.motion:
-            raise ValueError('the inference graph is written for a model of frames alone, not one conditioned on '
-                             'motion')
         self.model = model.eval()
         self.cfg = model.cfg
 
-    def forward(self, frames: Tensor) -> tuple[Tensor, Tensor]:
-        """frames (B, n_in, C, H, W) in [0, 1] → predicted (B, n_out, C, H, W), latent (B, e2, H/8, W/8)."""
+    def forward(self, frames: Tensor, motion: Tensor | None = None, base: Tensor | None = None
+                ) -> tuple[Tensor, Tensor]:
+        """frames (B, n_in, C, H, W) in [0, 1] (and motion, base as PromNet.forward takes them) → predicted
+        (B, n_out, C, H, W), latent (B, e2, H/8, W/8)."""
         m, cfg = self.model, self.cfg
         B, T, C, H, W = frames.shape
-        pad = cfg.kernel // 2
+        n_out, pad = cfg.n_out, cfg.kernel // 2
         e1, e2, d3h = m.enc1.hidden, m.enc2.hidden, m.dec3.hidden
+        if cfg.uses_base and (base is None or base.shape != (B, n_out, C, H, W)):
+            raise ValueError(f'this model composites against a base: pass base (B, {n_out}, {C}, {H}, {W})')
+        tiled: Tensor | None = None
+        if cfg.motion:
+            if motion is None or motion.shape != (B, T + n_out, 2):
+                raise ValueError(f'this model is conditioned on motion: pass (B, {T + n_out}, 2) (v, w)')
+            tiled = (motion / motion.new_tensor(MOTION_SCALE))[..., None, None].expand(-1, -1, -1, H // 8, W // 8)
         x = frames.reshape(B * T, C, H, W)
         full = torch.relu(m.conv1(x))  # (B*T, c1, H, W)
         pooled = F.max_pool2d(full, 2)  # (B*T, c1, H/2, W/2)
@@ -58,12 +66,14 @@ class PromNetInference(nn.Module):
         # encoder: E1's input half for every frame at once; no state half while the state is still zero
         w1x, w1h = _split(m.enc1, [c2, e1])
         z1 = F.conv2d(feats, w1x, m.enc1.gates.bias, padding=pad).reshape(B, T, 4 * e1, H // 4, W // 4)
-        w2x, w2h = _split(m.enc2, [e1, e2])
+        w2x, w2h = _split(m.enc2, [e1 + (2 if cfg.motion else 0), e2])
         h1 = cell1 = frames.new_zeros(B, e1, H // 4, W // 4)
         h2 = cell2 = frames.new_zeros(B, e2, H // 8, W // 8)
         for t in range(T):
             h1, cell1 = _gates(z1[:, t] if t == 0 else z1[:, t] + F.conv2d(h1, w1h, padding=pad), cell1, e1)
             below = F.max_pool2d(h1, 2)
+            if tiled is not None:
+                below = torch.cat([below, tiled[:, t]], dim=1)
             z2 = (F.conv2d(below, w2x, m.enc2.gates.bias, padding=pad) if t == 0
                   else m.enc2.gates(torch.cat([below, h2], dim=1)))
             h2, cell2 = _gates(z2, cell2, e2)
@@ -81,30 +91,32 @@ class PromNetInference(nn.Module):
         w3 = torch.cat([wy3, wh3], dim=1)
         head = cast(nn.Conv2d, m.head)  # skip64=True: a Conv2d (checked in __init__)
         wyh, wsh = _split(head, [c1, c1])
-        const_head = F.conv2d(skip64, wsh, head.bias, padding=1)
-        last = frames[:, -1]
+        if base is not None and cfg.uses_base:   # the base frames' features, one per predicted frame, all at once
+            feats64 = torch.relu(m.conv1(base.reshape(B * n_out, C, H, W)))
+            const_heads = F.conv2d(feats64, wsh, head.bias, padding=1).reshape(B, n_out, -1, H, W)
+        else:
+            const_heads = F.conv2d(skip64, wsh, head.bias, padding=1)[:, None].expand(-1, n_out, -1, -1, -1)
+        kept = base if base is not None and cfg.uses_base else frames[:, -1:].expand(-1, n_out, -1, -1, -1)
         d1 = (h2, cell2)
         hd2, cd2 = h1, cell1
         hd3 = cd3 = frames.new_zeros(B, d3h, H // 2, W // 2)
         out = []
-        for step in range(cfg.n_out):
-            d1 = m.dec1(None, d1)
+        for step in range(n_out):
+            d1 = m.dec1(None if tiled is None else tiled[:, T + step], d1)
             y = torch.relu(m.up1(m.bn1(d1[0])))  # (B, e1, H/4, W/4)
             hd2, cd2 = _gates(const2 + F.conv2d(torch.cat([y, hd2], dim=1), w2, padding=pad), cd2, e1)
             y = torch.relu(m.up2(m.bn2(hd2)))  # (B, d3, H/2, W/2)
             z3 = (const3 + F.conv2d(y, wy3, padding=pad) if step == 0
                   else const3 + F.conv2d(torch.cat([y, hd3], dim=1), w3, padding=pad))
             hd3, cd3 = _gates(z3, cd3, d3h)
-            y = const_head + F.conv2d(torch.relu(m.up3(m.bn3(hd3))), wyh, padding=1)  # (B, C + 1, H, W)
+            y = const_heads[:, step] + F.conv2d(torch.relu(m.up3(m.bn3(hd3))), wyh, padding=1)  # (B, C + 1, H, W)
             mask = torch.sigmoid(y[:, C:])
-            out.append(mask * last + (1 - mask) * torch.sigmoid(y[:, :C]))
+            out.append(mask * kept[:, step] + (1 - mask) * torch.sigmoid(y[:, :C]))
         return torch.stack(out, dim=1), latent
 
 
 def inference_graph(model: nn.Module) -> nn.Module:
     """What `export` writes to ONNX for `model`: the rearranged graph where it applies, else the model itself."""
-    # A model conditioned on motion or a base is exported as it is: the rearrangement is written for the frames alone.
-    if isinstance(model, PromNet) and model.cfg.skip64 and model.cfg.output == 'composite' and not model.cfg.motion \
-            and not model.cfg.uses_base:
+    if isinstance(model, PromNet) and model.cfg.skip64 and model.cfg.output == 'composite':
         return PromNetInference(model)
     return model

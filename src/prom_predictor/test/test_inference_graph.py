@@ -8,7 +8,10 @@ from prom_predictor.model import PromNetConfig, build_model, count_flops
 
 
 @pytest.mark.parametrize('cfg', [PromNetConfig(), PromNetConfig(n_in=3, n_out=4, width_mult=0.5, channels=3,
-                                                                  height=32, width=48)])
+                                                                  height=32, width=48),
+                                 PromNetConfig(flow_base=True), PromNetConfig(motion=True, ego_warp=True),
+                                 PromNetConfig(n_in=3, n_out=4, motion=True, height=32, width=32)],
+                         ids=['shipped', 'small_rgb', 'flow_base', 'ego_warp', 'motion'])
 def test_the_rearranged_graph_computes_what_promnet_computes(cfg):
     torch.manual_seed(0)
     model = build_model(cfg).eval()
@@ -18,8 +21,13 @@ def test_the_rearranged_graph_computes_what_promnet_computes(cfg):
     graph = inference_graph(model)
     assert isinstance(graph, PromNetInference)
     frames = torch.rand(2, cfg.n_in, cfg.channels, cfg.height, cfg.width)
+    conditions = {}
+    if cfg.motion:
+        conditions['motion'] = torch.rand(2, cfg.n_in + cfg.n_out, 2) - 0.5
+    if cfg.uses_base:
+        conditions['base'] = torch.rand(2, cfg.n_out, cfg.channels, cfg.height, cfg.width)
     with torch.no_grad():
-        for want, got in zip(model(frames), graph(frames), strict=True):
+        for want, got in zip(model(frames, **conditions), graph(frames, **conditions), strict=True):
             assert want.shape == got.shape
             assert (want - got).abs().max() < 1e-5
     flops = count_flops(graph, cfg.n_in, cfg.channels, cfg.height, cfg.width)
