@@ -5,12 +5,12 @@
 
 For a model card (default: the shipped models/prom_net_paper): every inference backend the card has files for, at 1
 and 2 threads, interleaved in one run, plus ONNX Runtime with spinning idle threads and the PROM-Net graph before
-export's rearrangement: p50/p99 of one prediction, the achieved GFLOP/s beside an fp32 GEMM peak measured in the same
-run, CPU time per prediction, the CPU a backend burns while the node waits for frames (idle, and at 10 Hz), each
-backend's accuracy against float32 as its card records it, what `backend:=auto` chooses, the load average, and the
-node's time from image receipt to Prediction published. Writes docs/results/predictor_latency.json (with
---write-docs also the table in docs/prom_predictor.md and the README rows). Timings on a shared machine are noisy:
-compare the ratios within one run."""
+export's rearrangement (and, for a card whose base is made from the frames, that optical flow alone): p50/p99 of one
+prediction, the achieved GFLOP/s beside an fp32 GEMM peak measured in the same run, CPU time per prediction, the CPU a
+backend burns while the node waits for frames (idle, and at 10 Hz), each backend's accuracy against float32 as its
+card records it, what `backend:=auto` chooses, the load average, and the node's time from image receipt to Prediction
+published. Writes docs/results/predictor_latency.json (with --write-docs also the table in docs/prom_predictor.md and
+the README rows). Timings on a shared machine are noisy: compare the ratios within one run."""
 from __future__ import annotations
 
 import argparse
@@ -41,6 +41,7 @@ from prom_predictor.inference import (  # noqa: E402
     BACKENDS,
     REFERENCE,
     OnnxRuntimeBackend,
+    OpticalFlowBackend,
     choose_backend,
     load_backend,
     window_shape,
@@ -109,6 +110,9 @@ def make_cases(card: ModelCard, scratch: Path, threads: tuple[int, ...], torch_c
             except ModelCardError as e:
                 print(f'{name}: not timed ({e})', file=sys.stderr)
     top = max(threads)
+    if card.base_from_frames:   # what each backend above spends making the flow base, on the backends' cv2 threads
+        cases[f'flow base alone {top}t'] = Case(OpticalFlowBackend(card, top), OpticalFlowBackend.name, top,
+                                                'OpenCV DIS and the remaps, in every row above')
     cases[f'onnxruntime {top}t spinning'] = Case(OnnxRuntimeBackend(card, top, spinning=True), 'onnxruntime', top,
                                                  'idle threads spin (allow_spinning=1)')
     if card.arch.get('arch') == 'prom_net':
@@ -354,9 +358,9 @@ def _main(argv: list[str]) -> int:
         results: dict[str, Any] = {}
         for name, case in cases.items():
             r = summary(times[name])
-            case_flops = flops['plain graph' not in name]
+            case_flops = 0 if case.name == OpticalFlowBackend.name else flops['plain graph' not in name]
             results[name] = {'backend': case.name, 'threads': case.threads, 'note': case.note, **r,
-                             'gflops_at_p50': round(case_flops / (r['p50_ms'] / 1000) / 1e9, 1),
+                             'gflops_at_p50': round(case_flops / (r['p50_ms'] / 1000) / 1e9, 1) or None,
                              'cpu_ms_per_prediction': round(cpu[name] * 1000, 2), **waiting[name],
                              # torch.compile's output was not scored on held-out data: no verdict to show
                              'accuracy': None if isinstance(case.backend, CompiledTorch) else accuracy(card, case.name)}
@@ -429,7 +433,7 @@ def markdown(result: dict[str, Any]) -> str:
                                         f"{acc['worst_ssim_delta']:+.4f} / {acc['worst_psnr_delta_db']:+.2f} "
                                         f"({'passed' if acc['passed'] else 'failed'})")
         label = name + (f" ({case['note']})" if case['note'] else '')
-        rows.append(f"| {label} | {case['p50_ms']:.1f} | {case['p99_ms']:.1f} | {case['gflops_at_p50']} | "
+        rows.append(f"| {label} | {case['p50_ms']:.1f} | {case['p99_ms']:.1f} | {case['gflops_at_p50'] or '—'} | "
                     f"{case['cpu_ms_per_prediction']:.1f} | {case['idle_cpu_percent']:.1f} | "
                     f"{case['cpu_percent_at_10_hz']:.1f} | {gate} |")
     node = result['node']
