@@ -97,6 +97,7 @@ class Case:
     name: str  # the backend's registry name
     threads: int
     note: str = ''
+    paces: bool = True  # the run lasts until every pacing case had its seconds; a part timed alone (fast) does not
 
 
 def make_cases(card: ModelCard, scratch: Path, threads: tuple[int, ...], torch_compile: bool) -> dict[str, Case]:
@@ -112,7 +113,7 @@ def make_cases(card: ModelCard, scratch: Path, threads: tuple[int, ...], torch_c
     top = max(threads)
     if card.base_from_frames:   # what each backend above spends making the flow base, on the backends' cv2 threads
         cases[f'flow base alone {top}t'] = Case(OpticalFlowBackend(card, top), OpticalFlowBackend.name, top,
-                                                'OpenCV DIS and the remaps, in every row above')
+                                                'OpenCV DIS and the remaps, in every row above', paces=False)
     cases[f'onnxruntime {top}t spinning'] = Case(OnnxRuntimeBackend(card, top, spinning=True), 'onnxruntime', top,
                                                  'idle threads spin (allow_spinning=1)')
     if card.arch.get('arch') == 'prom_net':
@@ -164,7 +165,7 @@ def time_cases(cases: dict[str, Case], frames: np.ndarray, seconds: float,
         torch.set_num_threads(case.threads)
         for _ in range(3):
             case.backend.predict(frames)  # warm-up: first runs allocate and pick kernels
-    while min(spent.values()) < seconds:
+    while min(spent[name] for name, case in cases.items() if case.paces) < seconds:
         for name, case in cases.items():
             torch.set_num_threads(case.threads)  # torch's pool is global; the other engines have their own
             start_block, start_cpu = time.perf_counter(), time.process_time()
