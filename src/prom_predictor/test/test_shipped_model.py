@@ -1,5 +1,5 @@
-"""The shipped models (models/prom_net_paper, models/prom_net_arm, models/prom_net_flow, models/prom_net_ego) are what
-their cards say, and ONNX Runtime gives what torch gives."""
+"""The shipped models (models/prom_net_paper, models/prom_net_arm, models/prom_net_arm_flow, models/prom_net_flow,
+models/prom_net_small, models/prom_net_ego) are what their cards say, and ONNX Runtime gives what torch gives."""
 from __future__ import annotations
 
 import json
@@ -15,6 +15,8 @@ from prom_predictor.model_card import load_card
 SHIPPED = Path(__file__).resolve().parents[3] / 'models' / 'prom_net_paper'
 ARM = SHIPPED.parent / 'prom_net_arm'
 FLOW = SHIPPED.parent / 'prom_net_flow'
+ARM_FLOW = SHIPPED.parent / 'prom_net_arm_flow'
+SMALL = SHIPPED.parent / 'prom_net_small'
 
 
 def test_card_matches_the_node_contract():
@@ -58,15 +60,26 @@ def test_onnx_runtime_matches_torch_on_the_shipped_model(folder):
     assert 0.0 <= predicted.min() and predicted.max() <= 1.0
 
 
-def test_the_flow_base_model_is_the_shipped_one_fine_tuned_and_makes_its_base_from_the_frames():
+@pytest.mark.parametrize('folder, preset, fine_tuned_from', [(FLOW, 'paper', 'prom_net_paper'),
+                                                               (ARM_FLOW, 'arm+paper', 'prom_net_arm'),
+                                                               (SMALL, 'paper', None)],
+                         ids=['flow', 'arm_flow', 'small'])
+def test_the_flow_base_models_name_their_data_and_make_their_base_from_the_frames(folder, preset, fine_tuned_from):
     from prom_predictor.baselines import flow_extrapolation
     from prom_predictor.inference import load_backend
 
-    card = load_card(FLOW)  # every file's sha256 checked
+    card = load_card(folder)  # every file's sha256 checked
     assert card.input_names == ['frames', 'base'] and card.base_from_frames and card.arch['flow_base']
-    assert card.params == load_card(SHIPPED).params and card.training['fine_tuned_from']['name'] == 'prom_net_paper'
+    assert (card.n_in, card.n_out, card.channels, card.height, card.width, card.frame_period) == \
+        (10, 10, 1, 64, 64, 0.1) and card.latent_shape[1:] == [8, 8]
+    if fine_tuned_from is None:   # trained from scratch at half width: a quarter of the shipped model's work
+        assert 'fine_tuned_from' not in card.training and card.arch['width_mult'] == 0.5
+        assert card.flops < 0.3 * load_card(SHIPPED).flops
+    else:
+        assert card.params == load_card(SHIPPED).params
+        assert card.training['fine_tuned_from']['name'] == fine_tuned_from
     data = card.training['data']
-    assert data['source']['preset'] == 'paper' and data['source']['seed'] == 0 and 'root' not in data
+    assert data['source']['preset'] == preset and data['source']['seed'] == 0 and 'root' not in data
     assert '/work/' not in json.dumps(card.training)
     rng = np.random.default_rng(0)
     frames = np.full((1, 10, 1, 64, 64), 0.7, np.float32)
@@ -79,7 +92,7 @@ def test_the_flow_base_model_is_the_shipped_one_fine_tuned_and_makes_its_base_fr
     assert np.abs(predicted - want.numpy()).max() < 1e-4
 
 
-@pytest.mark.parametrize('folder', [SHIPPED, ARM, FLOW], ids=lambda f: f.name)
+@pytest.mark.parametrize('folder', [SHIPPED, ARM, ARM_FLOW, FLOW, SMALL], ids=lambda f: f.name)
 def test_every_shipped_backend_passed_the_accuracy_gate_on_the_held_out_split(folder):
     card = load_card(folder)
     assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
