@@ -334,6 +334,9 @@ def _main(argv: list[str]) -> int:
     parser.add_argument('--no-node', action='store_true', help='skip the node end-to-end measurement')
     parser.add_argument('--omp-wait-policy', choices=('PASSIVE', 'ACTIVE'), default='PASSIVE',
                         help="torch's OpenMP idle threads: PASSIVE (sleep) as the node's torch backend sets it")
+    parser.add_argument('--busy-cores', type=int, default=0, metavar='N',
+                        help='hold N cores with busy loops (other processes) while measuring: the issue\'s "one core '
+                             'busy" run')
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'predictor_latency.json')
     parser.add_argument('--write-docs', action='store_true',
                         help='put the figures into README.md and docs/prom_predictor.md (default results file only)')
@@ -347,6 +350,17 @@ def _main(argv: list[str]) -> int:
     os.environ['OMP_WAIT_POLICY'] = args.omp_wait_policy  # before torch is first imported (by the stand-in or backend)
     load_at_start = os.getloadavg()
     threads = tuple(int(t) for t in args.threads.split(','))
+    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.busy_cores)]
+    try:
+        return _measure(args, argv, threads, load_at_start)
+    finally:
+        for proc in busy:
+            proc.kill()
+            proc.wait()
+
+
+def _measure(args: argparse.Namespace, argv: list[str], threads: tuple[int, ...],
+             load_at_start: tuple[float, float, float]) -> int:
     with tempfile.TemporaryDirectory() as scratch:
         card, origin = choose_card(args, Path(scratch))
         frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
@@ -395,6 +409,7 @@ def _main(argv: list[str]) -> int:
         'auto': auto,
         'gemm_fp32_peak_gflops': peak,
         'settings': {'omp_wait_policy': args.omp_wait_policy, 'onnxruntime_spinning': 'off unless the case says so',
+                     'busy_cores': args.busy_cores,
                      'seconds_per_case': args.seconds, 'timing': 'cases interleaved in blocks of 5 runs',
                      'idle_cpu': 'process CPU % in the 1 s after a prediction',
                      'cpu_at_10_hz': 'process CPU % predicting every 0.1 s for 2 s'},
