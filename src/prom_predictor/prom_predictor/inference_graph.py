@@ -17,7 +17,7 @@ import torch
 from torch import Tensor, nn
 from torch.nn import functional as F  # noqa: N812 - torch's own convention
 
-from prom_predictor.model import MOTION_SCALE, ConvLSTMCell, PromNet
+from prom_predictor.model import ConvLSTMCell, PromNet
 
 
 def _gates(z: Tensor, c: Tensor, hidden: int) -> tuple[Tensor, Tensor]:
@@ -50,13 +50,7 @@ class PromNetInference(nn.Module):
         B, T, C, H, W = frames.shape
         n_out, pad = cfg.n_out, cfg.kernel // 2
         e1, e2, d3h = m.enc1.hidden, m.enc2.hidden, m.dec3.hidden
-        if cfg.uses_base and (base is None or base.shape != (B, n_out, C, H, W)):
-            raise ValueError(f'this model composites against a base: pass base (B, {n_out}, {C}, {H}, {W})')
-        tiled: Tensor | None = None
-        if cfg.motion:
-            if motion is None or motion.shape != (B, T + n_out, 2):
-                raise ValueError(f'this model is conditioned on motion: pass (B, {T + n_out}, 2) (v, w)')
-            tiled = (motion / motion.new_tensor(MOTION_SCALE))[..., None, None].expand(-1, -1, -1, H // 8, W // 8)
+        tiled = m.checked_conditions(frames, motion, base)   # PromNet's own checks and tiling
         x = frames.reshape(B * T, C, H, W)
         full = torch.relu(m.conv1(x))  # (B*T, c1, H, W)
         pooled = F.max_pool2d(full, 2)  # (B*T, c1, H/2, W/2)

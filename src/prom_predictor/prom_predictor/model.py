@@ -170,15 +170,7 @@ class PromNet(nn.Module):
         W): the last frame warped to each predicted frame's planned pose (required with cfg.ego_warp), or extrapolated
         by optical flow (with cfg.flow_base). Pass the conditions by name (export.input_names gives a card's)."""
         B, T, C, H, W = frames.shape
-        if self.cfg.uses_base and (base is None or base.shape != (B, self.cfg.n_out, C, H, W)):
-            raise ValueError(f'this model composites against the {"ego-warped" if self.cfg.ego_warp else "flow"} '
-                             f'last frame: pass base (B, {self.cfg.n_out}, {C}, {H}, {W})')
-        tiled: Tensor | None = None
-        if self.cfg.motion:
-            if motion is None or motion.shape != (B, T + self.cfg.n_out, 2):
-                raise ValueError(f'this model is conditioned on motion: pass (B, {T + self.cfg.n_out}, 2) (v, w)')
-            scale = motion.new_tensor(MOTION_SCALE)
-            tiled = (motion / scale)[..., None, None].expand(-1, -1, -1, H // 8, W // 8)   # (B, T + n_out, 2, h, w)
+        tiled = self.checked_conditions(frames, motion, base)
         # The two convolutions do not depend on time: run them on all frames at once.
         x = frames.reshape(B * T, C, H, W)
         full = torch.relu(self.conv1(x))  # (B*T, c1, H, W)
@@ -217,6 +209,19 @@ class PromNet(nn.Module):
             else:
                 out.append(torch.sigmoid(y))  # (B, C, H, W)
         return torch.stack(out, dim=1), latent
+
+    def checked_conditions(self, frames: Tensor, motion: Tensor | None, base: Tensor | None) -> Tensor | None:
+        """ValueError unless the model gets the conditions it takes, in their shapes; the motion tiled over the 8×8
+        bottleneck (B, T + n_out, 2, H/8, W/8), or None for a model without motion."""
+        B, T, C, H, W = frames.shape
+        if self.cfg.uses_base and (base is None or base.shape != (B, self.cfg.n_out, C, H, W)):
+            raise ValueError(f'this model composites against the {"ego-warped" if self.cfg.ego_warp else "flow"} '
+                             f'last frame: pass base (B, {self.cfg.n_out}, {C}, {H}, {W})')
+        if not self.cfg.motion:
+            return None
+        if motion is None or motion.shape != (B, T + self.cfg.n_out, 2):
+            raise ValueError(f'this model is conditioned on motion: pass (B, {T + self.cfg.n_out}, 2) (v, w)')
+        return (motion / motion.new_tensor(MOTION_SCALE))[..., None, None].expand(-1, -1, -1, H // 8, W // 8)
 
     @staticmethod
     def _zeros(like: Tensor, ch: int, h: int, w: int) -> tuple[Tensor, Tensor]:
