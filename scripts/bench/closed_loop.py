@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 from mpc_planner.config import ALL_CRITICS
-from prom_bench.episodes import BenchConfig, Episode, read_log, run
+from prom_bench.episodes import BenchConfig, Episode, logged, models_of, run
 from prom_bench.policies import POLICIES
 from prom_bench.report import entry, markdown, merge, plot, readme_table, update_doc
 from prom_common.cli import run_cli
@@ -108,12 +108,11 @@ def main(argv: list[str]) -> int:
     if args.report_only:
         if log is None or not log.is_file():
             raise ConfigError(f'--report-only: no episode log at {log}')
-        logged = [e for e in read_log(log) if e.family == config.family and e.seed >= config.seed]
-        episodes = {p: sorted((e for e in logged if e.policy == p), key=lambda e: e.seed)[:config.episodes]
-                    for p in policies}
+        found = logged(log, config, models_of(policies, card, load_card(args.ego_model) if args.ego_model else None))
+        episodes = {p: [e for (q, _), e in sorted(found.items()) if q == p] for p in policies}
         episodes = {p: rows for p, rows in episodes.items() if rows}
         if not episodes:
-            raise ConfigError(f'--report-only: the log {log} has no episodes of these policies')
+            raise ConfigError(f'--report-only: the log {log} has no episodes of these policies (and models)')
     else:
         episodes = run(config, card, policies, args.workers, log, progress)
     new = entry(config, episodes, shlex.join(['python', 'scripts/bench/closed_loop.py', *argv]),

@@ -101,6 +101,9 @@ class Episode:
     # phantoms, which make a planner brake or detour)
     forecast_points: list[int] = field(default_factory=list)
     forecast_points_near: list[int] = field(default_factory=list)
+    # the card id (name + weight hash) of the model whose frames the policy planned on; '' for a policy without one.
+    # A log's episodes of another model are another experiment: a run redoes them, a report leaves them out.
+    model_id: str = ''
 
     @property
     def success(self) -> bool:
@@ -300,6 +303,7 @@ class Runner:
         scenario = self.family.make(seed)
         episode = run_episode(self.env, self.policies[name], seed, scenario.options, scenario.hold_s)
         episode.family = self.family.name
+        episode.model_id = models_of([name], self.card, self.ego[0] if self.ego else None)[name]
         return episode
 
     def close(self) -> None:
@@ -332,13 +336,25 @@ def read_log(path: Path) -> Iterator[Episode]:
             continue
 
 
+def models_of(policies: list[str], card: ModelCard, ego: ModelCard | None) -> dict[str, str]:
+    """policy → the id of the model it plans on: `card` for mpc_prom_net, `ego` for mpc_prom_net_ego, '' else."""
+    return {p: card.id if p == 'mpc_prom_net' else ego.id if p == 'mpc_prom_net_ego' and ego else '' for p in policies}
+
+
+def logged(log: Path | None, config: BenchConfig, models: dict[str, str]) -> dict[tuple[str, int], Episode]:
+    """(policy, seed) → the log's episode of that policy on the family's seeds, planned on the model `models` names
+    for it (episodes of another model are left out)."""
+    seeds = range(config.seed, config.seed + config.episodes)
+    return {(e.policy, e.seed): e for e in (read_log(log) if log else []) if e.family == config.family
+            and e.seed in seeds and e.policy in models and e.model_id == models[e.policy]}
+
+
 def run(config: BenchConfig, card: ModelCard, policies: list[str], workers: int = 1, log: Path | None = None,
         progress: Callable[[Episode], None] = lambda episode: None) -> dict[str, list[Episode]]:
     """Every policy on seeds seed .. seed + episodes - 1 of the family. With `log`, each finished episode is
-    appended to it as a JSON line, and those already there (same family) are not run again."""
+    appended to it as a JSON line, and those already there (same family, same model) are not run again."""
     seeds = range(config.seed, config.seed + config.episodes)
-    done = {(e.policy, e.seed): e for e in (read_log(log) if log else []) if e.family == config.family
-            and e.seed in seeds and e.policy in policies}
+    done = logged(log, config, models_of(policies, card, load_card(config.ego_model) if config.ego_model else None))
     jobs = [(name, seed) for name in policies for seed in seeds if (name, seed) not in done]
     if log is not None and log.is_file() and not log.read_bytes().endswith(b'\n') and log.stat().st_size:
         with log.open('a') as f:

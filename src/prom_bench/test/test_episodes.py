@@ -3,6 +3,7 @@ crossing its path and the ground-truth MPC is not, with the path clear the strai
 come with their intervals, and a run resumes from its log. (ROS-free; a small camera keeps it to seconds.)"""
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -14,6 +15,8 @@ from prom_bench.episodes import (
     BenchConfig,
     Episode,
     forecast_precision,
+    logged,
+    models_of,
     read_log,
     run,
     run_episode,
@@ -142,6 +145,20 @@ def test_a_run_resumes_from_its_log_and_a_torn_line_is_skipped(card, tmp_path):
     assert [e.seed for e in ran] == [2] and len(more['straight']) == 3
     assert [json.loads(line)['seed'] for line in log.read_text().splitlines()[:2]] == [0, 1]
     assert len(list(read_log(log))) == 3
+
+
+def test_a_log_keeps_each_models_episodes_apart(card, tmp_path):
+    # a log that ran mpc_prom_net on another model first: those episodes are not this model's to resume or report
+    config = BenchConfig(family='ahead', episodes=2)
+    log = tmp_path / 'log.jsonl'
+    rows = [Episode('mpc_prom_net', 0, 'goal', 15.0, 0.3, 0.0, 3.5, 0.1, 1.0, family='ahead', model_id='old-1'),
+            Episode('mpc_prom_net', 1, 'goal', 15.0, 0.3, 0.0, 3.5, 0.1, 1.0, family='ahead', model_id=card.id),
+            Episode('straight', 0, 'collision', 9.0, 0.0, 0.0, 2.0, 1.5, 1.0, family='ahead')]
+    log.write_text(''.join(json.dumps(dataclasses.asdict(e)) + '\n' for e in rows))
+    models = models_of(['mpc_prom_net', 'straight'], card, None)
+    assert models == {'mpc_prom_net': card.id, 'straight': ''}
+    assert sorted(logged(log, config, models)) == [('mpc_prom_net', 1), ('straight', 0)]
+    assert sorted(logged(log, config, {'mpc_prom_net': 'old-1'})) == [('mpc_prom_net', 0)]
 
 
 def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card):
