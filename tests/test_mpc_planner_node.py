@@ -22,7 +22,8 @@ from prom_msgs.msg import Prediction, VelocityPlan
 
 CAMERA = camera_64()
 TIMEOUT = 0.5
-PARAMS = {'goal_x': 2.0, 'goal_y': 0.0, 'prediction_timeout': TIMEOUT, 'samples': 500}
+# latent_shape pinned (the default takes any), so that a prediction of another shape is one of the bad ones
+PARAMS = {'goal_x': 2.0, 'goal_y': 0.0, 'prediction_timeout': TIMEOUT, 'samples': 500, 'latent_shape': '[32, 8, 8]'}
 WATCHDOG_BOUND = TIMEOUT + 1.0 / PlannerConfig().control_rate + 0.05   # what issue 12 promises a user
 
 

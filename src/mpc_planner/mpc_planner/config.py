@@ -50,9 +50,10 @@ class PlannerConfig:
                                                               min=0.0, max=5.0))
     horizon: int = field(default=10, metadata=param('Frames a prediction must carry (the model horizon)',
                                                     min=1, max=100))
-    latent_shape: list[int] = field(default_factory=lambda: [32, 8, 8], metadata=param(
-        'Latent shape a prediction must carry (outermost first); empty = any. A prediction with no latent '
-        '(latent_shape [], from a model-free predictor) is always taken'))
+    latent_shape: list[int] = field(default_factory=list, metadata=param(
+        'Latent shape a prediction must carry (outermost first), to pin the model; empty (the default) = any, as no '
+        'critic reads the latent. A prediction with no latent (latent_shape [], from a model-free predictor) is '
+        'always taken'))
     frame_encoding: str = field(default='mono8', metadata=param('Encoding the predicted frames must have',
                                                                 choices=('mono8', 'rgb8')))
     obstacle_predictor: str = field(default='prom_net', metadata=param(

@@ -44,7 +44,6 @@ def test_a_prediction_without_a_latent_is_taken_whatever_latent_shape_is_set_to(
 
 @pytest.mark.parametrize('bad, reason', [
     (message(frames=5), '5 frames, expected 10'),
-    (message(latent_shape=(16, 8, 8)), 'latent shape'),
     (message(encoding='rgb8'), "encoding 'rgb8'"),
     (message(latent=[0.0] * 3), 'do not fill'),
     (message(latent_shape=(), latent=[0.0]), 'do not fill'),   # the empty shape holds no value, not one
@@ -53,6 +52,14 @@ def test_a_prediction_without_a_latent_is_taken_whatever_latent_shape_is_set_to(
 def test_bad_predictions_are_rejected_with_the_reason(bad, reason):
     with pytest.raises(PredictionRejected, match=reason):
         decode_prediction(bad, CONFIG)
+
+
+def test_any_latent_shape_is_taken_unless_latent_shape_pins_one():
+    # the default takes a half-width model's 16×8×8 as it takes 32×8×8; a pinned shape rejects the other
+    for shape in ((32, 8, 8), (16, 8, 8)):
+        assert decode_prediction(message(latent_shape=shape), CONFIG).latent.shape == shape
+    with pytest.raises(PredictionRejected, match='latent shape'):
+        decode_prediction(message(latent_shape=(16, 8, 8)), PlannerConfig(latent_shape=[32, 8, 8]))
 
 
 def test_the_planned_motion_a_prediction_was_conditioned_on_is_decoded_with_it():
