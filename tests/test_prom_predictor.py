@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
+from prom_predictor.config import DEFAULT_MODEL
 from prom_predictor.model_card import load_card
 from prom_predictor.stream import Window, decode_image, to_model_input
 from prom_testing.fixture_model import write_fixture_model
@@ -330,7 +331,7 @@ def test_a_replayed_image_folder_becomes_predictions(card, probe, tmp_path):
 
 
 def test_the_shipped_model_is_the_default_and_serves_a_stream(probe):
-    shipped = REPO / 'models' / 'prom_net_paper' / 'card.json'
+    shipped = REPO / DEFAULT_MODEL
     if not shipped.is_file():
         pytest.skip(f'{shipped.relative_to(REPO)} is not shipped yet')
     model = load_card(shipped)

@@ -26,11 +26,12 @@ from prom_bench.policies import POLICIES
 from prom_bench.report import entry, markdown, merge, plot, readme_table, update_doc
 from prom_common.cli import run_cli
 from prom_common.errors import ConfigError
+from prom_predictor.config import DEFAULT_MODEL
 from prom_predictor.model_card import load_card
 from prom_sim.scenarios import FAMILIES
 
 REPO = Path(__file__).resolve().parents[2]
-SHIPPED_MODEL = REPO / 'models' / 'prom_net_paper' / 'card.json'
+SHIPPED_MODEL = REPO / DEFAULT_MODEL   # the node's default model
 DEFAULT_OUT = REPO / 'docs' / 'results' / 'closed_loop.json'
 DOC = REPO / 'docs' / 'closed_loop.md'
 README = REPO / 'README.md'

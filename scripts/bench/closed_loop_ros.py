@@ -31,6 +31,7 @@ from prom_bench.episodes import BenchConfig, run
 from prom_bench.policies import planner_config
 from prom_common.cli import run_cli
 from prom_common.errors import ConfigError
+from prom_predictor.config import DEFAULT_MODEL
 from prom_predictor.model_card import load_card
 from prom_sim.env import SimEnvConfig
 from prom_sim.scenarios import FAMILIES
@@ -40,7 +41,7 @@ from std_msgs.msg import String
 
 REPO = Path(__file__).resolve().parents[2]
 INSTALL = REPO / 'ros2_ws' / 'install'
-SHIPPED_MODEL = REPO / 'models' / 'prom_net_paper' / 'card.json'
+SHIPPED_MODEL = REPO / DEFAULT_MODEL   # the node's default model
 
 
 def start(package: str, params: dict, remaps: dict[str, str], log: Path) -> subprocess.Popen:

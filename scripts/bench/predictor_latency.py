@@ -3,14 +3,15 @@
 
     source scripts/env.sh && python scripts/bench/predictor_latency.py --write-docs       # about 2 min
 
-For a model card (default: the shipped models/prom_net_paper): every inference backend the card has files for, at 1
-and 2 threads, interleaved in one run, plus ONNX Runtime with spinning idle threads and the PROM-Net graph before
-export's rearrangement (and, for a card whose base is made from the frames, that optical flow alone): p50/p99 of one
-prediction, the achieved GFLOP/s beside an fp32 GEMM peak measured in the same run, CPU time per prediction, the CPU a
-backend burns while the node waits for frames (idle, and at 10 Hz), each backend's accuracy against float32 as its
-card records it, what `backend:=auto` chooses, the load average, and the node's time from image receipt to Prediction
-published. Writes docs/results/predictor_latency.json (with --write-docs also the table in docs/prom_predictor.md and
-the README rows). Timings on a shared machine are noisy: compare the ratios within one run."""
+For a model card (default: the shipped one, prom_predictor.config.DEFAULT_MODEL): every inference backend the card has
+files for, at 1 and 2 threads, interleaved in one run, plus ONNX Runtime with spinning idle threads and the PROM-Net
+graph before export's rearrangement (and, for a card whose base is made from the frames, that optical flow alone):
+p50/p99 of one prediction, the achieved GFLOP/s beside an fp32 GEMM peak measured in the same run, CPU time per
+prediction, the CPU a backend burns while the node waits for frames (idle, and at 10 Hz), each backend's accuracy
+against float32 as its card records it, what `backend:=auto` chooses, the load average, and the node's time from image
+receipt to Prediction published. Writes docs/results/predictor_latency.json (with --write-docs also the table in
+docs/prom_predictor.md and the README rows). Timings on a shared machine are noisy: compare the ratios within one
+run."""
 from __future__ import annotations
 
 import argparse

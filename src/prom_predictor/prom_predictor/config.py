@@ -12,7 +12,7 @@ from prom_predictor.errors import ModelCardError
 from prom_predictor.inference import AUTO, BACKENDS, MODEL_FREE, model_free_card
 from prom_predictor.model_card import ModelCard, load_card
 
-DEFAULT_MODEL = Path('models') / 'prom_net_paper' / 'card.json'
+DEFAULT_MODEL = Path('models') / 'prom_net_small_arm' / 'card.json'   # the shipped model: the node's default
 IMAGE_TRANSPORTS = ('raw', 'compressed')
 
 
@@ -37,7 +37,7 @@ class ModelFreeConfig:
 @dataclass
 class PredictorConfig:
     model: str = field(default='', metadata=param(
-        "Model card (card.json or its folder); '' = the shipped models/prom_net_paper", read_only=True))
+        "Model card (card.json or its folder); '' = the shipped models/prom_net_small_arm", read_only=True))
     backend: str = field(default=AUTO, metadata=param(
         'Inference backend; auto = time the backends whose accuracy the model card vouches for on this CPU at '
         'start-up and take the fastest (changing it reloads the model); optical_flow needs no model (model_free.*, '
@@ -101,7 +101,7 @@ def open_card(config: PredictorConfig) -> ModelCard:
 
 
 def resolve_model_path(model: str, share_dir: Path | None = None, search_from: Path | None = None) -> Path:
-    """The card a `model` parameter names. '' → models/prom_net_paper/card.json under the package's share dir
+    """The card a `model` parameter names. '' → DEFAULT_MODEL under the package's share dir
     (share/prom_predictor/models/..., where a ROS install puts it) and, failing that, under the repository's models/
     folder (found by walking up from this source file, as in a --symlink-install workspace)."""
     if model:
