@@ -124,7 +124,7 @@ def main(argv: list[str]) -> int:
         raise ConfigError('--seeds must be at least 1')
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     card = load_card(args.model)
-    ego = bool(card.conditioning)   # an ego-motion-aware card: in process it is mpc_prom_net_ego's model
+    ego = 'motion' in card.conditioning   # ego-motion-aware (not a flow base): in process mpc_prom_net_ego's model
     policy = 'mpc_prom_net_ego' if ego else 'mpc_prom_net'
     config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps,
                          ego_model=args.model if ego else '', extrapolation=args.obstacle_extrapolation)
