@@ -169,9 +169,18 @@ def test_fuzzed_motion_input_never_stops_a_conditioned_predictor(probe, ego_card
         images, infos = probe.publisher(Image, '/camera/image_raw', 10), probe.publisher(CameraInfo,
                                                                                          '/camera/camera_info', 10)
         assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
+        # The publisher matching the node is not the node matching the publisher: until a known-bad message comes
+        # back as a warning, a fuzz sent now could be lost to discovery on a loaded machine and prove nothing.
+        bad = kind()   # an empty velocity plan, a camera_info with no size; odometry with a NaN twist
+        if kind is Odometry:
+            bad.twist.twist.linear.x = float('nan')
+
+        def heard() -> bool:
+            publisher.publish(bad)
+            return 'dropped' in node.output()
+        assert probe.wait_until(heard, 30, interval=0.1), f'{topic}: the node never heard a bad message'
         fuzz(publisher, strategy)
         no_traceback(node)
-        assert probe.wait_until(lambda: 'dropped' in node.output(), 5), f'the fuzzed {topic} never arrived'
         good = CameraInfo(width=W, height=H, k=[100.0, 0.0, (W - 1) / 2, 0.0, 100.0, (H - 1) / 2, 0.0, 0.0, 1.0])
 
         def served() -> bool:

@@ -22,8 +22,7 @@ from prom_msgs.msg import Prediction, VelocityPlan
 
 CAMERA = camera_64()
 TIMEOUT = 0.5
-# latent_shape pinned (the default takes any), so that a prediction of another shape is one of the bad ones
-PARAMS = {'goal_x': 2.0, 'goal_y': 0.0, 'prediction_timeout': TIMEOUT, 'samples': 500, 'latent_shape': '[32, 8, 8]'}
+PARAMS = {'goal_x': 2.0, 'goal_y': 0.0, 'prediction_timeout': TIMEOUT, 'samples': 500}
 WATCHDOG_BOUND = TIMEOUT + 1.0 / PlannerConfig().control_rate + 0.05   # what issue 12 promises a user
 
 
@@ -92,7 +91,8 @@ def planner(probe: Probe) -> Iterator[tuple[NodeProcess, Feeder, list, list]]:
     probe.node.create_subscription(Twist, '/cmd_vel', lambda m: twists.append((time.monotonic(), m)), 10)
     plans = probe.collect(Path, '/mpc/plan')
     velocity_plans = probe.collect(VelocityPlan, '/mpc/velocity_plan')
-    with NodeProcess('mpc_planner', params=PARAMS) as node:
+    # latent_shape pinned (the default takes any), so that a prediction of another shape is one of the bad ones
+    with NodeProcess('mpc_planner', params={**PARAMS, 'latent_shape': '[32, 8, 8]'}) as node:
         feeder = Feeder(probe)
         try:
             yield node, feeder, twists, (plans, velocity_plans)
