@@ -103,7 +103,7 @@ class ReplayNode(Node):
     def _play(self) -> None:
         try:
             self._wait_for_subscribers()
-            player = self.replay.player(self.get_clock().now().nanoseconds, self._stop)
+            player = self.replay.player(lambda: self.get_clock().now().nanoseconds, self._stop)
             self._state = 'playing'
             for scheduled in player:
                 self._publish(scheduled)

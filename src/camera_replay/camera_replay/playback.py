@@ -88,10 +88,14 @@ def prefetched(frames: Iterator[Frame], depth: int, stop: threading.Event) -> It
 class Player:
     """Iterate to get each frame at its due time; `stop` (an Event) ends the replay early from another thread."""
 
-    def __init__(self, source: FrameSource, timing: Timing, start_stamp_ns: int,
+    def __init__(self, source: FrameSource, timing: Timing, stamp_clock: Callable[[], int],
                  clock: Callable[[], float] = time.monotonic, stop: threading.Event | None = None,
                  prefetch: int = 0) -> None:
-        self.source, self.timing, self.start_stamp_ns = source, timing, start_stamp_ns
+        """`stamp_clock`: the node's clock (ns), read when the first frame is due: that frame's stamp, from which
+        the others follow. Read then, not when the player is made, so that the time the source takes to open and
+        decode its first frame does not put every stamp in the past (a camera stamps a frame when it takes it)."""
+        self.source, self.timing, self.stamp_clock = source, timing, stamp_clock
+        self.start_stamp_ns = 0
         self.prefetch = prefetch
         self.clock = clock
         self.stop = stop or threading.Event()
@@ -120,7 +124,7 @@ class Player:
                     first_media = media
                 play_time = loop_offset + (media - first_media)
                 if wall_start is None:
-                    wall_start = self.clock()
+                    wall_start, self.start_stamp_ns = self.clock(), self.stamp_clock()
                 due = wall_start + play_time / timing.rate
                 self._wait_until(due)
                 if self.stop.is_set():

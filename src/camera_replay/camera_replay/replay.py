@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,10 +35,10 @@ class Replay:
                                                config.fps_override)
         self._cameras: dict[tuple[int, int, str], CameraModel] = {}
 
-    def player(self, start_stamp_ns: int, stop: threading.Event | None = None) -> Player:
+    def player(self, stamp_clock: Callable[[], int], stop: threading.Event | None = None) -> Player:
         c = self.config
         timing = Timing(rate=c.rate, fps=c.fps_override, loop=c.loop, start_offset=c.start_offset)
-        return Player(self.source, timing, start_stamp_ns, stop=stop, prefetch=c.decode_ahead)
+        return Player(self.source, timing, stamp_clock, stop=stop, prefetch=c.decode_ahead)
 
     @property
     def wall_period(self) -> float:

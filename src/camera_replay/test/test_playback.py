@@ -32,7 +32,7 @@ class ListSource:
 
 def play(source, timing, clock, limit=100, work=0.0):
     out = []
-    for scheduled in Player(source, timing, START, clock=clock, stop=clock):
+    for scheduled in Player(source, timing, lambda: START, clock=clock, stop=clock):
         out.append(scheduled)
         clock.now += work          # publishing takes time; the schedule must not slip
         if len(out) == limit:
@@ -45,6 +45,18 @@ def test_frames_are_due_on_an_absolute_schedule_that_does_not_drift(fake_time):
     start = out[0].due
     assert [s.due - start for s in out] == pytest.approx([i / 10 for i in range(50)])
     assert max(s.lateness for s in out) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_stamps_start_when_the_first_frame_is_due_not_before_the_source_opened(fake_time):
+    class SlowToOpen(ListSource):
+        def frames(self):
+            fake_time.now += 0.5   # opening a video, decoding its first frame
+            yield from super().frames()
+
+    node_clock = lambda: round(fake_time.now * 1e9)   # noqa: E731 - the node's clock, on the same time here
+    out = list(Player(SlowToOpen([i / 10 for i in range(5)]), Timing(), node_clock, clock=fake_time, stop=fake_time))
+    # each frame is stamped when it is handed out to be published, as a camera stamps a frame when it takes it
+    assert [s.stamp_ns for s in out] == [round(s.due * 1e9) for s in out]
 
 
 def test_rate_scales_wall_time_but_not_stamps(fake_time):
@@ -101,7 +113,7 @@ def test_clock_never_goes_backwards_even_if_the_source_does(fake_time):
 
 
 def test_stop_ends_a_looped_replay(fake_time):
-    player = Player(ListSource([0.0, 0.1]), Timing(loop=True), START, clock=fake_time, stop=fake_time)
+    player = Player(ListSource([0.0, 0.1]), Timing(loop=True), lambda: START, clock=fake_time, stop=fake_time)
     seen = 0
     for _ in player:
         seen += 1
@@ -112,7 +124,8 @@ def test_stop_ends_a_looped_replay(fake_time):
 
 def test_prefetching_gives_the_same_frames_in_order_and_passes_errors_on(fake_time):
     source = ListSource([i / 10 for i in range(20)])
-    out = [s.frame.index for s in Player(source, Timing(), START, clock=fake_time, stop=fake_time, prefetch=3)]
+    out = [s.frame.index for s in Player(source, Timing(), lambda: START, clock=fake_time, stop=fake_time,
+                                         prefetch=3)]
     assert out == list(range(20))
 
     class Broken(ListSource):
@@ -121,11 +134,12 @@ def test_prefetching_gives_the_same_frames_in_order_and_passes_errors_on(fake_ti
             raise SourceError('frame 3 cannot be decoded')
 
     with pytest.raises(SourceError, match='frame 3'):
-        list(Player(Broken([0.0, 0.1, 0.2]), Timing(), START, clock=fake_time, stop=fake_time, prefetch=2))
+        list(Player(Broken([0.0, 0.1, 0.2]), Timing(), lambda: START, clock=fake_time, stop=fake_time, prefetch=2))
 
 
 def test_stop_while_prefetching_ends_quietly(fake_time):
-    player = Player(ListSource([0.0, 0.1, 0.2]), Timing(loop=True), START, clock=fake_time, stop=fake_time, prefetch=2)
+    player = Player(ListSource([0.0, 0.1, 0.2]), Timing(loop=True), lambda: START, clock=fake_time, stop=fake_time,
+                    prefetch=2)
     seen = 0
     for _ in player:
         seen += 1

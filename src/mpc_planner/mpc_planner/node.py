@@ -12,7 +12,7 @@ from collections import Counter
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry, Path
-from prom_common.diagnostics import OK, WARN, Diagnostics, RateMeter, Report
+from prom_common.diagnostics import OK, WARN, Diagnostics, LatencyStats, RateMeter, Report
 from prom_common.errors import PromError
 from prom_common.image_encoding import grey_image
 from prom_common.node import run_node
@@ -68,6 +68,8 @@ class MpcPlannerNode(Node):
         self.control_timer = self.create_timer(1.0 / config.control_rate, self._cycle)
         self.rejected_input = Counter[str]()       # camera_info, camera images and goals the node refused
         self.control_rate, self.command = RateMeter(), (0.0, 0.0)
+        # compute time of the last 200: a prediction turned into the cost map, one MPPI cycle
+        self.prediction_time, self.cycle_time = LatencyStats(200), LatencyStats(200)
         self.diagnostics = Diagnostics(self, 'planning', config.obstacle_predictor, self._report)
         critics = ', '.join(self.planner.critics) or 'none'
         self.get_logger().info(f'planning with {config.obstacle_predictor} obstacles, {config.samples} samples, '
@@ -86,8 +88,10 @@ class MpcPlannerNode(Node):
             self.before_clock += 1
             return
         accepted = self.planner.accepted
+        start = time.perf_counter()
         try:
             self.planner.on_prediction_message(msg, self._now())
+            self.prediction_time.add(time.perf_counter() - start)
         except PredictionRejected as e:
             # throttled per kind, so a second kind of fault is not hidden behind the first
             now = time.monotonic()
@@ -154,7 +158,9 @@ class MpcPlannerNode(Node):
 
     def _cycle(self) -> None:
         now = self._now()
+        start = time.perf_counter()
         plan = self.planner.step(now)
+        self.cycle_time.add(time.perf_counter() - start)
         self._say_restart()
         v, w = plan.command
         twist = Twist()
@@ -195,6 +201,9 @@ class MpcPlannerNode(Node):
             'predictions_before_clock': self.before_clock,
             **{f'rejected_{kind}': n for kind, n in sorted(planner.rejected.items())},
             'restarts': planner.restarts,
+            **{f'{name}_{q}_ms': f'{stats.percentile(int(q[1:])) * 1e3:.2f}'
+               for name, stats in (('prediction', self.prediction_time), ('cycle', self.cycle_time))
+               for q in ('p50', 'p99')},
             'pose_source': self.pose_source or 'none yet',
             **{f'{kind}_rejected': self.rejected_input[kind] for kind in ('camera_info', 'image', 'goal')},
             'parameters_rejected': self.params.rejected,

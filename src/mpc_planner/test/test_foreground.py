@@ -28,6 +28,20 @@ def test_median_background_drops_a_moving_obstacle():
     assert np.abs(estimate - empty).max() == 0
 
 
+def test_background_is_exactly_the_median_of_the_last_frames_as_they_come_and_go():
+    rng = np.random.default_rng(0)
+    for capacity in (1, 2, 9, 30):
+        background, seen = BackgroundModel(capacity), []
+        for i in range(70):   # random frames, flat ones (every value tied) and the extremes 0 and 255
+            frame = rng.integers(0, 256, (12, 9), dtype=np.uint8) if i % 5 else \
+                np.full((12, 9), [0, 255, 7][i % 3], np.uint8)
+            background.update(frame)
+            seen.append(frame)
+            assert np.array_equal(background.estimate(), np.median(seen[-capacity:], axis=0).astype(np.float32))
+    background.update(np.zeros((4, 4), np.uint8))   # a new size starts afresh
+    assert len(background) == 1 and background.estimate().shape == (4, 4)
+
+
 def test_ground_contact_of_a_box_projects_back_to_where_it_stands():
     camera = camera_64()
     frame = render(camera, [Box(1.5, 0.2, width=0.4)])

@@ -2,7 +2,8 @@
 
 `Diagnostics(node, task, hardware_id, report)` publishes, every `period` s of steady time (so it goes on when sim
 time stops), a DiagnosticArray holding one DiagnosticStatus named '<node>: <task>' made from `report()`: a `Report`
-(level, one-line message, key → value). `RateMeter` gives event rates; `diagnostic_status` builds one status.
+(level, one-line message, key → value). `RateMeter` gives event rates, `LatencyStats` duration percentiles;
+`diagnostic_status` builds one status.
 """
 from __future__ import annotations
 
@@ -11,6 +12,8 @@ from collections import deque
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
+
+import numpy as np
 
 OK, WARN, ERROR, STALE = 0, 1, 2, 3   # diagnostic_msgs/DiagnosticStatus levels
 
@@ -35,6 +38,25 @@ def diagnostic_status(name: str, hardware_id: str, level: int, message: str,
 
     return DiagnosticStatus(level=bytes([level]), name=name, message=message, hardware_id=hardware_id,
                             values=[KeyValue(key=k, value=v) for k, v in values])
+
+
+class LatencyStats:
+    """Percentiles of the last `window` durations (seconds)."""
+
+    def __init__(self, window: int) -> None:
+        self._values: deque[float] = deque(maxlen=window)
+        self._lock = threading.Lock()
+
+    def add(self, seconds: float) -> None:
+        with self._lock:
+            self._values.append(seconds)
+
+    def percentile(self, q: float) -> float:
+        with self._lock:
+            return float(np.percentile(self._values, q)) if self._values else float('nan')
+
+    def __len__(self) -> int:
+        return len(self._values)
 
 
 class RateMeter:

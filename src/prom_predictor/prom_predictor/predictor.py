@@ -14,14 +14,14 @@ from dataclasses import dataclass
 
 import numpy as np
 from prom_common.camera import MOUNTING
-from prom_common.diagnostics import OK, WARN
+from prom_common.diagnostics import OK, WARN, LatencyStats
 
 from prom_predictor.conditioning import Conditions, EgoConditioning
 from prom_predictor.config import PredictorConfig
 from prom_predictor.errors import ConditioningError, ConfigError
 from prom_predictor.inference import MODEL_FREE, Backend
 from prom_predictor.model_card import ModelCard
-from prom_predictor.self_eval import HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health, hold_last
+from prom_predictor.self_eval import HealthInputs, RateMeter, SelfEvaluator, health, hold_last
 from prom_predictor.stream import (
     BadFrame,
     FrameStream,

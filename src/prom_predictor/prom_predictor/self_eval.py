@@ -5,8 +5,8 @@ then scores it per horizon (SSIM, PSNR from prom_predictor.metrics), and copy-la
 frame, held) on the same frames, and keeps running means of both over the last `window` scores: whether the model
 adds anything over doing nothing, per horizon. `fallback_horizons` turns that into where the node publishes copy-last
 instead of the model (`fallback_to_copy_last`): the model's own predictions keep being scored, so it takes over
-again once it does better. `LatencyStats` and `RateMeter` give latency percentiles and event
-rates; `health` turns all of it into the level, message and key/value pairs of one diagnostic status.
+again once it does better. `health` turns all of it, with the latencies and rates of prom_common.diagnostics,
+into the level, message and key/value pairs of one diagnostic status.
 """
 from __future__ import annotations
 
@@ -135,25 +135,6 @@ def beats(model_ssim: list[float], copy_last_ssim: list[float]) -> list[str]:
     'unknown' (nothing scored yet, or frames too small for SSIM)."""
     return ['unknown' if np.isnan(m) or np.isnan(c) else 'yes' if m > c else 'no'
             for m, c in zip(model_ssim, copy_last_ssim, strict=True)]
-
-
-class LatencyStats:
-    """Percentiles of the last `window` durations (seconds)."""
-
-    def __init__(self, window: int) -> None:
-        self._values: deque[float] = deque(maxlen=window)
-        self._lock = threading.Lock()
-
-    def add(self, seconds: float) -> None:
-        with self._lock:
-            self._values.append(seconds)
-
-    def percentile(self, q: float) -> float:
-        with self._lock:
-            return float(np.percentile(self._values, q)) if self._values else float('nan')
-
-    def __len__(self) -> int:
-        return len(self._values)
 
 
 @dataclass

@@ -5,8 +5,9 @@ import math
 
 import numpy as np
 import pytest
+from prom_common.diagnostics import LatencyStats
 from prom_predictor.metrics import psnr, ssim
-from prom_predictor.self_eval import ERROR, OK, WARN, HealthInputs, LatencyStats, RateMeter, SelfEvaluator, health
+from prom_predictor.self_eval import ERROR, OK, WARN, HealthInputs, RateMeter, SelfEvaluator, health
 
 
 def _scene(t: int) -> np.ndarray:

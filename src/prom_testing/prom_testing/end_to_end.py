@@ -70,6 +70,7 @@ class Setup:
 class Record:
     """What the probe saw: receive times in seconds since the epoch (the nodes' clock), stamps in ns."""
     frames: list[int] = field(default_factory=list)                                  # camera_info stamps
+    frame_arrivals: list[float] = field(default_factory=list)                        # their receive times
     predictions: list[tuple[float, int, tuple[int, ...], int]] = field(default_factory=list)
     # ^ (received, header.stamp, input_stamps, frame_period)
     commands: list[tuple[float, int]] = field(default_factory=list)                  # (received, header.stamp)
@@ -89,6 +90,8 @@ def percentiles(values: Sequence[float]) -> dict[str, Any]:
 def account(record: Record) -> dict[str, Any]:
     """Per-hop latency and losses from what the probe recorded.
 
+    - camera: a camera_info's arrival minus its stamp (the camera publishes it just before the image with the
+      same stamp): how late the camera itself publishes, and how long DDS takes to deliver a small message;
     - image → prediction: a Prediction's arrival at the probe minus its newest input frame's stamp;
     - prediction → command: the first cmd_vel planned on that prediction, its arrival minus the prediction's;
     - ticks not filled: of the model's frame grid over the frames sent (one tick per frame period from the first
@@ -123,12 +126,15 @@ def account(record: Record) -> dict[str, Any]:
     to_prediction = [(received - stamp * 1e-9) * 1e3 for stamp, received in by_stamp]
     to_command = [(first_command[s] - received) * 1e3 for s, received in by_stamp if s in first_command]
     total = [(first_command[s] - s * 1e-9) * 1e3 for s in stamps if s in first_command]
+    arrivals = zip(record.frames, record.frame_arrivals, strict=False)   # none in a record made without them
+    camera = [(received - stamp * 1e-9) * 1e3 for stamp, received in arrivals]
     used = len(total)
     return {
         'frames': sent, 'frames_seen_by_probe': len(set(record.frames)),
         'camera_rate_hz': round(1e9 / interval, 2),
         'duration_s': round((last - first) / 1e9, 2),
-        'latency_ms': {'image_to_prediction': percentiles(to_prediction),
+        'latency_ms': {'camera': percentiles(camera),
+                       'image_to_prediction': percentiles(to_prediction),
                        'prediction_to_command': percentiles(to_command),
                        'image_to_command': percentiles(total)},
         'losses': {'ticks_not_filled': {'expected': ticks, 'filled': filled, 'lost': ticks - filled},
@@ -157,6 +163,7 @@ def listen(probe: Probe) -> Record:
         record.plans[ns_of(msg.header.stamp)] = ns_of(msg.prediction_stamp)
 
     def on_frame(msg: Any) -> None:
+        record.frame_arrivals.append(time.time())
         record.frames.append(ns_of(msg.header.stamp))
 
     record.subscriptions = [
@@ -306,7 +313,9 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
         'prom_predictor': {k: predictor.get(k) for k in (
             'images_received', 'images_accepted', 'images_dropped', 'buffer_resets', 'held_ticks', 'predictions',
             'skipped_windows', 'inference_p50_ms', 'inference_p99_ms', 'end_to_end_p50_ms', 'end_to_end_p99_ms')},
-        'mpc_planner': {k: planner_status.get(k) for k in ('predictions_accepted', 'predictions_rejected')},
+        'mpc_planner': {k: planner_status.get(k) for k in (
+            'predictions_accepted', 'predictions_rejected', 'prediction_p50_ms', 'prediction_p99_ms', 'cycle_p50_ms',
+            'cycle_p99_ms')},
     }
     if sent and 'images_received' in predictor:   # before the ring buffer: on the way (DDS) or never delivered
         received = int(predictor['images_received'])
@@ -333,14 +342,14 @@ def markdown(results: Sequence[dict[str, Any]]) -> str:
         h = r['latency_ms'][name]
         return f"{h['p50']} / {h['p99']}"
 
-    rows = ['| configuration | frames | image → prediction p50 / p99 ms | prediction → command | image → command | '
-            'images not received | ticks not filled | windows not predicted | predictions not used | '
-            'CPU % replay / predictor / planner | load start → end |', '|' + '---|' * 11]
+    rows = ['| configuration | frames | camera p50 / p99 ms | image → prediction | prediction → command | '
+            'image → command | images not received | ticks not filled | windows not predicted | predictions not used | '
+            'CPU % replay / predictor / planner | load start → end |', '|' + '---|' * 12]
     for r in results:
         losses, cpu = r['losses'], r['cpu_percent']
         images = losses.get('images_not_received', {'lost': '?', 'sent': '?'})
         rows.append(
-            f"| {r['configuration']} | {r['frames']} | {hop(r, 'image_to_prediction')} | "
+            f"| {r['configuration']} | {r['frames']} | {hop(r, 'camera')} | {hop(r, 'image_to_prediction')} | "
             f"{hop(r, 'prediction_to_command')} | {hop(r, 'image_to_command')} | "
             f"{images['lost']} of {images['sent']} | "
             f"{losses['ticks_not_filled']['lost']} of {losses['ticks_not_filled']['expected']} | "
