@@ -9,6 +9,7 @@ The work is prom_testing/end_to_end.py. Writes docs/results/end_to_end.json and 
     source scripts/env.sh && python scripts/bench/end_to_end.py                 # 320x240 mono8, 1280x720 bgr8
     python scripts/bench/end_to_end.py --frames 600 --size 320x240 --encoding mono8 --out /tmp/e2e.json
     python scripts/bench/end_to_end.py --planner plan_on_prediction:=false   # a node parameter over the stack YAML
+    python scripts/bench/end_to_end.py --busy-cores 1 --out docs/results/end_to_end_busy.json   # one core held busy
 """
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ import platform
 import random
 import shlex
 import signal
+import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -63,6 +65,9 @@ def main(argv: list[str]) -> int:
                         help='an mpc_planner parameter (repeatable)')
     parser.add_argument('--predictor', action='append', default=[], metavar='NAME:=VALUE',
                         help='a prom_predictor parameter (repeatable), e.g. backend:=onnxruntime')
+    parser.add_argument('--busy-cores', type=int, default=0, metavar='N',
+                        help='hold N cores with busy loops (other processes) while measuring: the issue\'s "one core '
+                             'busy" run')
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'end_to_end.json')
     args = parser.parse_args(argv)
     if (args.size is None) != (args.encoding is None):
@@ -75,6 +80,7 @@ def main(argv: list[str]) -> int:
     results: list[dict[str, Any]] = []
     failed: list[dict[str, str]] = []
     probe = Probe('end_to_end_probe')
+    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.busy_cores)]
     try:
         with tempfile.TemporaryDirectory() as tmp:
             stack = nodes({'source': str(video(Path(tmp))), 'wait_for_subscribers': '1'})   # as the stack runs them
@@ -87,10 +93,13 @@ def main(argv: list[str]) -> int:
                     print(f'end_to_end: {setup.name} failed: {e} (node logs: {LOGS})', file=sys.stderr, flush=True)
                     failed.append({'configuration': setup.name, 'error': str(e)})
     finally:
+        for proc in busy:
+            proc.kill()
+            proc.wait()
         probe.close()
     out = {'command': command.strip(), 'date': datetime.datetime.now().astimezone().isoformat(timespec='seconds'),
-           'host': platform.node(), 'cpu_model': cpu_model(), 'cpus': os.cpu_count(), 'configurations': results,
-           'failed': failed}
+           'host': platform.node(), 'cpu_model': cpu_model(), 'cpus': os.cpu_count(), 'busy_cores': args.busy_cores,
+           'configurations': results, 'failed': failed}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(out, indent=1) + '\n')
     if results:

@@ -291,14 +291,17 @@ def build_cost_map(points: list[np.ndarray], stamp: float, frame_period: float,
                    config: PlannerConfig) -> ObstacleCostMap:
     """Per layer k (obstacle points (M, 2) at stamp + (k + 1) · frame_period): distance of every cell to the nearest
     point → 1 within the robot radius, then a quadratic fall-off to 0 at robot_radius + inflation_radius (as Nav2's
-    inflation layer, in spirit). Each layer's distance transform covers only the box round its points that the
-    fall-off can reach: beyond it the cost is 0 anyway."""
+    inflation layer, in spirit). Only the box round each layer's points that the fall-off can reach is worked on
+    (beyond it the cost is 0 anyway), and the boxes of all layers go through one distance transform and one pass of
+    the fall-off, stacked with a gap wider than the fall-off between them, so no layer's points reach another's."""
     resolution = config.costmap_resolution
     G = int(round(config.costmap_size / resolution))
     origin = -0.5 * G * resolution
     reach = int(np.ceil((config.robot_radius + config.inflation_radius) / resolution))   # cells: farther, the cost is 0
     cost = np.zeros((len(points), G, G), dtype=np.float32)
-    for k, layer in enumerate(points):   # one distance transform per layer, on the box its points can reach
+    boxes = []   # (layer, lower corner, upper corner, cells (j, i), first row in the stack)
+    rows = 0
+    for k, layer in enumerate(points):
         if len(layer) == 0:
             continue
         ij = np.floor((layer - origin) / resolution).astype(np.intp)
@@ -306,10 +309,17 @@ def build_cost_map(points: list[np.ndarray], stamp: float, frame_period: float,
         if len(ij) == 0:
             continue
         lo, hi = np.maximum(ij.min(axis=0) - reach, 0), np.minimum(ij.max(axis=0) + reach + 1, G)
-        free = np.ones((hi[1] - lo[1], hi[0] - lo[0]), dtype=np.uint8)
-        free[ij[:, 1] - lo[1], ij[:, 0] - lo[0]] = 0
-        distance = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * resolution
-        beyond = (distance - config.robot_radius) / max(config.inflation_radius, 1e-9)
-        inflation = 0.8 * np.clip(1.0 - beyond, 0.0, 1.0) ** 2
-        cost[k, lo[1]:hi[1], lo[0]:hi[0]] = np.where(distance <= config.robot_radius, 1.0, inflation)
+        boxes.append((k, lo, hi, ij, rows))
+        rows += hi[1] - lo[1] + reach + 1
+    if not boxes:
+        return ObstacleCostMap(stamp, frame_period, cost, origin, resolution)
+    free = np.ones((rows, max(hi[0] - lo[0] for _, lo, hi, _, _ in boxes)), dtype=np.uint8)
+    for _, lo, _, ij, row in boxes:
+        free[row + ij[:, 1] - lo[1], ij[:, 0] - lo[0]] = 0
+    distance = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * resolution
+    beyond = (distance - config.robot_radius) / max(config.inflation_radius, 1e-9)
+    inflation = 0.8 * np.clip(1.0 - beyond, 0.0, 1.0) ** 2
+    stacked = np.where(distance <= config.robot_radius, 1.0, inflation)
+    for k, lo, hi, _, row in boxes:
+        cost[k, lo[1]:hi[1], lo[0]:hi[0]] = stacked[row:row + hi[1] - lo[1], :hi[0] - lo[0]]
     return ObstacleCostMap(stamp, frame_period, cost, origin, resolution)

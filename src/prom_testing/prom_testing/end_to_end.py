@@ -70,7 +70,7 @@ class Setup:
 class Record:
     """What the probe saw: receive times in seconds since the epoch (the nodes' clock), stamps in ns."""
     frames: list[int] = field(default_factory=list)                                  # camera_info stamps
-    frame_arrivals: list[float] = field(default_factory=list)                        # their receive times
+    frame_arrivals: dict[int, float] = field(default_factory=dict)                   # stamp → receive time
     predictions: list[tuple[float, int, tuple[int, ...], int]] = field(default_factory=list)
     # ^ (received, header.stamp, input_stamps, frame_period)
     commands: list[tuple[float, int]] = field(default_factory=list)                  # (received, header.stamp)
@@ -98,7 +98,8 @@ def account(record: Record) -> dict[str, Any]:
       frame), the ticks whose frame is in no prediction's input_stamps (a frame lost or dropped, a tick held on the
       previous frame, a buffer reset), counted as distinct input stamps;
     - windows not predicted: every tick from the n_in-th on completes a window the model should predict;
-    - predictions not used: predictions no command was planned on.
+    - predictions not used: predictions no command was planned on, but for those before the first one used (the
+      planner's warm-up: its background needs a few predictions before it plans on any).
 
     The frames sent are those on the camera's stamp grid from its first frame to its last: the first and last that
     the probe saw or a prediction was made from (the probe may match the camera's publisher a little after the
@@ -126,9 +127,11 @@ def account(record: Record) -> dict[str, Any]:
     to_prediction = [(received - stamp * 1e-9) * 1e3 for stamp, received in by_stamp]
     to_command = [(first_command[s] - received) * 1e3 for s, received in by_stamp if s in first_command]
     total = [(first_command[s] - s * 1e-9) * 1e3 for s in stamps if s in first_command]
-    arrivals = zip(record.frames, record.frame_arrivals, strict=False)   # none in a record made without them
-    camera = [(received - stamp * 1e-9) * 1e3 for stamp, received in arrivals]
+    camera = [(received - stamp * 1e-9) * 1e3 for stamp, received in record.frame_arrivals.items()]
     used = len(total)
+    # the planner plans on nothing until its background has a few predictions (mpc_planner's
+    # MIN_BACKGROUND_FRAMES): those before the first one used went into it, they are not lost
+    warm_up = next((i for i, s in enumerate(stamps) if s in first_command), len(stamps))
     return {
         'frames': sent, 'frames_seen_by_probe': len(set(record.frames)),
         'camera_rate_hz': round(1e9 / interval, 2),
@@ -140,7 +143,8 @@ def account(record: Record) -> dict[str, Any]:
         'losses': {'ticks_not_filled': {'expected': ticks, 'filled': filled, 'lost': ticks - filled},
                    'windows_not_predicted': {'expected': windows, 'predicted': len(stamps),
                                              'lost': windows - len(stamps)},
-                   'predictions_not_used': {'predicted': len(stamps), 'used': used, 'lost': len(stamps) - used}},
+                   'predictions_not_used': {'predicted': len(stamps), 'used': used, 'warm_up': warm_up,
+                                            'lost': len(stamps) - used - warm_up}},
         'frame_period_s': period / 1e9, 'n_in': n_in,
     }
 
@@ -163,8 +167,9 @@ def listen(probe: Probe) -> Record:
         record.plans[ns_of(msg.header.stamp)] = ns_of(msg.prediction_stamp)
 
     def on_frame(msg: Any) -> None:
-        record.frame_arrivals.append(time.time())
+        received = time.time()
         record.frames.append(ns_of(msg.header.stamp))
+        record.frame_arrivals[record.frames[-1]] = received
 
     record.subscriptions = [
         node.create_subscription(CameraInfo, '/camera/camera_info', on_frame, reliable),
@@ -348,13 +353,14 @@ def markdown(results: Sequence[dict[str, Any]]) -> str:
     for r in results:
         losses, cpu = r['losses'], r['cpu_percent']
         images = losses.get('images_not_received', {'lost': '?', 'sent': '?'})
+        unused = losses['predictions_not_used']
         rows.append(
             f"| {r['configuration']} | {r['frames']} | {hop(r, 'camera')} | {hop(r, 'image_to_prediction')} | "
             f"{hop(r, 'prediction_to_command')} | {hop(r, 'image_to_command')} | "
             f"{images['lost']} of {images['sent']} | "
             f"{losses['ticks_not_filled']['lost']} of {losses['ticks_not_filled']['expected']} | "
             f"{losses['windows_not_predicted']['lost']} of {losses['windows_not_predicted']['expected']} | "
-            f"{losses['predictions_not_used']['lost']} of {losses['predictions_not_used']['predicted']} | "
+            f"{unused['lost']} of {unused['predicted']} (+{unused.get('warm_up', 0)} warm-up) | "
             f"{cpu['camera_replay']} / {cpu['prom_predictor']} / {cpu['mpc_planner']} | "
             f"{r['load_average_start'][0]} → {r['load_average_end'][0]} |")
     return '\n'.join(rows)

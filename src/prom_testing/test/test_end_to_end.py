@@ -17,8 +17,10 @@ def stream(frames: int = 90, held: tuple[int, ...] = (), skipped: tuple[int, ...
            unused: tuple[int, ...] = ()) -> Record:
     """A perfect run of `frames` frames, except the ticks in `held` repeat the previous frame, the windows ending at
     the ticks in `skipped` are not predicted and the predictions at the ticks in `unused` get no command. Each
-    prediction arrives 20 ms after its newest frame's stamp, its first command 5 ms later."""
+    prediction arrives 20 ms after its newest frame's stamp, its first command 5 ms later; each camera_info 1 ms
+    after its stamp."""
     record = Record(frames=camera(frames))
+    record.frame_arrivals = {stamp: stamp * 1e-9 + 0.001 for stamp in record.frames}
     ticks = []
     for k in range(len(record.frames[::3])):
         ticks.append(ticks[-1] if k in held else T0 + k * PERIOD)
@@ -44,6 +46,7 @@ def test_a_perfect_run_loses_nothing_and_times_each_hop():
         'ticks_not_filled': 0, 'windows_not_predicted': 0, 'predictions_not_used': 0}
     assert result['losses']['windows_not_predicted']['expected'] == 30 - 9
     latency = result['latency_ms']
+    assert latency['camera']['p50'] == pytest.approx(1.0, abs=0.01) and latency['camera']['n'] == 90
     assert latency['image_to_prediction']['p50'] == pytest.approx(20.0, abs=0.01)
     assert latency['prediction_to_command']['p99'] == pytest.approx(5.0, abs=0.01)   # the first command, not later
     assert latency['image_to_command']['n'] == 21
@@ -55,7 +58,12 @@ def test_each_loss_is_counted_at_its_hop():
     losses = result['losses']
     assert losses['ticks_not_filled']['lost'] == 1
     assert losses['windows_not_predicted']['lost'] == 3            # the held tick's window and the two skipped
-    assert losses['predictions_not_used'] == {'predicted': 18, 'used': 17, 'lost': 1}
+    assert losses['predictions_not_used'] == {'predicted': 18, 'used': 17, 'warm_up': 0, 'lost': 1}
+
+
+def test_the_predictions_before_the_planner_first_plans_on_one_are_its_warm_up_not_losses():
+    result = account(stream(unused=(9, 10, 11, 25)))   # the first three: the planner's background filling
+    assert result['losses']['predictions_not_used'] == {'predicted': 21, 'used': 17, 'warm_up': 3, 'lost': 1}
 
 
 def test_frames_the_probe_missed_at_the_start_are_still_counted_as_sent():
