@@ -109,13 +109,23 @@ class MovingBackground:
 def foreground_mask(frame: np.ndarray, background: np.ndarray, threshold: int, min_blob_pixels: int) -> np.ndarray:
     """(H, W) bool: pixels that differ from the background by at least `threshold`, in blobs of at least
     `min_blob_pixels` pixels (where the background is NaN, unknown, nothing is foreground)."""
-    mask = (np.abs(frame.astype(np.float32) - background) >= threshold).astype(np.uint8)
-    if min_blob_pixels > 1 and mask.any():
-        n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-        keep = stats[:, cv2.CC_STAT_AREA] >= min_blob_pixels
-        keep[0] = False   # label 0 is the background
-        return keep[labels]
-    return mask.astype(bool)
+    return foreground_masks(frame[None], background[None], threshold, min_blob_pixels)[0]
+
+
+def foreground_masks(frames: np.ndarray, backgrounds: np.ndarray, threshold: int, min_blob_pixels: int
+                     ) -> np.ndarray:
+    """(K, H, W) bool: `foreground_mask` of each frame against its background ((K, H, W), or one (1, H, W) for
+    all), the K frames labelled in one pass, stacked with an empty row between them so no blob joins two."""
+    mask = np.abs(frames.astype(np.float32) - backgrounds) >= threshold
+    if min_blob_pixels <= 1 or not mask.any():
+        return mask
+    K, H, W = mask.shape
+    stacked = np.zeros((K, H + 1, W), np.uint8)
+    stacked[:, :H] = mask
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(stacked.reshape(K * (H + 1), W), connectivity=8)
+    keep = stats[:, cv2.CC_STAT_AREA] >= min_blob_pixels
+    keep[0] = False   # label 0 is the background
+    return keep[labels].reshape(K, H + 1, W)[:, :H]
 
 
 def drop_low(mask: np.ndarray, camera: CameraModel, min_height: float) -> np.ndarray:

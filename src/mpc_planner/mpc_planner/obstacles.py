@@ -25,7 +25,7 @@ from mpc_planner.foreground import (
     MovingBackground,
     blob_bottom_centre,
     drop_low,
-    foreground_mask,
+    foreground_masks,
     ground_contacts,
 )
 from mpc_planner.optimizer import relative_pose
@@ -69,8 +69,16 @@ def obstacle_mask(frame: np.ndarray, background: np.ndarray, camera: CameraModel
                   ) -> np.ndarray:
     """(H, W) bool: the foreground of `frame` against `background` that stands high enough to be an obstacle (the
     planner's foreground_threshold, min_blob_pixels and min_obstacle_height), `camera` at the frame's size."""
-    return drop_low(foreground_mask(frame, background, config.foreground_threshold, config.min_blob_pixels), camera,
-                    config.min_obstacle_height)
+    return obstacle_masks(frame[None], background[None], camera, config)[0]
+
+
+def obstacle_masks(frames: np.ndarray, backgrounds: np.ndarray, camera: CameraModel, config: PlannerConfig
+                   ) -> np.ndarray:
+    """(K, H, W) bool: `obstacle_mask` of each frame, against its own background or one (1, H, W) for all."""
+    masks = foreground_masks(frames, backgrounds, config.foreground_threshold, config.min_blob_pixels)
+    if config.min_obstacle_height > 0.0:
+        masks = np.stack([drop_low(m, camera, config.min_obstacle_height) for m in masks])
+    return masks
 
 
 def area_growth_from_distance(points: list[np.ndarray], now_points: np.ndarray) -> np.ndarray:
@@ -116,22 +124,27 @@ class PromNetPredictor:
                 return None
             first = self.moving.estimate(views[0], cam)
             assert first is not None
-            backgrounds = [first] + [warp(first, cam, tuple(relative_pose(views[k], views[0])), outside=np.nan)
-                                     for k in range(1, K)]
+            backgrounds = np.stack([first] + [warp(first, cam, tuple(relative_pose(views[k], views[0])),
+                                                   outside=np.nan) for k in range(1, K)])
         else:
             self.background.update(frames[0])
             if len(self.background) < min(MIN_BACKGROUND_FRAMES, self.config.background_frames):
                 return None
             estimate = self.background.estimate()
             assert estimate is not None
-            backgrounds = [estimate] * K
-        points, areas, bearings = [], np.zeros(K), np.zeros(K)
-        for k in range(K):   # K = 10 frames of 64 × 64: per-frame numpy work, no per-pixel loop
-            mask = obstacle_mask(frames[k], backgrounds[k], cam, self.config)
-            areas[k] = mask.sum()
-            if areas[k]:
-                bearings[k] = float(cam.bearing_of_column(np.array([np.nonzero(mask)[1].mean()]))[0])
-            floor = _on_floor(cam.pixel_to_floor(ground_contacts(mask)))   # in the robot frame of the view
+            backgrounds = estimate[None]
+        masks = obstacle_masks(frames, backgrounds, cam, self.config)   # the K frames at once
+        columns = masks.sum(axis=1)                                      # (K, W) foreground pixels per column
+        areas = columns.sum(axis=1).astype(np.float64)
+        seen = areas > 0   # the bearing of each frame's foreground: of its mean column
+        bearings = np.zeros(K)
+        bearings[seen] = cam.bearing_of_column(columns[seen] @ np.arange(W) / areas[seen])
+        contacts = [ground_contacts(mask) for mask in masks]
+        on_floor = np.split(cam.pixel_to_floor(np.concatenate(contacts)),   # one projection for all K frames
+                            np.cumsum([len(c) for c in contacts])[:-1])
+        points = []
+        for k in range(K):
+            floor = _on_floor(on_floor[k])   # in the robot frame of the view
             if compensated and ego is not None:   # frame k is seen from its planned pose: into the stamp's frame
                 floor = _compose(ego.future[k], floor.T).T if len(floor) else floor
             points.append(floor)
