@@ -75,6 +75,9 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--min-obstacle-height', type=float, default=BenchConfig.min_obstacle_height, metavar='M',
                         help="every MPC policy's mpc_planner min_obstacle_height (default: the planner's; another is "
                         'an ablation, logged apart)')
+    parser.add_argument('--detour-patience', type=float, default=BenchConfig.detour_patience, metavar='S',
+                        help="every MPC policy's mpc_planner detour_patience (default: the planner's; another is "
+                             'logged apart)')
     parser.add_argument('--quick', action='store_true', help='a smoke run: 3 episodes, 150 steps, not recorded')
     parser.add_argument('--report-only', action='store_true',
                         help='run nothing: report the episodes the log already has (each policy with its own count)')
@@ -94,7 +97,8 @@ def main(argv: list[str]) -> int:
                          seed=args.seed, max_steps=150 if args.quick else args.max_steps, threads=args.threads,
                          without_critics=without, ego_model=args.ego_model,
                          fallback=not args.no_fallback, extrapolation=args.obstacle_extrapolation,
-                         compensation=args.background_compensation, min_obstacle_height=args.min_obstacle_height)
+                         compensation=args.background_compensation, min_obstacle_height=args.min_obstacle_height,
+                         detour_patience=args.detour_patience)
     card = load_card(args.model)
     log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     if log is not None:

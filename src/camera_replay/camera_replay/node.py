@@ -151,7 +151,7 @@ class ReplayNode(Node):
                     break
 
     def _publish(self, scheduled: ScheduledFrame) -> None:
-        out = self.replay.output(scheduled.frame)
+        out = scheduled.output   # converted and resized as it was decoded, ahead of its time
         stamp = to_time(scheduled.stamp_ns)
         if self.clock_pub is not None:
             self.clock_pub.publish(Clock(clock=to_time(scheduled.clock_ns)))

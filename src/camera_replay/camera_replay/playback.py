@@ -11,6 +11,7 @@ import threading
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from typing import Any, TypeVar
 
 from camera_replay.errors import SourceError
 from camera_replay.frames import Frame
@@ -34,12 +35,14 @@ class ScheduledFrame:
     loop: int           # which pass over the source, from 0
     due: float          # monotonic time it was due at
     lateness: float     # seconds after `due` it was handed out (jitter)
+    output: Any = None  # what the player's `prepare` made of the frame, ahead of its time (None: no `prepare`)
 
 
 _END = object()
+T = TypeVar('T')
 
 
-def prefetched(frames: Iterator[Frame], depth: int, stop: threading.Event) -> Iterator[Frame]:
+def prefetched(frames: Iterator[T], depth: int, stop: threading.Event) -> Iterator[T]:
     """The same frames, decoded up to `depth` ahead in a thread of their own: OpenCV decodes without the GIL, so
     decoding overlaps waiting and publishing and a frame is ready when it is due. Errors arrive in order."""
     if depth <= 0:
@@ -79,24 +82,26 @@ def prefetched(frames: Iterator[Frame], depth: int, stop: threading.Event) -> It
                 return
             if isinstance(item, BaseException):
                 raise item
-            assert isinstance(item, Frame)
-            yield item
+            yield item  # type: ignore[misc]
     finally:
         closed.set()
 
 
 class Player:
-    """Iterate to get each frame at its due time; `stop` (an Event) ends the replay early from another thread."""
+    """Iterate to get each frame at its due time; `stop` (an Event) ends the replay early from another thread.
+    `prepare(frame)` (the conversion to what is published) runs as the frame is decoded, in the decode thread when
+    `prefetch` > 0, so it is done before the frame is due, as a camera's frame is ready when it is stamped; its
+    result is the ScheduledFrame's `output`."""
 
     def __init__(self, source: FrameSource, timing: Timing, stamp_clock: Callable[[], int],
                  clock: Callable[[], float] = time.monotonic, stop: threading.Event | None = None,
-                 prefetch: int = 0) -> None:
+                 prefetch: int = 0, prepare: Callable[[Frame], Any] | None = None) -> None:
         """`stamp_clock`: the node's clock (ns), read when the first frame is due: that frame's stamp, from which
         the others follow. Read then, not when the player is made, so that the time the source takes to open and
         decode its first frame does not put every stamp in the past (a camera stamps a frame when it takes it)."""
         self.source, self.timing, self.stamp_clock = source, timing, stamp_clock
         self.start_stamp_ns = 0
-        self.prefetch = prefetch
+        self.prefetch, self.prepare = prefetch, prepare
         self.clock = clock
         self.stop = stop or threading.Event()
         self.period = 1.0 / (timing.fps or source.fps)
@@ -116,7 +121,8 @@ class Player:
         while not self.stop.is_set():
             first_media: float | None = None
             play_time = loop_offset
-            for index, frame in enumerate(prefetched(self.source.frames(), self.prefetch, self.stop)):
+            frames = prefetched(_prepared(self.source.frames(), self.prepare), self.prefetch, self.stop)
+            for index, (frame, output) in enumerate(frames):
                 media = index / timing.fps if timing.fps else frame.media_time
                 if media < timing.start_offset - 1e-9:
                     continue
@@ -133,7 +139,7 @@ class Player:
                 clock = max(clock, last_clock)
                 last_clock = clock
                 self.sent += 1
-                yield ScheduledFrame(frame, stamp, clock, play_time, loop, due, self.clock() - due)
+                yield ScheduledFrame(frame, stamp, clock, play_time, loop, due, self.clock() - due, output)
             if self.stop.is_set():
                 return
             if first_media is None:
@@ -151,3 +157,11 @@ class Player:
         shift = round(loop_offset * 1e9)
         t0 = getattr(self.source, 't0', self.start_stamp_ns)
         return frame.recorded_stamp_ns + shift, int(t0) + round(media * 1e9) + shift
+
+
+def _prepared(frames: Iterator[Frame], prepare: Callable[[Frame], Any] | None) -> Iterator[tuple[Frame, Any]]:
+    try:
+        for frame in frames:
+            yield frame, None if prepare is None else prepare(frame)
+    finally:
+        getattr(frames, 'close', lambda: None)()   # the source's file or bag, closed when playback stops early

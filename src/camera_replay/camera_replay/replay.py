@@ -38,7 +38,7 @@ class Replay:
     def player(self, stamp_clock: Callable[[], int], stop: threading.Event | None = None) -> Player:
         c = self.config
         timing = Timing(rate=c.rate, fps=c.fps_override, loop=c.loop, start_offset=c.start_offset)
-        return Player(self.source, timing, stamp_clock, stop=stop, prefetch=c.decode_ahead)
+        return Player(self.source, timing, stamp_clock, stop=stop, prefetch=c.decode_ahead, prepare=self.output)
 
     @property
     def wall_period(self) -> float:

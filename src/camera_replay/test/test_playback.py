@@ -59,6 +59,20 @@ def test_stamps_start_when_the_first_frame_is_due_not_before_the_source_opened(f
     assert [s.stamp_ns for s in out] == [round(s.due * 1e9) for s in out]
 
 
+@pytest.mark.parametrize('prefetch', [0, 2])
+def test_each_frame_is_made_ready_to_publish_before_it_is_due(fake_time, prefetch):
+    prepared_at = {}
+
+    def prepare(frame):   # replay.output: the conversion and resize to what is published
+        prepared_at[frame.index] = fake_time.now
+        return f'published {frame.index}'
+
+    out = list(Player(ListSource([i / 10 for i in range(6)]), Timing(), lambda: START, clock=fake_time,
+                      stop=fake_time, prefetch=prefetch, prepare=prepare))
+    assert [s.output for s in out] == [f'published {i}' for i in range(6)]
+    assert all(prepared_at[s.frame.index] <= s.due for s in out)
+
+
 def test_rate_scales_wall_time_but_not_stamps(fake_time):
     out = play(ListSource([i / 10 for i in range(5)]), Timing(rate=2.0), fake_time)
     assert [s.due - out[0].due for s in out] == pytest.approx([i / 20 for i in range(5)])

@@ -105,6 +105,7 @@ class MpcPlanner:
         self.cost_map: ObstacleCostMap | None = None
         self.route = RoutePlanner(config.path_max_occupancy, config.detour_lookahead, config.robot_radius)
         self.detour: tuple[int, np.ndarray | None] | None = None   # (id of the cost map, world carrot or None)
+        self.blocked_since: float | None = None   # when the path was first blocked now, in this spell (detour_patience)
         self.forecast_pose = np.zeros(3)      # world pose of the frame the forecast is in
         self.accepted = 0
         self.conditioned = 0                  # accepted predictions conditioned on the robot's planned motion
@@ -159,6 +160,7 @@ class MpcPlanner:
             return False
         self.goal = world
         self.path_start = self.pose[:2].copy()
+        self.blocked_since = None   # a new path: not blocked yet
         if self.optimizer is not None:
             self.optimizer.reset()
         return True
@@ -340,18 +342,28 @@ class MpcPlanner:
         steps = np.clip(np.rint(times / self.forecast.frame_period).astype(np.intp) - 1, 0,
                         self.cost_map.cost.shape[0] - 1)
         path_start = relative_pose(np.array([*self.path_start, 0.0]), self.pose)[:2]
-        carrot = self._detour(goal, forecast_frame, (int(steps[0]), int(steps[-1])))
+        carrot = self._detour(goal, forecast_frame, (int(steps[0]), int(steps[-1])), now)
         if carrot is not None:   # steer along the route round what blocks the path: to its carrot, aligned with it
             goal, path_start = carrot, np.zeros(2)
         plan = self.optimizer.optimize(self.state, goal, self.forecast, self.cost_map, forecast_frame, steps,
                                        path_start)
         return replace(plan, prediction_stamp=self.prediction_stamp)
 
-    def _detour(self, goal: np.ndarray, forecast_frame: np.ndarray, layers: tuple[int, int]) -> np.ndarray | None:
-        """The carrot of the route round, robot frame now, while the straight path to the goal is blocked; else
-        None. The route is planned once per cost map and kept in the world frame."""
+    def _detour(self, goal: np.ndarray, forecast_frame: np.ndarray, layers: tuple[int, int], now: float
+                ) -> np.ndarray | None:
+        """The carrot of the route round, robot frame now, while the straight path to the goal is blocked (now
+        and at the plan's end, or now for `detour_patience`); else None. The route is planned once per cost map and
+        kept in the world frame."""
         assert self.cost_map is not None
-        if not self.route.blocked(self.cost_map, forecast_frame, np.zeros(2), goal, layers):
+        patience, start = self.config.detour_patience, np.zeros(2)
+        waited = False
+        if patience > 0:
+            if not self.route.blocked(self.cost_map, forecast_frame, start, goal, (layers[0], layers[0])):
+                self.blocked_since = None
+            elif self.blocked_since is None:
+                self.blocked_since = now
+            waited = self.blocked_since is not None and now - self.blocked_since >= patience
+        if not (waited or self.route.blocked(self.cost_map, forecast_frame, start, goal, layers)):
             self.detour = None
             return None
         if self.detour is None or self.detour[0] != id(self.cost_map):
@@ -368,6 +380,7 @@ class MpcPlanner:
         self.restart_reason = reason
         self.prediction_stamp = -np.inf
         self.forecast, self.cost_map = None, None
+        self.blocked_since = None
         self.memory.clear()
         self.tracks.clear()
         self.remembered = []

@@ -259,16 +259,19 @@ def test_tracked_extrapolation_moves_on_an_obstacle_that_each_prediction_holds_s
     assert centre(9) - centre(29) == pytest.approx(moved, abs=0.1)
 
 
-def drive_with_oracle(config: PlannerConfig, obstacle_at, radius=0.2, cycles=160) -> tuple[np.ndarray, float, str]:
-    """The planner with a perfect forecast of one round obstacle at obstacle_at(t) (world frame); the robot
-    executes its commands exactly. → the poses, the smallest centre distance to the obstacle, the last status."""
+def drive_with_oracle(config: PlannerConfig, obstacle_at, radius=0.2, cycles=160, forecast_at=None
+                      ) -> tuple[np.ndarray, float, str]:
+    """The planner with a perfect forecast of one round obstacle at obstacle_at(t) (world frame), or the forecast
+    forecast_at(t, dt) made at t of where it is dt later; the robot executes its commands exactly. → the poses, the
+    smallest centre distance to the obstacle, the last status."""
+    forecast_at = forecast_at or (lambda t, dt: obstacle_at(t + dt))
     oracle = OraclePredictor(config)
     p = MpcPlanner(config, oracle)
     p.set_camera(CAMERA.K, CAMERA.width, CAMERA.height)
     poses, gaps, status = [], [], ''
     for i in range(cycles):
         t = 0.1 * i
-        future = [relative_pose(np.array([*obstacle_at(t + 0.1 * (k + 1)), 0.0]), p.pose_at(t))[:2]
+        future = [relative_pose(np.array([*forecast_at(t, 0.1 * (k + 1)), 0.0]), p.pose_at(t))[:2]
                   for k in range(config.horizon)]
         oracle.set_future(np.array(future)[:, None, :], np.array([radius]))
         p.on_prediction(prediction(CAMERA, [[] for _ in range(config.horizon)], stamp=t), t)
@@ -286,6 +289,18 @@ def test_an_obstacle_parked_on_the_path_is_driven_round_and_the_goal_reached():
     # without the route round (the path never counts as blocked) it waits behind the obstacle: a local minimum
     poses, closest, status = drive_with_oracle(replace(config, path_max_occupancy=1.0), parked)
     assert poses[:, 0].max() < 1.5 and status == 'ok'
+
+
+def test_an_obstacle_that_stays_where_every_forecast_has_it_leave_is_driven_round_after_detour_patience():
+    """A crosser stopped on the path, each forecast sending it off again: the path is blocked now but clear by the
+    plan's end, so the route round is not taken and the robot waits for it; with detour_patience it goes round."""
+    config = PlannerConfig(goal_x=3.0, goal_y=0.0, samples=1000)
+    parked = lambda t: (1.5, 0.0)   # noqa: E731
+    leaving = lambda t, dt: (1.5, min(0.5 * dt, 0.5))   # noqa: E731 - off the path within a second, every time anew
+    poses, _, status = drive_with_oracle(config, parked, forecast_at=leaving)
+    assert poses[:, 0].max() < 1.5 and status == 'ok'
+    poses, closest, status = drive_with_oracle(replace(config, detour_patience=2.0), parked, forecast_at=leaving)
+    assert closest > config.robot_radius + 0.2 and status == 'goal_reached'
 
 
 def test_a_goal_beside_an_obstacle_is_reached():

@@ -55,12 +55,13 @@ class BenchConfig:
     extrapolation: str = PlannerConfig.obstacle_extrapolation   # every MPC policy's obstacle_extrapolation
     compensation: bool = PlannerConfig.background_compensation   # every MPC policy's background_compensation
     min_obstacle_height: float = PlannerConfig.min_obstacle_height   # every MPC policy's min_obstacle_height
+    detour_patience: float = PlannerConfig.detour_patience   # every MPC policy's detour_patience
 
     @property
     def planner(self) -> dict[str, Any]:
         """The PlannerConfig fields every MPC policy gets from this configuration."""
         return {'obstacle_extrapolation': self.extrapolation, 'background_compensation': self.compensation,
-                'min_obstacle_height': self.min_obstacle_height}
+                'min_obstacle_height': self.min_obstacle_height, 'detour_patience': self.detour_patience}
 
     @property
     def log_name(self) -> str:
@@ -73,6 +74,8 @@ class BenchConfig:
                    '-compensated' if self.compensation else '-uncompensated')
                 + ('' if self.min_obstacle_height == PlannerConfig.min_obstacle_height else
                    f'-min-height-{self.min_obstacle_height:g}')
+                + ('' if self.detour_patience == PlannerConfig.detour_patience else
+                   f'-patience-{self.detour_patience:g}')
                 + '.jsonl')
 
 
