@@ -124,9 +124,16 @@ def test_fuzzed_images_never_stop_the_predictor(probe, tmp_path):
     with NodeProcess('prom_predictor', params={'model': str(card.root / 'card.json')}) as node:
         publisher = probe.publisher(Image, '/camera/image_raw', 100)
         assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 30)
+        # matched on our side is not matched on the node's: until a known-bad image comes back as a warning, the
+        # fuzz could be lost to discovery on a loaded machine and prove nothing
+        bad = Image(encoding='mono8', width=4, height=4, step=4)   # no pixels
+
+        def heard() -> bool:
+            publisher.publish(bad)
+            return 'dropped an image' in node.output()
+        assert probe.wait_until(heard, 30, interval=0.1), 'the node never heard a bad image'
         fuzz(publisher, images())
         no_traceback(node)
-        assert probe.wait_until(lambda: 'dropped an image' in node.output(), 5), 'the fuzzed images never arrived'
         start = len(predictions)
         base = BASE_NS * 2   # newer than any fuzzed stamp the buffer may hold: a fresh stream
 
