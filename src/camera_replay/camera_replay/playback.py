@@ -121,9 +121,9 @@ class Player:
         while not self.stop.is_set():
             first_media: float | None = None
             play_time = loop_offset
-            frames = prefetched(_prepared(self.source.frames(), self.prepare), self.prefetch, self.stop)
+            frames = prefetched(self._prepared(self.source.frames()), self.prefetch, self.stop)
             for index, (frame, output) in enumerate(frames):
-                media = index / timing.fps if timing.fps else frame.media_time
+                media = self._media(index, frame)
                 if media < timing.start_offset - 1e-9:
                     continue
                 if first_media is None:
@@ -149,6 +149,18 @@ class Player:
                 return
             loop, loop_offset = loop + 1, play_time + self.period
 
+    def _media(self, index: int, frame: Frame) -> float:
+        return index / self.timing.fps if self.timing.fps else frame.media_time
+
+    def _prepared(self, frames: Iterator[Frame]) -> Iterator[tuple[Frame, Any]]:
+        """Each frame with what `prepare` makes of it; the frames before `start_offset`, never published, not."""
+        try:
+            for index, frame in enumerate(frames):
+                played = self._media(index, frame) >= self.timing.start_offset - 1e-9
+                yield frame, self.prepare(frame) if played and self.prepare is not None else None
+        finally:
+            getattr(frames, 'close', lambda: None)()   # the source's file or bag, closed when playback stops early
+
     def _times(self, frame: Frame, play_time: float, loop_offset: float, media: float) -> tuple[int, int]:
         if frame.recorded_stamp_ns is None or self.timing.fps:
             stamp = self.start_stamp_ns + round(play_time * 1e9)
@@ -157,11 +169,3 @@ class Player:
         shift = round(loop_offset * 1e9)
         t0 = getattr(self.source, 't0', self.start_stamp_ns)
         return frame.recorded_stamp_ns + shift, int(t0) + round(media * 1e9) + shift
-
-
-def _prepared(frames: Iterator[Frame], prepare: Callable[[Frame], Any] | None) -> Iterator[tuple[Frame, Any]]:
-    try:
-        for frame in frames:
-            yield frame, None if prepare is None else prepare(frame)
-    finally:
-        getattr(frames, 'close', lambda: None)()   # the source's file or bag, closed when playback stops early

@@ -71,6 +71,10 @@ def test_each_frame_is_made_ready_to_publish_before_it_is_due(fake_time, prefetc
                       stop=fake_time, prefetch=prefetch, prepare=prepare))
     assert [s.output for s in out] == [f'published {i}' for i in range(6)]
     assert all(prepared_at[s.frame.index] <= s.due for s in out)
+    prepared_at.clear()   # frames before start_offset are never published, so never converted
+    out = list(Player(ListSource([i / 10 for i in range(6)]), Timing(start_offset=0.25), lambda: START,
+                      clock=fake_time, stop=fake_time, prefetch=prefetch, prepare=prepare))
+    assert sorted(prepared_at) == [s.frame.index for s in out] == [3, 4, 5]
 
 
 def test_rate_scales_wall_time_but_not_stamps(fake_time):

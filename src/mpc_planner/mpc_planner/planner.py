@@ -121,7 +121,7 @@ class MpcPlanner:
         self.critics = make_critics(config)
         self.memory.timeout = config.memory_timeout
         self.route = RoutePlanner(config.path_max_occupancy, config.detour_lookahead, config.robot_radius)
-        self.detour = None
+        self.detour, self.blocked_since = None, None
         if hasattr(self.predictor, 'config'):
             self.predictor.config = config
         if self.optimizer is not None:
@@ -330,6 +330,7 @@ class MpcPlanner:
         if self.camera is None:
             return Plan.stop(c.time_steps, c.model_dt, 'no_camera_info')
         if self.optimizer is None or now - self.prediction_stamp > c.prediction_timeout:
+            self.blocked_since = None   # patience counts on fresh cost maps only
             return Plan.stop(c.time_steps, c.model_dt, 'stale')
         if self.forecast is None or self.cost_map is None:
             return Plan.stop(c.time_steps, c.model_dt, 'warming_up')
@@ -356,13 +357,11 @@ class MpcPlanner:
         kept in the world frame."""
         assert self.cost_map is not None
         patience, start = self.config.detour_patience, np.zeros(2)
-        waited = False
-        if patience > 0:
-            if not self.route.blocked(self.cost_map, forecast_frame, start, goal, (layers[0], layers[0])):
-                self.blocked_since = None
-            elif self.blocked_since is None:
-                self.blocked_since = now
-            waited = self.blocked_since is not None and now - self.blocked_since >= patience
+        if patience <= 0 or not self.route.blocked(self.cost_map, forecast_frame, start, goal, (layers[0], layers[0])):
+            self.blocked_since = None
+        elif self.blocked_since is None:
+            self.blocked_since = now
+        waited = self.blocked_since is not None and now - self.blocked_since >= patience
         if not (waited or self.route.blocked(self.cost_map, forecast_frame, start, goal, layers)):
             self.detour = None
             return None

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, TwistStamped
+from mpc_planner.obstacles import MIN_BACKGROUND_FRAMES
 from prom_common.errors import PromError
 from prom_common.stamps import ns_of
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -129,9 +130,10 @@ def account(record: Record) -> dict[str, Any]:
     total = [(first_command[s] - s * 1e-9) * 1e3 for s in stamps if s in first_command]
     camera = [(received - stamp * 1e-9) * 1e3 for stamp, received in record.frame_arrivals.items()]
     used = len(total)
-    # the planner plans on nothing until its background has a few predictions (mpc_planner's
-    # MIN_BACKGROUND_FRAMES): those before the first one used went into it, they are not lost
-    warm_up = next((i for i, s in enumerate(stamps) if s in first_command), len(stamps))
+    # the planner plans on nothing until its background has MIN_BACKGROUND_FRAMES predictions: those before the
+    # first one used went into it and are not lost, up to that many (a planner that never plans loses them all)
+    first_used = next((i for i, s in enumerate(stamps) if s in first_command), 0)
+    warm_up = min(first_used, MIN_BACKGROUND_FRAMES - 1)
     return {
         'frames': sent, 'frames_seen_by_probe': len(set(record.frames)),
         'camera_rate_hz': round(1e9 / interval, 2),

@@ -64,6 +64,12 @@ def test_each_loss_is_counted_at_its_hop():
 def test_the_predictions_before_the_planner_first_plans_on_one_are_its_warm_up_not_losses():
     result = account(stream(unused=(9, 10, 11, 25)))   # the first three: the planner's background filling
     assert result['losses']['predictions_not_used'] == {'predicted': 21, 'used': 17, 'warm_up': 3, 'lost': 1}
+    # no more than the planner's background takes: a planner that started late lost the rest
+    result = account(stream(unused=tuple(range(9, 19))))
+    assert result['losses']['predictions_not_used'] == {'predicted': 21, 'used': 11, 'warm_up': 4, 'lost': 6}
+    # and one that never plans loses them all
+    result = account(stream(unused=tuple(range(9, 30))))
+    assert result['losses']['predictions_not_used'] == {'predicted': 21, 'used': 0, 'warm_up': 0, 'lost': 21}
 
 
 def test_frames_the_probe_missed_at_the_start_are_still_counted_as_sent():
