@@ -21,7 +21,6 @@ import platform
 import random
 import shlex
 import signal
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -29,7 +28,7 @@ from typing import Any
 
 from prom_bringup.stack import nodes
 from prom_common.cli import run_cli
-from prom_common.machine import cpu_model
+from prom_common.machine import busy_cores, cpu_model
 from prom_testing.end_to_end import EndToEndError, Setup, markdown, run, video
 from prom_testing.harness import Probe
 
@@ -80,9 +79,8 @@ def main(argv: list[str]) -> int:
     results: list[dict[str, Any]] = []
     failed: list[dict[str, str]] = []
     probe = Probe('end_to_end_probe')
-    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.busy_cores)]
     try:
-        with tempfile.TemporaryDirectory() as tmp:
+        with busy_cores(args.busy_cores), tempfile.TemporaryDirectory() as tmp:
             stack = nodes({'source': str(video(Path(tmp))), 'wait_for_subscribers': '1'})   # as the stack runs them
             for setup in setups:   # a configuration that fails is recorded with its error; the next still runs
                 print(f'{setup.name}: {args.frames} frames at 30 Hz (~{args.frames / 30 / 60:.1f} min) ...',
@@ -93,9 +91,6 @@ def main(argv: list[str]) -> int:
                     print(f'end_to_end: {setup.name} failed: {e} (node logs: {LOGS})', file=sys.stderr, flush=True)
                     failed.append({'configuration': setup.name, 'error': str(e)})
     finally:
-        for proc in busy:
-            proc.kill()
-            proc.wait()
         probe.close()
     out = {'command': command.strip(), 'date': datetime.datetime.now().astimezone().isoformat(timespec='seconds'),
            'host': platform.node(), 'cpu_model': cpu_model(), 'cpus': os.cpu_count(), 'busy_cores': args.busy_cores,

@@ -35,7 +35,7 @@ os.environ.setdefault('ROS_DOMAIN_ID', str(random.Random(os.getpid()).randint(10
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 from prom_common.cli import run_cli  # noqa: E402
-from prom_common.machine import cpu_model  # noqa: E402
+from prom_common.machine import busy_cores, cpu_model  # noqa: E402
 from prom_predictor.config import resolve_model_path  # noqa: E402
 from prom_predictor.errors import ModelCardError  # noqa: E402
 from prom_predictor.inference import (  # noqa: E402
@@ -351,13 +351,8 @@ def _main(argv: list[str]) -> int:
     os.environ['OMP_WAIT_POLICY'] = args.omp_wait_policy  # before torch is first imported (by the stand-in or backend)
     load_at_start = os.getloadavg()
     threads = tuple(int(t) for t in args.threads.split(','))
-    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(args.busy_cores)]
-    try:
+    with busy_cores(args.busy_cores):
         return _measure(args, argv, threads, load_at_start)
-    finally:
-        for proc in busy:
-            proc.kill()
-            proc.wait()
 
 
 def _measure(args: argparse.Namespace, argv: list[str], threads: tuple[int, ...],

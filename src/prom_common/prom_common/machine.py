@@ -1,7 +1,11 @@
-"""What a benchmark records about the machine it ran on."""
+"""What a benchmark records about the machine it ran on, and the load it can put on it."""
 from __future__ import annotations
 
 import platform
+import subprocess
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 
@@ -14,3 +18,15 @@ def cpu_model() -> str:
     except OSError:
         pass
     return platform.processor() or platform.machine()
+
+
+@contextmanager
+def busy_cores(n: int) -> Iterator[None]:
+    """`n` cores held by busy loops in processes of their own for the duration (a benchmark's "one core busy")."""
+    busy = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(n)]
+    try:
+        yield
+    finally:
+        for proc in busy:
+            proc.kill()
+            proc.wait()
