@@ -10,6 +10,7 @@ The work is prom_testing/end_to_end.py. Writes docs/results/end_to_end.json and 
     python scripts/bench/end_to_end.py --frames 600 --size 320x240 --encoding mono8 --out /tmp/e2e.json
     python scripts/bench/end_to_end.py --planner plan_on_prediction:=false   # a node parameter over the stack YAML
     python scripts/bench/end_to_end.py --busy-cores 1 --out docs/results/end_to_end_busy.json   # one core held busy
+    python scripts/bench/end_to_end.py --cpus prom_predictor=1 --cpus camera_replay=0 --cpus mpc_planner=0   # pinned
 """
 from __future__ import annotations
 
@@ -67,8 +68,15 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--busy-cores', type=int, default=0, metavar='N',
                         help='hold N cores with busy loops (other processes) while measuring: the issue\'s "one core '
                              'busy" run')
+    parser.add_argument('--cpus', action='append', default=[], metavar='NODE=LIST',
+                        help='pin a node (camera_replay, prom_predictor, mpc_planner) to CPUs, taskset -c syntax '
+                             '(repeatable), as a deployment pins one node to its own core')
     parser.add_argument('--out', type=Path, default=REPO / 'docs' / 'results' / 'end_to_end.json')
     args = parser.parse_args(argv)
+    cpus = dict(item.partition('=')[::2] for item in args.cpus)
+    unknown = sorted(set(cpus) - {'camera_replay', 'prom_predictor', 'mpc_planner'})
+    if unknown or not all(cpus.values()):
+        parser.error(f'--cpus takes NODE=LIST for camera_replay, prom_predictor or mpc_planner, got {args.cpus}')
     if (args.size is None) != (args.encoding is None):
         parser.error('give --size and --encoding together (or neither, for both default configurations)')
     if args.frames < 100:
@@ -86,7 +94,7 @@ def main(argv: list[str]) -> int:
                 print(f'{setup.name}: {args.frames} frames at 30 Hz (~{args.frames / 30 / 60:.1f} min) ...',
                       file=sys.stderr, flush=True)
                 try:
-                    results.append(run(probe, stack, setup, args.frames, planner, predictor, logs=LOGS))
+                    results.append(run(probe, stack, setup, args.frames, planner, predictor, logs=LOGS, cpus=cpus))
                 except EndToEndError as e:
                     print(f'end_to_end: {setup.name} failed: {e} (node logs: {LOGS})', file=sys.stderr, flush=True)
                     failed.append({'configuration': setup.name, 'error': str(e)})
@@ -94,6 +102,7 @@ def main(argv: list[str]) -> int:
         probe.close()
     out = {'command': command.strip(), 'date': datetime.datetime.now().astimezone().isoformat(timespec='seconds'),
            'host': platform.node(), 'cpu_model': cpu_model(), 'cpus': os.cpu_count(), 'busy_cores': args.busy_cores,
+           'pinned': cpus,
            'configurations': results, 'failed': failed}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(out, indent=1) + '\n')

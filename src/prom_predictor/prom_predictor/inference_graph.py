@@ -104,8 +104,7 @@ class PromNetInference(nn.Module):
                   else const3 + F.conv2d(torch.cat([y, hd3], dim=1), w3, padding=pad))
             hd3, cd3 = _gates(z3, cd3, d3h)
             y = const_heads[:, step] + F.conv2d(torch.relu(m.up3(m.bn3(hd3))), wyh, padding=1)  # (B, C + 1, H, W)
-            mask = torch.sigmoid(y[:, C:])
-            out.append(mask * kept[:, step] + (1 - mask) * torch.sigmoid(y[:, :C]))
+            out.append(m.composite(y, kept[:, step], step))
         return torch.stack(out, dim=1), latent
 
 

@@ -52,6 +52,7 @@ class PromNetConfig:
     motion: bool = False  # conditioned on the robot's (v, w) per frame: measured over the inputs, planned after
     ego_warp: bool = False  # composite against the ego-warped last frame (a `base` input); needs motion, composite
     flow_base: bool = False  # composite against the flow-extrapolated last frame (a `base` made from the frames)
+    mask_calibration: bool = False  # a gain and a shift per predicted frame on the mask's logit (--calibrate-mask)
 
     def ch(self, n: int) -> int:
         return max(1, round(n * self.width_mult))
@@ -80,6 +81,8 @@ class PromNetConfig:
                                or self.n_in < 2):
             raise ValueError('flow_base needs the composite output, skip64 and two input frames or more (the flow '
                              'is taken between the last two), and excludes motion and ego_warp')
+        if self.mask_calibration and self.output != 'composite':
+            raise ValueError('mask_calibration needs the composite output (it calibrates the mask)')
 
 
 @dataclass
@@ -154,6 +157,13 @@ class PromNet(nn.Module):
             self.head = nn.Identity()
         if cfg.uses_base:
             self.trust_base()
+        if cfg.mask_calibration:   # the identity until fitted: logit · gain[k] + shift[k] for predicted frame k
+            self.mask_gain = nn.Parameter(torch.ones(cfg.n_out))
+            self.mask_shift = nn.Parameter(torch.zeros(cfg.n_out))
+
+    def calibration_parameters(self) -> list[nn.Parameter]:
+        """What `train --calibrate-mask` fits, everything else frozen: how far to trust the mask at each horizon."""
+        return [self.mask_gain, self.mask_shift] if self.cfg.mask_calibration else []
 
     def trust_base(self) -> None:
         """Start by trusting the base (the mask's bias at 4: it keeps ≈ 0.98 of the base everywhere): the network
@@ -202,13 +212,22 @@ class PromNet(nn.Module):
             y = self.up3(self.bn3(d3[0]))
             if self.cfg.skip64:  # (B, c1, H, W) + the last (or warped) frame's features → (B, C[+1], H, W)
                 y = self.head(torch.cat([torch.relu(y), warped[:, k] if self.cfg.uses_base else skip64], dim=1))
-            if self.cfg.output == 'composite':  # mask · last (or warped) frame + (1 − mask) · drawn frame
-                mask = torch.sigmoid(y[:, C:])
-                kept = base[:, k] if base is not None and self.cfg.uses_base else frames[:, -1]
-                out.append(mask * kept + (1 - mask) * torch.sigmoid(y[:, :C]))
+            if self.cfg.output == 'composite':
+                out.append(self.composite(y, base[:, k] if base is not None and self.cfg.uses_base
+                                          else frames[:, -1], k))
             else:
                 out.append(torch.sigmoid(y))  # (B, C, H, W)
         return torch.stack(out, dim=1), latent
+
+    def composite(self, y: Tensor, kept: Tensor, k: int) -> Tensor:
+        """Predicted frame k from the head's output y (B, C + 1, H, W): mask · kept (the last frame, or the base)
+        + (1 − mask) · the drawn frame, the mask's logit calibrated for horizon k where the model has that."""
+        C = self.cfg.channels
+        logit = y[:, C:]
+        if self.cfg.mask_calibration:
+            logit = logit * self.mask_gain[k] + self.mask_shift[k]
+        mask = torch.sigmoid(logit)
+        return mask * kept + (1 - mask) * torch.sigmoid(y[:, :C])
 
     def checked_conditions(self, frames: Tensor, motion: Tensor | None, base: Tensor | None) -> Tensor | None:
         """ValueError unless the model gets the conditions it takes, in their shapes; the motion tiled over the 8×8

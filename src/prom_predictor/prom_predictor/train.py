@@ -100,6 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help='composite each predicted frame against the last frame extrapolated by optical flow '
                    '(prom_predictor.baselines.flow_extrapolation) instead of the last frame itself; with --fine-tune '
                    "it may be added to a card without it (its weights, the mask's bias set to trust the flow)")
+    p.add_argument('--calibrate-mask', action='store_true',
+                   help="with --fine-tune: fit only a gain and a shift per horizon on the composite mask's logit "
+                   '(2 × n_out numbers), every weight of the card frozen and in eval mode; an lr near 1e-2 suits')
     p.add_argument('--hidden', type=int, default=FcLstmConfig.hidden, help='FC-LSTM hidden units')
     p.add_argument('--rgb', action='store_true', help='colour frames (3 channels) instead of grey')
     p.add_argument('--size', type=int, default=64, help='frame height = width in pixels')
@@ -331,6 +334,11 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
             cfg.validate()
         except (TypeError, ValueError) as e:
             raise ConfigError(f'--flow-base on {args.fine_tune}: {e}') from None
+    if args.calibrate_mask:
+        if card is None or not isinstance(cfg, PromNetConfig) or cfg.output != 'composite':
+            raise ConfigError('--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune '
+                              'CARD of one')
+        cfg = dataclasses.replace(cfg, mask_calibration=True)
     state: dict[str, Any] | None = None
     if args.resume:
         state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')
@@ -362,7 +370,12 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     # ---- model and optimiser -----------------------------------------------------------------------------------
     torch.manual_seed(args.seed)
     model = build_model(cfg).to(device)
-    opt = torch.optim.RMSprop(model.parameters(), lr=args.lr, alpha=args.rmsprop_alpha)
+    if args.calibrate_mask:   # the card's weights frozen: only how far the mask is trusted per horizon is fitted
+        model.requires_grad_(False)
+        for p in cast(PromNet, model).calibration_parameters():
+            p.requires_grad_(True)
+    opt = torch.optim.RMSprop([p for p in model.parameters() if p.requires_grad], lr=args.lr,
+                              alpha=args.rmsprop_alpha)
     step, epoch, batch_in_epoch, wall_s = 0, 0, 0, 0.0
     best_val, best_step = math.inf, -1
     commands = []
@@ -378,12 +391,16 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         fine_tuned_from = state.get('fine_tuned_from', fine_tuned_from)
         log(f'resumed {ckpt_path} at step {step} (epoch {epoch}, batch {batch_in_epoch})')
     elif card is not None:
-        model.load_state_dict(load_model(card).state_dict())
+        missing, unexpected = model.load_state_dict(load_model(card).state_dict(), strict=False)
+        if unexpected or set(missing) - {'mask_gain', 'mask_shift'}:   # only a calibration the card lacks is new
+            raise ConfigError(f'--fine-tune {card.name}: its weights do not fit (missing {sorted(missing)}, '
+                              f'unexpected {sorted(unexpected)})')
         if adds_flow_base:
             cast(PromNet, model).trust_base()   # a new flow base: start as the flow does, as from scratch
         log(f'fine-tuning {card.id} ({args.fine_tune})')
     commands.append(shlex.join(['train', *argv]))
     net: nn.Module = model
+    training_mode = not args.calibrate_mask   # calibrating, the frozen weights' batch statistics stay as trained
     if world > 1:
         net = nn.parallel.DistributedDataParallel(model, device_ids=[device.index] if device.type == 'cuda' else None)
 
@@ -429,7 +446,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
                 total[1] += len(losses)
         if world > 1:
             dist.all_reduce(total)
-        net.train()
+        net.train(training_mode)
         loss = float(total[0] / total[1])
         if loss < best_val:
             best_val, best_step = loss, step
@@ -479,7 +496,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
 
     bar = tqdm(total=total_steps, initial=step, disable=not is_main, mininterval=30, file=sys.stderr, desc=cfg.arch)
     running, n_running = torch.zeros((), device=device), 0   # loss summed on the device since the last log line
-    net.train()
+    net.train(training_mode)
     interrupted = False
     try:
         while step < total_steps and not interrupted:

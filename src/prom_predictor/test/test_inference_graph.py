@@ -10,14 +10,19 @@ from prom_predictor.model import PromNetConfig, build_model, count_flops
 @pytest.mark.parametrize('cfg', [PromNetConfig(), PromNetConfig(n_in=3, n_out=4, width_mult=0.5, channels=3,
                                                                   height=32, width=48),
                                  PromNetConfig(flow_base=True), PromNetConfig(motion=True, ego_warp=True),
-                                 PromNetConfig(n_in=3, n_out=4, motion=True, height=32, width=32)],
-                         ids=['shipped', 'small_rgb', 'flow_base', 'ego_warp', 'motion'])
+                                 PromNetConfig(n_in=3, n_out=4, motion=True, height=32, width=32),
+                                 PromNetConfig(flow_base=True, mask_calibration=True)],
+                         ids=['shipped', 'small_rgb', 'flow_base', 'ego_warp', 'motion', 'calibrated_mask'])
 def test_the_rearranged_graph_computes_what_promnet_computes(cfg):
     torch.manual_seed(0)
     model = build_model(cfg).eval()
     for bn in (model.bn1, model.bn2, model.bn3):  # trained-looking statistics, so that the batch norms matter
         bn.running_mean.uniform_(-0.5, 0.5)
         bn.running_var.uniform_(0.5, 2.0)
+    if cfg.mask_calibration:  # fitted-looking, not the identity it starts as
+        with torch.no_grad():
+            model.mask_gain.uniform_(0.5, 2.0)
+            model.mask_shift.uniform_(-2.0, 2.0)
     graph = inference_graph(model)
     assert isinstance(graph, PromNetInference)
     frames = torch.rand(2, cfg.n_in, cfg.channels, cfg.height, cfg.width)

@@ -302,6 +302,34 @@ def test_a_flow_base_added_when_fine_tuning_keeps_the_cards_weights_and_composit
     assert _val_losses(run)[0] != pytest.approx(source_best['best_val_loss'], rel=1e-4)
 
 
+def test_calibrating_the_mask_fits_only_its_gain_and_shift_per_horizon(tiny_card, tmp_path):
+    from prom_predictor.model_card import load_card
+
+    card_dir, source_best = tiny_card
+    card = load_card(card_dir)
+    run = tmp_path / 'calibrated'
+    assert main(['--synthetic', '8', '--batch', '4', '--threads', '1', '--steps', '3', '--lr', '0.05',
+                 '--fine-tune', str(card_dir), '--calibrate-mask', '--out', str(run)]) == 0
+    state = _state(run)
+    assert state['arch'] == {**card.arch, 'mask_calibration': True}
+    # step 0 is the card's model exactly (the calibration starts as the identity)
+    assert _val_losses(run)[0] == pytest.approx(source_best['best_val_loss'], rel=1e-5)
+    weights = torch.load(run / 'checkpoint.pt', weights_only=True)['model']
+    frozen = source_best['model']
+    assert set(weights) - set(frozen) == {'mask_gain', 'mask_shift'}
+    for name, value in frozen.items():   # every weight and batch statistic of the card, untouched
+        assert torch.equal(weights[name], value), name
+    n_out = card.n_out
+    assert weights['mask_gain'].shape == weights['mask_shift'].shape == (n_out,)
+    assert not torch.equal(weights['mask_shift'], torch.zeros(n_out))   # fitted
+
+
+def test_calibrating_the_mask_needs_a_card_to_calibrate(tmp_path, capsys):
+    assert main(['--synthetic', '8', '--steps', '1', '--calibrate-mask', '--out', str(tmp_path / 'run')]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and '--calibrate-mask' in err[0] and '--fine-tune' in err[0], err
+
+
 def test_fine_tuning_refuses_options_the_card_contradicts(tiny_card, tmp_path, capsys):
     card_dir, _ = tiny_card
     assert main(['--synthetic', '8', '--size', '64', '--rgb', '--steps', '1', '--fine-tune', str(card_dir),

@@ -242,13 +242,15 @@ def video(folder: Path) -> Path:
 
 
 def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_params: dict[str, Any] | None = None,
-        predictor_params: dict[str, Any] | None = None, logs: Path | None = None) -> dict[str, Any]:
+        predictor_params: dict[str, Any] | None = None, logs: Path | None = None,
+        cpus: dict[str, str] | None = None) -> dict[str, Any]:
     """Stream `frames` camera frames through the stack in `setup` and account for them (see `account`).
 
     `specs`: the nodes as prom_bringup's stack starts them (`prom_bringup.stack.nodes`: package, executable, name,
     parameter file, overrides) with camera_replay playing `video()`; the measurement's own overrides go on top.
     `logs`: a folder for each node's output (`<configuration>-<node>.log`), written however the run ends; an
-    EndToEndError then also names the predictor's last counters, so that a stall says where it stopped."""
+    EndToEndError then also names the predictor's last counters, so that a stall says where it stopped. `cpus`: node
+    name → the CPU list it is pinned to (taskset), as a deployment pins a node to a core."""
     goals = probe.publisher(PoseStamped, '/goal_pose')
     by_name = {spec.name: spec for spec in specs}
     overrides = {
@@ -261,7 +263,8 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
         spec = by_name[name]
         return stack.enter_context(NodeProcess(spec.package, spec.executable,
                                                args=['--ros-args', '--params-file', str(spec.params_file)],
-                                               params={**spec.overrides, **overrides[name]}))
+                                               params={**spec.overrides, **overrides[name]},
+                                               cpus=(cpus or {}).get(name, '')))
 
     record = listen(probe)
     with ExitStack() as stack:   # each NodeProcess kills its process on the way out if it still runs

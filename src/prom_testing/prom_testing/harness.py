@@ -52,8 +52,9 @@ class NodeProcess:
 
     def __init__(self, package: str, name: str = 'node', args: Sequence[str] = (),
                  params: dict[str, Any] | None = None, remaps: dict[str, str] | None = None,
-                 env: dict[str, str] | None = None) -> None:
-        cmd = [str(executable(package, name)), *args]
+                 env: dict[str, str] | None = None, cpus: str = '') -> None:
+        """`cpus`: a CPU list (`taskset -c` syntax, '1' or '0,2-3') the process and all its threads are held to."""
+        cmd = [*(['taskset', '-c', cpus] if cpus else []), str(executable(package, name)), *args]
         if params or remaps:
             cmd += ros_args(params, remaps)
         self.cmd = cmd
