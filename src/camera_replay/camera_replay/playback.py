@@ -9,7 +9,6 @@ from __future__ import annotations
 import queue
 import threading
 import time
-from collections import deque
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, TypeVar
@@ -92,15 +91,7 @@ class Player:
     """Iterate to get each frame at its due time; `stop` (an Event) ends the replay early from another thread.
     `prepare(frame)` (the conversion to what is published) runs as the frame is decoded, in the decode thread when
     `prefetch` > 0, so it is done before the frame is due, as a camera's frame is ready when it is stamped; its
-    result is the ScheduledFrame's `output`.
-
-    Without prefetch a frame is decoded and prepared just in time: it starts `lead` before the frame is due, twice
-    the longest of the last LEAD_WINDOW decodes plus LEAD_MARGIN_S (a whole period until LEAD_WINDOW are timed), not
-    as soon as the frame before has gone out. A camera works on a frame before it stamps it and is idle after; the
-    replay's work then does not land on its subscribers just as they start on the frame it has published."""
-
-    LEAD_WINDOW = 30          # decodes timed for the lead
-    LEAD_MARGIN_S = 0.002
+    result is the ScheduledFrame's `output`."""
 
     def __init__(self, source: FrameSource, timing: Timing, stamp_clock: Callable[[], int],
                  clock: Callable[[], float] = time.monotonic, stop: threading.Event | None = None,
@@ -115,16 +106,6 @@ class Player:
         self.stop = stop or threading.Event()
         self.period = 1.0 / (timing.fps or source.fps)
         self.sent = 0
-        self.last_due = 0.0   # monotonic time the last frame handed out was due
-        self.decode_s: deque[float] = deque(maxlen=self.LEAD_WINDOW)   # the last decodes (and prepares), seconds
-
-    @property
-    def lead(self) -> float:
-        """Wall seconds before a frame is due that its decoding starts (without prefetch)."""
-        period = self.period / self.timing.rate
-        if len(self.decode_s) < self.LEAD_WINDOW:
-            return period
-        return min(period, 2.0 * max(self.decode_s) + self.LEAD_MARGIN_S)
 
     def _wait_until(self, due: float) -> None:
         while not self.stop.is_set():
@@ -141,7 +122,7 @@ class Player:
             first_media: float | None = None
             play_time = loop_offset
             frames = prefetched(self._prepared(self.source.frames()), self.prefetch, self.stop)
-            for index, (frame, output) in enumerate(self._just_in_time(frames)):
+            for index, (frame, output) in enumerate(frames):
                 media = self._media(index, frame)
                 if media < timing.start_offset - 1e-9:
                     continue
@@ -150,7 +131,7 @@ class Player:
                 play_time = loop_offset + (media - first_media)
                 if wall_start is None:
                     wall_start, self.start_stamp_ns = self.clock(), self.stamp_clock()
-                due = self.last_due = wall_start + play_time / timing.rate
+                due = wall_start + play_time / timing.rate
                 self._wait_until(due)
                 if self.stop.is_set():
                     return
@@ -167,27 +148,6 @@ class Player:
             if not timing.loop:
                 return
             loop, loop_offset = loop + 1, play_time + self.period
-
-    def _just_in_time(self, frames: Iterator[tuple[Frame, Any]]) -> Iterator[tuple[Frame, Any]]:
-        """The frames, each pulled (decoded, prepared) `lead` before the frame after the last one handed out is due
-        by the period; prefetched frames as they come."""
-        if self.prefetch > 0:
-            yield from frames
-            return
-        try:
-            while True:
-                if self.sent:
-                    self._wait_until(self.last_due + self.period / self.timing.rate - self.lead)
-                if self.stop.is_set():
-                    return
-                start = self.clock()
-                item = next(frames, None)
-                if item is None:
-                    return
-                self.decode_s.append(self.clock() - start)
-                yield item
-        finally:
-            getattr(frames, 'close', lambda: None)()
 
     def _media(self, index: int, frame: Frame) -> float:
         return index / self.timing.fps if self.timing.fps else frame.media_time

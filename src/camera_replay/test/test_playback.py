@@ -77,31 +77,6 @@ def test_each_frame_is_made_ready_to_publish_before_it_is_due(fake_time, prefetc
     assert sorted(prepared_at) == [s.frame.index for s in out] == [3, 4, 5]
 
 
-def test_without_prefetch_a_frame_is_decoded_just_before_it_is_due_not_as_the_last_goes_out(fake_time):
-    """A camera works on a frame before it stamps it: the replay's decoding must not follow each publication, when
-    its subscribers start on that frame."""
-    decoded_at = {}
-
-    class Slow(ListSource):   # each frame takes 10 ms to decode
-        def frames(self):
-            for frame in super().frames():
-                fake_time.now += 0.01
-                decoded_at[frame.index] = fake_time.now
-                yield frame
-
-    player = Player(Slow([i / 10 for i in range(60)]), Timing(), lambda: START, clock=fake_time, stop=fake_time)
-    out = list(player)
-    assert max(s.lateness for s in out) == pytest.approx(0.0, abs=1e-9)   # never late
-    lead = 2 * 0.01 + Player.LEAD_MARGIN_S
-    assert player.lead == pytest.approx(lead)
-    for prev, s in zip(out[Player.LEAD_WINDOW:], out[Player.LEAD_WINDOW + 1:], strict=False):
-        # started lead before it was due (so done in time), not right after the frame before went out
-        assert decoded_at[s.frame.index] == pytest.approx(s.due - lead + 0.01)
-        assert decoded_at[s.frame.index] - prev.due > 0.07
-    # until enough decodes are timed, a whole period ahead, as soon as the frame before has gone out
-    assert decoded_at[5] == pytest.approx(out[4].due + 0.01)
-
-
 def test_rate_scales_wall_time_but_not_stamps(fake_time):
     out = play(ListSource([i / 10 for i in range(5)]), Timing(rate=2.0), fake_time)
     assert [s.due - out[0].due for s in out] == pytest.approx([i / 20 for i in range(5)])
