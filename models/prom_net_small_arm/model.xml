@@ -25,7 +25,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2" name="ShapeOf_20612" type="ShapeOf" version="opset3">
+		<layer id="2" name="ShapeOf_21186" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42,7 +42,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3" name="Constant_20613" type="Const" version="opset1">
+		<layer id="3" name="Constant_21187" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -50,13 +50,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4" name="Constant_20614" type="Const" version="opset1">
+		<layer id="4" name="Constant_21188" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="5" name="Gather_20615" type="Gather" version="opset8">
+		<layer id="5" name="Gather_21189" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -73,7 +73,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="6" name="Constant_20617" type="Const" version="opset1">
+		<layer id="6" name="Constant_21191" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -81,13 +81,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_20618" type="Const" version="opset1">
+		<layer id="7" name="Constant_21192" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="8" name="Gather_20619" type="Gather" version="opset8">
+		<layer id="8" name="Gather_21193" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -120,7 +120,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="10" name="Constant_12352" type="Const" version="opset1">
+		<layer id="10" name="Constant_12772" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="16" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -128,13 +128,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="11" name="Constant_12353" type="Const" version="opset1">
+		<layer id="11" name="Constant_12773" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="12" name="Gather_12354" type="Gather" version="opset8">
+		<layer id="12" name="Gather_12774" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -430,7 +430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="Constant_12343" type="Const" version="opset1">
+		<layer id="29" name="Constant_12763" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -568,7 +568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Constant_12357" type="Const" version="opset1">
+		<layer id="38" name="Constant_12777" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="54760" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -576,13 +576,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Constant_12358" type="Const" version="opset1">
+		<layer id="39" name="Constant_12778" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="40" name="Gather_12359" type="Gather" version="opset8">
+		<layer id="40" name="Gather_12779" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -607,7 +607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="42" name="Constant_20629" type="Const" version="opset1">
+		<layer id="42" name="Constant_21203" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54784" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -615,13 +615,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="43" name="Constant_20630" type="Const" version="opset1">
+		<layer id="43" name="Constant_21204" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="44" name="Gather_20631" type="Gather" version="opset8">
+		<layer id="44" name="Gather_21205" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -638,7 +638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="Constant_12307" type="Const" version="opset1">
+		<layer id="45" name="Constant_12727" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54792" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -662,7 +662,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="Constant_20633" type="Const" version="opset1">
+		<layer id="47" name="Constant_21207" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54792" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -670,13 +670,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="Constant_20634" type="Const" version="opset1">
+		<layer id="48" name="Constant_21208" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="49" name="Gather_20635" type="Gather" version="opset8">
+		<layer id="49" name="Gather_21209" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -693,7 +693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_12310" type="Const" version="opset1">
+		<layer id="50" name="Constant_12730" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54792" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1111,7 +1111,7 @@
 		<layer id="85" name="Constant_331" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="54848" size="16" />
 			<output>
-				<port id="0" precision="I64" names="onnx::Split_149">
+				<port id="0" precision="I64" names="onnx::Split_151">
 					<dim>2</dim>
 				</port>
 			</output>
@@ -1210,7 +1210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="Constant_19628" type="Const" version="opset1">
+		<layer id="91" name="Constant_20164" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1, 1" offset="54888" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1221,7 +1221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Multiply_12912" type="Multiply" version="opset1">
+		<layer id="92" name="Multiply_13332" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1289,7 +1289,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Add_13060" type="Add" version="opset1">
+		<layer id="95" name="Add_13480" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1314,7 +1314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="ShapeOf_13061" type="ShapeOf" version="opset3">
+		<layer id="96" name="ShapeOf_13481" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1360,7 +1360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="Maximum_12914" type="Maximum" version="opset1">
+		<layer id="99" name="Maximum_13334" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1376,7 +1376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Maximum_13062" type="Maximum" version="opset1">
+		<layer id="100" name="Maximum_13482" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4424,7 +4424,7 @@
 		<layer id="249" name="Constant_344" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="106352" size="16" />
 			<output>
-				<port id="0" precision="I64" names="onnx::Split_165">
+				<port id="0" precision="I64" names="onnx::Split_167">
 					<dim>2</dim>
 				</port>
 			</output>
@@ -4523,7 +4523,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="255" name="Constant_19629" type="Const" version="opset1">
+		<layer id="255" name="Constant_20165" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1, 1" offset="54888" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4534,7 +4534,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="256" name="Multiply_13274" type="Multiply" version="opset1">
+		<layer id="256" name="Multiply_13694" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4602,7 +4602,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="Add_13422" type="Add" version="opset1">
+		<layer id="259" name="Add_13842" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4627,7 +4627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="ShapeOf_13423" type="ShapeOf" version="opset3">
+		<layer id="260" name="ShapeOf_13843" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4651,7 +4651,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="262" name="Constant_12313" type="Const" version="opset1">
+		<layer id="262" name="Constant_12733" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54808" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4675,7 +4675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Constant_12316" type="Const" version="opset1">
+		<layer id="264" name="Constant_12736" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54808" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4721,7 +4721,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="267" name="Maximum_13276" type="Maximum" version="opset1">
+		<layer id="267" name="Maximum_13696" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4737,7 +4737,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="Maximum_13424" type="Maximum" version="opset1">
+		<layer id="268" name="Maximum_13844" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -7727,7 +7727,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="417" name="Constant_12319" type="Const" version="opset1">
+		<layer id="417" name="Constant_12739" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="260000" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -7896,7 +7896,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="427" name="Constant_12346" type="Const" version="opset1">
+		<layer id="427" name="Constant_12766" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8066,7 +8066,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="439" name="Constant_12371" type="Const" version="opset1">
+		<layer id="439" name="Constant_12791" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="260600" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -8074,13 +8074,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="440" name="Constant_12372" type="Const" version="opset1">
+		<layer id="440" name="Constant_12792" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="441" name="Gather_12373" type="Gather" version="opset8">
+		<layer id="441" name="Gather_12793" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -8170,7 +8170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="446" name="Constant_12322" type="Const" version="opset1">
+		<layer id="446" name="Constant_12742" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54840" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8194,7 +8194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="448" name="Constant_12325" type="Const" version="opset1">
+		<layer id="448" name="Constant_12745" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54840" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8819,7 +8819,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="484" name="Constant_17661" type="Const" version="opset1">
+		<layer id="484" name="Constant_18179" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8830,7 +8830,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="485" name="Multiply_19347" type="Multiply" version="opset1">
+		<layer id="485" name="Multiply_19865" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8855,7 +8855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="486" name="Constant_19352" type="Const" version="opset1">
+		<layer id="486" name="Constant_19870" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9303,7 +9303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="509" name="Constant_17719" type="Const" version="opset1">
+		<layer id="509" name="Constant_18237" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9314,7 +9314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="510" name="Multiply_19354" type="Multiply" version="opset1">
+		<layer id="510" name="Multiply_19872" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9339,7 +9339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="511" name="Constant_19359" type="Const" version="opset1">
+		<layer id="511" name="Constant_19877" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9465,10 +9465,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="onnx::Concat_1433" type="Const" version="opset1">
+		<layer id="518" name="onnx::Concat_1475" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 4, 5, 5" offset="469944" size="6400" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Concat_1433">
+				<port id="0" precision="FP32" names="onnx::Concat_1475">
 					<dim>16</dim>
 					<dim>4</dim>
 					<dim>5</dim>
@@ -9535,7 +9535,7 @@
 		<layer id="522" name="Constant_707" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="476344" size="16" />
 			<output>
-				<port id="0" precision="I64" names="onnx::Split_603">
+				<port id="0" precision="I64" names="onnx::Split_605">
 					<dim>2</dim>
 				</port>
 			</output>
@@ -9634,7 +9634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="528" name="Constant_19630" type="Const" version="opset1">
+		<layer id="528" name="Constant_20166" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1, 1" offset="54888" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9645,7 +9645,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="529" name="Multiply_13636" type="Multiply" version="opset1">
+		<layer id="529" name="Multiply_14056" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9713,7 +9713,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="532" name="Add_13784" type="Add" version="opset1">
+		<layer id="532" name="Add_14204" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9738,7 +9738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="533" name="ShapeOf_13785" type="ShapeOf" version="opset3">
+		<layer id="533" name="ShapeOf_14205" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9784,7 +9784,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="536" name="Maximum_13638" type="Maximum" version="opset1">
+		<layer id="536" name="Maximum_14058" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9800,7 +9800,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="537" name="Maximum_13786" type="Maximum" version="opset1">
+		<layer id="537" name="Maximum_14206" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9881,7 +9881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="541" name="Constant_17777" type="Const" version="opset1">
+		<layer id="541" name="Constant_18295" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9892,7 +9892,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="542" name="Multiply_19361" type="Multiply" version="opset1">
+		<layer id="542" name="Multiply_19879" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9917,7 +9917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="543" name="Constant_19366" type="Const" version="opset1">
+		<layer id="543" name="Constant_19884" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10139,38 +10139,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="555" name="Constant_20667" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="54840" size="8" />
+		<layer id="555" name="/Constant_68" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
-				<port id="0" precision="I64">
+				<port id="0" precision="I64" names="/Constant_68_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="556" name="Constant_20668" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="0" size="8" />
-			<output>
-				<port id="0" precision="I64" />
-			</output>
-		</layer>
-		<layer id="557" name="Gather_20669" type="Gather" version="opset8">
-			<data batch_dims="0" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>5</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="2" precision="I64" />
-			</input>
-			<output>
-				<port id="3" precision="I64" names="/Gather_2_output_0,/Unsqueeze_1_output_0,/Unsqueeze_24_output_0,/Unsqueeze_33_output_0,/Unsqueeze_34_output_0,/Unsqueeze_35_output_0,/Unsqueeze_36_output_0,/Unsqueeze_37_output_0,/Unsqueeze_38_output_0,/Unsqueeze_39_output_0,/Unsqueeze_40_output_0,/Unsqueeze_41_output_0,/Unsqueeze_42_output_0,/Unsqueeze_43_output_0,/Unsqueeze_44_output_0,/Unsqueeze_45_output_0,/Unsqueeze_46_output_0,/Unsqueeze_47_output_0,/Unsqueeze_48_output_0,/Unsqueeze_49_output_0,/Unsqueeze_50_output_0,/Unsqueeze_51_output_0,/Unsqueeze_52_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="558" name="/Constant_69" type="Const" version="opset1">
+		<layer id="556" name="/Constant_69" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_69_output_0">
@@ -10178,7 +10155,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="559" name="/Constant_70" type="Const" version="opset1">
+		<layer id="557" name="/Constant_70" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_70_output_0">
@@ -10186,7 +10163,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="560" name="/Constant_67" type="Const" version="opset1">
+		<layer id="558" name="/Constant_67" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_67_output_0">
@@ -10194,7 +10171,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="561" name="/Slice_6" type="Slice" version="opset8">
+		<layer id="559" name="/Slice_6" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10224,7 +10201,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="562" name="/Sigmoid_22" type="Sigmoid" version="opset1">
+		<layer id="560" name="Constant_20167" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="561" name="/Mul_68" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_68_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="562" name="Constant_20168" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477468" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="563" name="/Add_40" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_40_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="564" name="/Sigmoid_22" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10242,13 +10291,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="563" name="Constant_1476" type="Const" version="opset1">
+		<layer id="565" name="Constant_1469" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="564" name="/Gather_19" type="Gather" version="opset8">
+		<layer id="566" name="/Gather_19" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10270,7 +10319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="565" name="/Mul_68" type="Multiply" version="opset1">
+		<layer id="567" name="/Mul_69" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10287,7 +10336,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_68_output_0">
+				<port id="2" precision="FP32" names="/Mul_69_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -10295,8 +10344,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="566" name="Constant_19631" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="568" name="Constant_20169" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10306,7 +10355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="567" name="/Sub" type="Subtract" version="opset1">
+		<layer id="569" name="/Sub" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10331,7 +10380,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="568" name="/Constant_73" type="Const" version="opset1">
+		<layer id="570" name="/Constant_73" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_73_output_0">
@@ -10339,7 +10388,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="569" name="/Constant_75" type="Const" version="opset1">
+		<layer id="571" name="/Constant_74" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_74_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="572" name="/Constant_75" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_75_output_0">
@@ -10347,7 +10404,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="570" name="/Constant_72" type="Const" version="opset1">
+		<layer id="573" name="/Constant_72" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_72_output_0">
@@ -10355,7 +10412,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="571" name="/Slice_7" type="Slice" version="opset8">
+		<layer id="574" name="/Slice_7" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10385,7 +10442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="572" name="/Sigmoid_23" type="Sigmoid" version="opset1">
+		<layer id="575" name="/Sigmoid_23" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10403,7 +10460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="573" name="/Mul_69" type="Multiply" version="opset1">
+		<layer id="576" name="/Mul_70" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10420,7 +10477,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_69_output_0">
+				<port id="2" precision="FP32" names="/Mul_70_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -10428,7 +10485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="574" name="/Add_40" type="Add" version="opset1">
+		<layer id="577" name="/Add_41" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10445,7 +10502,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_40_output_0">
+				<port id="2" precision="FP32" names="/Add_41_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -10453,7 +10510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="575" name="/Constant_175" type="Const" version="opset1">
+		<layer id="578" name="/Constant_175" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_175_output_0">
@@ -10461,7 +10518,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="576" name="/Unsqueeze_53" type="Unsqueeze" version="opset1">
+		<layer id="579" name="/Unsqueeze_33" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10474,7 +10531,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_53_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_33_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -10483,13 +10540,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="577" name="Constant_1559" type="Const" version="opset1">
+		<layer id="580" name="Constant_1561" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="578" name="/Gather_20" type="Gather" version="opset8">
+		<layer id="581" name="/Gather_20" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10511,7 +10568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="579" name="/dec1/gates_1/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="582" name="/dec1/gates_1/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10536,7 +10593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="580" name="Reshape_1501" type="Const" version="opset1">
+		<layer id="583" name="Reshape_1503" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10547,7 +10604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="581" name="/dec1/gates_1/Conv" type="Add" version="opset1">
+		<layer id="584" name="/dec1/gates_1/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10572,13 +10629,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="582" name="Constant_1503" type="Const" version="opset1">
+		<layer id="585" name="Constant_1505" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="583" name="/dec1_1/Split" type="VariadicSplit" version="opset1">
+		<layer id="586" name="/dec1_1/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10606,7 +10663,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="584" name="/dec1_1/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="587" name="/dec1_1/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10624,13 +10681,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="585" name="Constant_1507" type="Const" version="opset1">
+		<layer id="588" name="Constant_1509" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="586" name="/dec1_1/Constant" type="Const" version="opset1">
+		<layer id="589" name="/dec1_1/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_1/Constant_output_0">
@@ -10638,7 +10695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="587" name="/dec1_1/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="590" name="/dec1_1/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10672,7 +10729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="588" name="/dec1_1/Mul" type="Multiply" version="opset1">
+		<layer id="591" name="/dec1_1/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10697,7 +10754,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="/dec1_1/Tanh" type="Tanh" version="opset1">
+		<layer id="592" name="/dec1_1/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10715,7 +10772,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="590" name="/dec1_1/Mul_1" type="Multiply" version="opset1">
+		<layer id="593" name="/dec1_1/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10740,7 +10797,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="591" name="/dec1_1/Add" type="Add" version="opset1">
+		<layer id="594" name="/dec1_1/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10765,7 +10822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="592" name="/dec1_1/Tanh_1" type="Tanh" version="opset1">
+		<layer id="595" name="/dec1_1/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10783,7 +10840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="593" name="/dec1_1/Mul_2" type="Multiply" version="opset1">
+		<layer id="596" name="/dec1_1/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10808,7 +10865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="594" name="Constant_17835" type="Const" version="opset1">
+		<layer id="597" name="Constant_18353" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10819,7 +10876,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="595" name="Multiply_19368" type="Multiply" version="opset1">
+		<layer id="598" name="Multiply_19886" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10844,7 +10901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="596" name="Constant_19373" type="Const" version="opset1">
+		<layer id="599" name="Constant_19891" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10855,7 +10912,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="597" name="/bn1_1/BatchNormalization" type="Add" version="opset1">
+		<layer id="600" name="/bn1_1/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10880,7 +10937,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="598" name="ConvolutionBackpropData_1516" type="ConvolutionBackpropData" version="opset1">
+		<layer id="601" name="ConvolutionBackpropData_1518" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10905,7 +10962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="599" name="/up1_1/ConvTranspose" type="Add" version="opset1">
+		<layer id="602" name="/up1_1/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10930,7 +10987,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="600" name="/Relu_6" type="ReLU" version="opset1">
+		<layer id="603" name="/Relu_6" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -10948,7 +11005,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="601" name="/Concat_20" type="Concat" version="opset1">
+		<layer id="604" name="/Concat_20" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10973,7 +11030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="602" name="/Conv_17" type="Convolution" version="opset1">
+		<layer id="605" name="/Conv_17" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10998,7 +11055,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="603" name="/Add_41" type="Add" version="opset1">
+		<layer id="606" name="/Add_42" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11015,7 +11072,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_41_output_0">
+				<port id="2" precision="FP32" names="/Add_42_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -11023,13 +11080,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="604" name="Constant_1525" type="Const" version="opset1">
+		<layer id="607" name="Constant_1527" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="605" name="/Split_46" type="VariadicSplit" version="opset1">
+		<layer id="608" name="/Split_46" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11057,7 +11114,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="606" name="/Sigmoid_24" type="Sigmoid" version="opset1">
+		<layer id="609" name="/Sigmoid_24" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11075,13 +11132,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="607" name="Constant_1529" type="Const" version="opset1">
+		<layer id="610" name="Constant_1531" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="608" name="/Constant_76" type="Const" version="opset1">
+		<layer id="611" name="/Constant_76" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_76_output_0">
@@ -11089,7 +11146,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="609" name="/Split_47" type="VariadicSplit" version="opset1">
+		<layer id="612" name="/Split_47" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11123,50 +11180,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="610" name="/Mul_70" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Mul_70_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="611" name="/Tanh_44" type="Tanh" version="opset1">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/Tanh_44_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="612" name="/Mul_71" type="Multiply" version="opset1">
+		<layer id="613" name="/Mul_71" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11191,32 +11205,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="613" name="/Add_42" type="Add" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Add_42_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="614" name="/Tanh_45" type="Tanh" version="opset1">
+		<layer id="614" name="/Tanh_44" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11226,7 +11215,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/Tanh_45_output_0">
+				<port id="1" precision="FP32" names="/Tanh_44_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -11259,7 +11248,75 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="616" name="Constant_17893" type="Const" version="opset1">
+		<layer id="616" name="/Add_43" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_43_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="617" name="/Tanh_45" type="Tanh" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/Tanh_45_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="618" name="/Mul_73" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_73_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="619" name="Constant_18411" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11270,7 +11327,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="617" name="Multiply_19375" type="Multiply" version="opset1">
+		<layer id="620" name="Multiply_19893" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11295,7 +11352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="618" name="Constant_19380" type="Const" version="opset1">
+		<layer id="621" name="Constant_19898" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11306,7 +11363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="/bn2_1/BatchNormalization" type="Add" version="opset1">
+		<layer id="622" name="/bn2_1/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11331,7 +11388,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="ConvolutionBackpropData_1538" type="ConvolutionBackpropData" version="opset1">
+		<layer id="623" name="ConvolutionBackpropData_1540" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11356,7 +11413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="621" name="/up2_1/ConvTranspose" type="Add" version="opset1">
+		<layer id="624" name="/up2_1/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11381,7 +11438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="622" name="/Relu_7" type="ReLU" version="opset1">
+		<layer id="625" name="/Relu_7" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11399,7 +11456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="623" name="/Concat_21" type="Concat" version="opset1">
+		<layer id="626" name="/Concat_21" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11424,7 +11481,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="624" name="/Constant_53" type="Const" version="opset1">
+		<layer id="627" name="/Constant_53" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="54792" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_53_output_0">
@@ -11432,7 +11489,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="625" name="/Add_32" type="Add" version="opset1">
+		<layer id="628" name="/Add_32" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -11448,7 +11505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="626" name="Broadcast_1107" type="Const" version="opset1">
+		<layer id="629" name="Broadcast_1107" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11456,7 +11513,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="627" name="/Slice_3" type="Slice" version="opset8">
+		<layer id="630" name="/Slice_3" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -11486,7 +11543,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="628" name="/Concat_15" type="Concat" version="opset1">
+		<layer id="631" name="/Concat_15" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11511,7 +11568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="629" name="/Conv_18" type="Convolution" version="opset1">
+		<layer id="632" name="/Conv_18" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11536,7 +11593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="630" name="/Add_43" type="Add" version="opset1">
+		<layer id="633" name="/Add_44" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11553,7 +11610,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_43_output_0">
+				<port id="2" precision="FP32" names="/Add_44_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -11561,13 +11618,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="631" name="Constant_1547" type="Const" version="opset1">
+		<layer id="634" name="Constant_1549" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="632" name="/Split_48" type="VariadicSplit" version="opset1">
+		<layer id="635" name="/Split_48" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11595,7 +11652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="633" name="/Sigmoid_25" type="Sigmoid" version="opset1">
+		<layer id="636" name="/Sigmoid_25" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11613,13 +11670,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="634" name="Constant_1551" type="Const" version="opset1">
+		<layer id="637" name="Constant_1553" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="635" name="/Constant_77" type="Const" version="opset1">
+		<layer id="638" name="/Constant_77" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_77_output_0">
@@ -11627,7 +11684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="636" name="/Split_49" type="VariadicSplit" version="opset1">
+		<layer id="639" name="/Split_49" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11661,50 +11718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="637" name="/Mul_73" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Mul_73_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="638" name="/Tanh_46" type="Tanh" version="opset1">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/Tanh_46_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="639" name="/Mul_74" type="Multiply" version="opset1">
+		<layer id="640" name="/Mul_74" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11729,32 +11743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="640" name="/Add_44" type="Add" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Add_44_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="641" name="/Tanh_47" type="Tanh" version="opset1">
+		<layer id="641" name="/Tanh_46" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11764,7 +11753,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/Tanh_47_output_0">
+				<port id="1" precision="FP32" names="/Tanh_46_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -11797,7 +11786,75 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="643" name="Constant_17951" type="Const" version="opset1">
+		<layer id="643" name="/Add_45" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_45_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="644" name="/Tanh_47" type="Tanh" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/Tanh_47_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="645" name="/Mul_76" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_76_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="646" name="Constant_18469" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11808,7 +11865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="644" name="Multiply_19382" type="Multiply" version="opset1">
+		<layer id="647" name="Multiply_19900" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11833,7 +11890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="645" name="Constant_19387" type="Const" version="opset1">
+		<layer id="648" name="Constant_19905" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11844,7 +11901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="646" name="/bn3_1/BatchNormalization" type="Add" version="opset1">
+		<layer id="649" name="/bn3_1/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11869,7 +11926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="647" name="ConvolutionBackpropData_1562" type="ConvolutionBackpropData" version="opset1">
+		<layer id="650" name="ConvolutionBackpropData_1564" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11894,7 +11951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="648" name="/up3_1/ConvTranspose" type="Add" version="opset1">
+		<layer id="651" name="/up3_1/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11919,7 +11976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="649" name="/Relu_8" type="ReLU" version="opset1">
+		<layer id="652" name="/Relu_8" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -11937,7 +11994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="650" name="/Conv_19" type="Convolution" version="opset1">
+		<layer id="653" name="/Conv_19" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11962,7 +12019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="651" name="/Add_45" type="Add" version="opset1">
+		<layer id="654" name="/Add_46" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11979,7 +12036,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_45_output_0">
+				<port id="2" precision="FP32" names="/Add_46_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -11987,7 +12044,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="652" name="/Constant_80" type="Const" version="opset1">
+		<layer id="655" name="/Constant_79" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_79_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="656" name="/Constant_80" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_80_output_0">
@@ -11995,7 +12060,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="653" name="/Constant_81" type="Const" version="opset1">
+		<layer id="657" name="/Constant_81" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_81_output_0">
@@ -12003,7 +12068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="654" name="/Constant_78" type="Const" version="opset1">
+		<layer id="658" name="/Constant_78" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_78_output_0">
@@ -12011,7 +12076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="655" name="/Slice_8" type="Slice" version="opset8">
+		<layer id="659" name="/Slice_8" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12041,7 +12106,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="656" name="/Sigmoid_26" type="Sigmoid" version="opset1">
+		<layer id="660" name="Constant_20170" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477476" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="661" name="/Mul_77" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_77_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="662" name="Constant_20171" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477480" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="663" name="/Add_47" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_47_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="664" name="/Sigmoid_26" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12059,13 +12196,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="657" name="Constant_1577" type="Const" version="opset1">
+		<layer id="665" name="Constant_1572" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="658" name="/Gather_21" type="Gather" version="opset8">
+		<layer id="666" name="/Gather_21" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12087,7 +12224,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="659" name="/Mul_76" type="Multiply" version="opset1">
+		<layer id="667" name="/Mul_78" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12104,7 +12241,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_76_output_0">
+				<port id="2" precision="FP32" names="/Mul_78_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -12112,8 +12249,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="660" name="Constant_19632" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="668" name="Constant_20172" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12123,7 +12260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="661" name="/Sub_1" type="Subtract" version="opset1">
+		<layer id="669" name="/Sub_1" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12148,7 +12285,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="662" name="/Constant_84" type="Const" version="opset1">
+		<layer id="670" name="/Constant_84" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_84_output_0">
@@ -12156,7 +12293,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="663" name="/Constant_86" type="Const" version="opset1">
+		<layer id="671" name="/Constant_85" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_85_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="672" name="/Constant_86" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_86_output_0">
@@ -12164,7 +12309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="664" name="/Constant_83" type="Const" version="opset1">
+		<layer id="673" name="/Constant_83" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_83_output_0">
@@ -12172,7 +12317,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="665" name="/Slice_9" type="Slice" version="opset8">
+		<layer id="674" name="/Slice_9" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12202,7 +12347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="666" name="/Sigmoid_27" type="Sigmoid" version="opset1">
+		<layer id="675" name="/Sigmoid_27" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12220,7 +12365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="667" name="/Mul_77" type="Multiply" version="opset1">
+		<layer id="676" name="/Mul_79" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12237,7 +12382,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_77_output_0">
+				<port id="2" precision="FP32" names="/Mul_79_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -12245,7 +12390,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="/Add_46" type="Add" version="opset1">
+		<layer id="677" name="/Add_48" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12262,7 +12407,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_46_output_0">
+				<port id="2" precision="FP32" names="/Add_48_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -12270,7 +12415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="669" name="/Constant_176" type="Const" version="opset1">
+		<layer id="678" name="/Constant_176" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_176_output_0">
@@ -12278,7 +12423,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="670" name="/Unsqueeze_54" type="Unsqueeze" version="opset1">
+		<layer id="679" name="/Unsqueeze_34" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12291,7 +12436,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_54_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_34_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -12300,13 +12445,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="671" name="Constant_1660" type="Const" version="opset1">
+		<layer id="680" name="Constant_1664" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="672" name="/Gather_22" type="Gather" version="opset8">
+		<layer id="681" name="/Gather_22" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12328,7 +12473,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="673" name="/dec1/gates_2/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="682" name="/dec1/gates_2/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12353,7 +12498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="674" name="Reshape_1602" type="Const" version="opset1">
+		<layer id="683" name="Reshape_1606" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12364,7 +12509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="675" name="/dec1/gates_2/Conv" type="Add" version="opset1">
+		<layer id="684" name="/dec1/gates_2/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12389,13 +12534,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="676" name="Constant_1604" type="Const" version="opset1">
+		<layer id="685" name="Constant_1608" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="677" name="/dec1_2/Split" type="VariadicSplit" version="opset1">
+		<layer id="686" name="/dec1_2/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12423,7 +12568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="678" name="/dec1_2/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="687" name="/dec1_2/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12441,13 +12586,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Constant_1608" type="Const" version="opset1">
+		<layer id="688" name="Constant_1612" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="680" name="/dec1_2/Constant" type="Const" version="opset1">
+		<layer id="689" name="/dec1_2/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_2/Constant_output_0">
@@ -12455,7 +12600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="681" name="/dec1_2/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="690" name="/dec1_2/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12489,7 +12634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="682" name="/dec1_2/Mul" type="Multiply" version="opset1">
+		<layer id="691" name="/dec1_2/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12514,7 +12659,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="683" name="/dec1_2/Tanh" type="Tanh" version="opset1">
+		<layer id="692" name="/dec1_2/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12532,7 +12677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="684" name="/dec1_2/Mul_1" type="Multiply" version="opset1">
+		<layer id="693" name="/dec1_2/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12557,7 +12702,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="685" name="/dec1_2/Add" type="Add" version="opset1">
+		<layer id="694" name="/dec1_2/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12582,7 +12727,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="686" name="/dec1_2/Tanh_1" type="Tanh" version="opset1">
+		<layer id="695" name="/dec1_2/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12600,7 +12745,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="687" name="/dec1_2/Mul_2" type="Multiply" version="opset1">
+		<layer id="696" name="/dec1_2/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12625,7 +12770,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="688" name="Constant_18009" type="Const" version="opset1">
+		<layer id="697" name="Constant_18527" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12636,7 +12781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="689" name="Multiply_19389" type="Multiply" version="opset1">
+		<layer id="698" name="Multiply_19907" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12661,7 +12806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="690" name="Constant_19394" type="Const" version="opset1">
+		<layer id="699" name="Constant_19912" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12672,7 +12817,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="691" name="/bn1_2/BatchNormalization" type="Add" version="opset1">
+		<layer id="700" name="/bn1_2/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12697,7 +12842,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="692" name="ConvolutionBackpropData_1617" type="ConvolutionBackpropData" version="opset1">
+		<layer id="701" name="ConvolutionBackpropData_1621" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12722,7 +12867,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="693" name="/up1_2/ConvTranspose" type="Add" version="opset1">
+		<layer id="702" name="/up1_2/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12747,7 +12892,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="694" name="/Relu_9" type="ReLU" version="opset1">
+		<layer id="703" name="/Relu_9" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12765,7 +12910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="695" name="/Concat_22" type="Concat" version="opset1">
+		<layer id="704" name="/Concat_22" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12790,7 +12935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="696" name="/Conv_20" type="Convolution" version="opset1">
+		<layer id="705" name="/Conv_20" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12815,7 +12960,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="697" name="/Add_47" type="Add" version="opset1">
+		<layer id="706" name="/Add_49" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12832,7 +12977,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_47_output_0">
+				<port id="2" precision="FP32" names="/Add_49_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -12840,13 +12985,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="698" name="Constant_1626" type="Const" version="opset1">
+		<layer id="707" name="Constant_1630" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="699" name="/Split_50" type="VariadicSplit" version="opset1">
+		<layer id="708" name="/Split_50" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12874,7 +13019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="700" name="/Sigmoid_28" type="Sigmoid" version="opset1">
+		<layer id="709" name="/Sigmoid_28" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12892,13 +13037,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="701" name="Constant_1630" type="Const" version="opset1">
+		<layer id="710" name="Constant_1634" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="702" name="/Constant_87" type="Const" version="opset1">
+		<layer id="711" name="/Constant_87" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_87_output_0">
@@ -12906,7 +13051,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="703" name="/Split_51" type="VariadicSplit" version="opset1">
+		<layer id="712" name="/Split_51" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -12940,118 +13085,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="704" name="/Mul_78" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Mul_78_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="705" name="/Tanh_48" type="Tanh" version="opset1">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/Tanh_48_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="706" name="/Mul_79" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Mul_79_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="707" name="/Add_48" type="Add" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Add_48_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="708" name="/Tanh_49" type="Tanh" version="opset1">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/Tanh_49_output_0">
-					<dim>-1</dim>
-					<dim>8</dim>
-					<dim>16</dim>
-					<dim>16</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="709" name="/Mul_80" type="Multiply" version="opset1">
+		<layer id="713" name="/Mul_80" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13076,7 +13110,118 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="710" name="Constant_18067" type="Const" version="opset1">
+		<layer id="714" name="/Tanh_48" type="Tanh" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/Tanh_48_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="715" name="/Mul_81" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_81_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="716" name="/Add_50" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_50_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="717" name="/Tanh_49" type="Tanh" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/Tanh_49_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="718" name="/Mul_82" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_82_output_0">
+					<dim>-1</dim>
+					<dim>8</dim>
+					<dim>16</dim>
+					<dim>16</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="719" name="Constant_18585" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13087,7 +13232,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="711" name="Multiply_19396" type="Multiply" version="opset1">
+		<layer id="720" name="Multiply_19914" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13112,7 +13257,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="712" name="Constant_19401" type="Const" version="opset1">
+		<layer id="721" name="Constant_19919" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13123,7 +13268,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="713" name="/bn2_2/BatchNormalization" type="Add" version="opset1">
+		<layer id="722" name="/bn2_2/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13148,7 +13293,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="714" name="ConvolutionBackpropData_1639" type="ConvolutionBackpropData" version="opset1">
+		<layer id="723" name="ConvolutionBackpropData_1643" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13173,7 +13318,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="715" name="/up2_2/ConvTranspose" type="Add" version="opset1">
+		<layer id="724" name="/up2_2/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13198,7 +13343,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="716" name="/Relu_10" type="ReLU" version="opset1">
+		<layer id="725" name="/Relu_10" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13216,7 +13361,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="717" name="/Concat_23" type="Concat" version="opset1">
+		<layer id="726" name="/Concat_23" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13241,7 +13386,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="718" name="/Conv_21" type="Convolution" version="opset1">
+		<layer id="727" name="/Conv_21" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13266,7 +13411,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="719" name="/Add_49" type="Add" version="opset1">
+		<layer id="728" name="/Add_51" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13283,7 +13428,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_49_output_0">
+				<port id="2" precision="FP32" names="/Add_51_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -13291,13 +13436,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="720" name="Constant_1648" type="Const" version="opset1">
+		<layer id="729" name="Constant_1652" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="721" name="/Split_52" type="VariadicSplit" version="opset1">
+		<layer id="730" name="/Split_52" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13325,7 +13470,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="722" name="/Sigmoid_29" type="Sigmoid" version="opset1">
+		<layer id="731" name="/Sigmoid_29" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13343,13 +13488,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="723" name="Constant_1652" type="Const" version="opset1">
+		<layer id="732" name="Constant_1656" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="724" name="/Constant_88" type="Const" version="opset1">
+		<layer id="733" name="/Constant_88" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_88_output_0">
@@ -13357,7 +13502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="725" name="/Split_53" type="VariadicSplit" version="opset1">
+		<layer id="734" name="/Split_53" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13391,118 +13536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="726" name="/Mul_81" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Mul_81_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="727" name="/Tanh_50" type="Tanh" version="opset1">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/Tanh_50_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="728" name="/Mul_82" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Mul_82_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="729" name="/Add_50" type="Add" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Add_50_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="730" name="/Tanh_51" type="Tanh" version="opset1">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/Tanh_51_output_0">
-					<dim>-1</dim>
-					<dim>4</dim>
-					<dim>32</dim>
-					<dim>32</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="731" name="/Mul_83" type="Multiply" version="opset1">
+		<layer id="735" name="/Mul_83" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13527,7 +13561,118 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="732" name="Constant_18125" type="Const" version="opset1">
+		<layer id="736" name="/Tanh_50" type="Tanh" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/Tanh_50_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="737" name="/Mul_84" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_84_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="738" name="/Add_52" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_52_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="739" name="/Tanh_51" type="Tanh" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/Tanh_51_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="740" name="/Mul_85" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_85_output_0">
+					<dim>-1</dim>
+					<dim>4</dim>
+					<dim>32</dim>
+					<dim>32</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="741" name="Constant_18643" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13538,7 +13683,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="733" name="Multiply_19403" type="Multiply" version="opset1">
+		<layer id="742" name="Multiply_19921" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13563,7 +13708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="734" name="Constant_19408" type="Const" version="opset1">
+		<layer id="743" name="Constant_19926" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13574,7 +13719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="735" name="/bn3_2/BatchNormalization" type="Add" version="opset1">
+		<layer id="744" name="/bn3_2/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13599,7 +13744,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="736" name="ConvolutionBackpropData_1663" type="ConvolutionBackpropData" version="opset1">
+		<layer id="745" name="ConvolutionBackpropData_1667" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13624,7 +13769,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="737" name="/up3_2/ConvTranspose" type="Add" version="opset1">
+		<layer id="746" name="/up3_2/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13649,7 +13794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="738" name="/Relu_11" type="ReLU" version="opset1">
+		<layer id="747" name="/Relu_11" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13667,7 +13812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="739" name="/Conv_22" type="Convolution" version="opset1">
+		<layer id="748" name="/Conv_22" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13692,7 +13837,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="740" name="/Add_51" type="Add" version="opset1">
+		<layer id="749" name="/Add_53" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13709,7 +13854,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_51_output_0">
+				<port id="2" precision="FP32" names="/Add_53_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -13717,7 +13862,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="741" name="/Constant_91" type="Const" version="opset1">
+		<layer id="750" name="/Constant_90" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_90_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="751" name="/Constant_91" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_91_output_0">
@@ -13725,7 +13878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="742" name="/Constant_92" type="Const" version="opset1">
+		<layer id="752" name="/Constant_92" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_92_output_0">
@@ -13733,7 +13886,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="743" name="/Constant_89" type="Const" version="opset1">
+		<layer id="753" name="/Constant_89" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_89_output_0">
@@ -13741,7 +13894,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="744" name="/Slice_10" type="Slice" version="opset8">
+		<layer id="754" name="/Slice_10" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13771,7 +13924,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="745" name="/Sigmoid_30" type="Sigmoid" version="opset1">
+		<layer id="755" name="Constant_20173" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477484" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="756" name="/Mul_86" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_86_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="757" name="Constant_20174" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477488" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="758" name="/Add_54" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_54_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="759" name="/Sigmoid_30" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13789,13 +14014,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="746" name="Constant_1678" type="Const" version="opset1">
+		<layer id="760" name="Constant_1675" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="747" name="/Gather_23" type="Gather" version="opset8">
+		<layer id="761" name="/Gather_23" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13817,7 +14042,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="748" name="/Mul_84" type="Multiply" version="opset1">
+		<layer id="762" name="/Mul_87" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13834,7 +14059,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_84_output_0">
+				<port id="2" precision="FP32" names="/Mul_87_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -13842,8 +14067,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="749" name="Constant_19633" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="763" name="Constant_20175" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13853,7 +14078,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="750" name="/Sub_2" type="Subtract" version="opset1">
+		<layer id="764" name="/Sub_2" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13878,7 +14103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="751" name="/Constant_95" type="Const" version="opset1">
+		<layer id="765" name="/Constant_95" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_95_output_0">
@@ -13886,7 +14111,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="752" name="/Constant_97" type="Const" version="opset1">
+		<layer id="766" name="/Constant_96" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_96_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="767" name="/Constant_97" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_97_output_0">
@@ -13894,7 +14127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="753" name="/Constant_94" type="Const" version="opset1">
+		<layer id="768" name="/Constant_94" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_94_output_0">
@@ -13902,7 +14135,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="754" name="/Slice_11" type="Slice" version="opset8">
+		<layer id="769" name="/Slice_11" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13932,7 +14165,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="755" name="/Sigmoid_31" type="Sigmoid" version="opset1">
+		<layer id="770" name="/Sigmoid_31" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -13950,7 +14183,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="756" name="/Mul_85" type="Multiply" version="opset1">
+		<layer id="771" name="/Mul_88" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13967,7 +14200,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_85_output_0">
+				<port id="2" precision="FP32" names="/Mul_88_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -13975,7 +14208,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="757" name="/Add_52" type="Add" version="opset1">
+		<layer id="772" name="/Add_55" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13992,7 +14225,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_52_output_0">
+				<port id="2" precision="FP32" names="/Add_55_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -14000,7 +14233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="758" name="/Constant_177" type="Const" version="opset1">
+		<layer id="773" name="/Constant_177" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_177_output_0">
@@ -14008,7 +14241,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="759" name="/Unsqueeze_55" type="Unsqueeze" version="opset1">
+		<layer id="774" name="/Unsqueeze_35" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14021,7 +14254,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_55_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_35_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -14030,13 +14263,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="760" name="Constant_1761" type="Const" version="opset1">
+		<layer id="775" name="Constant_1767" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="761" name="/Gather_24" type="Gather" version="opset8">
+		<layer id="776" name="/Gather_24" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14058,7 +14291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="762" name="/dec1/gates_3/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="777" name="/dec1/gates_3/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14083,7 +14316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="763" name="Reshape_1703" type="Const" version="opset1">
+		<layer id="778" name="Reshape_1709" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14094,7 +14327,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="764" name="/dec1/gates_3/Conv" type="Add" version="opset1">
+		<layer id="779" name="/dec1/gates_3/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14119,13 +14352,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="765" name="Constant_1705" type="Const" version="opset1">
+		<layer id="780" name="Constant_1711" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="766" name="/dec1_3/Split" type="VariadicSplit" version="opset1">
+		<layer id="781" name="/dec1_3/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14153,7 +14386,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="767" name="/dec1_3/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="782" name="/dec1_3/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14171,13 +14404,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="768" name="Constant_1709" type="Const" version="opset1">
+		<layer id="783" name="Constant_1715" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="769" name="/dec1_3/Constant" type="Const" version="opset1">
+		<layer id="784" name="/dec1_3/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_3/Constant_output_0">
@@ -14185,7 +14418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="770" name="/dec1_3/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="785" name="/dec1_3/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14219,7 +14452,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="771" name="/dec1_3/Mul" type="Multiply" version="opset1">
+		<layer id="786" name="/dec1_3/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14244,7 +14477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="772" name="/dec1_3/Tanh" type="Tanh" version="opset1">
+		<layer id="787" name="/dec1_3/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14262,7 +14495,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="773" name="/dec1_3/Mul_1" type="Multiply" version="opset1">
+		<layer id="788" name="/dec1_3/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14287,7 +14520,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="774" name="/dec1_3/Add" type="Add" version="opset1">
+		<layer id="789" name="/dec1_3/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14312,7 +14545,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="/dec1_3/Tanh_1" type="Tanh" version="opset1">
+		<layer id="790" name="/dec1_3/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14330,7 +14563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="776" name="/dec1_3/Mul_2" type="Multiply" version="opset1">
+		<layer id="791" name="/dec1_3/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14355,7 +14588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_18183" type="Const" version="opset1">
+		<layer id="792" name="Constant_18701" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14366,7 +14599,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="778" name="Multiply_19410" type="Multiply" version="opset1">
+		<layer id="793" name="Multiply_19928" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14391,7 +14624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="779" name="Constant_19415" type="Const" version="opset1">
+		<layer id="794" name="Constant_19933" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14402,7 +14635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="780" name="/bn1_3/BatchNormalization" type="Add" version="opset1">
+		<layer id="795" name="/bn1_3/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14427,7 +14660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="781" name="ConvolutionBackpropData_1718" type="ConvolutionBackpropData" version="opset1">
+		<layer id="796" name="ConvolutionBackpropData_1724" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14452,7 +14685,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="782" name="/up1_3/ConvTranspose" type="Add" version="opset1">
+		<layer id="797" name="/up1_3/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14477,7 +14710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="783" name="/Relu_12" type="ReLU" version="opset1">
+		<layer id="798" name="/Relu_12" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14495,7 +14728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="784" name="/Concat_24" type="Concat" version="opset1">
+		<layer id="799" name="/Concat_24" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14520,7 +14753,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="785" name="/Conv_23" type="Convolution" version="opset1">
+		<layer id="800" name="/Conv_23" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14545,7 +14778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="786" name="/Add_53" type="Add" version="opset1">
+		<layer id="801" name="/Add_56" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14562,7 +14795,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_53_output_0">
+				<port id="2" precision="FP32" names="/Add_56_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -14570,13 +14803,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="787" name="Constant_1727" type="Const" version="opset1">
+		<layer id="802" name="Constant_1733" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="788" name="/Split_54" type="VariadicSplit" version="opset1">
+		<layer id="803" name="/Split_54" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14604,7 +14837,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="789" name="/Sigmoid_32" type="Sigmoid" version="opset1">
+		<layer id="804" name="/Sigmoid_32" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14622,13 +14855,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="790" name="Constant_1731" type="Const" version="opset1">
+		<layer id="805" name="Constant_1737" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="791" name="/Constant_98" type="Const" version="opset1">
+		<layer id="806" name="/Constant_98" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_98_output_0">
@@ -14636,7 +14869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="792" name="/Split_55" type="VariadicSplit" version="opset1">
+		<layer id="807" name="/Split_55" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14670,7 +14903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="793" name="/Mul_86" type="Multiply" version="opset1">
+		<layer id="808" name="/Mul_89" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14687,7 +14920,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_86_output_0">
+				<port id="2" precision="FP32" names="/Mul_89_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -14695,7 +14928,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="794" name="/Tanh_52" type="Tanh" version="opset1">
+		<layer id="809" name="/Tanh_52" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14713,7 +14946,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="795" name="/Mul_87" type="Multiply" version="opset1">
+		<layer id="810" name="/Mul_90" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14730,7 +14963,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_87_output_0">
+				<port id="2" precision="FP32" names="/Mul_90_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -14738,7 +14971,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="796" name="/Add_54" type="Add" version="opset1">
+		<layer id="811" name="/Add_57" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14755,7 +14988,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_54_output_0">
+				<port id="2" precision="FP32" names="/Add_57_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -14763,7 +14996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="797" name="/Tanh_53" type="Tanh" version="opset1">
+		<layer id="812" name="/Tanh_53" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14781,7 +15014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="798" name="/Mul_88" type="Multiply" version="opset1">
+		<layer id="813" name="/Mul_91" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14798,7 +15031,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_88_output_0">
+				<port id="2" precision="FP32" names="/Mul_91_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -14806,7 +15039,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="799" name="Constant_18241" type="Const" version="opset1">
+		<layer id="814" name="Constant_18759" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14817,7 +15050,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="800" name="Multiply_19417" type="Multiply" version="opset1">
+		<layer id="815" name="Multiply_19935" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14842,7 +15075,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="801" name="Constant_19422" type="Const" version="opset1">
+		<layer id="816" name="Constant_19940" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14853,7 +15086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="802" name="/bn2_3/BatchNormalization" type="Add" version="opset1">
+		<layer id="817" name="/bn2_3/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14878,7 +15111,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="803" name="ConvolutionBackpropData_1740" type="ConvolutionBackpropData" version="opset1">
+		<layer id="818" name="ConvolutionBackpropData_1746" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14903,7 +15136,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="804" name="/up2_3/ConvTranspose" type="Add" version="opset1">
+		<layer id="819" name="/up2_3/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14928,7 +15161,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="805" name="/Relu_13" type="ReLU" version="opset1">
+		<layer id="820" name="/Relu_13" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -14946,7 +15179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="806" name="/Concat_25" type="Concat" version="opset1">
+		<layer id="821" name="/Concat_25" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14971,7 +15204,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="807" name="/Conv_24" type="Convolution" version="opset1">
+		<layer id="822" name="/Conv_24" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14996,7 +15229,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="808" name="/Add_55" type="Add" version="opset1">
+		<layer id="823" name="/Add_58" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15013,7 +15246,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_55_output_0">
+				<port id="2" precision="FP32" names="/Add_58_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -15021,13 +15254,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="809" name="Constant_1749" type="Const" version="opset1">
+		<layer id="824" name="Constant_1755" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="810" name="/Split_56" type="VariadicSplit" version="opset1">
+		<layer id="825" name="/Split_56" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15055,7 +15288,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="811" name="/Sigmoid_33" type="Sigmoid" version="opset1">
+		<layer id="826" name="/Sigmoid_33" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15073,13 +15306,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="812" name="Constant_1753" type="Const" version="opset1">
+		<layer id="827" name="Constant_1759" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="813" name="/Constant_99" type="Const" version="opset1">
+		<layer id="828" name="/Constant_99" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_99_output_0">
@@ -15087,7 +15320,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="814" name="/Split_57" type="VariadicSplit" version="opset1">
+		<layer id="829" name="/Split_57" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15121,7 +15354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="815" name="/Mul_89" type="Multiply" version="opset1">
+		<layer id="830" name="/Mul_92" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15138,7 +15371,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_89_output_0">
+				<port id="2" precision="FP32" names="/Mul_92_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -15146,7 +15379,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="816" name="/Tanh_54" type="Tanh" version="opset1">
+		<layer id="831" name="/Tanh_54" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15164,7 +15397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="817" name="/Mul_90" type="Multiply" version="opset1">
+		<layer id="832" name="/Mul_93" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15181,7 +15414,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_90_output_0">
+				<port id="2" precision="FP32" names="/Mul_93_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -15189,7 +15422,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="818" name="/Add_56" type="Add" version="opset1">
+		<layer id="833" name="/Add_59" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15206,7 +15439,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_56_output_0">
+				<port id="2" precision="FP32" names="/Add_59_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -15214,7 +15447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="819" name="/Tanh_55" type="Tanh" version="opset1">
+		<layer id="834" name="/Tanh_55" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15232,7 +15465,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="820" name="/Mul_91" type="Multiply" version="opset1">
+		<layer id="835" name="/Mul_94" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15249,7 +15482,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_91_output_0">
+				<port id="2" precision="FP32" names="/Mul_94_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -15257,7 +15490,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="821" name="Constant_18299" type="Const" version="opset1">
+		<layer id="836" name="Constant_18817" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15268,7 +15501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="822" name="Multiply_19424" type="Multiply" version="opset1">
+		<layer id="837" name="Multiply_19942" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15293,7 +15526,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="823" name="Constant_19429" type="Const" version="opset1">
+		<layer id="838" name="Constant_19947" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15304,7 +15537,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="824" name="/bn3_3/BatchNormalization" type="Add" version="opset1">
+		<layer id="839" name="/bn3_3/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15329,7 +15562,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="825" name="ConvolutionBackpropData_1764" type="ConvolutionBackpropData" version="opset1">
+		<layer id="840" name="ConvolutionBackpropData_1770" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15354,7 +15587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="826" name="/up3_3/ConvTranspose" type="Add" version="opset1">
+		<layer id="841" name="/up3_3/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15379,7 +15612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="827" name="/Relu_14" type="ReLU" version="opset1">
+		<layer id="842" name="/Relu_14" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15397,7 +15630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="828" name="/Conv_25" type="Convolution" version="opset1">
+		<layer id="843" name="/Conv_25" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15422,7 +15655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="829" name="/Add_57" type="Add" version="opset1">
+		<layer id="844" name="/Add_60" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15439,7 +15672,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_57_output_0">
+				<port id="2" precision="FP32" names="/Add_60_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -15447,7 +15680,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="830" name="/Constant_102" type="Const" version="opset1">
+		<layer id="845" name="/Constant_101" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_101_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="846" name="/Constant_102" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_102_output_0">
@@ -15455,7 +15696,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="831" name="/Constant_103" type="Const" version="opset1">
+		<layer id="847" name="/Constant_103" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_103_output_0">
@@ -15463,7 +15704,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="832" name="/Constant_100" type="Const" version="opset1">
+		<layer id="848" name="/Constant_100" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_100_output_0">
@@ -15471,7 +15712,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="833" name="/Slice_12" type="Slice" version="opset8">
+		<layer id="849" name="/Slice_12" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15501,7 +15742,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="834" name="/Sigmoid_34" type="Sigmoid" version="opset1">
+		<layer id="850" name="Constant_20176" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477492" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="851" name="/Mul_95" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_95_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="852" name="Constant_20177" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477496" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="853" name="/Add_61" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_61_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="854" name="/Sigmoid_34" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15519,13 +15832,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="835" name="Constant_1779" type="Const" version="opset1">
+		<layer id="855" name="Constant_1778" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="836" name="/Gather_25" type="Gather" version="opset8">
+		<layer id="856" name="/Gather_25" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15547,7 +15860,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="837" name="/Mul_92" type="Multiply" version="opset1">
+		<layer id="857" name="/Mul_96" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15564,7 +15877,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_92_output_0">
+				<port id="2" precision="FP32" names="/Mul_96_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -15572,8 +15885,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="838" name="Constant_19634" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="858" name="Constant_20178" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15583,7 +15896,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="839" name="/Sub_3" type="Subtract" version="opset1">
+		<layer id="859" name="/Sub_3" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15608,7 +15921,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="840" name="/Constant_106" type="Const" version="opset1">
+		<layer id="860" name="/Constant_106" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_106_output_0">
@@ -15616,7 +15929,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="841" name="/Constant_108" type="Const" version="opset1">
+		<layer id="861" name="/Constant_107" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_107_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="862" name="/Constant_108" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_108_output_0">
@@ -15624,7 +15945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="842" name="/Constant_105" type="Const" version="opset1">
+		<layer id="863" name="/Constant_105" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_105_output_0">
@@ -15632,7 +15953,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="843" name="/Slice_13" type="Slice" version="opset8">
+		<layer id="864" name="/Slice_13" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15662,7 +15983,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="844" name="/Sigmoid_35" type="Sigmoid" version="opset1">
+		<layer id="865" name="/Sigmoid_35" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15680,7 +16001,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="845" name="/Mul_93" type="Multiply" version="opset1">
+		<layer id="866" name="/Mul_97" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15697,7 +16018,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_93_output_0">
+				<port id="2" precision="FP32" names="/Mul_97_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -15705,7 +16026,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="846" name="/Add_58" type="Add" version="opset1">
+		<layer id="867" name="/Add_62" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15722,7 +16043,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_58_output_0">
+				<port id="2" precision="FP32" names="/Add_62_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -15730,7 +16051,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="847" name="/Constant_178" type="Const" version="opset1">
+		<layer id="868" name="/Constant_178" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_178_output_0">
@@ -15738,7 +16059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="848" name="/Unsqueeze_56" type="Unsqueeze" version="opset1">
+		<layer id="869" name="/Unsqueeze_36" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15751,7 +16072,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_56_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_36_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -15760,13 +16081,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="849" name="Constant_1862" type="Const" version="opset1">
+		<layer id="870" name="Constant_1870" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="850" name="/Gather_26" type="Gather" version="opset8">
+		<layer id="871" name="/Gather_26" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15788,7 +16109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="851" name="/dec1/gates_4/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="872" name="/dec1/gates_4/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15813,7 +16134,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="852" name="Reshape_1804" type="Const" version="opset1">
+		<layer id="873" name="Reshape_1812" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15824,7 +16145,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="853" name="/dec1/gates_4/Conv" type="Add" version="opset1">
+		<layer id="874" name="/dec1/gates_4/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15849,13 +16170,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="854" name="Constant_1806" type="Const" version="opset1">
+		<layer id="875" name="Constant_1814" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="855" name="/dec1_4/Split" type="VariadicSplit" version="opset1">
+		<layer id="876" name="/dec1_4/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15883,7 +16204,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="856" name="/dec1_4/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="877" name="/dec1_4/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15901,13 +16222,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="857" name="Constant_1810" type="Const" version="opset1">
+		<layer id="878" name="Constant_1818" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="858" name="/dec1_4/Constant" type="Const" version="opset1">
+		<layer id="879" name="/dec1_4/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_4/Constant_output_0">
@@ -15915,7 +16236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="859" name="/dec1_4/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="880" name="/dec1_4/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15949,7 +16270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="860" name="/dec1_4/Mul" type="Multiply" version="opset1">
+		<layer id="881" name="/dec1_4/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -15974,7 +16295,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="861" name="/dec1_4/Tanh" type="Tanh" version="opset1">
+		<layer id="882" name="/dec1_4/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -15992,7 +16313,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="862" name="/dec1_4/Mul_1" type="Multiply" version="opset1">
+		<layer id="883" name="/dec1_4/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16017,7 +16338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="863" name="/dec1_4/Add" type="Add" version="opset1">
+		<layer id="884" name="/dec1_4/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16042,7 +16363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="864" name="/dec1_4/Tanh_1" type="Tanh" version="opset1">
+		<layer id="885" name="/dec1_4/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16060,7 +16381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="865" name="/dec1_4/Mul_2" type="Multiply" version="opset1">
+		<layer id="886" name="/dec1_4/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16085,7 +16406,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="866" name="Constant_18357" type="Const" version="opset1">
+		<layer id="887" name="Constant_18875" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16096,7 +16417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="867" name="Multiply_19431" type="Multiply" version="opset1">
+		<layer id="888" name="Multiply_19949" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16121,7 +16442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="868" name="Constant_19436" type="Const" version="opset1">
+		<layer id="889" name="Constant_19954" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16132,7 +16453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="869" name="/bn1_4/BatchNormalization" type="Add" version="opset1">
+		<layer id="890" name="/bn1_4/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16157,7 +16478,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="870" name="ConvolutionBackpropData_1819" type="ConvolutionBackpropData" version="opset1">
+		<layer id="891" name="ConvolutionBackpropData_1827" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16182,7 +16503,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="871" name="/up1_4/ConvTranspose" type="Add" version="opset1">
+		<layer id="892" name="/up1_4/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16207,7 +16528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="872" name="/Relu_15" type="ReLU" version="opset1">
+		<layer id="893" name="/Relu_15" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16225,7 +16546,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="873" name="/Concat_26" type="Concat" version="opset1">
+		<layer id="894" name="/Concat_26" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16250,7 +16571,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="874" name="/Conv_26" type="Convolution" version="opset1">
+		<layer id="895" name="/Conv_26" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16275,7 +16596,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="875" name="/Add_59" type="Add" version="opset1">
+		<layer id="896" name="/Add_63" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16292,7 +16613,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_59_output_0">
+				<port id="2" precision="FP32" names="/Add_63_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -16300,13 +16621,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="876" name="Constant_1828" type="Const" version="opset1">
+		<layer id="897" name="Constant_1836" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="877" name="/Split_58" type="VariadicSplit" version="opset1">
+		<layer id="898" name="/Split_58" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16334,7 +16655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="878" name="/Sigmoid_36" type="Sigmoid" version="opset1">
+		<layer id="899" name="/Sigmoid_36" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16352,13 +16673,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="879" name="Constant_1832" type="Const" version="opset1">
+		<layer id="900" name="Constant_1840" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="880" name="/Constant_109" type="Const" version="opset1">
+		<layer id="901" name="/Constant_109" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_109_output_0">
@@ -16366,7 +16687,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="881" name="/Split_59" type="VariadicSplit" version="opset1">
+		<layer id="902" name="/Split_59" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16400,7 +16721,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="882" name="/Mul_94" type="Multiply" version="opset1">
+		<layer id="903" name="/Mul_98" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16417,7 +16738,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_94_output_0">
+				<port id="2" precision="FP32" names="/Mul_98_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -16425,7 +16746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="883" name="/Tanh_56" type="Tanh" version="opset1">
+		<layer id="904" name="/Tanh_56" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16443,7 +16764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="884" name="/Mul_95" type="Multiply" version="opset1">
+		<layer id="905" name="/Mul_99" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16460,7 +16781,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_95_output_0">
+				<port id="2" precision="FP32" names="/Mul_99_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -16468,7 +16789,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="885" name="/Add_60" type="Add" version="opset1">
+		<layer id="906" name="/Add_64" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16485,7 +16806,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_60_output_0">
+				<port id="2" precision="FP32" names="/Add_64_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -16493,7 +16814,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="886" name="/Tanh_57" type="Tanh" version="opset1">
+		<layer id="907" name="/Tanh_57" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16511,7 +16832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="887" name="/Mul_96" type="Multiply" version="opset1">
+		<layer id="908" name="/Mul_100" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16528,7 +16849,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_96_output_0">
+				<port id="2" precision="FP32" names="/Mul_100_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -16536,7 +16857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="888" name="Constant_18415" type="Const" version="opset1">
+		<layer id="909" name="Constant_18933" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16547,7 +16868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="889" name="Multiply_19438" type="Multiply" version="opset1">
+		<layer id="910" name="Multiply_19956" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16572,7 +16893,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="890" name="Constant_19443" type="Const" version="opset1">
+		<layer id="911" name="Constant_19961" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16583,7 +16904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="891" name="/bn2_4/BatchNormalization" type="Add" version="opset1">
+		<layer id="912" name="/bn2_4/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16608,7 +16929,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="892" name="ConvolutionBackpropData_1841" type="ConvolutionBackpropData" version="opset1">
+		<layer id="913" name="ConvolutionBackpropData_1849" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16633,7 +16954,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="893" name="/up2_4/ConvTranspose" type="Add" version="opset1">
+		<layer id="914" name="/up2_4/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16658,7 +16979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="894" name="/Relu_16" type="ReLU" version="opset1">
+		<layer id="915" name="/Relu_16" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16676,7 +16997,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="895" name="/Concat_27" type="Concat" version="opset1">
+		<layer id="916" name="/Concat_27" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16701,7 +17022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="896" name="/Conv_27" type="Convolution" version="opset1">
+		<layer id="917" name="/Conv_27" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16726,7 +17047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="897" name="/Add_61" type="Add" version="opset1">
+		<layer id="918" name="/Add_65" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16743,7 +17064,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_61_output_0">
+				<port id="2" precision="FP32" names="/Add_65_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -16751,13 +17072,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="898" name="Constant_1850" type="Const" version="opset1">
+		<layer id="919" name="Constant_1858" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="899" name="/Split_60" type="VariadicSplit" version="opset1">
+		<layer id="920" name="/Split_60" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16785,7 +17106,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="900" name="/Sigmoid_37" type="Sigmoid" version="opset1">
+		<layer id="921" name="/Sigmoid_37" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16803,13 +17124,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="901" name="Constant_1854" type="Const" version="opset1">
+		<layer id="922" name="Constant_1862" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="902" name="/Constant_110" type="Const" version="opset1">
+		<layer id="923" name="/Constant_110" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_110_output_0">
@@ -16817,7 +17138,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="903" name="/Split_61" type="VariadicSplit" version="opset1">
+		<layer id="924" name="/Split_61" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16851,7 +17172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="904" name="/Mul_97" type="Multiply" version="opset1">
+		<layer id="925" name="/Mul_101" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16868,7 +17189,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_97_output_0">
+				<port id="2" precision="FP32" names="/Mul_101_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -16876,7 +17197,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="905" name="/Tanh_58" type="Tanh" version="opset1">
+		<layer id="926" name="/Tanh_58" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16894,7 +17215,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="906" name="/Mul_98" type="Multiply" version="opset1">
+		<layer id="927" name="/Mul_102" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16911,7 +17232,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_98_output_0">
+				<port id="2" precision="FP32" names="/Mul_102_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -16919,7 +17240,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="907" name="/Add_62" type="Add" version="opset1">
+		<layer id="928" name="/Add_66" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16936,7 +17257,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_62_output_0">
+				<port id="2" precision="FP32" names="/Add_66_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -16944,7 +17265,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="908" name="/Tanh_59" type="Tanh" version="opset1">
+		<layer id="929" name="/Tanh_59" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -16962,7 +17283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="909" name="/Mul_99" type="Multiply" version="opset1">
+		<layer id="930" name="/Mul_103" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16979,7 +17300,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_99_output_0">
+				<port id="2" precision="FP32" names="/Mul_103_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -16987,7 +17308,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="910" name="Constant_18473" type="Const" version="opset1">
+		<layer id="931" name="Constant_18991" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16998,7 +17319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="911" name="Multiply_19445" type="Multiply" version="opset1">
+		<layer id="932" name="Multiply_19963" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17023,7 +17344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="912" name="Constant_19450" type="Const" version="opset1">
+		<layer id="933" name="Constant_19968" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17034,7 +17355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="913" name="/bn3_4/BatchNormalization" type="Add" version="opset1">
+		<layer id="934" name="/bn3_4/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17059,7 +17380,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="914" name="ConvolutionBackpropData_1865" type="ConvolutionBackpropData" version="opset1">
+		<layer id="935" name="ConvolutionBackpropData_1873" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17084,7 +17405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="915" name="/up3_4/ConvTranspose" type="Add" version="opset1">
+		<layer id="936" name="/up3_4/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17109,7 +17430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="916" name="/Relu_17" type="ReLU" version="opset1">
+		<layer id="937" name="/Relu_17" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17127,7 +17448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="917" name="/Conv_28" type="Convolution" version="opset1">
+		<layer id="938" name="/Conv_28" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17152,7 +17473,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="918" name="/Add_63" type="Add" version="opset1">
+		<layer id="939" name="/Add_67" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17169,7 +17490,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_63_output_0">
+				<port id="2" precision="FP32" names="/Add_67_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -17177,7 +17498,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="919" name="/Constant_113" type="Const" version="opset1">
+		<layer id="940" name="/Constant_112" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_112_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="941" name="/Constant_113" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_113_output_0">
@@ -17185,7 +17514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="920" name="/Constant_114" type="Const" version="opset1">
+		<layer id="942" name="/Constant_114" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_114_output_0">
@@ -17193,7 +17522,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="921" name="/Constant_111" type="Const" version="opset1">
+		<layer id="943" name="/Constant_111" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_111_output_0">
@@ -17201,7 +17530,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="922" name="/Slice_14" type="Slice" version="opset8">
+		<layer id="944" name="/Slice_14" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17231,7 +17560,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="923" name="/Sigmoid_38" type="Sigmoid" version="opset1">
+		<layer id="945" name="Constant_20179" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477500" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="946" name="/Mul_104" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_104_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="947" name="Constant_20180" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477504" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="948" name="/Add_68" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_68_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="949" name="/Sigmoid_38" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17249,13 +17650,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="924" name="Constant_1880" type="Const" version="opset1">
+		<layer id="950" name="Constant_1881" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="925" name="/Gather_27" type="Gather" version="opset8">
+		<layer id="951" name="/Gather_27" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17277,7 +17678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="926" name="/Mul_100" type="Multiply" version="opset1">
+		<layer id="952" name="/Mul_105" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17294,7 +17695,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_100_output_0">
+				<port id="2" precision="FP32" names="/Mul_105_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -17302,8 +17703,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="927" name="Constant_19635" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="953" name="Constant_20181" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -17313,7 +17714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="928" name="/Sub_4" type="Subtract" version="opset1">
+		<layer id="954" name="/Sub_4" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17338,7 +17739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="929" name="/Constant_117" type="Const" version="opset1">
+		<layer id="955" name="/Constant_117" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_117_output_0">
@@ -17346,7 +17747,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="930" name="/Constant_119" type="Const" version="opset1">
+		<layer id="956" name="/Constant_118" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_118_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="957" name="/Constant_119" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_119_output_0">
@@ -17354,7 +17763,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="931" name="/Constant_116" type="Const" version="opset1">
+		<layer id="958" name="/Constant_116" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_116_output_0">
@@ -17362,7 +17771,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="932" name="/Slice_15" type="Slice" version="opset8">
+		<layer id="959" name="/Slice_15" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17392,7 +17801,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="933" name="/Sigmoid_39" type="Sigmoid" version="opset1">
+		<layer id="960" name="/Sigmoid_39" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17410,7 +17819,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="934" name="/Mul_101" type="Multiply" version="opset1">
+		<layer id="961" name="/Mul_106" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17427,7 +17836,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_101_output_0">
+				<port id="2" precision="FP32" names="/Mul_106_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -17435,7 +17844,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="935" name="/Add_64" type="Add" version="opset1">
+		<layer id="962" name="/Add_69" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17452,7 +17861,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_64_output_0">
+				<port id="2" precision="FP32" names="/Add_69_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -17460,7 +17869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="936" name="/Constant_179" type="Const" version="opset1">
+		<layer id="963" name="/Constant_179" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_179_output_0">
@@ -17468,7 +17877,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="937" name="/Unsqueeze_57" type="Unsqueeze" version="opset1">
+		<layer id="964" name="/Unsqueeze_37" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17481,7 +17890,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_57_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_37_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -17490,13 +17899,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="938" name="Constant_1963" type="Const" version="opset1">
+		<layer id="965" name="Constant_1973" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="939" name="/Gather_28" type="Gather" version="opset8">
+		<layer id="966" name="/Gather_28" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17518,7 +17927,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="940" name="/dec1/gates_5/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="967" name="/dec1/gates_5/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17543,7 +17952,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="941" name="Reshape_1905" type="Const" version="opset1">
+		<layer id="968" name="Reshape_1915" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17554,7 +17963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="942" name="/dec1/gates_5/Conv" type="Add" version="opset1">
+		<layer id="969" name="/dec1/gates_5/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17579,13 +17988,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="943" name="Constant_1907" type="Const" version="opset1">
+		<layer id="970" name="Constant_1917" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="944" name="/dec1_5/Split" type="VariadicSplit" version="opset1">
+		<layer id="971" name="/dec1_5/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17613,7 +18022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="945" name="/dec1_5/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="972" name="/dec1_5/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17631,13 +18040,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="946" name="Constant_1911" type="Const" version="opset1">
+		<layer id="973" name="Constant_1921" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="947" name="/dec1_5/Constant" type="Const" version="opset1">
+		<layer id="974" name="/dec1_5/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_5/Constant_output_0">
@@ -17645,7 +18054,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="948" name="/dec1_5/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="975" name="/dec1_5/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17679,7 +18088,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="949" name="/dec1_5/Mul" type="Multiply" version="opset1">
+		<layer id="976" name="/dec1_5/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17704,7 +18113,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="950" name="/dec1_5/Tanh" type="Tanh" version="opset1">
+		<layer id="977" name="/dec1_5/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17722,7 +18131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="951" name="/dec1_5/Mul_1" type="Multiply" version="opset1">
+		<layer id="978" name="/dec1_5/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17747,7 +18156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="952" name="/dec1_5/Add" type="Add" version="opset1">
+		<layer id="979" name="/dec1_5/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17772,7 +18181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="953" name="/dec1_5/Tanh_1" type="Tanh" version="opset1">
+		<layer id="980" name="/dec1_5/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17790,7 +18199,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="954" name="/dec1_5/Mul_2" type="Multiply" version="opset1">
+		<layer id="981" name="/dec1_5/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17815,7 +18224,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="955" name="Constant_18531" type="Const" version="opset1">
+		<layer id="982" name="Constant_19049" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17826,7 +18235,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="956" name="Multiply_19452" type="Multiply" version="opset1">
+		<layer id="983" name="Multiply_19970" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17851,7 +18260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="957" name="Constant_19457" type="Const" version="opset1">
+		<layer id="984" name="Constant_19975" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17862,7 +18271,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="958" name="/bn1_5/BatchNormalization" type="Add" version="opset1">
+		<layer id="985" name="/bn1_5/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17887,7 +18296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="959" name="ConvolutionBackpropData_1920" type="ConvolutionBackpropData" version="opset1">
+		<layer id="986" name="ConvolutionBackpropData_1930" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17912,7 +18321,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="960" name="/up1_5/ConvTranspose" type="Add" version="opset1">
+		<layer id="987" name="/up1_5/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17937,7 +18346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="/Relu_18" type="ReLU" version="opset1">
+		<layer id="988" name="/Relu_18" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -17955,7 +18364,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="962" name="/Concat_28" type="Concat" version="opset1">
+		<layer id="989" name="/Concat_28" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17980,7 +18389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="/Conv_29" type="Convolution" version="opset1">
+		<layer id="990" name="/Conv_29" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18005,7 +18414,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="964" name="/Add_65" type="Add" version="opset1">
+		<layer id="991" name="/Add_70" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18022,7 +18431,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_65_output_0">
+				<port id="2" precision="FP32" names="/Add_70_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -18030,13 +18439,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="965" name="Constant_1929" type="Const" version="opset1">
+		<layer id="992" name="Constant_1939" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="966" name="/Split_62" type="VariadicSplit" version="opset1">
+		<layer id="993" name="/Split_62" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18064,7 +18473,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="967" name="/Sigmoid_40" type="Sigmoid" version="opset1">
+		<layer id="994" name="/Sigmoid_40" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18082,13 +18491,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="968" name="Constant_1933" type="Const" version="opset1">
+		<layer id="995" name="Constant_1943" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="969" name="/Constant_120" type="Const" version="opset1">
+		<layer id="996" name="/Constant_120" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_120_output_0">
@@ -18096,7 +18505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="970" name="/Split_63" type="VariadicSplit" version="opset1">
+		<layer id="997" name="/Split_63" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18130,7 +18539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="971" name="/Mul_102" type="Multiply" version="opset1">
+		<layer id="998" name="/Mul_107" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18147,7 +18556,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_102_output_0">
+				<port id="2" precision="FP32" names="/Mul_107_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -18155,7 +18564,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="972" name="/Tanh_60" type="Tanh" version="opset1">
+		<layer id="999" name="/Tanh_60" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18173,7 +18582,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="973" name="/Mul_103" type="Multiply" version="opset1">
+		<layer id="1000" name="/Mul_108" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18190,7 +18599,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_103_output_0">
+				<port id="2" precision="FP32" names="/Mul_108_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -18198,7 +18607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="974" name="/Add_66" type="Add" version="opset1">
+		<layer id="1001" name="/Add_71" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18215,7 +18624,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_66_output_0">
+				<port id="2" precision="FP32" names="/Add_71_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -18223,7 +18632,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="975" name="/Tanh_61" type="Tanh" version="opset1">
+		<layer id="1002" name="/Tanh_61" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18241,7 +18650,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="976" name="/Mul_104" type="Multiply" version="opset1">
+		<layer id="1003" name="/Mul_109" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18258,7 +18667,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_104_output_0">
+				<port id="2" precision="FP32" names="/Mul_109_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -18266,7 +18675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="977" name="Constant_18589" type="Const" version="opset1">
+		<layer id="1004" name="Constant_19107" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -18277,7 +18686,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="978" name="Multiply_19459" type="Multiply" version="opset1">
+		<layer id="1005" name="Multiply_19977" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18302,7 +18711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="979" name="Constant_19464" type="Const" version="opset1">
+		<layer id="1006" name="Constant_19982" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -18313,7 +18722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="980" name="/bn2_5/BatchNormalization" type="Add" version="opset1">
+		<layer id="1007" name="/bn2_5/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18338,7 +18747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="981" name="ConvolutionBackpropData_1942" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1008" name="ConvolutionBackpropData_1952" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18363,7 +18772,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="982" name="/up2_5/ConvTranspose" type="Add" version="opset1">
+		<layer id="1009" name="/up2_5/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18388,7 +18797,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="983" name="/Relu_19" type="ReLU" version="opset1">
+		<layer id="1010" name="/Relu_19" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18406,7 +18815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="984" name="/Concat_29" type="Concat" version="opset1">
+		<layer id="1011" name="/Concat_29" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18431,7 +18840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="985" name="/Conv_30" type="Convolution" version="opset1">
+		<layer id="1012" name="/Conv_30" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18456,7 +18865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="986" name="/Add_67" type="Add" version="opset1">
+		<layer id="1013" name="/Add_72" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18473,7 +18882,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_67_output_0">
+				<port id="2" precision="FP32" names="/Add_72_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -18481,13 +18890,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="987" name="Constant_1951" type="Const" version="opset1">
+		<layer id="1014" name="Constant_1961" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="988" name="/Split_64" type="VariadicSplit" version="opset1">
+		<layer id="1015" name="/Split_64" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18515,7 +18924,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="989" name="/Sigmoid_41" type="Sigmoid" version="opset1">
+		<layer id="1016" name="/Sigmoid_41" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18533,13 +18942,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="990" name="Constant_1955" type="Const" version="opset1">
+		<layer id="1017" name="Constant_1965" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="991" name="/Constant_121" type="Const" version="opset1">
+		<layer id="1018" name="/Constant_121" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_121_output_0">
@@ -18547,7 +18956,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="992" name="/Split_65" type="VariadicSplit" version="opset1">
+		<layer id="1019" name="/Split_65" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18581,7 +18990,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="993" name="/Mul_105" type="Multiply" version="opset1">
+		<layer id="1020" name="/Mul_110" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18598,7 +19007,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_105_output_0">
+				<port id="2" precision="FP32" names="/Mul_110_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -18606,7 +19015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="994" name="/Tanh_62" type="Tanh" version="opset1">
+		<layer id="1021" name="/Tanh_62" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18624,7 +19033,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="995" name="/Mul_106" type="Multiply" version="opset1">
+		<layer id="1022" name="/Mul_111" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18641,7 +19050,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_106_output_0">
+				<port id="2" precision="FP32" names="/Mul_111_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -18649,7 +19058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="996" name="/Add_68" type="Add" version="opset1">
+		<layer id="1023" name="/Add_73" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18666,7 +19075,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_68_output_0">
+				<port id="2" precision="FP32" names="/Add_73_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -18674,7 +19083,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="997" name="/Tanh_63" type="Tanh" version="opset1">
+		<layer id="1024" name="/Tanh_63" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18692,7 +19101,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="998" name="/Mul_107" type="Multiply" version="opset1">
+		<layer id="1025" name="/Mul_112" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18709,7 +19118,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_107_output_0">
+				<port id="2" precision="FP32" names="/Mul_112_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -18717,7 +19126,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="999" name="Constant_18647" type="Const" version="opset1">
+		<layer id="1026" name="Constant_19165" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -18728,7 +19137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1000" name="Multiply_19466" type="Multiply" version="opset1">
+		<layer id="1027" name="Multiply_19984" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18753,7 +19162,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1001" name="Constant_19471" type="Const" version="opset1">
+		<layer id="1028" name="Constant_19989" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -18764,7 +19173,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1002" name="/bn3_5/BatchNormalization" type="Add" version="opset1">
+		<layer id="1029" name="/bn3_5/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18789,7 +19198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1003" name="ConvolutionBackpropData_1966" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1030" name="ConvolutionBackpropData_1976" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18814,7 +19223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1004" name="/up3_5/ConvTranspose" type="Add" version="opset1">
+		<layer id="1031" name="/up3_5/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18839,7 +19248,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1005" name="/Relu_20" type="ReLU" version="opset1">
+		<layer id="1032" name="/Relu_20" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18857,7 +19266,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1006" name="/Conv_31" type="Convolution" version="opset1">
+		<layer id="1033" name="/Conv_31" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18882,7 +19291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1007" name="/Add_69" type="Add" version="opset1">
+		<layer id="1034" name="/Add_74" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18899,7 +19308,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_69_output_0">
+				<port id="2" precision="FP32" names="/Add_74_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -18907,7 +19316,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1008" name="/Constant_124" type="Const" version="opset1">
+		<layer id="1035" name="/Constant_123" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_123_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1036" name="/Constant_124" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_124_output_0">
@@ -18915,7 +19332,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1009" name="/Constant_125" type="Const" version="opset1">
+		<layer id="1037" name="/Constant_125" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_125_output_0">
@@ -18923,7 +19340,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1010" name="/Constant_122" type="Const" version="opset1">
+		<layer id="1038" name="/Constant_122" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_122_output_0">
@@ -18931,7 +19348,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1011" name="/Slice_16" type="Slice" version="opset8">
+		<layer id="1039" name="/Slice_16" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18961,7 +19378,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1012" name="/Sigmoid_42" type="Sigmoid" version="opset1">
+		<layer id="1040" name="Constant_20182" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477508" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1041" name="/Mul_113" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_113_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1042" name="Constant_20183" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477512" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1043" name="/Add_75" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_75_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1044" name="/Sigmoid_42" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -18979,13 +19468,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1013" name="Constant_1981" type="Const" version="opset1">
+		<layer id="1045" name="Constant_1984" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1014" name="/Gather_29" type="Gather" version="opset8">
+		<layer id="1046" name="/Gather_29" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19007,7 +19496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1015" name="/Mul_108" type="Multiply" version="opset1">
+		<layer id="1047" name="/Mul_114" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19024,7 +19513,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_108_output_0">
+				<port id="2" precision="FP32" names="/Mul_114_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -19032,8 +19521,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1016" name="Constant_19636" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="1048" name="Constant_20184" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -19043,7 +19532,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1017" name="/Sub_5" type="Subtract" version="opset1">
+		<layer id="1049" name="/Sub_5" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19068,7 +19557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1018" name="/Constant_128" type="Const" version="opset1">
+		<layer id="1050" name="/Constant_128" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_128_output_0">
@@ -19076,7 +19565,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1019" name="/Constant_130" type="Const" version="opset1">
+		<layer id="1051" name="/Constant_129" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_129_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1052" name="/Constant_130" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_130_output_0">
@@ -19084,7 +19581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1020" name="/Constant_127" type="Const" version="opset1">
+		<layer id="1053" name="/Constant_127" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_127_output_0">
@@ -19092,7 +19589,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1021" name="/Slice_17" type="Slice" version="opset8">
+		<layer id="1054" name="/Slice_17" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19122,7 +19619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1022" name="/Sigmoid_43" type="Sigmoid" version="opset1">
+		<layer id="1055" name="/Sigmoid_43" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19140,7 +19637,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1023" name="/Mul_109" type="Multiply" version="opset1">
+		<layer id="1056" name="/Mul_115" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19157,7 +19654,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_109_output_0">
+				<port id="2" precision="FP32" names="/Mul_115_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -19165,7 +19662,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1024" name="/Add_70" type="Add" version="opset1">
+		<layer id="1057" name="/Add_76" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19182,7 +19679,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_70_output_0">
+				<port id="2" precision="FP32" names="/Add_76_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -19190,7 +19687,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1025" name="/Constant_180" type="Const" version="opset1">
+		<layer id="1058" name="/Constant_180" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_180_output_0">
@@ -19198,7 +19695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1026" name="/Unsqueeze_58" type="Unsqueeze" version="opset1">
+		<layer id="1059" name="/Unsqueeze_38" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19211,7 +19708,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_58_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_38_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -19220,13 +19717,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1027" name="Constant_2064" type="Const" version="opset1">
+		<layer id="1060" name="Constant_2076" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1028" name="/Gather_30" type="Gather" version="opset8">
+		<layer id="1061" name="/Gather_30" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19248,7 +19745,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1029" name="/dec1/gates_6/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="1062" name="/dec1/gates_6/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19273,7 +19770,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1030" name="Reshape_2006" type="Const" version="opset1">
+		<layer id="1063" name="Reshape_2018" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -19284,7 +19781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1031" name="/dec1/gates_6/Conv" type="Add" version="opset1">
+		<layer id="1064" name="/dec1/gates_6/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19309,13 +19806,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1032" name="Constant_2008" type="Const" version="opset1">
+		<layer id="1065" name="Constant_2020" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1033" name="/dec1_6/Split" type="VariadicSplit" version="opset1">
+		<layer id="1066" name="/dec1_6/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19343,7 +19840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1034" name="/dec1_6/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="1067" name="/dec1_6/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19361,13 +19858,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1035" name="Constant_2012" type="Const" version="opset1">
+		<layer id="1068" name="Constant_2024" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1036" name="/dec1_6/Constant" type="Const" version="opset1">
+		<layer id="1069" name="/dec1_6/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_6/Constant_output_0">
@@ -19375,7 +19872,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1037" name="/dec1_6/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="1070" name="/dec1_6/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19409,7 +19906,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1038" name="/dec1_6/Mul" type="Multiply" version="opset1">
+		<layer id="1071" name="/dec1_6/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19434,7 +19931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1039" name="/dec1_6/Tanh" type="Tanh" version="opset1">
+		<layer id="1072" name="/dec1_6/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19452,7 +19949,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1040" name="/dec1_6/Mul_1" type="Multiply" version="opset1">
+		<layer id="1073" name="/dec1_6/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19477,7 +19974,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1041" name="/dec1_6/Add" type="Add" version="opset1">
+		<layer id="1074" name="/dec1_6/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19502,7 +19999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1042" name="/dec1_6/Tanh_1" type="Tanh" version="opset1">
+		<layer id="1075" name="/dec1_6/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19520,7 +20017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1043" name="/dec1_6/Mul_2" type="Multiply" version="opset1">
+		<layer id="1076" name="/dec1_6/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19545,7 +20042,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1044" name="Constant_18705" type="Const" version="opset1">
+		<layer id="1077" name="Constant_19223" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -19556,7 +20053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1045" name="Multiply_19473" type="Multiply" version="opset1">
+		<layer id="1078" name="Multiply_19991" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19581,7 +20078,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1046" name="Constant_19478" type="Const" version="opset1">
+		<layer id="1079" name="Constant_19996" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -19592,7 +20089,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1047" name="/bn1_6/BatchNormalization" type="Add" version="opset1">
+		<layer id="1080" name="/bn1_6/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19617,7 +20114,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1048" name="ConvolutionBackpropData_2021" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1081" name="ConvolutionBackpropData_2033" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19642,7 +20139,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1049" name="/up1_6/ConvTranspose" type="Add" version="opset1">
+		<layer id="1082" name="/up1_6/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19667,7 +20164,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1050" name="/Relu_21" type="ReLU" version="opset1">
+		<layer id="1083" name="/Relu_21" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19685,7 +20182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1051" name="/Concat_30" type="Concat" version="opset1">
+		<layer id="1084" name="/Concat_30" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19710,7 +20207,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1052" name="/Conv_32" type="Convolution" version="opset1">
+		<layer id="1085" name="/Conv_32" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19735,7 +20232,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1053" name="/Add_71" type="Add" version="opset1">
+		<layer id="1086" name="/Add_77" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19752,7 +20249,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_71_output_0">
+				<port id="2" precision="FP32" names="/Add_77_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -19760,13 +20257,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1054" name="Constant_2030" type="Const" version="opset1">
+		<layer id="1087" name="Constant_2042" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1055" name="/Split_66" type="VariadicSplit" version="opset1">
+		<layer id="1088" name="/Split_66" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19794,7 +20291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1056" name="/Sigmoid_44" type="Sigmoid" version="opset1">
+		<layer id="1089" name="/Sigmoid_44" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19812,13 +20309,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1057" name="Constant_2034" type="Const" version="opset1">
+		<layer id="1090" name="Constant_2046" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1058" name="/Constant_131" type="Const" version="opset1">
+		<layer id="1091" name="/Constant_131" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_131_output_0">
@@ -19826,7 +20323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1059" name="/Split_67" type="VariadicSplit" version="opset1">
+		<layer id="1092" name="/Split_67" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19860,7 +20357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1060" name="/Mul_110" type="Multiply" version="opset1">
+		<layer id="1093" name="/Mul_116" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19877,7 +20374,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_110_output_0">
+				<port id="2" precision="FP32" names="/Mul_116_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -19885,7 +20382,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1061" name="/Tanh_64" type="Tanh" version="opset1">
+		<layer id="1094" name="/Tanh_64" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19903,7 +20400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1062" name="/Mul_111" type="Multiply" version="opset1">
+		<layer id="1095" name="/Mul_117" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19920,7 +20417,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_111_output_0">
+				<port id="2" precision="FP32" names="/Mul_117_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -19928,7 +20425,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1063" name="/Add_72" type="Add" version="opset1">
+		<layer id="1096" name="/Add_78" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19945,7 +20442,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_72_output_0">
+				<port id="2" precision="FP32" names="/Add_78_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -19953,7 +20450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1064" name="/Tanh_65" type="Tanh" version="opset1">
+		<layer id="1097" name="/Tanh_65" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -19971,7 +20468,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1065" name="/Mul_112" type="Multiply" version="opset1">
+		<layer id="1098" name="/Mul_118" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19988,7 +20485,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_112_output_0">
+				<port id="2" precision="FP32" names="/Mul_118_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -19996,7 +20493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1066" name="Constant_18763" type="Const" version="opset1">
+		<layer id="1099" name="Constant_19281" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -20007,7 +20504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1067" name="Multiply_19480" type="Multiply" version="opset1">
+		<layer id="1100" name="Multiply_19998" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20032,7 +20529,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1068" name="Constant_19485" type="Const" version="opset1">
+		<layer id="1101" name="Constant_20003" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -20043,7 +20540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1069" name="/bn2_6/BatchNormalization" type="Add" version="opset1">
+		<layer id="1102" name="/bn2_6/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20068,7 +20565,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1070" name="ConvolutionBackpropData_2043" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1103" name="ConvolutionBackpropData_2055" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20093,7 +20590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1071" name="/up2_6/ConvTranspose" type="Add" version="opset1">
+		<layer id="1104" name="/up2_6/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20118,7 +20615,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1072" name="/Relu_22" type="ReLU" version="opset1">
+		<layer id="1105" name="/Relu_22" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20136,7 +20633,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1073" name="/Concat_31" type="Concat" version="opset1">
+		<layer id="1106" name="/Concat_31" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20161,7 +20658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1074" name="/Conv_33" type="Convolution" version="opset1">
+		<layer id="1107" name="/Conv_33" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20186,7 +20683,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1075" name="/Add_73" type="Add" version="opset1">
+		<layer id="1108" name="/Add_79" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20203,7 +20700,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_73_output_0">
+				<port id="2" precision="FP32" names="/Add_79_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -20211,13 +20708,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1076" name="Constant_2052" type="Const" version="opset1">
+		<layer id="1109" name="Constant_2064" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1077" name="/Split_68" type="VariadicSplit" version="opset1">
+		<layer id="1110" name="/Split_68" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20245,7 +20742,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1078" name="/Sigmoid_45" type="Sigmoid" version="opset1">
+		<layer id="1111" name="/Sigmoid_45" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20263,13 +20760,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1079" name="Constant_2056" type="Const" version="opset1">
+		<layer id="1112" name="Constant_2068" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1080" name="/Constant_132" type="Const" version="opset1">
+		<layer id="1113" name="/Constant_132" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_132_output_0">
@@ -20277,7 +20774,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1081" name="/Split_69" type="VariadicSplit" version="opset1">
+		<layer id="1114" name="/Split_69" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20311,7 +20808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1082" name="/Mul_113" type="Multiply" version="opset1">
+		<layer id="1115" name="/Mul_119" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20328,7 +20825,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_113_output_0">
+				<port id="2" precision="FP32" names="/Mul_119_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -20336,7 +20833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1083" name="/Tanh_66" type="Tanh" version="opset1">
+		<layer id="1116" name="/Tanh_66" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20354,7 +20851,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1084" name="/Mul_114" type="Multiply" version="opset1">
+		<layer id="1117" name="/Mul_120" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20371,7 +20868,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_114_output_0">
+				<port id="2" precision="FP32" names="/Mul_120_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -20379,7 +20876,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1085" name="/Add_74" type="Add" version="opset1">
+		<layer id="1118" name="/Add_80" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20396,7 +20893,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_74_output_0">
+				<port id="2" precision="FP32" names="/Add_80_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -20404,7 +20901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1086" name="/Tanh_67" type="Tanh" version="opset1">
+		<layer id="1119" name="/Tanh_67" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20422,7 +20919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1087" name="/Mul_115" type="Multiply" version="opset1">
+		<layer id="1120" name="/Mul_121" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20439,7 +20936,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_115_output_0">
+				<port id="2" precision="FP32" names="/Mul_121_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -20447,7 +20944,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1088" name="Constant_18821" type="Const" version="opset1">
+		<layer id="1121" name="Constant_19339" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -20458,7 +20955,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1089" name="Multiply_19487" type="Multiply" version="opset1">
+		<layer id="1122" name="Multiply_20005" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20483,7 +20980,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1090" name="Constant_19492" type="Const" version="opset1">
+		<layer id="1123" name="Constant_20010" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -20494,7 +20991,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1091" name="/bn3_6/BatchNormalization" type="Add" version="opset1">
+		<layer id="1124" name="/bn3_6/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20519,7 +21016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1092" name="ConvolutionBackpropData_2067" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1125" name="ConvolutionBackpropData_2079" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20544,7 +21041,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1093" name="/up3_6/ConvTranspose" type="Add" version="opset1">
+		<layer id="1126" name="/up3_6/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20569,7 +21066,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1094" name="/Relu_23" type="ReLU" version="opset1">
+		<layer id="1127" name="/Relu_23" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20587,7 +21084,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1095" name="/Conv_34" type="Convolution" version="opset1">
+		<layer id="1128" name="/Conv_34" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20612,7 +21109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1096" name="/Add_75" type="Add" version="opset1">
+		<layer id="1129" name="/Add_81" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20629,7 +21126,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_75_output_0">
+				<port id="2" precision="FP32" names="/Add_81_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -20637,7 +21134,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1097" name="/Constant_135" type="Const" version="opset1">
+		<layer id="1130" name="/Constant_134" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_134_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1131" name="/Constant_135" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_135_output_0">
@@ -20645,7 +21150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1098" name="/Constant_136" type="Const" version="opset1">
+		<layer id="1132" name="/Constant_136" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_136_output_0">
@@ -20653,7 +21158,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1099" name="/Constant_133" type="Const" version="opset1">
+		<layer id="1133" name="/Constant_133" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_133_output_0">
@@ -20661,7 +21166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1100" name="/Slice_18" type="Slice" version="opset8">
+		<layer id="1134" name="/Slice_18" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20691,7 +21196,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1101" name="/Sigmoid_46" type="Sigmoid" version="opset1">
+		<layer id="1135" name="Constant_20185" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477516" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1136" name="/Mul_122" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_122_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1137" name="Constant_20186" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477520" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1138" name="/Add_82" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_82_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1139" name="/Sigmoid_46" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20709,13 +21286,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1102" name="Constant_2082" type="Const" version="opset1">
+		<layer id="1140" name="Constant_2087" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1103" name="/Gather_31" type="Gather" version="opset8">
+		<layer id="1141" name="/Gather_31" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20737,7 +21314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1104" name="/Mul_116" type="Multiply" version="opset1">
+		<layer id="1142" name="/Mul_123" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20754,7 +21331,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_116_output_0">
+				<port id="2" precision="FP32" names="/Mul_123_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -20762,8 +21339,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1105" name="Constant_19637" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="1143" name="Constant_20187" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -20773,7 +21350,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1106" name="/Sub_6" type="Subtract" version="opset1">
+		<layer id="1144" name="/Sub_6" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20798,7 +21375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1107" name="/Constant_139" type="Const" version="opset1">
+		<layer id="1145" name="/Constant_139" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_139_output_0">
@@ -20806,7 +21383,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1108" name="/Constant_141" type="Const" version="opset1">
+		<layer id="1146" name="/Constant_140" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_140_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1147" name="/Constant_141" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_141_output_0">
@@ -20814,7 +21399,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1109" name="/Constant_138" type="Const" version="opset1">
+		<layer id="1148" name="/Constant_138" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_138_output_0">
@@ -20822,7 +21407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1110" name="/Slice_19" type="Slice" version="opset8">
+		<layer id="1149" name="/Slice_19" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20852,7 +21437,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1111" name="/Sigmoid_47" type="Sigmoid" version="opset1">
+		<layer id="1150" name="/Sigmoid_47" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20870,7 +21455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1112" name="/Mul_117" type="Multiply" version="opset1">
+		<layer id="1151" name="/Mul_124" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20887,7 +21472,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_117_output_0">
+				<port id="2" precision="FP32" names="/Mul_124_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -20895,7 +21480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1113" name="/Add_76" type="Add" version="opset1">
+		<layer id="1152" name="/Add_83" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20912,7 +21497,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_76_output_0">
+				<port id="2" precision="FP32" names="/Add_83_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -20920,7 +21505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1114" name="/Constant_181" type="Const" version="opset1">
+		<layer id="1153" name="/Constant_181" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_181_output_0">
@@ -20928,7 +21513,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1115" name="/Unsqueeze_59" type="Unsqueeze" version="opset1">
+		<layer id="1154" name="/Unsqueeze_39" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -20941,7 +21526,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_59_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_39_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -20950,13 +21535,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1116" name="Constant_2165" type="Const" version="opset1">
+		<layer id="1155" name="Constant_2179" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1117" name="/Gather_32" type="Gather" version="opset8">
+		<layer id="1156" name="/Gather_32" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20978,7 +21563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1118" name="/dec1/gates_7/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="1157" name="/dec1/gates_7/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21003,7 +21588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1119" name="Reshape_2107" type="Const" version="opset1">
+		<layer id="1158" name="Reshape_2121" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -21014,7 +21599,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1120" name="/dec1/gates_7/Conv" type="Add" version="opset1">
+		<layer id="1159" name="/dec1/gates_7/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21039,13 +21624,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1121" name="Constant_2109" type="Const" version="opset1">
+		<layer id="1160" name="Constant_2123" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1122" name="/dec1_7/Split" type="VariadicSplit" version="opset1">
+		<layer id="1161" name="/dec1_7/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21073,7 +21658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1123" name="/dec1_7/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="1162" name="/dec1_7/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21091,13 +21676,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1124" name="Constant_2113" type="Const" version="opset1">
+		<layer id="1163" name="Constant_2127" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1125" name="/dec1_7/Constant" type="Const" version="opset1">
+		<layer id="1164" name="/dec1_7/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_7/Constant_output_0">
@@ -21105,7 +21690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1126" name="/dec1_7/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="1165" name="/dec1_7/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21139,7 +21724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1127" name="/dec1_7/Mul" type="Multiply" version="opset1">
+		<layer id="1166" name="/dec1_7/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21164,7 +21749,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1128" name="/dec1_7/Tanh" type="Tanh" version="opset1">
+		<layer id="1167" name="/dec1_7/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21182,7 +21767,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1129" name="/dec1_7/Mul_1" type="Multiply" version="opset1">
+		<layer id="1168" name="/dec1_7/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21207,7 +21792,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1130" name="/dec1_7/Add" type="Add" version="opset1">
+		<layer id="1169" name="/dec1_7/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21232,7 +21817,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1131" name="/dec1_7/Tanh_1" type="Tanh" version="opset1">
+		<layer id="1170" name="/dec1_7/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21250,7 +21835,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1132" name="/dec1_7/Mul_2" type="Multiply" version="opset1">
+		<layer id="1171" name="/dec1_7/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21275,7 +21860,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1133" name="Constant_18879" type="Const" version="opset1">
+		<layer id="1172" name="Constant_19397" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -21286,7 +21871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1134" name="Multiply_19494" type="Multiply" version="opset1">
+		<layer id="1173" name="Multiply_20012" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21311,7 +21896,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1135" name="Constant_19499" type="Const" version="opset1">
+		<layer id="1174" name="Constant_20017" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -21322,7 +21907,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1136" name="/bn1_7/BatchNormalization" type="Add" version="opset1">
+		<layer id="1175" name="/bn1_7/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21347,7 +21932,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1137" name="ConvolutionBackpropData_2122" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1176" name="ConvolutionBackpropData_2136" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21372,7 +21957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1138" name="/up1_7/ConvTranspose" type="Add" version="opset1">
+		<layer id="1177" name="/up1_7/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21397,7 +21982,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1139" name="/Relu_24" type="ReLU" version="opset1">
+		<layer id="1178" name="/Relu_24" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21415,7 +22000,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1140" name="/Concat_32" type="Concat" version="opset1">
+		<layer id="1179" name="/Concat_32" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21440,7 +22025,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1141" name="/Conv_35" type="Convolution" version="opset1">
+		<layer id="1180" name="/Conv_35" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21465,7 +22050,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1142" name="/Add_77" type="Add" version="opset1">
+		<layer id="1181" name="/Add_84" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21482,7 +22067,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_77_output_0">
+				<port id="2" precision="FP32" names="/Add_84_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -21490,13 +22075,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1143" name="Constant_2131" type="Const" version="opset1">
+		<layer id="1182" name="Constant_2145" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1144" name="/Split_70" type="VariadicSplit" version="opset1">
+		<layer id="1183" name="/Split_70" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21524,7 +22109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1145" name="/Sigmoid_48" type="Sigmoid" version="opset1">
+		<layer id="1184" name="/Sigmoid_48" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21542,13 +22127,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1146" name="Constant_2135" type="Const" version="opset1">
+		<layer id="1185" name="Constant_2149" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1147" name="/Constant_142" type="Const" version="opset1">
+		<layer id="1186" name="/Constant_142" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_142_output_0">
@@ -21556,7 +22141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1148" name="/Split_71" type="VariadicSplit" version="opset1">
+		<layer id="1187" name="/Split_71" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21590,7 +22175,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1149" name="/Mul_118" type="Multiply" version="opset1">
+		<layer id="1188" name="/Mul_125" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21607,7 +22192,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_118_output_0">
+				<port id="2" precision="FP32" names="/Mul_125_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -21615,7 +22200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1150" name="/Tanh_68" type="Tanh" version="opset1">
+		<layer id="1189" name="/Tanh_68" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21633,7 +22218,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1151" name="/Mul_119" type="Multiply" version="opset1">
+		<layer id="1190" name="/Mul_126" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21650,7 +22235,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_119_output_0">
+				<port id="2" precision="FP32" names="/Mul_126_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -21658,7 +22243,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1152" name="/Add_78" type="Add" version="opset1">
+		<layer id="1191" name="/Add_85" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21675,7 +22260,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_78_output_0">
+				<port id="2" precision="FP32" names="/Add_85_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -21683,7 +22268,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1153" name="/Tanh_69" type="Tanh" version="opset1">
+		<layer id="1192" name="/Tanh_69" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21701,7 +22286,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1154" name="/Mul_120" type="Multiply" version="opset1">
+		<layer id="1193" name="/Mul_127" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21718,7 +22303,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_120_output_0">
+				<port id="2" precision="FP32" names="/Mul_127_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -21726,7 +22311,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1155" name="Constant_18937" type="Const" version="opset1">
+		<layer id="1194" name="Constant_19455" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -21737,7 +22322,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1156" name="Multiply_19501" type="Multiply" version="opset1">
+		<layer id="1195" name="Multiply_20019" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21762,7 +22347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1157" name="Constant_19506" type="Const" version="opset1">
+		<layer id="1196" name="Constant_20024" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -21773,7 +22358,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1158" name="/bn2_7/BatchNormalization" type="Add" version="opset1">
+		<layer id="1197" name="/bn2_7/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21798,7 +22383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1159" name="ConvolutionBackpropData_2144" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1198" name="ConvolutionBackpropData_2158" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21823,7 +22408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1160" name="/up2_7/ConvTranspose" type="Add" version="opset1">
+		<layer id="1199" name="/up2_7/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21848,7 +22433,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1161" name="/Relu_25" type="ReLU" version="opset1">
+		<layer id="1200" name="/Relu_25" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21866,7 +22451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1162" name="/Concat_33" type="Concat" version="opset1">
+		<layer id="1201" name="/Concat_33" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21891,7 +22476,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1163" name="/Conv_36" type="Convolution" version="opset1">
+		<layer id="1202" name="/Conv_36" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21916,7 +22501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1164" name="/Add_79" type="Add" version="opset1">
+		<layer id="1203" name="/Add_86" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21933,7 +22518,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_79_output_0">
+				<port id="2" precision="FP32" names="/Add_86_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -21941,13 +22526,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1165" name="Constant_2153" type="Const" version="opset1">
+		<layer id="1204" name="Constant_2167" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1166" name="/Split_72" type="VariadicSplit" version="opset1">
+		<layer id="1205" name="/Split_72" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21975,7 +22560,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1167" name="/Sigmoid_49" type="Sigmoid" version="opset1">
+		<layer id="1206" name="/Sigmoid_49" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -21993,13 +22578,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1168" name="Constant_2157" type="Const" version="opset1">
+		<layer id="1207" name="Constant_2171" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1169" name="/Constant_143" type="Const" version="opset1">
+		<layer id="1208" name="/Constant_143" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_143_output_0">
@@ -22007,7 +22592,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1170" name="/Split_73" type="VariadicSplit" version="opset1">
+		<layer id="1209" name="/Split_73" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22041,7 +22626,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1171" name="/Mul_121" type="Multiply" version="opset1">
+		<layer id="1210" name="/Mul_128" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22058,7 +22643,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_121_output_0">
+				<port id="2" precision="FP32" names="/Mul_128_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -22066,7 +22651,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1172" name="/Tanh_70" type="Tanh" version="opset1">
+		<layer id="1211" name="/Tanh_70" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22084,7 +22669,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1173" name="/Mul_122" type="Multiply" version="opset1">
+		<layer id="1212" name="/Mul_129" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22101,7 +22686,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_122_output_0">
+				<port id="2" precision="FP32" names="/Mul_129_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -22109,7 +22694,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1174" name="/Add_80" type="Add" version="opset1">
+		<layer id="1213" name="/Add_87" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22126,7 +22711,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_80_output_0">
+				<port id="2" precision="FP32" names="/Add_87_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -22134,7 +22719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1175" name="/Tanh_71" type="Tanh" version="opset1">
+		<layer id="1214" name="/Tanh_71" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22152,7 +22737,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1176" name="/Mul_123" type="Multiply" version="opset1">
+		<layer id="1215" name="/Mul_130" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22169,7 +22754,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_123_output_0">
+				<port id="2" precision="FP32" names="/Mul_130_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -22177,7 +22762,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1177" name="Constant_18995" type="Const" version="opset1">
+		<layer id="1216" name="Constant_19513" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -22188,7 +22773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1178" name="Multiply_19508" type="Multiply" version="opset1">
+		<layer id="1217" name="Multiply_20026" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22213,7 +22798,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1179" name="Constant_19513" type="Const" version="opset1">
+		<layer id="1218" name="Constant_20031" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -22224,7 +22809,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1180" name="/bn3_7/BatchNormalization" type="Add" version="opset1">
+		<layer id="1219" name="/bn3_7/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22249,7 +22834,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1181" name="ConvolutionBackpropData_2168" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1220" name="ConvolutionBackpropData_2182" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22274,7 +22859,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1182" name="/up3_7/ConvTranspose" type="Add" version="opset1">
+		<layer id="1221" name="/up3_7/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22299,7 +22884,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1183" name="/Relu_26" type="ReLU" version="opset1">
+		<layer id="1222" name="/Relu_26" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22317,7 +22902,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1184" name="/Conv_37" type="Convolution" version="opset1">
+		<layer id="1223" name="/Conv_37" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22342,7 +22927,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1185" name="/Add_81" type="Add" version="opset1">
+		<layer id="1224" name="/Add_88" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22359,7 +22944,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_81_output_0">
+				<port id="2" precision="FP32" names="/Add_88_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -22367,7 +22952,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1186" name="/Constant_146" type="Const" version="opset1">
+		<layer id="1225" name="/Constant_145" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_145_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1226" name="/Constant_146" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_146_output_0">
@@ -22375,7 +22968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1187" name="/Constant_147" type="Const" version="opset1">
+		<layer id="1227" name="/Constant_147" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_147_output_0">
@@ -22383,7 +22976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1188" name="/Constant_144" type="Const" version="opset1">
+		<layer id="1228" name="/Constant_144" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_144_output_0">
@@ -22391,7 +22984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1189" name="/Slice_20" type="Slice" version="opset8">
+		<layer id="1229" name="/Slice_20" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22421,7 +23014,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1190" name="/Sigmoid_50" type="Sigmoid" version="opset1">
+		<layer id="1230" name="Constant_20188" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477524" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1231" name="/Mul_131" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_131_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1232" name="Constant_20189" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477528" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1233" name="/Add_89" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_89_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1234" name="/Sigmoid_50" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22439,13 +23104,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1191" name="Constant_2183" type="Const" version="opset1">
+		<layer id="1235" name="Constant_2190" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1192" name="/Gather_33" type="Gather" version="opset8">
+		<layer id="1236" name="/Gather_33" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22467,7 +23132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1193" name="/Mul_124" type="Multiply" version="opset1">
+		<layer id="1237" name="/Mul_132" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22484,7 +23149,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_124_output_0">
+				<port id="2" precision="FP32" names="/Mul_132_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -22492,8 +23157,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1194" name="Constant_19638" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="1238" name="Constant_20190" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -22503,7 +23168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1195" name="/Sub_7" type="Subtract" version="opset1">
+		<layer id="1239" name="/Sub_7" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22528,7 +23193,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1196" name="/Constant_150" type="Const" version="opset1">
+		<layer id="1240" name="/Constant_150" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_150_output_0">
@@ -22536,7 +23201,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1197" name="/Constant_152" type="Const" version="opset1">
+		<layer id="1241" name="/Constant_151" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_151_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1242" name="/Constant_152" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_152_output_0">
@@ -22544,7 +23217,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1198" name="/Constant_149" type="Const" version="opset1">
+		<layer id="1243" name="/Constant_149" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_149_output_0">
@@ -22552,7 +23225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1199" name="/Slice_21" type="Slice" version="opset8">
+		<layer id="1244" name="/Slice_21" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22582,7 +23255,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1200" name="/Sigmoid_51" type="Sigmoid" version="opset1">
+		<layer id="1245" name="/Sigmoid_51" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22600,7 +23273,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1201" name="/Mul_125" type="Multiply" version="opset1">
+		<layer id="1246" name="/Mul_133" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22617,7 +23290,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_125_output_0">
+				<port id="2" precision="FP32" names="/Mul_133_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -22625,7 +23298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1202" name="/Add_82" type="Add" version="opset1">
+		<layer id="1247" name="/Add_90" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22642,7 +23315,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_82_output_0">
+				<port id="2" precision="FP32" names="/Add_90_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -22650,7 +23323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1203" name="/Constant_182" type="Const" version="opset1">
+		<layer id="1248" name="/Constant_182" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_182_output_0">
@@ -22658,7 +23331,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1204" name="/Unsqueeze_60" type="Unsqueeze" version="opset1">
+		<layer id="1249" name="/Unsqueeze_40" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22671,7 +23344,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_60_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_40_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -22680,13 +23353,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1205" name="Constant_2266" type="Const" version="opset1">
+		<layer id="1250" name="Constant_2282" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1206" name="/Gather_34" type="Gather" version="opset8">
+		<layer id="1251" name="/Gather_34" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22708,7 +23381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1207" name="/dec1/gates_8/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="1252" name="/dec1/gates_8/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22733,7 +23406,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1208" name="Reshape_2208" type="Const" version="opset1">
+		<layer id="1253" name="Reshape_2224" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -22744,7 +23417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1209" name="/dec1/gates_8/Conv" type="Add" version="opset1">
+		<layer id="1254" name="/dec1/gates_8/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22769,13 +23442,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1210" name="Constant_2210" type="Const" version="opset1">
+		<layer id="1255" name="Constant_2226" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1211" name="/dec1_8/Split" type="VariadicSplit" version="opset1">
+		<layer id="1256" name="/dec1_8/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22803,7 +23476,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1212" name="/dec1_8/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="1257" name="/dec1_8/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22821,13 +23494,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1213" name="Constant_2214" type="Const" version="opset1">
+		<layer id="1258" name="Constant_2230" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1214" name="/dec1_8/Constant" type="Const" version="opset1">
+		<layer id="1259" name="/dec1_8/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_8/Constant_output_0">
@@ -22835,7 +23508,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1215" name="/dec1_8/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="1260" name="/dec1_8/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22869,7 +23542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1216" name="/dec1_8/Mul" type="Multiply" version="opset1">
+		<layer id="1261" name="/dec1_8/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22894,7 +23567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1217" name="/dec1_8/Tanh" type="Tanh" version="opset1">
+		<layer id="1262" name="/dec1_8/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22912,7 +23585,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1218" name="/dec1_8/Mul_1" type="Multiply" version="opset1">
+		<layer id="1263" name="/dec1_8/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22937,7 +23610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1219" name="/dec1_8/Add" type="Add" version="opset1">
+		<layer id="1264" name="/dec1_8/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22962,7 +23635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1220" name="/dec1_8/Tanh_1" type="Tanh" version="opset1">
+		<layer id="1265" name="/dec1_8/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -22980,7 +23653,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1221" name="/dec1_8/Mul_2" type="Multiply" version="opset1">
+		<layer id="1266" name="/dec1_8/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23005,7 +23678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1222" name="Constant_19053" type="Const" version="opset1">
+		<layer id="1267" name="Constant_19571" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23016,7 +23689,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1223" name="Multiply_19515" type="Multiply" version="opset1">
+		<layer id="1268" name="Multiply_20033" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23041,7 +23714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1224" name="Constant_19520" type="Const" version="opset1">
+		<layer id="1269" name="Constant_20038" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23052,7 +23725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1225" name="/bn1_8/BatchNormalization" type="Add" version="opset1">
+		<layer id="1270" name="/bn1_8/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23077,7 +23750,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1226" name="ConvolutionBackpropData_2223" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1271" name="ConvolutionBackpropData_2239" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23102,7 +23775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1227" name="/up1_8/ConvTranspose" type="Add" version="opset1">
+		<layer id="1272" name="/up1_8/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23127,7 +23800,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1228" name="/Relu_27" type="ReLU" version="opset1">
+		<layer id="1273" name="/Relu_27" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23145,7 +23818,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1229" name="/Concat_34" type="Concat" version="opset1">
+		<layer id="1274" name="/Concat_34" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23170,7 +23843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1230" name="/Conv_38" type="Convolution" version="opset1">
+		<layer id="1275" name="/Conv_38" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23195,7 +23868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1231" name="/Add_83" type="Add" version="opset1">
+		<layer id="1276" name="/Add_91" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23212,7 +23885,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_83_output_0">
+				<port id="2" precision="FP32" names="/Add_91_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -23220,13 +23893,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1232" name="Constant_2232" type="Const" version="opset1">
+		<layer id="1277" name="Constant_2248" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1233" name="/Split_74" type="VariadicSplit" version="opset1">
+		<layer id="1278" name="/Split_74" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23254,7 +23927,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1234" name="/Sigmoid_52" type="Sigmoid" version="opset1">
+		<layer id="1279" name="/Sigmoid_52" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23272,13 +23945,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1235" name="Constant_2236" type="Const" version="opset1">
+		<layer id="1280" name="Constant_2252" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1236" name="/Constant_153" type="Const" version="opset1">
+		<layer id="1281" name="/Constant_153" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_153_output_0">
@@ -23286,7 +23959,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1237" name="/Split_75" type="VariadicSplit" version="opset1">
+		<layer id="1282" name="/Split_75" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23320,7 +23993,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1238" name="/Mul_126" type="Multiply" version="opset1">
+		<layer id="1283" name="/Mul_134" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23337,7 +24010,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_126_output_0">
+				<port id="2" precision="FP32" names="/Mul_134_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -23345,7 +24018,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1239" name="/Tanh_72" type="Tanh" version="opset1">
+		<layer id="1284" name="/Tanh_72" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23363,7 +24036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1240" name="/Mul_127" type="Multiply" version="opset1">
+		<layer id="1285" name="/Mul_135" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23380,7 +24053,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_127_output_0">
+				<port id="2" precision="FP32" names="/Mul_135_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -23388,7 +24061,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1241" name="/Add_84" type="Add" version="opset1">
+		<layer id="1286" name="/Add_92" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23405,7 +24078,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_84_output_0">
+				<port id="2" precision="FP32" names="/Add_92_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -23413,7 +24086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1242" name="/Tanh_73" type="Tanh" version="opset1">
+		<layer id="1287" name="/Tanh_73" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23431,7 +24104,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1243" name="/Mul_128" type="Multiply" version="opset1">
+		<layer id="1288" name="/Mul_136" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23448,7 +24121,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_128_output_0">
+				<port id="2" precision="FP32" names="/Mul_136_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -23456,7 +24129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1244" name="Constant_19111" type="Const" version="opset1">
+		<layer id="1289" name="Constant_19629" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23467,7 +24140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1245" name="Multiply_19522" type="Multiply" version="opset1">
+		<layer id="1290" name="Multiply_20040" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23492,7 +24165,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1246" name="Constant_19527" type="Const" version="opset1">
+		<layer id="1291" name="Constant_20045" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23503,7 +24176,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1247" name="/bn2_8/BatchNormalization" type="Add" version="opset1">
+		<layer id="1292" name="/bn2_8/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23528,7 +24201,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1248" name="ConvolutionBackpropData_2245" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1293" name="ConvolutionBackpropData_2261" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23553,7 +24226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1249" name="/up2_8/ConvTranspose" type="Add" version="opset1">
+		<layer id="1294" name="/up2_8/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23578,7 +24251,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1250" name="/Relu_28" type="ReLU" version="opset1">
+		<layer id="1295" name="/Relu_28" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23596,7 +24269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1251" name="/Concat_35" type="Concat" version="opset1">
+		<layer id="1296" name="/Concat_35" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23621,7 +24294,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1252" name="/Conv_39" type="Convolution" version="opset1">
+		<layer id="1297" name="/Conv_39" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23646,7 +24319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1253" name="/Add_85" type="Add" version="opset1">
+		<layer id="1298" name="/Add_93" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23663,7 +24336,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_85_output_0">
+				<port id="2" precision="FP32" names="/Add_93_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -23671,13 +24344,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1254" name="Constant_2254" type="Const" version="opset1">
+		<layer id="1299" name="Constant_2270" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1255" name="/Split_76" type="VariadicSplit" version="opset1">
+		<layer id="1300" name="/Split_76" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23705,7 +24378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1256" name="/Sigmoid_53" type="Sigmoid" version="opset1">
+		<layer id="1301" name="/Sigmoid_53" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23723,13 +24396,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1257" name="Constant_2258" type="Const" version="opset1">
+		<layer id="1302" name="Constant_2274" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1258" name="/Constant_154" type="Const" version="opset1">
+		<layer id="1303" name="/Constant_154" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_154_output_0">
@@ -23737,7 +24410,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1259" name="/Split_77" type="VariadicSplit" version="opset1">
+		<layer id="1304" name="/Split_77" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23771,7 +24444,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1260" name="/Mul_129" type="Multiply" version="opset1">
+		<layer id="1305" name="/Mul_137" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23788,7 +24461,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_129_output_0">
+				<port id="2" precision="FP32" names="/Mul_137_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -23796,7 +24469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1261" name="/Tanh_74" type="Tanh" version="opset1">
+		<layer id="1306" name="/Tanh_74" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23814,7 +24487,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1262" name="/Mul_130" type="Multiply" version="opset1">
+		<layer id="1307" name="/Mul_138" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23831,7 +24504,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_130_output_0">
+				<port id="2" precision="FP32" names="/Mul_138_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -23839,7 +24512,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1263" name="/Add_86" type="Add" version="opset1">
+		<layer id="1308" name="/Add_94" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23856,7 +24529,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_86_output_0">
+				<port id="2" precision="FP32" names="/Add_94_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -23864,7 +24537,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1264" name="/Tanh_75" type="Tanh" version="opset1">
+		<layer id="1309" name="/Tanh_75" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -23882,7 +24555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1265" name="/Mul_131" type="Multiply" version="opset1">
+		<layer id="1310" name="/Mul_139" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23899,7 +24572,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_131_output_0">
+				<port id="2" precision="FP32" names="/Mul_139_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -23907,7 +24580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1266" name="Constant_19169" type="Const" version="opset1">
+		<layer id="1311" name="Constant_19687" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23918,7 +24591,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1267" name="Multiply_19529" type="Multiply" version="opset1">
+		<layer id="1312" name="Multiply_20047" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23943,7 +24616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1268" name="Constant_19534" type="Const" version="opset1">
+		<layer id="1313" name="Constant_20052" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23954,7 +24627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1269" name="/bn3_8/BatchNormalization" type="Add" version="opset1">
+		<layer id="1314" name="/bn3_8/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23979,7 +24652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1270" name="ConvolutionBackpropData_2269" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1315" name="ConvolutionBackpropData_2285" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24004,7 +24677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1271" name="/up3_8/ConvTranspose" type="Add" version="opset1">
+		<layer id="1316" name="/up3_8/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24029,7 +24702,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1272" name="/Relu_29" type="ReLU" version="opset1">
+		<layer id="1317" name="/Relu_29" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24047,7 +24720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1273" name="/Conv_40" type="Convolution" version="opset1">
+		<layer id="1318" name="/Conv_40" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24072,7 +24745,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1274" name="/Add_87" type="Add" version="opset1">
+		<layer id="1319" name="/Add_95" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24089,7 +24762,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_87_output_0">
+				<port id="2" precision="FP32" names="/Add_95_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -24097,7 +24770,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1275" name="/Constant_157" type="Const" version="opset1">
+		<layer id="1320" name="/Constant_156" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_156_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1321" name="/Constant_157" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_157_output_0">
@@ -24105,7 +24786,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1276" name="/Constant_158" type="Const" version="opset1">
+		<layer id="1322" name="/Constant_158" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_158_output_0">
@@ -24113,7 +24794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1277" name="/Constant_155" type="Const" version="opset1">
+		<layer id="1323" name="/Constant_155" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_155_output_0">
@@ -24121,7 +24802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1278" name="/Slice_22" type="Slice" version="opset8">
+		<layer id="1324" name="/Slice_22" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24151,7 +24832,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1279" name="/Sigmoid_54" type="Sigmoid" version="opset1">
+		<layer id="1325" name="Constant_20191" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477532" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1326" name="/Mul_140" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_140_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1327" name="Constant_20192" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477536" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1328" name="/Add_96" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_96_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1329" name="/Sigmoid_54" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24169,13 +24922,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1280" name="Constant_2284" type="Const" version="opset1">
+		<layer id="1330" name="Constant_2293" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1281" name="/Gather_35" type="Gather" version="opset8">
+		<layer id="1331" name="/Gather_35" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24197,7 +24950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1282" name="/Mul_132" type="Multiply" version="opset1">
+		<layer id="1332" name="/Mul_141" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24214,7 +24967,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_132_output_0">
+				<port id="2" precision="FP32" names="/Mul_141_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -24222,8 +24975,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1283" name="Constant_19639" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="1333" name="Constant_20193" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -24233,7 +24986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1284" name="/Sub_8" type="Subtract" version="opset1">
+		<layer id="1334" name="/Sub_8" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24258,7 +25011,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1285" name="/Constant_161" type="Const" version="opset1">
+		<layer id="1335" name="/Constant_161" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_161_output_0">
@@ -24266,7 +25019,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1286" name="/Constant_163" type="Const" version="opset1">
+		<layer id="1336" name="/Constant_162" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_162_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1337" name="/Constant_163" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_163_output_0">
@@ -24274,7 +25035,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1287" name="/Constant_160" type="Const" version="opset1">
+		<layer id="1338" name="/Constant_160" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_160_output_0">
@@ -24282,7 +25043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1288" name="/Slice_23" type="Slice" version="opset8">
+		<layer id="1339" name="/Slice_23" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24312,7 +25073,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1289" name="/Sigmoid_55" type="Sigmoid" version="opset1">
+		<layer id="1340" name="/Sigmoid_55" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24330,7 +25091,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1290" name="/Mul_133" type="Multiply" version="opset1">
+		<layer id="1341" name="/Mul_142" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24347,7 +25108,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_133_output_0">
+				<port id="2" precision="FP32" names="/Mul_142_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -24355,7 +25116,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1291" name="/Add_88" type="Add" version="opset1">
+		<layer id="1342" name="/Add_97" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24372,7 +25133,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_88_output_0">
+				<port id="2" precision="FP32" names="/Add_97_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -24380,7 +25141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1292" name="/Constant_183" type="Const" version="opset1">
+		<layer id="1343" name="/Constant_183" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_183_output_0">
@@ -24388,7 +25149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1293" name="/Unsqueeze_61" type="Unsqueeze" version="opset1">
+		<layer id="1344" name="/Unsqueeze_41" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24401,7 +25162,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_61_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_41_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -24410,13 +25171,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1294" name="Constant_2367" type="Const" version="opset1">
+		<layer id="1345" name="Constant_2385" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1295" name="/Gather_36" type="Gather" version="opset8">
+		<layer id="1346" name="/Gather_36" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24438,7 +25199,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1296" name="/dec1/gates_9/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="1347" name="/dec1/gates_9/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24463,7 +25224,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1297" name="Reshape_2309" type="Const" version="opset1">
+		<layer id="1348" name="Reshape_2327" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 64, 1, 1" offset="408008" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24474,7 +25235,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1298" name="/dec1/gates_9/Conv" type="Add" version="opset1">
+		<layer id="1349" name="/dec1/gates_9/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24499,13 +25260,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1299" name="Constant_2311" type="Const" version="opset1">
+		<layer id="1350" name="Constant_2329" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1300" name="/dec1_9/Split" type="VariadicSplit" version="opset1">
+		<layer id="1351" name="/dec1_9/Split" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24533,7 +25294,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1301" name="/dec1_9/Sigmoid" type="Sigmoid" version="opset1">
+		<layer id="1352" name="/dec1_9/Sigmoid" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24551,13 +25312,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1302" name="Constant_2315" type="Const" version="opset1">
+		<layer id="1353" name="Constant_2333" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1303" name="/dec1_9/Constant" type="Const" version="opset1">
+		<layer id="1354" name="/dec1_9/Constant" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="106368" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/dec1_9/Constant_output_0">
@@ -24565,7 +25326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1304" name="/dec1_9/Split_1" type="VariadicSplit" version="opset1">
+		<layer id="1355" name="/dec1_9/Split_1" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24599,7 +25360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1305" name="/dec1_9/Mul" type="Multiply" version="opset1">
+		<layer id="1356" name="/dec1_9/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24624,7 +25385,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1306" name="/dec1_9/Tanh" type="Tanh" version="opset1">
+		<layer id="1357" name="/dec1_9/Tanh" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24642,7 +25403,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1307" name="/dec1_9/Mul_1" type="Multiply" version="opset1">
+		<layer id="1358" name="/dec1_9/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24667,7 +25428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1308" name="/dec1_9/Add" type="Add" version="opset1">
+		<layer id="1359" name="/dec1_9/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24692,7 +25453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1309" name="/dec1_9/Tanh_1" type="Tanh" version="opset1">
+		<layer id="1360" name="/dec1_9/Tanh_1" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24710,7 +25471,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1310" name="/dec1_9/Mul_2" type="Multiply" version="opset1">
+		<layer id="1361" name="/dec1_9/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24735,7 +25496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1311" name="Constant_19227" type="Const" version="opset1">
+		<layer id="1362" name="Constant_19745" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408264" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24746,7 +25507,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1312" name="Multiply_19536" type="Multiply" version="opset1">
+		<layer id="1363" name="Multiply_20054" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24771,7 +25532,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1313" name="Constant_19541" type="Const" version="opset1">
+		<layer id="1364" name="Constant_20059" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="408328" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24782,7 +25543,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1314" name="/bn1_9/BatchNormalization" type="Add" version="opset1">
+		<layer id="1365" name="/bn1_9/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24807,7 +25568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1315" name="ConvolutionBackpropData_2324" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1366" name="ConvolutionBackpropData_2342" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24832,7 +25593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1316" name="/up1_9/ConvTranspose" type="Add" version="opset1">
+		<layer id="1367" name="/up1_9/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24857,7 +25618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1317" name="/Relu_30" type="ReLU" version="opset1">
+		<layer id="1368" name="/Relu_30" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24875,7 +25636,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1318" name="/Concat_36" type="Concat" version="opset1">
+		<layer id="1369" name="/Concat_36" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24900,7 +25661,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1319" name="/Conv_41" type="Convolution" version="opset1">
+		<layer id="1370" name="/Conv_41" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24925,7 +25686,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1320" name="/Add_89" type="Add" version="opset1">
+		<layer id="1371" name="/Add_98" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24942,7 +25703,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_89_output_0">
+				<port id="2" precision="FP32" names="/Add_98_output_0">
 					<dim>-1</dim>
 					<dim>32</dim>
 					<dim>16</dim>
@@ -24950,13 +25711,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1321" name="Constant_2333" type="Const" version="opset1">
+		<layer id="1372" name="Constant_2351" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1322" name="/Split_78" type="VariadicSplit" version="opset1">
+		<layer id="1373" name="/Split_78" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -24984,7 +25745,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1323" name="/Sigmoid_56" type="Sigmoid" version="opset1">
+		<layer id="1374" name="/Sigmoid_56" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25002,13 +25763,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1324" name="Constant_2337" type="Const" version="opset1">
+		<layer id="1375" name="Constant_2355" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1325" name="/Constant_164" type="Const" version="opset1">
+		<layer id="1376" name="/Constant_164" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="54864" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_164_output_0">
@@ -25016,7 +25777,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1326" name="/Split_79" type="VariadicSplit" version="opset1">
+		<layer id="1377" name="/Split_79" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25050,7 +25811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1327" name="/Mul_134" type="Multiply" version="opset1">
+		<layer id="1378" name="/Mul_143" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25067,7 +25828,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_134_output_0">
+				<port id="2" precision="FP32" names="/Mul_143_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -25075,7 +25836,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1328" name="/Tanh_76" type="Tanh" version="opset1">
+		<layer id="1379" name="/Tanh_76" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25093,7 +25854,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1329" name="/Mul_135" type="Multiply" version="opset1">
+		<layer id="1380" name="/Mul_144" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25110,7 +25871,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_135_output_0">
+				<port id="2" precision="FP32" names="/Mul_144_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -25118,7 +25879,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1330" name="/Add_90" type="Add" version="opset1">
+		<layer id="1381" name="/Add_99" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25135,7 +25896,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_90_output_0">
+				<port id="2" precision="FP32" names="/Add_99_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -25143,7 +25904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1331" name="/Tanh_77" type="Tanh" version="opset1">
+		<layer id="1382" name="/Tanh_77" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25161,7 +25922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1332" name="/Mul_136" type="Multiply" version="opset1">
+		<layer id="1383" name="/Mul_145" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25178,7 +25939,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_136_output_0">
+				<port id="2" precision="FP32" names="/Mul_145_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>16</dim>
@@ -25186,7 +25947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1333" name="Constant_19285" type="Const" version="opset1">
+		<layer id="1384" name="Constant_19803" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467816" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25197,7 +25958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1334" name="Multiply_19543" type="Multiply" version="opset1">
+		<layer id="1385" name="Multiply_20061" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25222,7 +25983,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1335" name="Constant_19548" type="Const" version="opset1">
+		<layer id="1386" name="Constant_20066" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 1, 1" offset="467848" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25233,7 +25994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1336" name="/bn2_9/BatchNormalization" type="Add" version="opset1">
+		<layer id="1387" name="/bn2_9/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25258,7 +26019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1337" name="ConvolutionBackpropData_2346" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1388" name="ConvolutionBackpropData_2364" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25283,7 +26044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1338" name="/up2_9/ConvTranspose" type="Add" version="opset1">
+		<layer id="1389" name="/up2_9/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25308,7 +26069,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1339" name="/Relu_31" type="ReLU" version="opset1">
+		<layer id="1390" name="/Relu_31" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25326,7 +26087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1340" name="/Concat_37" type="Concat" version="opset1">
+		<layer id="1391" name="/Concat_37" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25351,7 +26112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1341" name="/Conv_42" type="Convolution" version="opset1">
+		<layer id="1392" name="/Conv_42" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25376,7 +26137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1342" name="/Add_91" type="Add" version="opset1">
+		<layer id="1393" name="/Add_100" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25393,7 +26154,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_91_output_0">
+				<port id="2" precision="FP32" names="/Add_100_output_0">
 					<dim>-1</dim>
 					<dim>16</dim>
 					<dim>32</dim>
@@ -25401,13 +26162,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1343" name="Constant_2355" type="Const" version="opset1">
+		<layer id="1394" name="Constant_2373" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1344" name="/Split_80" type="VariadicSplit" version="opset1">
+		<layer id="1395" name="/Split_80" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25435,7 +26196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1345" name="/Sigmoid_57" type="Sigmoid" version="opset1">
+		<layer id="1396" name="/Sigmoid_57" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25453,13 +26214,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1346" name="Constant_2359" type="Const" version="opset1">
+		<layer id="1397" name="Constant_2377" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1347" name="/Constant_165" type="Const" version="opset1">
+		<layer id="1398" name="/Constant_165" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="476360" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_165_output_0">
@@ -25467,7 +26228,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1348" name="/Split_81" type="VariadicSplit" version="opset1">
+		<layer id="1399" name="/Split_81" type="VariadicSplit" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25501,7 +26262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1349" name="/Mul_137" type="Multiply" version="opset1">
+		<layer id="1400" name="/Mul_146" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25518,7 +26279,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_137_output_0">
+				<port id="2" precision="FP32" names="/Mul_146_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -25526,7 +26287,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1350" name="/Tanh_78" type="Tanh" version="opset1">
+		<layer id="1401" name="/Tanh_78" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25544,7 +26305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1351" name="/Mul_138" type="Multiply" version="opset1">
+		<layer id="1402" name="/Mul_147" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25561,7 +26322,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_138_output_0">
+				<port id="2" precision="FP32" names="/Mul_147_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -25569,7 +26330,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1352" name="/Add_92" type="Add" version="opset1">
+		<layer id="1403" name="/Add_101" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25586,7 +26347,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_92_output_0">
+				<port id="2" precision="FP32" names="/Add_101_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -25594,7 +26355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1353" name="/Tanh_79" type="Tanh" version="opset1">
+		<layer id="1404" name="/Tanh_79" type="Tanh" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25612,7 +26373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1354" name="/Mul_139" type="Multiply" version="opset1">
+		<layer id="1405" name="/Mul_148" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25629,7 +26390,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_139_output_0">
+				<port id="2" precision="FP32" names="/Mul_148_output_0">
 					<dim>-1</dim>
 					<dim>4</dim>
 					<dim>32</dim>
@@ -25637,7 +26398,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1355" name="Constant_19343" type="Const" version="opset1">
+		<layer id="1406" name="Constant_19861" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476384" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25648,7 +26409,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1356" name="Multiply_19550" type="Multiply" version="opset1">
+		<layer id="1407" name="Multiply_20068" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25673,7 +26434,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1357" name="Constant_19555" type="Const" version="opset1">
+		<layer id="1408" name="Constant_20073" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 4, 1, 1" offset="476400" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25684,7 +26445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1358" name="/bn3_9/BatchNormalization" type="Add" version="opset1">
+		<layer id="1409" name="/bn3_9/BatchNormalization" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25709,7 +26470,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1359" name="ConvolutionBackpropData_2370" type="ConvolutionBackpropData" version="opset1">
+		<layer id="1410" name="ConvolutionBackpropData_2388" type="ConvolutionBackpropData" version="opset1">
 			<data strides="2, 2" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" output_padding="0, 0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25734,7 +26495,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1360" name="/up3_9/ConvTranspose" type="Add" version="opset1">
+		<layer id="1411" name="/up3_9/ConvTranspose" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25759,7 +26520,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1361" name="/Relu_32" type="ReLU" version="opset1">
+		<layer id="1412" name="/Relu_32" type="ReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25777,7 +26538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1362" name="/Conv_43" type="Convolution" version="opset1">
+		<layer id="1413" name="/Conv_43" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25802,7 +26563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1363" name="/Add_93" type="Add" version="opset1">
+		<layer id="1414" name="/Add_102" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25819,7 +26580,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_93_output_0">
+				<port id="2" precision="FP32" names="/Add_102_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>64</dim>
@@ -25827,7 +26588,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1364" name="/Constant_168" type="Const" version="opset1">
+		<layer id="1415" name="/Constant_167" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_167_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1416" name="/Constant_168" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="477456" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_168_output_0">
@@ -25835,7 +26604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1365" name="/Constant_169" type="Const" version="opset1">
+		<layer id="1417" name="/Constant_169" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_169_output_0">
@@ -25843,7 +26612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1366" name="/Constant_166" type="Const" version="opset1">
+		<layer id="1418" name="/Constant_166" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_166_output_0">
@@ -25851,7 +26620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1367" name="/Slice_24" type="Slice" version="opset8">
+		<layer id="1419" name="/Slice_24" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25881,7 +26650,79 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1368" name="/Sigmoid_58" type="Sigmoid" version="opset1">
+		<layer id="1420" name="Constant_20194" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477540" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1421" name="/Mul_149" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_149_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1422" name="Constant_20195" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477544" size="4" />
+			<output>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1423" name="/Add_103" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Add_103_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>64</dim>
+					<dim>64</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1424" name="/Sigmoid_58" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -25899,13 +26740,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1369" name="Constant_2385" type="Const" version="opset1">
+		<layer id="1425" name="Constant_2396" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1370" name="/Gather_37" type="Gather" version="opset8">
+		<layer id="1426" name="/Gather_37" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25927,7 +26768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1371" name="/Mul_140" type="Multiply" version="opset1">
+		<layer id="1427" name="/Mul_150" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25944,7 +26785,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_140_output_0">
+				<port id="2" precision="FP32" names="/Mul_150_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -25952,8 +26793,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1372" name="Constant_19640" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="477464" size="4" />
+		<layer id="1428" name="Constant_20196" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="477472" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -25963,7 +26804,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1373" name="/Sub_9" type="Subtract" version="opset1">
+		<layer id="1429" name="/Sub_9" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25988,7 +26829,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1374" name="/Constant_172" type="Const" version="opset1">
+		<layer id="1430" name="/Constant_172" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="0" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_172_output_0">
@@ -25996,7 +26837,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1375" name="/Constant_174" type="Const" version="opset1">
+		<layer id="1431" name="/Constant_173" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="8" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_173_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="1432" name="/Constant_174" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_174_output_0">
@@ -26004,7 +26853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1376" name="/Constant_171" type="Const" version="opset1">
+		<layer id="1433" name="/Constant_171" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_171_output_0">
@@ -26012,7 +26861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1377" name="/Slice_25" type="Slice" version="opset8">
+		<layer id="1434" name="/Slice_25" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -26042,7 +26891,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1378" name="/Sigmoid_59" type="Sigmoid" version="opset1">
+		<layer id="1435" name="/Sigmoid_59" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -26060,7 +26909,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1379" name="/Mul_141" type="Multiply" version="opset1">
+		<layer id="1436" name="/Mul_151" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26077,7 +26926,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Mul_141_output_0">
+				<port id="2" precision="FP32" names="/Mul_151_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -26085,7 +26934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1380" name="/Add_94" type="Add" version="opset1">
+		<layer id="1437" name="/Add_104" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26102,7 +26951,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Add_94_output_0">
+				<port id="2" precision="FP32" names="/Add_104_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>64</dim>
@@ -26110,7 +26959,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1381" name="/Constant_184" type="Const" version="opset1">
+		<layer id="1438" name="/Constant_184" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="8" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_184_output_0">
@@ -26118,7 +26967,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1382" name="/Unsqueeze_62" type="Unsqueeze" version="opset1">
+		<layer id="1439" name="/Unsqueeze_42" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -26131,7 +26980,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/Unsqueeze_62_output_0">
+				<port id="2" precision="FP32" names="/Unsqueeze_42_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -26140,7 +26989,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1383" name="predicted" type="Concat" version="opset1">
+		<layer id="1440" name="predicted" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26224,7 +27073,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1384" name="predicted/sink_port_0" type="Result" version="opset1" output_names="predicted">
+		<layer id="1441" name="predicted/sink_port_0" type="Result" version="opset1" output_names="predicted">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -26235,7 +27084,7 @@
 				</port>
 			</input>
 		</layer>
-		<layer id="1385" name="latent/sink_port_0" type="Result" version="opset1" output_names="latent">
+		<layer id="1442" name="latent/sink_port_0" type="Result" version="opset1" output_names="latent">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -26249,41 +27098,40 @@
 	<edges>
 		<edge from-layer="0" from-port="0" to-layer="2" to-port="0" />
 		<edge from-layer="0" from-port="0" to-layer="14" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="566" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="1426" to-port="0" />
 		<edge from-layer="1" from-port="0" to-layer="420" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="1370" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="564" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="658" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="747" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="1281" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="836" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="925" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="1192" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="1014" to-port="0" />
-		<edge from-layer="1" from-port="0" to-layer="1103" to-port="0" />
-		<edge from-layer="2" from-port="1" to-layer="40" to-port="0" />
-		<edge from-layer="2" from-port="1" to-layer="44" to-port="0" />
-		<edge from-layer="2" from-port="1" to-layer="49" to-port="0" />
-		<edge from-layer="2" from-port="1" to-layer="441" to-port="0" />
-		<edge from-layer="2" from-port="1" to-layer="12" to-port="0" />
-		<edge from-layer="2" from-port="1" to-layer="557" to-port="0" />
-		<edge from-layer="2" from-port="1" to-layer="8" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="856" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="761" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="1331" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="666" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="1236" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="1141" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="1046" to-port="0" />
+		<edge from-layer="1" from-port="0" to-layer="951" to-port="0" />
 		<edge from-layer="2" from-port="1" to-layer="5" to-port="0" />
+		<edge from-layer="2" from-port="1" to-layer="441" to-port="0" />
+		<edge from-layer="2" from-port="1" to-layer="49" to-port="0" />
+		<edge from-layer="2" from-port="1" to-layer="44" to-port="0" />
+		<edge from-layer="2" from-port="1" to-layer="40" to-port="0" />
+		<edge from-layer="2" from-port="1" to-layer="8" to-port="0" />
+		<edge from-layer="2" from-port="1" to-layer="12" to-port="0" />
 		<edge from-layer="3" from-port="0" to-layer="5" to-port="1" />
 		<edge from-layer="4" from-port="0" to-layer="5" to-port="2" />
 		<edge from-layer="5" from-port="3" to-layer="442" to-port="0" />
-		<edge from-layer="5" from-port="3" to-layer="418" to-port="0" />
-		<edge from-layer="5" from-port="3" to-layer="266" to-port="0" />
+		<edge from-layer="5" from-port="3" to-layer="9" to-port="0" />
 		<edge from-layer="5" from-port="3" to-layer="98" to-port="0" />
 		<edge from-layer="5" from-port="3" to-layer="535" to-port="0" />
-		<edge from-layer="5" from-port="3" to-layer="9" to-port="0" />
+		<edge from-layer="5" from-port="3" to-layer="266" to-port="0" />
+		<edge from-layer="5" from-port="3" to-layer="418" to-port="0" />
 		<edge from-layer="6" from-port="0" to-layer="8" to-port="1" />
 		<edge from-layer="7" from-port="0" to-layer="8" to-port="2" />
 		<edge from-layer="8" from-port="3" to-layer="9" to-port="1" />
 		<edge from-layer="9" from-port="2" to-layer="13" to-port="0" />
 		<edge from-layer="10" from-port="0" to-layer="12" to-port="1" />
 		<edge from-layer="11" from-port="0" to-layer="12" to-port="2" />
-		<edge from-layer="12" from-port="3" to-layer="13" to-port="1" />
 		<edge from-layer="12" from-port="3" to-layer="419" to-port="1" />
+		<edge from-layer="12" from-port="3" to-layer="13" to-port="1" />
 		<edge from-layer="13" from-port="2" to-layer="14" to-port="1" />
 		<edge from-layer="14" from-port="2" to-layer="16" to-port="0" />
 		<edge from-layer="15" from-port="0" to-layer="421" to-port="1" />
@@ -26293,8 +27141,8 @@
 		<edge from-layer="18" from-port="2" to-layer="19" to-port="0" />
 		<edge from-layer="19" from-port="1" to-layer="20" to-port="0" />
 		<edge from-layer="19" from-port="1" to-layer="426" to-port="0" />
-		<edge from-layer="20" from-port="1" to-layer="451" to-port="0" />
 		<edge from-layer="20" from-port="1" to-layer="22" to-port="0" />
+		<edge from-layer="20" from-port="1" to-layer="451" to-port="0" />
 		<edge from-layer="21" from-port="0" to-layer="22" to-port="1" />
 		<edge from-layer="22" from-port="2" to-layer="24" to-port="0" />
 		<edge from-layer="23" from-port="0" to-layer="24" to-port="1" />
@@ -26307,8 +27155,8 @@
 		<edge from-layer="28" from-port="1" to-layer="31" to-port="0" />
 		<edge from-layer="29" from-port="0" to-layer="31" to-port="1" />
 		<edge from-layer="30" from-port="0" to-layer="31" to-port="2" />
-		<edge from-layer="31" from-port="3" to-layer="105" to-port="0" />
 		<edge from-layer="31" from-port="3" to-layer="107" to-port="1" />
+		<edge from-layer="31" from-port="3" to-layer="105" to-port="0" />
 		<edge from-layer="31" from-port="3" to-layer="34" to-port="2" />
 		<edge from-layer="32" from-port="0" to-layer="34" to-port="3" />
 		<edge from-layer="33" from-port="0" to-layer="107" to-port="4" />
@@ -26324,110 +27172,110 @@
 		<edge from-layer="41" from-port="0" to-layer="52" to-port="1" />
 		<edge from-layer="42" from-port="0" to-layer="44" to-port="1" />
 		<edge from-layer="43" from-port="0" to-layer="44" to-port="2" />
-		<edge from-layer="44" from-port="3" to-layer="46" to-port="0" />
-		<edge from-layer="44" from-port="3" to-layer="263" to-port="0" />
 		<edge from-layer="44" from-port="3" to-layer="447" to-port="0" />
+		<edge from-layer="44" from-port="3" to-layer="263" to-port="0" />
+		<edge from-layer="44" from-port="3" to-layer="46" to-port="0" />
 		<edge from-layer="45" from-port="0" to-layer="46" to-port="1" />
-		<edge from-layer="46" from-port="2" to-layer="52" to-port="2" />
 		<edge from-layer="46" from-port="2" to-layer="98" to-port="2" />
+		<edge from-layer="46" from-port="2" to-layer="52" to-port="2" />
 		<edge from-layer="47" from-port="0" to-layer="49" to-port="1" />
 		<edge from-layer="48" from-port="0" to-layer="49" to-port="2" />
-		<edge from-layer="49" from-port="3" to-layer="449" to-port="0" />
 		<edge from-layer="49" from-port="3" to-layer="265" to-port="0" />
+		<edge from-layer="49" from-port="3" to-layer="449" to-port="0" />
 		<edge from-layer="49" from-port="3" to-layer="51" to-port="0" />
 		<edge from-layer="50" from-port="0" to-layer="51" to-port="1" />
 		<edge from-layer="51" from-port="2" to-layer="52" to-port="3" />
 		<edge from-layer="51" from-port="2" to-layer="98" to-port="3" />
 		<edge from-layer="52" from-port="4" to-layer="53" to-port="1" />
+		<edge from-layer="53" from-port="2" to-layer="62" to-port="0" />
 		<edge from-layer="53" from-port="2" to-layer="56" to-port="0" />
-		<edge from-layer="53" from-port="2" to-layer="80" to-port="0" />
+		<edge from-layer="53" from-port="2" to-layer="59" to-port="0" />
 		<edge from-layer="53" from-port="2" to-layer="83" to-port="0" />
+		<edge from-layer="53" from-port="2" to-layer="80" to-port="0" />
 		<edge from-layer="53" from-port="2" to-layer="77" to-port="0" />
 		<edge from-layer="53" from-port="2" to-layer="74" to-port="0" />
 		<edge from-layer="53" from-port="2" to-layer="71" to-port="0" />
 		<edge from-layer="53" from-port="2" to-layer="68" to-port="0" />
 		<edge from-layer="53" from-port="2" to-layer="65" to-port="0" />
-		<edge from-layer="53" from-port="2" to-layer="62" to-port="0" />
-		<edge from-layer="53" from-port="2" to-layer="59" to-port="0" />
-		<edge from-layer="54" from-port="0" to-layer="1295" to-port="1" />
-		<edge from-layer="54" from-port="0" to-layer="1370" to-port="1" />
+		<edge from-layer="54" from-port="0" to-layer="1426" to-port="1" />
+		<edge from-layer="54" from-port="0" to-layer="1346" to-port="1" />
 		<edge from-layer="54" from-port="0" to-layer="56" to-port="1" />
 		<edge from-layer="55" from-port="0" to-layer="56" to-port="2" />
 		<edge from-layer="56" from-port="3" to-layer="221" to-port="0" />
-		<edge from-layer="57" from-port="0" to-layer="1281" to-port="1" />
+		<edge from-layer="57" from-port="0" to-layer="1331" to-port="1" />
+		<edge from-layer="57" from-port="0" to-layer="1251" to-port="1" />
 		<edge from-layer="57" from-port="0" to-layer="59" to-port="1" />
-		<edge from-layer="57" from-port="0" to-layer="1206" to-port="1" />
 		<edge from-layer="58" from-port="0" to-layer="59" to-port="2" />
 		<edge from-layer="59" from-port="3" to-layer="207" to-port="0" />
-		<edge from-layer="60" from-port="0" to-layer="1192" to-port="1" />
+		<edge from-layer="60" from-port="0" to-layer="1236" to-port="1" />
+		<edge from-layer="60" from-port="0" to-layer="1156" to-port="1" />
 		<edge from-layer="60" from-port="0" to-layer="62" to-port="1" />
-		<edge from-layer="60" from-port="0" to-layer="1117" to-port="1" />
 		<edge from-layer="61" from-port="0" to-layer="62" to-port="2" />
 		<edge from-layer="62" from-port="3" to-layer="193" to-port="0" />
-		<edge from-layer="63" from-port="0" to-layer="1103" to-port="1" />
-		<edge from-layer="63" from-port="0" to-layer="1028" to-port="1" />
+		<edge from-layer="63" from-port="0" to-layer="1141" to-port="1" />
 		<edge from-layer="63" from-port="0" to-layer="65" to-port="1" />
+		<edge from-layer="63" from-port="0" to-layer="1061" to-port="1" />
 		<edge from-layer="64" from-port="0" to-layer="65" to-port="2" />
 		<edge from-layer="65" from-port="3" to-layer="179" to-port="0" />
-		<edge from-layer="66" from-port="0" to-layer="1014" to-port="1" />
+		<edge from-layer="66" from-port="0" to-layer="1046" to-port="1" />
+		<edge from-layer="66" from-port="0" to-layer="966" to-port="1" />
 		<edge from-layer="66" from-port="0" to-layer="68" to-port="1" />
-		<edge from-layer="66" from-port="0" to-layer="939" to-port="1" />
 		<edge from-layer="67" from-port="0" to-layer="68" to-port="2" />
 		<edge from-layer="68" from-port="3" to-layer="165" to-port="0" />
-		<edge from-layer="69" from-port="0" to-layer="850" to-port="1" />
-		<edge from-layer="69" from-port="0" to-layer="925" to-port="1" />
+		<edge from-layer="69" from-port="0" to-layer="871" to-port="1" />
+		<edge from-layer="69" from-port="0" to-layer="951" to-port="1" />
 		<edge from-layer="69" from-port="0" to-layer="71" to-port="1" />
 		<edge from-layer="70" from-port="0" to-layer="71" to-port="2" />
 		<edge from-layer="71" from-port="3" to-layer="151" to-port="0" />
 		<edge from-layer="72" from-port="0" to-layer="74" to-port="1" />
-		<edge from-layer="72" from-port="0" to-layer="836" to-port="1" />
-		<edge from-layer="72" from-port="0" to-layer="761" to-port="1" />
+		<edge from-layer="72" from-port="0" to-layer="776" to-port="1" />
+		<edge from-layer="72" from-port="0" to-layer="856" to-port="1" />
 		<edge from-layer="73" from-port="0" to-layer="74" to-port="2" />
 		<edge from-layer="74" from-port="3" to-layer="137" to-port="0" />
 		<edge from-layer="75" from-port="0" to-layer="77" to-port="1" />
-		<edge from-layer="75" from-port="0" to-layer="672" to-port="1" />
-		<edge from-layer="75" from-port="0" to-layer="747" to-port="1" />
+		<edge from-layer="75" from-port="0" to-layer="681" to-port="1" />
+		<edge from-layer="75" from-port="0" to-layer="761" to-port="1" />
 		<edge from-layer="76" from-port="0" to-layer="77" to-port="2" />
 		<edge from-layer="77" from-port="3" to-layer="123" to-port="0" />
-		<edge from-layer="78" from-port="0" to-layer="578" to-port="1" />
-		<edge from-layer="78" from-port="0" to-layer="658" to-port="1" />
 		<edge from-layer="78" from-port="0" to-layer="80" to-port="1" />
+		<edge from-layer="78" from-port="0" to-layer="666" to-port="1" />
+		<edge from-layer="78" from-port="0" to-layer="581" to-port="1" />
 		<edge from-layer="79" from-port="0" to-layer="80" to-port="2" />
 		<edge from-layer="80" from-port="3" to-layer="109" to-port="0" />
-		<edge from-layer="81" from-port="0" to-layer="564" to-port="1" />
 		<edge from-layer="81" from-port="0" to-layer="83" to-port="1" />
+		<edge from-layer="81" from-port="0" to-layer="566" to-port="1" />
 		<edge from-layer="81" from-port="0" to-layer="445" to-port="1" />
 		<edge from-layer="82" from-port="0" to-layer="83" to-port="2" />
 		<edge from-layer="83" from-port="3" to-layer="86" to-port="0" />
 		<edge from-layer="84" from-port="0" to-layer="86" to-port="1" />
+		<edge from-layer="85" from-port="0" to-layer="209" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="1278" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="993" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="223" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="139" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="1183" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="153" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="1088" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="898" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="125" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="803" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="708" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="111" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="167" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="608" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="195" to-port="2" />
 		<edge from-layer="85" from-port="0" to-layer="498" to-port="2" />
 		<edge from-layer="85" from-port="0" to-layer="181" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="153" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="111" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="139" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="605" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="1233" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="699" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="209" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="167" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="1144" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="788" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="195" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="1055" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="877" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="966" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="1322" to-port="2" />
+		<edge from-layer="85" from-port="0" to-layer="1373" to-port="2" />
 		<edge from-layer="85" from-port="0" to-layer="86" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="223" to-port="2" />
-		<edge from-layer="85" from-port="0" to-layer="125" to-port="2" />
-		<edge from-layer="86" from-port="4" to-layer="93" to-port="0" />
 		<edge from-layer="86" from-port="3" to-layer="87" to-port="0" />
+		<edge from-layer="86" from-port="4" to-layer="93" to-port="0" />
 		<edge from-layer="87" from-port="1" to-layer="90" to-port="0" />
 		<edge from-layer="88" from-port="0" to-layer="90" to-port="1" />
 		<edge from-layer="89" from-port="0" to-layer="90" to-port="2" />
-		<edge from-layer="90" from-port="4" to-layer="92" to-port="0" />
-		<edge from-layer="90" from-port="5" to-layer="103" to-port="0" />
 		<edge from-layer="90" from-port="3" to-layer="94" to-port="0" />
+		<edge from-layer="90" from-port="5" to-layer="103" to-port="0" />
+		<edge from-layer="90" from-port="4" to-layer="92" to-port="0" />
 		<edge from-layer="91" from-port="0" to-layer="92" to-port="1" />
 		<edge from-layer="92" from-port="2" to-layer="95" to-port="0" />
 		<edge from-layer="93" from-port="1" to-layer="94" to-port="1" />
@@ -26448,15 +27296,15 @@
 		<edge from-layer="104" from-port="0" to-layer="105" to-port="1" />
 		<edge from-layer="105" from-port="2" to-layer="107" to-port="2" />
 		<edge from-layer="106" from-port="0" to-layer="107" to-port="3" />
-		<edge from-layer="107" from-port="5" to-layer="136" to-port="1" />
 		<edge from-layer="107" from-port="5" to-layer="164" to-port="1" />
-		<edge from-layer="107" from-port="5" to-layer="192" to-port="1" />
 		<edge from-layer="107" from-port="5" to-layer="178" to-port="1" />
-		<edge from-layer="107" from-port="5" to-layer="122" to-port="1" />
-		<edge from-layer="107" from-port="5" to-layer="206" to-port="1" />
-		<edge from-layer="107" from-port="5" to-layer="220" to-port="1" />
+		<edge from-layer="107" from-port="5" to-layer="192" to-port="1" />
 		<edge from-layer="107" from-port="5" to-layer="108" to-port="1" />
 		<edge from-layer="107" from-port="5" to-layer="150" to-port="1" />
+		<edge from-layer="107" from-port="5" to-layer="220" to-port="1" />
+		<edge from-layer="107" from-port="5" to-layer="136" to-port="1" />
+		<edge from-layer="107" from-port="5" to-layer="122" to-port="1" />
+		<edge from-layer="107" from-port="5" to-layer="206" to-port="1" />
 		<edge from-layer="108" from-port="2" to-layer="109" to-port="1" />
 		<edge from-layer="109" from-port="2" to-layer="111" to-port="0" />
 		<edge from-layer="110" from-port="0" to-layer="111" to-port="1" />
@@ -26465,36 +27313,36 @@
 		<edge from-layer="112" from-port="1" to-layer="115" to-port="0" />
 		<edge from-layer="113" from-port="0" to-layer="115" to-port="1" />
 		<edge from-layer="114" from-port="0" to-layer="115" to-port="2" />
-		<edge from-layer="115" from-port="4" to-layer="116" to-port="0" />
 		<edge from-layer="115" from-port="3" to-layer="118" to-port="0" />
 		<edge from-layer="115" from-port="5" to-layer="121" to-port="0" />
+		<edge from-layer="115" from-port="4" to-layer="116" to-port="0" />
 		<edge from-layer="116" from-port="2" to-layer="119" to-port="0" />
 		<edge from-layer="117" from-port="1" to-layer="118" to-port="1" />
 		<edge from-layer="118" from-port="2" to-layer="119" to-port="1" />
-		<edge from-layer="119" from-port="2" to-layer="130" to-port="1" />
 		<edge from-layer="119" from-port="2" to-layer="120" to-port="0" />
+		<edge from-layer="119" from-port="2" to-layer="130" to-port="1" />
 		<edge from-layer="120" from-port="1" to-layer="121" to-port="1" />
-		<edge from-layer="121" from-port="2" to-layer="122" to-port="0" />
 		<edge from-layer="121" from-port="2" to-layer="242" to-port="0" />
+		<edge from-layer="121" from-port="2" to-layer="122" to-port="0" />
 		<edge from-layer="122" from-port="2" to-layer="123" to-port="1" />
 		<edge from-layer="123" from-port="2" to-layer="125" to-port="0" />
 		<edge from-layer="124" from-port="0" to-layer="125" to-port="1" />
-		<edge from-layer="125" from-port="3" to-layer="126" to-port="0" />
 		<edge from-layer="125" from-port="4" to-layer="131" to-port="0" />
+		<edge from-layer="125" from-port="3" to-layer="126" to-port="0" />
 		<edge from-layer="126" from-port="1" to-layer="129" to-port="0" />
 		<edge from-layer="127" from-port="0" to-layer="129" to-port="1" />
 		<edge from-layer="128" from-port="0" to-layer="129" to-port="2" />
-		<edge from-layer="129" from-port="4" to-layer="130" to-port="0" />
-		<edge from-layer="129" from-port="3" to-layer="132" to-port="0" />
 		<edge from-layer="129" from-port="5" to-layer="135" to-port="0" />
+		<edge from-layer="129" from-port="3" to-layer="132" to-port="0" />
+		<edge from-layer="129" from-port="4" to-layer="130" to-port="0" />
 		<edge from-layer="130" from-port="2" to-layer="133" to-port="0" />
 		<edge from-layer="131" from-port="1" to-layer="132" to-port="1" />
 		<edge from-layer="132" from-port="2" to-layer="133" to-port="1" />
 		<edge from-layer="133" from-port="2" to-layer="144" to-port="1" />
 		<edge from-layer="133" from-port="2" to-layer="134" to-port="0" />
 		<edge from-layer="134" from-port="1" to-layer="135" to-port="1" />
-		<edge from-layer="135" from-port="2" to-layer="241" to-port="0" />
 		<edge from-layer="135" from-port="2" to-layer="136" to-port="0" />
+		<edge from-layer="135" from-port="2" to-layer="241" to-port="0" />
 		<edge from-layer="136" from-port="2" to-layer="137" to-port="1" />
 		<edge from-layer="137" from-port="2" to-layer="139" to-port="0" />
 		<edge from-layer="138" from-port="0" to-layer="139" to-port="1" />
@@ -26504,8 +27352,8 @@
 		<edge from-layer="141" from-port="0" to-layer="143" to-port="1" />
 		<edge from-layer="142" from-port="0" to-layer="143" to-port="2" />
 		<edge from-layer="143" from-port="4" to-layer="144" to-port="0" />
-		<edge from-layer="143" from-port="3" to-layer="146" to-port="0" />
 		<edge from-layer="143" from-port="5" to-layer="149" to-port="0" />
+		<edge from-layer="143" from-port="3" to-layer="146" to-port="0" />
 		<edge from-layer="144" from-port="2" to-layer="147" to-port="0" />
 		<edge from-layer="145" from-port="1" to-layer="146" to-port="1" />
 		<edge from-layer="146" from-port="2" to-layer="147" to-port="1" />
@@ -26522,17 +27370,17 @@
 		<edge from-layer="154" from-port="1" to-layer="157" to-port="0" />
 		<edge from-layer="155" from-port="0" to-layer="157" to-port="1" />
 		<edge from-layer="156" from-port="0" to-layer="157" to-port="2" />
-		<edge from-layer="157" from-port="3" to-layer="160" to-port="0" />
 		<edge from-layer="157" from-port="5" to-layer="163" to-port="0" />
 		<edge from-layer="157" from-port="4" to-layer="158" to-port="0" />
+		<edge from-layer="157" from-port="3" to-layer="160" to-port="0" />
 		<edge from-layer="158" from-port="2" to-layer="161" to-port="0" />
 		<edge from-layer="159" from-port="1" to-layer="160" to-port="1" />
 		<edge from-layer="160" from-port="2" to-layer="161" to-port="1" />
-		<edge from-layer="161" from-port="2" to-layer="162" to-port="0" />
 		<edge from-layer="161" from-port="2" to-layer="172" to-port="1" />
+		<edge from-layer="161" from-port="2" to-layer="162" to-port="0" />
 		<edge from-layer="162" from-port="1" to-layer="163" to-port="1" />
-		<edge from-layer="163" from-port="2" to-layer="239" to-port="0" />
 		<edge from-layer="163" from-port="2" to-layer="164" to-port="0" />
+		<edge from-layer="163" from-port="2" to-layer="239" to-port="0" />
 		<edge from-layer="164" from-port="2" to-layer="165" to-port="1" />
 		<edge from-layer="165" from-port="2" to-layer="167" to-port="0" />
 		<edge from-layer="166" from-port="0" to-layer="167" to-port="1" />
@@ -26541,17 +27389,17 @@
 		<edge from-layer="168" from-port="1" to-layer="171" to-port="0" />
 		<edge from-layer="169" from-port="0" to-layer="171" to-port="1" />
 		<edge from-layer="170" from-port="0" to-layer="171" to-port="2" />
-		<edge from-layer="171" from-port="4" to-layer="172" to-port="0" />
-		<edge from-layer="171" from-port="3" to-layer="174" to-port="0" />
 		<edge from-layer="171" from-port="5" to-layer="177" to-port="0" />
+		<edge from-layer="171" from-port="3" to-layer="174" to-port="0" />
+		<edge from-layer="171" from-port="4" to-layer="172" to-port="0" />
 		<edge from-layer="172" from-port="2" to-layer="175" to-port="0" />
 		<edge from-layer="173" from-port="1" to-layer="174" to-port="1" />
 		<edge from-layer="174" from-port="2" to-layer="175" to-port="1" />
 		<edge from-layer="175" from-port="2" to-layer="186" to-port="1" />
 		<edge from-layer="175" from-port="2" to-layer="176" to-port="0" />
 		<edge from-layer="176" from-port="1" to-layer="177" to-port="1" />
-		<edge from-layer="177" from-port="2" to-layer="238" to-port="0" />
 		<edge from-layer="177" from-port="2" to-layer="178" to-port="0" />
+		<edge from-layer="177" from-port="2" to-layer="238" to-port="0" />
 		<edge from-layer="178" from-port="2" to-layer="179" to-port="1" />
 		<edge from-layer="179" from-port="2" to-layer="181" to-port="0" />
 		<edge from-layer="180" from-port="0" to-layer="181" to-port="1" />
@@ -26585,8 +27433,8 @@
 		<edge from-layer="200" from-port="2" to-layer="203" to-port="0" />
 		<edge from-layer="201" from-port="1" to-layer="202" to-port="1" />
 		<edge from-layer="202" from-port="2" to-layer="203" to-port="1" />
-		<edge from-layer="203" from-port="2" to-layer="204" to-port="0" />
 		<edge from-layer="203" from-port="2" to-layer="214" to-port="1" />
+		<edge from-layer="203" from-port="2" to-layer="204" to-port="0" />
 		<edge from-layer="204" from-port="1" to-layer="205" to-port="1" />
 		<edge from-layer="205" from-port="2" to-layer="236" to-port="0" />
 		<edge from-layer="205" from-port="2" to-layer="206" to-port="0" />
@@ -26598,9 +27446,9 @@
 		<edge from-layer="210" from-port="1" to-layer="213" to-port="0" />
 		<edge from-layer="211" from-port="0" to-layer="213" to-port="1" />
 		<edge from-layer="212" from-port="0" to-layer="213" to-port="2" />
-		<edge from-layer="213" from-port="4" to-layer="214" to-port="0" />
-		<edge from-layer="213" from-port="3" to-layer="216" to-port="0" />
 		<edge from-layer="213" from-port="5" to-layer="219" to-port="0" />
+		<edge from-layer="213" from-port="3" to-layer="216" to-port="0" />
+		<edge from-layer="213" from-port="4" to-layer="214" to-port="0" />
 		<edge from-layer="214" from-port="2" to-layer="217" to-port="0" />
 		<edge from-layer="215" from-port="1" to-layer="216" to-port="1" />
 		<edge from-layer="216" from-port="2" to-layer="217" to-port="1" />
@@ -26612,8 +27460,8 @@
 		<edge from-layer="220" from-port="2" to-layer="221" to-port="1" />
 		<edge from-layer="221" from-port="2" to-layer="223" to-port="0" />
 		<edge from-layer="222" from-port="0" to-layer="223" to-port="1" />
-		<edge from-layer="223" from-port="4" to-layer="229" to-port="0" />
 		<edge from-layer="223" from-port="3" to-layer="224" to-port="0" />
+		<edge from-layer="223" from-port="4" to-layer="229" to-port="0" />
 		<edge from-layer="224" from-port="1" to-layer="227" to-port="0" />
 		<edge from-layer="225" from-port="0" to-layer="227" to-port="1" />
 		<edge from-layer="226" from-port="0" to-layer="227" to-port="2" />
@@ -26623,8 +27471,8 @@
 		<edge from-layer="228" from-port="2" to-layer="231" to-port="0" />
 		<edge from-layer="229" from-port="1" to-layer="230" to-port="1" />
 		<edge from-layer="230" from-port="2" to-layer="231" to-port="1" />
-		<edge from-layer="231" from-port="2" to-layer="503" to-port="1" />
 		<edge from-layer="231" from-port="2" to-layer="232" to-port="0" />
+		<edge from-layer="231" from-port="2" to-layer="503" to-port="1" />
 		<edge from-layer="232" from-port="1" to-layer="233" to-port="1" />
 		<edge from-layer="233" from-port="2" to-layer="493" to-port="1" />
 		<edge from-layer="233" from-port="2" to-layer="465" to-port="0" />
@@ -26644,42 +27492,42 @@
 		<edge from-layer="246" from-port="0" to-layer="247" to-port="1" />
 		<edge from-layer="247" from-port="2" to-layer="250" to-port="0" />
 		<edge from-layer="248" from-port="0" to-layer="250" to-port="1" />
-		<edge from-layer="249" from-port="0" to-layer="855" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="1211" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="310" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="1351" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="473" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="326" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="944" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="342" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="358" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="766" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="374" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="677" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="390" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="583" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="586" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="406" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="473" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="1033" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="1122" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="1300" to-port="2" />
-		<edge from-layer="249" from-port="0" to-layer="310" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="686" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="781" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="876" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="971" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="1066" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="1161" to-port="2" />
+		<edge from-layer="249" from-port="0" to-layer="1256" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="250" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="294" to-port="2" />
 		<edge from-layer="249" from-port="0" to-layer="278" to-port="2" />
-		<edge from-layer="250" from-port="4" to-layer="257" to-port="0" />
 		<edge from-layer="250" from-port="3" to-layer="251" to-port="0" />
+		<edge from-layer="250" from-port="4" to-layer="257" to-port="0" />
 		<edge from-layer="251" from-port="1" to-layer="254" to-port="0" />
 		<edge from-layer="252" from-port="0" to-layer="254" to-port="1" />
 		<edge from-layer="253" from-port="0" to-layer="254" to-port="2" />
+		<edge from-layer="254" from-port="5" to-layer="271" to-port="0" />
 		<edge from-layer="254" from-port="4" to-layer="256" to-port="0" />
 		<edge from-layer="254" from-port="3" to-layer="258" to-port="0" />
-		<edge from-layer="254" from-port="5" to-layer="271" to-port="0" />
 		<edge from-layer="255" from-port="0" to-layer="256" to-port="1" />
 		<edge from-layer="256" from-port="2" to-layer="259" to-port="0" />
 		<edge from-layer="257" from-port="1" to-layer="258" to-port="1" />
 		<edge from-layer="258" from-port="2" to-layer="259" to-port="1" />
 		<edge from-layer="259" from-port="2" to-layer="260" to-port="0" />
 		<edge from-layer="259" from-port="2" to-layer="269" to-port="0" />
-		<edge from-layer="260" from-port="1" to-layer="268" to-port="0" />
 		<edge from-layer="260" from-port="1" to-layer="267" to-port="0" />
+		<edge from-layer="260" from-port="1" to-layer="268" to-port="0" />
 		<edge from-layer="261" from-port="0" to-layer="266" to-port="1" />
 		<edge from-layer="262" from-port="0" to-layer="263" to-port="1" />
 		<edge from-layer="263" from-port="2" to-layer="266" to-port="2" />
@@ -26688,20 +27536,20 @@
 		<edge from-layer="266" from-port="4" to-layer="267" to-port="1" />
 		<edge from-layer="267" from-port="2" to-layer="268" to-port="1" />
 		<edge from-layer="268" from-port="2" to-layer="269" to-port="1" />
-		<edge from-layer="269" from-port="2" to-layer="270" to-port="0" />
 		<edge from-layer="269" from-port="2" to-layer="283" to-port="1" />
+		<edge from-layer="269" from-port="2" to-layer="270" to-port="0" />
 		<edge from-layer="270" from-port="1" to-layer="271" to-port="1" />
 		<edge from-layer="271" from-port="2" to-layer="272" to-port="1" />
 		<edge from-layer="272" from-port="2" to-layer="274" to-port="0" />
-		<edge from-layer="273" from-port="0" to-layer="370" to-port="1" />
-		<edge from-layer="273" from-port="0" to-layer="402" to-port="1" />
 		<edge from-layer="273" from-port="0" to-layer="306" to-port="1" />
-		<edge from-layer="273" from-port="0" to-layer="290" to-port="1" />
 		<edge from-layer="273" from-port="0" to-layer="354" to-port="1" />
-		<edge from-layer="273" from-port="0" to-layer="386" to-port="1" />
 		<edge from-layer="273" from-port="0" to-layer="338" to-port="1" />
+		<edge from-layer="273" from-port="0" to-layer="290" to-port="1" />
 		<edge from-layer="273" from-port="0" to-layer="274" to-port="1" />
 		<edge from-layer="273" from-port="0" to-layer="322" to-port="1" />
+		<edge from-layer="273" from-port="0" to-layer="402" to-port="1" />
+		<edge from-layer="273" from-port="0" to-layer="386" to-port="1" />
+		<edge from-layer="273" from-port="0" to-layer="370" to-port="1" />
 		<edge from-layer="274" from-port="2" to-layer="276" to-port="0" />
 		<edge from-layer="275" from-port="0" to-layer="276" to-port="1" />
 		<edge from-layer="276" from-port="2" to-layer="278" to-port="0" />
@@ -26712,8 +27560,8 @@
 		<edge from-layer="280" from-port="0" to-layer="282" to-port="1" />
 		<edge from-layer="281" from-port="0" to-layer="282" to-port="2" />
 		<edge from-layer="282" from-port="4" to-layer="283" to-port="0" />
-		<edge from-layer="282" from-port="3" to-layer="285" to-port="0" />
 		<edge from-layer="282" from-port="5" to-layer="288" to-port="0" />
+		<edge from-layer="282" from-port="3" to-layer="285" to-port="0" />
 		<edge from-layer="283" from-port="2" to-layer="286" to-port="0" />
 		<edge from-layer="284" from-port="1" to-layer="285" to-port="1" />
 		<edge from-layer="285" from-port="2" to-layer="286" to-port="1" />
@@ -26726,19 +27574,19 @@
 		<edge from-layer="291" from-port="0" to-layer="292" to-port="1" />
 		<edge from-layer="292" from-port="2" to-layer="294" to-port="0" />
 		<edge from-layer="293" from-port="0" to-layer="294" to-port="1" />
-		<edge from-layer="294" from-port="4" to-layer="300" to-port="0" />
 		<edge from-layer="294" from-port="3" to-layer="295" to-port="0" />
+		<edge from-layer="294" from-port="4" to-layer="300" to-port="0" />
 		<edge from-layer="295" from-port="1" to-layer="298" to-port="0" />
 		<edge from-layer="296" from-port="0" to-layer="298" to-port="1" />
 		<edge from-layer="297" from-port="0" to-layer="298" to-port="2" />
-		<edge from-layer="298" from-port="4" to-layer="299" to-port="0" />
 		<edge from-layer="298" from-port="5" to-layer="304" to-port="0" />
+		<edge from-layer="298" from-port="4" to-layer="299" to-port="0" />
 		<edge from-layer="298" from-port="3" to-layer="301" to-port="0" />
 		<edge from-layer="299" from-port="2" to-layer="302" to-port="0" />
 		<edge from-layer="300" from-port="1" to-layer="301" to-port="1" />
 		<edge from-layer="301" from-port="2" to-layer="302" to-port="1" />
-		<edge from-layer="302" from-port="2" to-layer="315" to-port="1" />
 		<edge from-layer="302" from-port="2" to-layer="303" to-port="0" />
+		<edge from-layer="302" from-port="2" to-layer="315" to-port="1" />
 		<edge from-layer="303" from-port="1" to-layer="304" to-port="1" />
 		<edge from-layer="304" from-port="2" to-layer="305" to-port="1" />
 		<edge from-layer="305" from-port="2" to-layer="306" to-port="0" />
@@ -26751,9 +27599,9 @@
 		<edge from-layer="311" from-port="1" to-layer="314" to-port="0" />
 		<edge from-layer="312" from-port="0" to-layer="314" to-port="1" />
 		<edge from-layer="313" from-port="0" to-layer="314" to-port="2" />
-		<edge from-layer="314" from-port="5" to-layer="320" to-port="0" />
 		<edge from-layer="314" from-port="4" to-layer="315" to-port="0" />
 		<edge from-layer="314" from-port="3" to-layer="317" to-port="0" />
+		<edge from-layer="314" from-port="5" to-layer="320" to-port="0" />
 		<edge from-layer="315" from-port="2" to-layer="318" to-port="0" />
 		<edge from-layer="316" from-port="1" to-layer="317" to-port="1" />
 		<edge from-layer="317" from-port="2" to-layer="318" to-port="1" />
@@ -26766,19 +27614,19 @@
 		<edge from-layer="323" from-port="0" to-layer="324" to-port="1" />
 		<edge from-layer="324" from-port="2" to-layer="326" to-port="0" />
 		<edge from-layer="325" from-port="0" to-layer="326" to-port="1" />
-		<edge from-layer="326" from-port="4" to-layer="332" to-port="0" />
 		<edge from-layer="326" from-port="3" to-layer="327" to-port="0" />
+		<edge from-layer="326" from-port="4" to-layer="332" to-port="0" />
 		<edge from-layer="327" from-port="1" to-layer="330" to-port="0" />
 		<edge from-layer="328" from-port="0" to-layer="330" to-port="1" />
 		<edge from-layer="329" from-port="0" to-layer="330" to-port="2" />
-		<edge from-layer="330" from-port="4" to-layer="331" to-port="0" />
-		<edge from-layer="330" from-port="5" to-layer="336" to-port="0" />
 		<edge from-layer="330" from-port="3" to-layer="333" to-port="0" />
+		<edge from-layer="330" from-port="5" to-layer="336" to-port="0" />
+		<edge from-layer="330" from-port="4" to-layer="331" to-port="0" />
 		<edge from-layer="331" from-port="2" to-layer="334" to-port="0" />
 		<edge from-layer="332" from-port="1" to-layer="333" to-port="1" />
 		<edge from-layer="333" from-port="2" to-layer="334" to-port="1" />
-		<edge from-layer="334" from-port="2" to-layer="335" to-port="0" />
 		<edge from-layer="334" from-port="2" to-layer="347" to-port="1" />
+		<edge from-layer="334" from-port="2" to-layer="335" to-port="0" />
 		<edge from-layer="335" from-port="1" to-layer="336" to-port="1" />
 		<edge from-layer="336" from-port="2" to-layer="337" to-port="1" />
 		<edge from-layer="337" from-port="2" to-layer="338" to-port="0" />
@@ -26786,13 +27634,13 @@
 		<edge from-layer="339" from-port="0" to-layer="340" to-port="1" />
 		<edge from-layer="340" from-port="2" to-layer="342" to-port="0" />
 		<edge from-layer="341" from-port="0" to-layer="342" to-port="1" />
-		<edge from-layer="342" from-port="3" to-layer="343" to-port="0" />
 		<edge from-layer="342" from-port="4" to-layer="348" to-port="0" />
+		<edge from-layer="342" from-port="3" to-layer="343" to-port="0" />
 		<edge from-layer="343" from-port="1" to-layer="346" to-port="0" />
 		<edge from-layer="344" from-port="0" to-layer="346" to-port="1" />
 		<edge from-layer="345" from-port="0" to-layer="346" to-port="2" />
-		<edge from-layer="346" from-port="4" to-layer="347" to-port="0" />
 		<edge from-layer="346" from-port="5" to-layer="352" to-port="0" />
+		<edge from-layer="346" from-port="4" to-layer="347" to-port="0" />
 		<edge from-layer="346" from-port="3" to-layer="349" to-port="0" />
 		<edge from-layer="347" from-port="2" to-layer="350" to-port="0" />
 		<edge from-layer="348" from-port="1" to-layer="349" to-port="1" />
@@ -26806,14 +27654,14 @@
 		<edge from-layer="355" from-port="0" to-layer="356" to-port="1" />
 		<edge from-layer="356" from-port="2" to-layer="358" to-port="0" />
 		<edge from-layer="357" from-port="0" to-layer="358" to-port="1" />
-		<edge from-layer="358" from-port="3" to-layer="359" to-port="0" />
 		<edge from-layer="358" from-port="4" to-layer="364" to-port="0" />
+		<edge from-layer="358" from-port="3" to-layer="359" to-port="0" />
 		<edge from-layer="359" from-port="1" to-layer="362" to-port="0" />
 		<edge from-layer="360" from-port="0" to-layer="362" to-port="1" />
 		<edge from-layer="361" from-port="0" to-layer="362" to-port="2" />
+		<edge from-layer="362" from-port="3" to-layer="365" to-port="0" />
 		<edge from-layer="362" from-port="5" to-layer="368" to-port="0" />
 		<edge from-layer="362" from-port="4" to-layer="363" to-port="0" />
-		<edge from-layer="362" from-port="3" to-layer="365" to-port="0" />
 		<edge from-layer="363" from-port="2" to-layer="366" to-port="0" />
 		<edge from-layer="364" from-port="1" to-layer="365" to-port="1" />
 		<edge from-layer="365" from-port="2" to-layer="366" to-port="1" />
@@ -26837,8 +27685,8 @@
 		<edge from-layer="379" from-port="2" to-layer="382" to-port="0" />
 		<edge from-layer="380" from-port="1" to-layer="381" to-port="1" />
 		<edge from-layer="381" from-port="2" to-layer="382" to-port="1" />
-		<edge from-layer="382" from-port="2" to-layer="395" to-port="1" />
 		<edge from-layer="382" from-port="2" to-layer="383" to-port="0" />
+		<edge from-layer="382" from-port="2" to-layer="395" to-port="1" />
 		<edge from-layer="383" from-port="1" to-layer="384" to-port="1" />
 		<edge from-layer="384" from-port="2" to-layer="385" to-port="1" />
 		<edge from-layer="385" from-port="2" to-layer="386" to-port="0" />
@@ -26851,9 +27699,9 @@
 		<edge from-layer="391" from-port="1" to-layer="394" to-port="0" />
 		<edge from-layer="392" from-port="0" to-layer="394" to-port="1" />
 		<edge from-layer="393" from-port="0" to-layer="394" to-port="2" />
-		<edge from-layer="394" from-port="5" to-layer="400" to-port="0" />
 		<edge from-layer="394" from-port="4" to-layer="395" to-port="0" />
 		<edge from-layer="394" from-port="3" to-layer="397" to-port="0" />
+		<edge from-layer="394" from-port="5" to-layer="400" to-port="0" />
 		<edge from-layer="395" from-port="2" to-layer="398" to-port="0" />
 		<edge from-layer="396" from-port="1" to-layer="397" to-port="1" />
 		<edge from-layer="397" from-port="2" to-layer="398" to-port="1" />
@@ -26880,7 +27728,7 @@
 		<edge from-layer="414" from-port="2" to-layer="415" to-port="0" />
 		<edge from-layer="414" from-port="2" to-layer="478" to-port="1" />
 		<edge from-layer="415" from-port="1" to-layer="416" to-port="1" />
-		<edge from-layer="416" from-port="2" to-layer="1385" to-port="0" />
+		<edge from-layer="416" from-port="2" to-layer="1442" to-port="0" />
 		<edge from-layer="416" from-port="2" to-layer="469" to-port="0" />
 		<edge from-layer="417" from-port="0" to-layer="418" to-port="1" />
 		<edge from-layer="418" from-port="2" to-layer="419" to-port="0" />
@@ -26890,14 +27738,14 @@
 		<edge from-layer="422" from-port="0" to-layer="423" to-port="1" />
 		<edge from-layer="423" from-port="2" to-layer="424" to-port="0" />
 		<edge from-layer="424" from-port="1" to-layer="434" to-port="0" />
-		<edge from-layer="425" from-port="0" to-layer="433" to-port="0" />
 		<edge from-layer="425" from-port="0" to-layer="552" to-port="0" />
+		<edge from-layer="425" from-port="0" to-layer="433" to-port="0" />
 		<edge from-layer="426" from-port="1" to-layer="429" to-port="0" />
 		<edge from-layer="427" from-port="0" to-layer="429" to-port="1" />
 		<edge from-layer="428" from-port="0" to-layer="429" to-port="2" />
-		<edge from-layer="429" from-port="3" to-layer="433" to-port="1" />
 		<edge from-layer="429" from-port="3" to-layer="430" to-port="0" />
 		<edge from-layer="429" from-port="3" to-layer="430" to-port="1" />
+		<edge from-layer="429" from-port="3" to-layer="433" to-port="1" />
 		<edge from-layer="429" from-port="3" to-layer="450" to-port="1" />
 		<edge from-layer="429" from-port="3" to-layer="457" to-port="1" />
 		<edge from-layer="429" from-port="3" to-layer="552" to-port="2" />
@@ -26915,201 +27763,201 @@
 		<edge from-layer="440" from-port="0" to-layer="441" to-port="2" />
 		<edge from-layer="441" from-port="3" to-layer="442" to-port="3" />
 		<edge from-layer="442" from-port="4" to-layer="443" to-port="1" />
-		<edge from-layer="443" from-port="2" to-layer="1117" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="672" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="761" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="850" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="1156" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="681" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="776" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="871" to-port="0" />
 		<edge from-layer="443" from-port="2" to-layer="445" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="1295" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="939" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="578" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="1206" to-port="0" />
-		<edge from-layer="443" from-port="2" to-layer="1028" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="1346" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="966" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="581" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="1251" to-port="0" />
+		<edge from-layer="443" from-port="2" to-layer="1061" to-port="0" />
 		<edge from-layer="444" from-port="0" to-layer="445" to-port="2" />
 		<edge from-layer="445" from-port="3" to-layer="554" to-port="0" />
 		<edge from-layer="446" from-port="0" to-layer="447" to-port="1" />
-		<edge from-layer="447" from-port="2" to-layer="450" to-port="2" />
 		<edge from-layer="447" from-port="2" to-layer="535" to-port="2" />
+		<edge from-layer="447" from-port="2" to-layer="450" to-port="2" />
 		<edge from-layer="448" from-port="0" to-layer="449" to-port="1" />
-		<edge from-layer="449" from-port="2" to-layer="450" to-port="3" />
 		<edge from-layer="449" from-port="2" to-layer="535" to-port="3" />
+		<edge from-layer="449" from-port="2" to-layer="450" to-port="3" />
 		<edge from-layer="450" from-port="4" to-layer="451" to-port="1" />
 		<edge from-layer="451" from-port="2" to-layer="454" to-port="0" />
 		<edge from-layer="452" from-port="0" to-layer="454" to-port="1" />
 		<edge from-layer="453" from-port="0" to-layer="454" to-port="2" />
 		<edge from-layer="454" from-port="3" to-layer="461" to-port="0" />
-		<edge from-layer="455" from-port="0" to-layer="627" to-port="0" />
 		<edge from-layer="455" from-port="0" to-layer="460" to-port="0" />
+		<edge from-layer="455" from-port="0" to-layer="630" to-port="0" />
 		<edge from-layer="456" from-port="0" to-layer="460" to-port="1" />
 		<edge from-layer="456" from-port="0" to-layer="457" to-port="0" />
-		<edge from-layer="457" from-port="2" to-layer="625" to-port="0" />
+		<edge from-layer="457" from-port="2" to-layer="628" to-port="0" />
 		<edge from-layer="457" from-port="2" to-layer="460" to-port="2" />
-		<edge from-layer="457" from-port="2" to-layer="627" to-port="1" />
+		<edge from-layer="457" from-port="2" to-layer="630" to-port="1" />
 		<edge from-layer="458" from-port="0" to-layer="460" to-port="3" />
+		<edge from-layer="459" from-port="0" to-layer="630" to-port="4" />
 		<edge from-layer="459" from-port="0" to-layer="460" to-port="4" />
-		<edge from-layer="459" from-port="0" to-layer="627" to-port="4" />
 		<edge from-layer="460" from-port="5" to-layer="461" to-port="1" />
 		<edge from-layer="461" from-port="2" to-layer="463" to-port="0" />
 		<edge from-layer="462" from-port="0" to-layer="463" to-port="1" />
-		<edge from-layer="463" from-port="2" to-layer="719" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="630" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="1108" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="918" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="1298" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="728" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="823" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="1393" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="633" to-port="0" />
 		<edge from-layer="463" from-port="2" to-layer="520" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="808" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="1075" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="897" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="1342" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="1253" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="986" to-port="0" />
-		<edge from-layer="463" from-port="2" to-layer="1164" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="1203" to-port="0" />
+		<edge from-layer="463" from-port="2" to-layer="1013" to-port="0" />
 		<edge from-layer="464" from-port="0" to-layer="465" to-port="1" />
 		<edge from-layer="465" from-port="2" to-layer="467" to-port="0" />
 		<edge from-layer="466" from-port="0" to-layer="467" to-port="1" />
-		<edge from-layer="467" from-port="2" to-layer="603" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="1371" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="606" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="801" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="706" to-port="0" />
 		<edge from-layer="467" from-port="2" to-layer="496" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="1320" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="697" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="786" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="1053" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="875" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="1142" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="964" to-port="0" />
-		<edge from-layer="467" from-port="2" to-layer="1231" to-port="0" />
-		<edge from-layer="468" from-port="0" to-layer="673" to-port="1" />
+		<edge from-layer="467" from-port="2" to-layer="1086" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="896" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="1181" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="991" to-port="0" />
+		<edge from-layer="467" from-port="2" to-layer="1276" to-port="0" />
+		<edge from-layer="468" from-port="0" to-layer="582" to-port="1" />
 		<edge from-layer="468" from-port="0" to-layer="469" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="1118" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="1029" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="1207" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="579" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="940" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="851" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="1296" to-port="1" />
-		<edge from-layer="468" from-port="0" to-layer="762" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="1157" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="1062" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="1252" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="1347" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="967" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="872" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="777" to-port="1" />
+		<edge from-layer="468" from-port="0" to-layer="682" to-port="1" />
 		<edge from-layer="469" from-port="2" to-layer="471" to-port="0" />
 		<edge from-layer="470" from-port="0" to-layer="471" to-port="1" />
 		<edge from-layer="471" from-port="2" to-layer="473" to-port="0" />
 		<edge from-layer="472" from-port="0" to-layer="473" to-port="1" />
-		<edge from-layer="473" from-port="3" to-layer="474" to-port="0" />
 		<edge from-layer="473" from-port="4" to-layer="479" to-port="0" />
+		<edge from-layer="473" from-port="3" to-layer="474" to-port="0" />
 		<edge from-layer="474" from-port="1" to-layer="477" to-port="0" />
 		<edge from-layer="475" from-port="0" to-layer="477" to-port="1" />
 		<edge from-layer="476" from-port="0" to-layer="477" to-port="2" />
-		<edge from-layer="477" from-port="5" to-layer="483" to-port="0" />
 		<edge from-layer="477" from-port="3" to-layer="480" to-port="0" />
 		<edge from-layer="477" from-port="4" to-layer="478" to-port="0" />
+		<edge from-layer="477" from-port="5" to-layer="483" to-port="0" />
 		<edge from-layer="478" from-port="2" to-layer="481" to-port="0" />
 		<edge from-layer="479" from-port="1" to-layer="480" to-port="1" />
 		<edge from-layer="480" from-port="2" to-layer="481" to-port="1" />
 		<edge from-layer="481" from-port="2" to-layer="482" to-port="0" />
-		<edge from-layer="481" from-port="2" to-layer="588" to-port="1" />
+		<edge from-layer="481" from-port="2" to-layer="591" to-port="1" />
 		<edge from-layer="482" from-port="1" to-layer="483" to-port="1" />
-		<edge from-layer="483" from-port="2" to-layer="579" to-port="0" />
+		<edge from-layer="483" from-port="2" to-layer="582" to-port="0" />
 		<edge from-layer="483" from-port="2" to-layer="485" to-port="0" />
 		<edge from-layer="484" from-port="0" to-layer="485" to-port="1" />
 		<edge from-layer="485" from-port="2" to-layer="487" to-port="0" />
 		<edge from-layer="486" from-port="0" to-layer="487" to-port="1" />
 		<edge from-layer="487" from-port="2" to-layer="489" to-port="0" />
-		<edge from-layer="488" from-port="0" to-layer="1315" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="692" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="598" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="870" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="1226" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="959" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="1081" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="1271" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="1366" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="986" to-port="1" />
 		<edge from-layer="488" from-port="0" to-layer="489" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="1137" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="1048" to-port="1" />
-		<edge from-layer="488" from-port="0" to-layer="781" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="891" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="1176" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="601" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="701" to-port="1" />
+		<edge from-layer="488" from-port="0" to-layer="796" to-port="1" />
 		<edge from-layer="489" from-port="2" to-layer="491" to-port="0" />
-		<edge from-layer="490" from-port="0" to-layer="782" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="1138" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="599" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="1272" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="1082" to-port="1" />
 		<edge from-layer="490" from-port="0" to-layer="491" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="1227" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="1049" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="960" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="871" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="693" to-port="1" />
-		<edge from-layer="490" from-port="0" to-layer="1316" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="1177" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="602" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="797" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="987" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="702" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="1367" to-port="1" />
+		<edge from-layer="490" from-port="0" to-layer="892" to-port="1" />
 		<edge from-layer="491" from-port="2" to-layer="492" to-port="0" />
 		<edge from-layer="492" from-port="1" to-layer="493" to-port="0" />
 		<edge from-layer="493" from-port="2" to-layer="495" to-port="0" />
+		<edge from-layer="494" from-port="0" to-layer="1180" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="990" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="605" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="705" to-port="1" />
 		<edge from-layer="494" from-port="0" to-layer="495" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="785" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="1319" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="1141" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="696" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="874" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="963" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="602" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="1230" to-port="1" />
-		<edge from-layer="494" from-port="0" to-layer="1052" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="1370" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="1085" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="1275" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="895" to-port="1" />
+		<edge from-layer="494" from-port="0" to-layer="800" to-port="1" />
 		<edge from-layer="495" from-port="2" to-layer="496" to-port="1" />
 		<edge from-layer="496" from-port="2" to-layer="498" to-port="0" />
 		<edge from-layer="497" from-port="0" to-layer="498" to-port="1" />
-		<edge from-layer="498" from-port="4" to-layer="504" to-port="0" />
 		<edge from-layer="498" from-port="3" to-layer="499" to-port="0" />
+		<edge from-layer="498" from-port="4" to-layer="504" to-port="0" />
 		<edge from-layer="499" from-port="1" to-layer="502" to-port="0" />
 		<edge from-layer="500" from-port="0" to-layer="502" to-port="1" />
 		<edge from-layer="501" from-port="0" to-layer="502" to-port="2" />
-		<edge from-layer="502" from-port="4" to-layer="503" to-port="0" />
-		<edge from-layer="502" from-port="5" to-layer="508" to-port="0" />
 		<edge from-layer="502" from-port="3" to-layer="505" to-port="0" />
+		<edge from-layer="502" from-port="5" to-layer="508" to-port="0" />
+		<edge from-layer="502" from-port="4" to-layer="503" to-port="0" />
 		<edge from-layer="503" from-port="2" to-layer="506" to-port="0" />
 		<edge from-layer="504" from-port="1" to-layer="505" to-port="1" />
 		<edge from-layer="505" from-port="2" to-layer="506" to-port="1" />
 		<edge from-layer="506" from-port="2" to-layer="507" to-port="0" />
-		<edge from-layer="506" from-port="2" to-layer="610" to-port="1" />
+		<edge from-layer="506" from-port="2" to-layer="613" to-port="1" />
 		<edge from-layer="507" from-port="1" to-layer="508" to-port="1" />
-		<edge from-layer="508" from-port="2" to-layer="601" to-port="1" />
 		<edge from-layer="508" from-port="2" to-layer="510" to-port="0" />
+		<edge from-layer="508" from-port="2" to-layer="604" to-port="1" />
 		<edge from-layer="509" from-port="0" to-layer="510" to-port="1" />
 		<edge from-layer="510" from-port="2" to-layer="512" to-port="0" />
 		<edge from-layer="511" from-port="0" to-layer="512" to-port="1" />
 		<edge from-layer="512" from-port="2" to-layer="514" to-port="0" />
-		<edge from-layer="513" from-port="0" to-layer="1159" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="1103" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="818" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="1198" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="623" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="1008" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="1388" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="913" to-port="1" />
 		<edge from-layer="513" from-port="0" to-layer="514" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="892" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="620" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="981" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="1337" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="803" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="714" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="1070" to-port="1" />
-		<edge from-layer="513" from-port="0" to-layer="1248" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="1293" to-port="1" />
+		<edge from-layer="513" from-port="0" to-layer="723" to-port="1" />
 		<edge from-layer="514" from-port="2" to-layer="516" to-port="0" />
-		<edge from-layer="515" from-port="0" to-layer="621" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="893" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="1104" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="724" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="1294" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="914" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="1009" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="1199" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="1389" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="624" to-port="1" />
 		<edge from-layer="515" from-port="0" to-layer="516" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="1249" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="715" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="804" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="1338" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="1160" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="1071" to-port="1" />
-		<edge from-layer="515" from-port="0" to-layer="982" to-port="1" />
+		<edge from-layer="515" from-port="0" to-layer="819" to-port="1" />
 		<edge from-layer="516" from-port="2" to-layer="517" to-port="0" />
 		<edge from-layer="517" from-port="1" to-layer="519" to-port="0" />
 		<edge from-layer="518" from-port="0" to-layer="519" to-port="1" />
-		<edge from-layer="518" from-port="0" to-layer="628" to-port="0" />
+		<edge from-layer="518" from-port="0" to-layer="631" to-port="0" />
 		<edge from-layer="519" from-port="2" to-layer="520" to-port="1" />
 		<edge from-layer="520" from-port="2" to-layer="523" to-port="0" />
 		<edge from-layer="521" from-port="0" to-layer="523" to-port="1" />
-		<edge from-layer="522" from-port="0" to-layer="721" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="899" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="1344" to-port="2" />
 		<edge from-layer="522" from-port="0" to-layer="523" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="810" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="632" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="1077" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="1255" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="988" to-port="2" />
-		<edge from-layer="522" from-port="0" to-layer="1166" to-port="2" />
-		<edge from-layer="523" from-port="3" to-layer="524" to-port="0" />
+		<edge from-layer="522" from-port="0" to-layer="1395" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="1300" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="730" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="920" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="635" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="825" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="1205" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="1110" to-port="2" />
+		<edge from-layer="522" from-port="0" to-layer="1015" to-port="2" />
 		<edge from-layer="523" from-port="4" to-layer="530" to-port="0" />
+		<edge from-layer="523" from-port="3" to-layer="524" to-port="0" />
 		<edge from-layer="524" from-port="1" to-layer="527" to-port="0" />
 		<edge from-layer="525" from-port="0" to-layer="527" to-port="1" />
 		<edge from-layer="526" from-port="0" to-layer="527" to-port="2" />
-		<edge from-layer="527" from-port="3" to-layer="531" to-port="0" />
 		<edge from-layer="527" from-port="4" to-layer="529" to-port="0" />
+		<edge from-layer="527" from-port="3" to-layer="531" to-port="0" />
 		<edge from-layer="527" from-port="5" to-layer="540" to-port="0" />
 		<edge from-layer="528" from-port="0" to-layer="529" to-port="1" />
 		<edge from-layer="529" from-port="2" to-layer="532" to-port="0" />
@@ -27123,960 +27971,934 @@
 		<edge from-layer="535" from-port="4" to-layer="536" to-port="1" />
 		<edge from-layer="536" from-port="2" to-layer="537" to-port="1" />
 		<edge from-layer="537" from-port="2" to-layer="538" to-port="1" />
-		<edge from-layer="538" from-port="2" to-layer="637" to-port="1" />
+		<edge from-layer="538" from-port="2" to-layer="640" to-port="1" />
 		<edge from-layer="538" from-port="2" to-layer="539" to-port="0" />
 		<edge from-layer="539" from-port="1" to-layer="540" to-port="1" />
+		<edge from-layer="540" from-port="2" to-layer="626" to-port="1" />
 		<edge from-layer="540" from-port="2" to-layer="542" to-port="0" />
-		<edge from-layer="540" from-port="2" to-layer="623" to-port="1" />
 		<edge from-layer="541" from-port="0" to-layer="542" to-port="1" />
 		<edge from-layer="542" from-port="2" to-layer="544" to-port="0" />
 		<edge from-layer="543" from-port="0" to-layer="544" to-port="1" />
 		<edge from-layer="544" from-port="2" to-layer="546" to-port="0" />
-		<edge from-layer="545" from-port="0" to-layer="1092" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="1270" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="1315" to-port="1" />
 		<edge from-layer="545" from-port="0" to-layer="546" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="1359" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="914" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="1003" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="825" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="647" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="1181" to-port="1" />
-		<edge from-layer="545" from-port="0" to-layer="736" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="1410" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="745" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="935" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="1220" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="840" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="650" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="1030" to-port="1" />
+		<edge from-layer="545" from-port="0" to-layer="1125" to-port="1" />
 		<edge from-layer="546" from-port="2" to-layer="548" to-port="0" />
-		<edge from-layer="547" from-port="0" to-layer="1182" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="737" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="1271" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="1031" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="746" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="651" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="936" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="1316" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="1126" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="1221" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="1411" to-port="1" />
 		<edge from-layer="547" from-port="0" to-layer="548" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="1004" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="1360" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="1093" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="826" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="648" to-port="1" />
-		<edge from-layer="547" from-port="0" to-layer="915" to-port="1" />
+		<edge from-layer="547" from-port="0" to-layer="841" to-port="1" />
 		<edge from-layer="548" from-port="2" to-layer="549" to-port="0" />
 		<edge from-layer="549" from-port="1" to-layer="553" to-port="0" />
 		<edge from-layer="550" from-port="0" to-layer="552" to-port="1" />
 		<edge from-layer="551" from-port="0" to-layer="552" to-port="3" />
-		<edge from-layer="552" from-port="5" to-layer="739" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="917" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="1006" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="1273" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="1184" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="1362" to-port="1" />
 		<edge from-layer="552" from-port="5" to-layer="553" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="650" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="1095" to-port="1" />
-		<edge from-layer="552" from-port="5" to-layer="828" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="748" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="653" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="843" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="938" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="1033" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="1128" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="1223" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="1318" to-port="1" />
+		<edge from-layer="552" from-port="5" to-layer="1413" to-port="1" />
 		<edge from-layer="553" from-port="2" to-layer="554" to-port="1" />
-		<edge from-layer="554" from-port="2" to-layer="571" to-port="0" />
-		<edge from-layer="554" from-port="2" to-layer="561" to-port="0" />
-		<edge from-layer="555" from-port="0" to-layer="557" to-port="1" />
-		<edge from-layer="556" from-port="0" to-layer="557" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="1011" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="1288" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="922" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="932" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="744" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="571" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="1278" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="665" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="1199" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="1021" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="1189" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="754" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="655" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="1110" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="833" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="1100" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="1377" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="1367" to-port="1" />
-		<edge from-layer="557" from-port="3" to-layer="843" to-port="2" />
-		<edge from-layer="557" from-port="3" to-layer="561" to-port="1" />
-		<edge from-layer="558" from-port="0" to-layer="561" to-port="2" />
-		<edge from-layer="559" from-port="0" to-layer="561" to-port="3" />
-		<edge from-layer="560" from-port="0" to-layer="561" to-port="4" />
-		<edge from-layer="561" from-port="5" to-layer="562" to-port="0" />
-		<edge from-layer="562" from-port="1" to-layer="565" to-port="0" />
-		<edge from-layer="562" from-port="1" to-layer="567" to-port="1" />
-		<edge from-layer="563" from-port="0" to-layer="564" to-port="2" />
-		<edge from-layer="564" from-port="3" to-layer="565" to-port="1" />
-		<edge from-layer="565" from-port="2" to-layer="574" to-port="0" />
-		<edge from-layer="566" from-port="0" to-layer="567" to-port="0" />
-		<edge from-layer="567" from-port="2" to-layer="573" to-port="0" />
-		<edge from-layer="568" from-port="0" to-layer="571" to-port="1" />
-		<edge from-layer="569" from-port="0" to-layer="571" to-port="3" />
-		<edge from-layer="570" from-port="0" to-layer="571" to-port="4" />
-		<edge from-layer="571" from-port="5" to-layer="572" to-port="0" />
-		<edge from-layer="572" from-port="1" to-layer="573" to-port="1" />
-		<edge from-layer="573" from-port="2" to-layer="574" to-port="1" />
-		<edge from-layer="574" from-port="2" to-layer="576" to-port="0" />
-		<edge from-layer="575" from-port="0" to-layer="576" to-port="1" />
-		<edge from-layer="576" from-port="2" to-layer="1383" to-port="0" />
-		<edge from-layer="577" from-port="0" to-layer="578" to-port="2" />
-		<edge from-layer="578" from-port="3" to-layer="651" to-port="0" />
-		<edge from-layer="579" from-port="2" to-layer="581" to-port="0" />
-		<edge from-layer="580" from-port="0" to-layer="581" to-port="1" />
-		<edge from-layer="581" from-port="2" to-layer="583" to-port="0" />
-		<edge from-layer="582" from-port="0" to-layer="583" to-port="1" />
-		<edge from-layer="583" from-port="3" to-layer="584" to-port="0" />
-		<edge from-layer="583" from-port="4" to-layer="589" to-port="0" />
-		<edge from-layer="584" from-port="1" to-layer="587" to-port="0" />
-		<edge from-layer="585" from-port="0" to-layer="587" to-port="1" />
-		<edge from-layer="586" from-port="0" to-layer="587" to-port="2" />
-		<edge from-layer="587" from-port="3" to-layer="590" to-port="0" />
-		<edge from-layer="587" from-port="5" to-layer="593" to-port="0" />
-		<edge from-layer="587" from-port="4" to-layer="588" to-port="0" />
-		<edge from-layer="588" from-port="2" to-layer="591" to-port="0" />
-		<edge from-layer="589" from-port="1" to-layer="590" to-port="1" />
-		<edge from-layer="590" from-port="2" to-layer="591" to-port="1" />
-		<edge from-layer="591" from-port="2" to-layer="682" to-port="1" />
-		<edge from-layer="591" from-port="2" to-layer="592" to-port="0" />
+		<edge from-layer="554" from-port="2" to-layer="559" to-port="0" />
+		<edge from-layer="554" from-port="2" to-layer="574" to-port="0" />
+		<edge from-layer="555" from-port="0" to-layer="559" to-port="1" />
+		<edge from-layer="556" from-port="0" to-layer="559" to-port="2" />
+		<edge from-layer="557" from-port="0" to-layer="559" to-port="3" />
+		<edge from-layer="558" from-port="0" to-layer="559" to-port="4" />
+		<edge from-layer="559" from-port="5" to-layer="561" to-port="0" />
+		<edge from-layer="560" from-port="0" to-layer="561" to-port="1" />
+		<edge from-layer="561" from-port="2" to-layer="563" to-port="0" />
+		<edge from-layer="562" from-port="0" to-layer="563" to-port="1" />
+		<edge from-layer="563" from-port="2" to-layer="564" to-port="0" />
+		<edge from-layer="564" from-port="1" to-layer="569" to-port="1" />
+		<edge from-layer="564" from-port="1" to-layer="567" to-port="0" />
+		<edge from-layer="565" from-port="0" to-layer="566" to-port="2" />
+		<edge from-layer="566" from-port="3" to-layer="567" to-port="1" />
+		<edge from-layer="567" from-port="2" to-layer="577" to-port="0" />
+		<edge from-layer="568" from-port="0" to-layer="569" to-port="0" />
+		<edge from-layer="569" from-port="2" to-layer="576" to-port="0" />
+		<edge from-layer="570" from-port="0" to-layer="574" to-port="1" />
+		<edge from-layer="571" from-port="0" to-layer="574" to-port="2" />
+		<edge from-layer="572" from-port="0" to-layer="574" to-port="3" />
+		<edge from-layer="573" from-port="0" to-layer="574" to-port="4" />
+		<edge from-layer="574" from-port="5" to-layer="575" to-port="0" />
+		<edge from-layer="575" from-port="1" to-layer="576" to-port="1" />
+		<edge from-layer="576" from-port="2" to-layer="577" to-port="1" />
+		<edge from-layer="577" from-port="2" to-layer="579" to-port="0" />
+		<edge from-layer="578" from-port="0" to-layer="579" to-port="1" />
+		<edge from-layer="579" from-port="2" to-layer="1440" to-port="0" />
+		<edge from-layer="580" from-port="0" to-layer="581" to-port="2" />
+		<edge from-layer="581" from-port="3" to-layer="654" to-port="0" />
+		<edge from-layer="582" from-port="2" to-layer="584" to-port="0" />
+		<edge from-layer="583" from-port="0" to-layer="584" to-port="1" />
+		<edge from-layer="584" from-port="2" to-layer="586" to-port="0" />
+		<edge from-layer="585" from-port="0" to-layer="586" to-port="1" />
+		<edge from-layer="586" from-port="3" to-layer="587" to-port="0" />
+		<edge from-layer="586" from-port="4" to-layer="592" to-port="0" />
+		<edge from-layer="587" from-port="1" to-layer="590" to-port="0" />
+		<edge from-layer="588" from-port="0" to-layer="590" to-port="1" />
+		<edge from-layer="589" from-port="0" to-layer="590" to-port="2" />
+		<edge from-layer="590" from-port="4" to-layer="591" to-port="0" />
+		<edge from-layer="590" from-port="5" to-layer="596" to-port="0" />
+		<edge from-layer="590" from-port="3" to-layer="593" to-port="0" />
+		<edge from-layer="591" from-port="2" to-layer="594" to-port="0" />
 		<edge from-layer="592" from-port="1" to-layer="593" to-port="1" />
-		<edge from-layer="593" from-port="2" to-layer="673" to-port="0" />
-		<edge from-layer="593" from-port="2" to-layer="595" to-port="0" />
-		<edge from-layer="594" from-port="0" to-layer="595" to-port="1" />
-		<edge from-layer="595" from-port="2" to-layer="597" to-port="0" />
-		<edge from-layer="596" from-port="0" to-layer="597" to-port="1" />
-		<edge from-layer="597" from-port="2" to-layer="598" to-port="0" />
-		<edge from-layer="598" from-port="2" to-layer="599" to-port="0" />
-		<edge from-layer="599" from-port="2" to-layer="600" to-port="0" />
-		<edge from-layer="600" from-port="1" to-layer="601" to-port="0" />
+		<edge from-layer="593" from-port="2" to-layer="594" to-port="1" />
+		<edge from-layer="594" from-port="2" to-layer="691" to-port="1" />
+		<edge from-layer="594" from-port="2" to-layer="595" to-port="0" />
+		<edge from-layer="595" from-port="1" to-layer="596" to-port="1" />
+		<edge from-layer="596" from-port="2" to-layer="682" to-port="0" />
+		<edge from-layer="596" from-port="2" to-layer="598" to-port="0" />
+		<edge from-layer="597" from-port="0" to-layer="598" to-port="1" />
+		<edge from-layer="598" from-port="2" to-layer="600" to-port="0" />
+		<edge from-layer="599" from-port="0" to-layer="600" to-port="1" />
+		<edge from-layer="600" from-port="2" to-layer="601" to-port="0" />
 		<edge from-layer="601" from-port="2" to-layer="602" to-port="0" />
-		<edge from-layer="602" from-port="2" to-layer="603" to-port="1" />
-		<edge from-layer="603" from-port="2" to-layer="605" to-port="0" />
-		<edge from-layer="604" from-port="0" to-layer="605" to-port="1" />
-		<edge from-layer="605" from-port="4" to-layer="611" to-port="0" />
-		<edge from-layer="605" from-port="3" to-layer="606" to-port="0" />
-		<edge from-layer="606" from-port="1" to-layer="609" to-port="0" />
-		<edge from-layer="607" from-port="0" to-layer="609" to-port="1" />
-		<edge from-layer="608" from-port="0" to-layer="609" to-port="2" />
-		<edge from-layer="609" from-port="5" to-layer="615" to-port="0" />
-		<edge from-layer="609" from-port="4" to-layer="610" to-port="0" />
-		<edge from-layer="609" from-port="3" to-layer="612" to-port="0" />
-		<edge from-layer="610" from-port="2" to-layer="613" to-port="0" />
-		<edge from-layer="611" from-port="1" to-layer="612" to-port="1" />
-		<edge from-layer="612" from-port="2" to-layer="613" to-port="1" />
-		<edge from-layer="613" from-port="2" to-layer="614" to-port="0" />
-		<edge from-layer="613" from-port="2" to-layer="704" to-port="1" />
+		<edge from-layer="602" from-port="2" to-layer="603" to-port="0" />
+		<edge from-layer="603" from-port="1" to-layer="604" to-port="0" />
+		<edge from-layer="604" from-port="2" to-layer="605" to-port="0" />
+		<edge from-layer="605" from-port="2" to-layer="606" to-port="1" />
+		<edge from-layer="606" from-port="2" to-layer="608" to-port="0" />
+		<edge from-layer="607" from-port="0" to-layer="608" to-port="1" />
+		<edge from-layer="608" from-port="3" to-layer="609" to-port="0" />
+		<edge from-layer="608" from-port="4" to-layer="614" to-port="0" />
+		<edge from-layer="609" from-port="1" to-layer="612" to-port="0" />
+		<edge from-layer="610" from-port="0" to-layer="612" to-port="1" />
+		<edge from-layer="611" from-port="0" to-layer="612" to-port="2" />
+		<edge from-layer="612" from-port="3" to-layer="615" to-port="0" />
+		<edge from-layer="612" from-port="5" to-layer="618" to-port="0" />
+		<edge from-layer="612" from-port="4" to-layer="613" to-port="0" />
+		<edge from-layer="613" from-port="2" to-layer="616" to-port="0" />
 		<edge from-layer="614" from-port="1" to-layer="615" to-port="1" />
-		<edge from-layer="615" from-port="2" to-layer="695" to-port="1" />
-		<edge from-layer="615" from-port="2" to-layer="617" to-port="0" />
-		<edge from-layer="616" from-port="0" to-layer="617" to-port="1" />
-		<edge from-layer="617" from-port="2" to-layer="619" to-port="0" />
-		<edge from-layer="618" from-port="0" to-layer="619" to-port="1" />
-		<edge from-layer="619" from-port="2" to-layer="620" to-port="0" />
-		<edge from-layer="620" from-port="2" to-layer="621" to-port="0" />
-		<edge from-layer="621" from-port="2" to-layer="622" to-port="0" />
-		<edge from-layer="622" from-port="1" to-layer="623" to-port="0" />
-		<edge from-layer="623" from-port="2" to-layer="629" to-port="0" />
-		<edge from-layer="624" from-port="0" to-layer="625" to-port="1" />
-		<edge from-layer="625" from-port="2" to-layer="627" to-port="2" />
-		<edge from-layer="626" from-port="0" to-layer="627" to-port="3" />
-		<edge from-layer="627" from-port="5" to-layer="628" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="629" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="896" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="1341" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="807" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="1163" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="985" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="1252" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="718" to-port="1" />
-		<edge from-layer="628" from-port="2" to-layer="1074" to-port="1" />
-		<edge from-layer="629" from-port="2" to-layer="630" to-port="1" />
-		<edge from-layer="630" from-port="2" to-layer="632" to-port="0" />
-		<edge from-layer="631" from-port="0" to-layer="632" to-port="1" />
-		<edge from-layer="632" from-port="4" to-layer="638" to-port="0" />
-		<edge from-layer="632" from-port="3" to-layer="633" to-port="0" />
-		<edge from-layer="633" from-port="1" to-layer="636" to-port="0" />
-		<edge from-layer="634" from-port="0" to-layer="636" to-port="1" />
-		<edge from-layer="635" from-port="0" to-layer="636" to-port="2" />
-		<edge from-layer="636" from-port="5" to-layer="642" to-port="0" />
-		<edge from-layer="636" from-port="3" to-layer="639" to-port="0" />
-		<edge from-layer="636" from-port="4" to-layer="637" to-port="0" />
-		<edge from-layer="637" from-port="2" to-layer="640" to-port="0" />
-		<edge from-layer="638" from-port="1" to-layer="639" to-port="1" />
-		<edge from-layer="639" from-port="2" to-layer="640" to-port="1" />
-		<edge from-layer="640" from-port="2" to-layer="641" to-port="0" />
-		<edge from-layer="640" from-port="2" to-layer="726" to-port="1" />
+		<edge from-layer="615" from-port="2" to-layer="616" to-port="1" />
+		<edge from-layer="616" from-port="2" to-layer="713" to-port="1" />
+		<edge from-layer="616" from-port="2" to-layer="617" to-port="0" />
+		<edge from-layer="617" from-port="1" to-layer="618" to-port="1" />
+		<edge from-layer="618" from-port="2" to-layer="704" to-port="1" />
+		<edge from-layer="618" from-port="2" to-layer="620" to-port="0" />
+		<edge from-layer="619" from-port="0" to-layer="620" to-port="1" />
+		<edge from-layer="620" from-port="2" to-layer="622" to-port="0" />
+		<edge from-layer="621" from-port="0" to-layer="622" to-port="1" />
+		<edge from-layer="622" from-port="2" to-layer="623" to-port="0" />
+		<edge from-layer="623" from-port="2" to-layer="624" to-port="0" />
+		<edge from-layer="624" from-port="2" to-layer="625" to-port="0" />
+		<edge from-layer="625" from-port="1" to-layer="626" to-port="0" />
+		<edge from-layer="626" from-port="2" to-layer="632" to-port="0" />
+		<edge from-layer="627" from-port="0" to-layer="628" to-port="1" />
+		<edge from-layer="628" from-port="2" to-layer="630" to-port="2" />
+		<edge from-layer="629" from-port="0" to-layer="630" to-port="3" />
+		<edge from-layer="630" from-port="5" to-layer="631" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="1012" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="1297" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="632" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="727" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="1107" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="1202" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="822" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="917" to-port="1" />
+		<edge from-layer="631" from-port="2" to-layer="1392" to-port="1" />
+		<edge from-layer="632" from-port="2" to-layer="633" to-port="1" />
+		<edge from-layer="633" from-port="2" to-layer="635" to-port="0" />
+		<edge from-layer="634" from-port="0" to-layer="635" to-port="1" />
+		<edge from-layer="635" from-port="3" to-layer="636" to-port="0" />
+		<edge from-layer="635" from-port="4" to-layer="641" to-port="0" />
+		<edge from-layer="636" from-port="1" to-layer="639" to-port="0" />
+		<edge from-layer="637" from-port="0" to-layer="639" to-port="1" />
+		<edge from-layer="638" from-port="0" to-layer="639" to-port="2" />
+		<edge from-layer="639" from-port="4" to-layer="640" to-port="0" />
+		<edge from-layer="639" from-port="3" to-layer="642" to-port="0" />
+		<edge from-layer="639" from-port="5" to-layer="645" to-port="0" />
+		<edge from-layer="640" from-port="2" to-layer="643" to-port="0" />
 		<edge from-layer="641" from-port="1" to-layer="642" to-port="1" />
-		<edge from-layer="642" from-port="2" to-layer="717" to-port="1" />
-		<edge from-layer="642" from-port="2" to-layer="644" to-port="0" />
-		<edge from-layer="643" from-port="0" to-layer="644" to-port="1" />
-		<edge from-layer="644" from-port="2" to-layer="646" to-port="0" />
-		<edge from-layer="645" from-port="0" to-layer="646" to-port="1" />
-		<edge from-layer="646" from-port="2" to-layer="647" to-port="0" />
-		<edge from-layer="647" from-port="2" to-layer="648" to-port="0" />
-		<edge from-layer="648" from-port="2" to-layer="649" to-port="0" />
-		<edge from-layer="649" from-port="1" to-layer="650" to-port="0" />
-		<edge from-layer="650" from-port="2" to-layer="651" to-port="1" />
-		<edge from-layer="651" from-port="2" to-layer="665" to-port="0" />
-		<edge from-layer="651" from-port="2" to-layer="655" to-port="0" />
-		<edge from-layer="652" from-port="0" to-layer="655" to-port="2" />
-		<edge from-layer="653" from-port="0" to-layer="655" to-port="3" />
-		<edge from-layer="654" from-port="0" to-layer="655" to-port="4" />
-		<edge from-layer="655" from-port="5" to-layer="656" to-port="0" />
-		<edge from-layer="656" from-port="1" to-layer="661" to-port="1" />
-		<edge from-layer="656" from-port="1" to-layer="659" to-port="0" />
-		<edge from-layer="657" from-port="0" to-layer="658" to-port="2" />
-		<edge from-layer="658" from-port="3" to-layer="659" to-port="1" />
-		<edge from-layer="659" from-port="2" to-layer="668" to-port="0" />
-		<edge from-layer="660" from-port="0" to-layer="661" to-port="0" />
-		<edge from-layer="661" from-port="2" to-layer="667" to-port="0" />
-		<edge from-layer="662" from-port="0" to-layer="665" to-port="1" />
-		<edge from-layer="663" from-port="0" to-layer="665" to-port="3" />
-		<edge from-layer="664" from-port="0" to-layer="665" to-port="4" />
-		<edge from-layer="665" from-port="5" to-layer="666" to-port="0" />
-		<edge from-layer="666" from-port="1" to-layer="667" to-port="1" />
-		<edge from-layer="667" from-port="2" to-layer="668" to-port="1" />
-		<edge from-layer="668" from-port="2" to-layer="670" to-port="0" />
-		<edge from-layer="669" from-port="0" to-layer="670" to-port="1" />
-		<edge from-layer="670" from-port="2" to-layer="1383" to-port="1" />
-		<edge from-layer="671" from-port="0" to-layer="672" to-port="2" />
-		<edge from-layer="672" from-port="3" to-layer="740" to-port="0" />
-		<edge from-layer="673" from-port="2" to-layer="675" to-port="0" />
-		<edge from-layer="674" from-port="0" to-layer="675" to-port="1" />
-		<edge from-layer="675" from-port="2" to-layer="677" to-port="0" />
-		<edge from-layer="676" from-port="0" to-layer="677" to-port="1" />
-		<edge from-layer="677" from-port="4" to-layer="683" to-port="0" />
-		<edge from-layer="677" from-port="3" to-layer="678" to-port="0" />
-		<edge from-layer="678" from-port="1" to-layer="681" to-port="0" />
-		<edge from-layer="679" from-port="0" to-layer="681" to-port="1" />
+		<edge from-layer="642" from-port="2" to-layer="643" to-port="1" />
+		<edge from-layer="643" from-port="2" to-layer="735" to-port="1" />
+		<edge from-layer="643" from-port="2" to-layer="644" to-port="0" />
+		<edge from-layer="644" from-port="1" to-layer="645" to-port="1" />
+		<edge from-layer="645" from-port="2" to-layer="647" to-port="0" />
+		<edge from-layer="645" from-port="2" to-layer="726" to-port="1" />
+		<edge from-layer="646" from-port="0" to-layer="647" to-port="1" />
+		<edge from-layer="647" from-port="2" to-layer="649" to-port="0" />
+		<edge from-layer="648" from-port="0" to-layer="649" to-port="1" />
+		<edge from-layer="649" from-port="2" to-layer="650" to-port="0" />
+		<edge from-layer="650" from-port="2" to-layer="651" to-port="0" />
+		<edge from-layer="651" from-port="2" to-layer="652" to-port="0" />
+		<edge from-layer="652" from-port="1" to-layer="653" to-port="0" />
+		<edge from-layer="653" from-port="2" to-layer="654" to-port="1" />
+		<edge from-layer="654" from-port="2" to-layer="674" to-port="0" />
+		<edge from-layer="654" from-port="2" to-layer="659" to-port="0" />
+		<edge from-layer="655" from-port="0" to-layer="659" to-port="1" />
+		<edge from-layer="656" from-port="0" to-layer="659" to-port="2" />
+		<edge from-layer="657" from-port="0" to-layer="659" to-port="3" />
+		<edge from-layer="658" from-port="0" to-layer="659" to-port="4" />
+		<edge from-layer="659" from-port="5" to-layer="661" to-port="0" />
+		<edge from-layer="660" from-port="0" to-layer="661" to-port="1" />
+		<edge from-layer="661" from-port="2" to-layer="663" to-port="0" />
+		<edge from-layer="662" from-port="0" to-layer="663" to-port="1" />
+		<edge from-layer="663" from-port="2" to-layer="664" to-port="0" />
+		<edge from-layer="664" from-port="1" to-layer="667" to-port="0" />
+		<edge from-layer="664" from-port="1" to-layer="669" to-port="1" />
+		<edge from-layer="665" from-port="0" to-layer="666" to-port="2" />
+		<edge from-layer="666" from-port="3" to-layer="667" to-port="1" />
+		<edge from-layer="667" from-port="2" to-layer="677" to-port="0" />
+		<edge from-layer="668" from-port="0" to-layer="669" to-port="0" />
+		<edge from-layer="669" from-port="2" to-layer="676" to-port="0" />
+		<edge from-layer="670" from-port="0" to-layer="674" to-port="1" />
+		<edge from-layer="671" from-port="0" to-layer="674" to-port="2" />
+		<edge from-layer="672" from-port="0" to-layer="674" to-port="3" />
+		<edge from-layer="673" from-port="0" to-layer="674" to-port="4" />
+		<edge from-layer="674" from-port="5" to-layer="675" to-port="0" />
+		<edge from-layer="675" from-port="1" to-layer="676" to-port="1" />
+		<edge from-layer="676" from-port="2" to-layer="677" to-port="1" />
+		<edge from-layer="677" from-port="2" to-layer="679" to-port="0" />
+		<edge from-layer="678" from-port="0" to-layer="679" to-port="1" />
+		<edge from-layer="679" from-port="2" to-layer="1440" to-port="1" />
 		<edge from-layer="680" from-port="0" to-layer="681" to-port="2" />
-		<edge from-layer="681" from-port="4" to-layer="682" to-port="0" />
-		<edge from-layer="681" from-port="3" to-layer="684" to-port="0" />
-		<edge from-layer="681" from-port="5" to-layer="687" to-port="0" />
-		<edge from-layer="682" from-port="2" to-layer="685" to-port="0" />
-		<edge from-layer="683" from-port="1" to-layer="684" to-port="1" />
-		<edge from-layer="684" from-port="2" to-layer="685" to-port="1" />
-		<edge from-layer="685" from-port="2" to-layer="771" to-port="1" />
-		<edge from-layer="685" from-port="2" to-layer="686" to-port="0" />
-		<edge from-layer="686" from-port="1" to-layer="687" to-port="1" />
-		<edge from-layer="687" from-port="2" to-layer="689" to-port="0" />
-		<edge from-layer="687" from-port="2" to-layer="762" to-port="0" />
-		<edge from-layer="688" from-port="0" to-layer="689" to-port="1" />
-		<edge from-layer="689" from-port="2" to-layer="691" to-port="0" />
-		<edge from-layer="690" from-port="0" to-layer="691" to-port="1" />
-		<edge from-layer="691" from-port="2" to-layer="692" to-port="0" />
-		<edge from-layer="692" from-port="2" to-layer="693" to-port="0" />
-		<edge from-layer="693" from-port="2" to-layer="694" to-port="0" />
-		<edge from-layer="694" from-port="1" to-layer="695" to-port="0" />
-		<edge from-layer="695" from-port="2" to-layer="696" to-port="0" />
-		<edge from-layer="696" from-port="2" to-layer="697" to-port="1" />
-		<edge from-layer="697" from-port="2" to-layer="699" to-port="0" />
-		<edge from-layer="698" from-port="0" to-layer="699" to-port="1" />
-		<edge from-layer="699" from-port="3" to-layer="700" to-port="0" />
-		<edge from-layer="699" from-port="4" to-layer="705" to-port="0" />
-		<edge from-layer="700" from-port="1" to-layer="703" to-port="0" />
-		<edge from-layer="701" from-port="0" to-layer="703" to-port="1" />
-		<edge from-layer="702" from-port="0" to-layer="703" to-port="2" />
-		<edge from-layer="703" from-port="3" to-layer="706" to-port="0" />
-		<edge from-layer="703" from-port="5" to-layer="709" to-port="0" />
-		<edge from-layer="703" from-port="4" to-layer="704" to-port="0" />
-		<edge from-layer="704" from-port="2" to-layer="707" to-port="0" />
-		<edge from-layer="705" from-port="1" to-layer="706" to-port="1" />
-		<edge from-layer="706" from-port="2" to-layer="707" to-port="1" />
-		<edge from-layer="707" from-port="2" to-layer="708" to-port="0" />
-		<edge from-layer="707" from-port="2" to-layer="793" to-port="1" />
-		<edge from-layer="708" from-port="1" to-layer="709" to-port="1" />
-		<edge from-layer="709" from-port="2" to-layer="784" to-port="1" />
-		<edge from-layer="709" from-port="2" to-layer="711" to-port="0" />
-		<edge from-layer="710" from-port="0" to-layer="711" to-port="1" />
-		<edge from-layer="711" from-port="2" to-layer="713" to-port="0" />
-		<edge from-layer="712" from-port="0" to-layer="713" to-port="1" />
-		<edge from-layer="713" from-port="2" to-layer="714" to-port="0" />
-		<edge from-layer="714" from-port="2" to-layer="715" to-port="0" />
-		<edge from-layer="715" from-port="2" to-layer="716" to-port="0" />
-		<edge from-layer="716" from-port="1" to-layer="717" to-port="0" />
-		<edge from-layer="717" from-port="2" to-layer="718" to-port="0" />
-		<edge from-layer="718" from-port="2" to-layer="719" to-port="1" />
-		<edge from-layer="719" from-port="2" to-layer="721" to-port="0" />
-		<edge from-layer="720" from-port="0" to-layer="721" to-port="1" />
-		<edge from-layer="721" from-port="4" to-layer="727" to-port="0" />
-		<edge from-layer="721" from-port="3" to-layer="722" to-port="0" />
-		<edge from-layer="722" from-port="1" to-layer="725" to-port="0" />
-		<edge from-layer="723" from-port="0" to-layer="725" to-port="1" />
-		<edge from-layer="724" from-port="0" to-layer="725" to-port="2" />
-		<edge from-layer="725" from-port="5" to-layer="731" to-port="0" />
-		<edge from-layer="725" from-port="3" to-layer="728" to-port="0" />
-		<edge from-layer="725" from-port="4" to-layer="726" to-port="0" />
-		<edge from-layer="726" from-port="2" to-layer="729" to-port="0" />
-		<edge from-layer="727" from-port="1" to-layer="728" to-port="1" />
-		<edge from-layer="728" from-port="2" to-layer="729" to-port="1" />
-		<edge from-layer="729" from-port="2" to-layer="730" to-port="0" />
-		<edge from-layer="729" from-port="2" to-layer="815" to-port="1" />
-		<edge from-layer="730" from-port="1" to-layer="731" to-port="1" />
-		<edge from-layer="731" from-port="2" to-layer="733" to-port="0" />
-		<edge from-layer="731" from-port="2" to-layer="806" to-port="1" />
-		<edge from-layer="732" from-port="0" to-layer="733" to-port="1" />
-		<edge from-layer="733" from-port="2" to-layer="735" to-port="0" />
-		<edge from-layer="734" from-port="0" to-layer="735" to-port="1" />
-		<edge from-layer="735" from-port="2" to-layer="736" to-port="0" />
-		<edge from-layer="736" from-port="2" to-layer="737" to-port="0" />
-		<edge from-layer="737" from-port="2" to-layer="738" to-port="0" />
-		<edge from-layer="738" from-port="1" to-layer="739" to-port="0" />
-		<edge from-layer="739" from-port="2" to-layer="740" to-port="1" />
-		<edge from-layer="740" from-port="2" to-layer="754" to-port="0" />
-		<edge from-layer="740" from-port="2" to-layer="744" to-port="0" />
-		<edge from-layer="741" from-port="0" to-layer="744" to-port="2" />
-		<edge from-layer="742" from-port="0" to-layer="744" to-port="3" />
-		<edge from-layer="743" from-port="0" to-layer="744" to-port="4" />
-		<edge from-layer="744" from-port="5" to-layer="745" to-port="0" />
-		<edge from-layer="745" from-port="1" to-layer="748" to-port="0" />
-		<edge from-layer="745" from-port="1" to-layer="750" to-port="1" />
-		<edge from-layer="746" from-port="0" to-layer="747" to-port="2" />
-		<edge from-layer="747" from-port="3" to-layer="748" to-port="1" />
-		<edge from-layer="748" from-port="2" to-layer="757" to-port="0" />
-		<edge from-layer="749" from-port="0" to-layer="750" to-port="0" />
-		<edge from-layer="750" from-port="2" to-layer="756" to-port="0" />
-		<edge from-layer="751" from-port="0" to-layer="754" to-port="1" />
+		<edge from-layer="681" from-port="3" to-layer="749" to-port="0" />
+		<edge from-layer="682" from-port="2" to-layer="684" to-port="0" />
+		<edge from-layer="683" from-port="0" to-layer="684" to-port="1" />
+		<edge from-layer="684" from-port="2" to-layer="686" to-port="0" />
+		<edge from-layer="685" from-port="0" to-layer="686" to-port="1" />
+		<edge from-layer="686" from-port="4" to-layer="692" to-port="0" />
+		<edge from-layer="686" from-port="3" to-layer="687" to-port="0" />
+		<edge from-layer="687" from-port="1" to-layer="690" to-port="0" />
+		<edge from-layer="688" from-port="0" to-layer="690" to-port="1" />
+		<edge from-layer="689" from-port="0" to-layer="690" to-port="2" />
+		<edge from-layer="690" from-port="5" to-layer="696" to-port="0" />
+		<edge from-layer="690" from-port="4" to-layer="691" to-port="0" />
+		<edge from-layer="690" from-port="3" to-layer="693" to-port="0" />
+		<edge from-layer="691" from-port="2" to-layer="694" to-port="0" />
+		<edge from-layer="692" from-port="1" to-layer="693" to-port="1" />
+		<edge from-layer="693" from-port="2" to-layer="694" to-port="1" />
+		<edge from-layer="694" from-port="2" to-layer="786" to-port="1" />
+		<edge from-layer="694" from-port="2" to-layer="695" to-port="0" />
+		<edge from-layer="695" from-port="1" to-layer="696" to-port="1" />
+		<edge from-layer="696" from-port="2" to-layer="777" to-port="0" />
+		<edge from-layer="696" from-port="2" to-layer="698" to-port="0" />
+		<edge from-layer="697" from-port="0" to-layer="698" to-port="1" />
+		<edge from-layer="698" from-port="2" to-layer="700" to-port="0" />
+		<edge from-layer="699" from-port="0" to-layer="700" to-port="1" />
+		<edge from-layer="700" from-port="2" to-layer="701" to-port="0" />
+		<edge from-layer="701" from-port="2" to-layer="702" to-port="0" />
+		<edge from-layer="702" from-port="2" to-layer="703" to-port="0" />
+		<edge from-layer="703" from-port="1" to-layer="704" to-port="0" />
+		<edge from-layer="704" from-port="2" to-layer="705" to-port="0" />
+		<edge from-layer="705" from-port="2" to-layer="706" to-port="1" />
+		<edge from-layer="706" from-port="2" to-layer="708" to-port="0" />
+		<edge from-layer="707" from-port="0" to-layer="708" to-port="1" />
+		<edge from-layer="708" from-port="3" to-layer="709" to-port="0" />
+		<edge from-layer="708" from-port="4" to-layer="714" to-port="0" />
+		<edge from-layer="709" from-port="1" to-layer="712" to-port="0" />
+		<edge from-layer="710" from-port="0" to-layer="712" to-port="1" />
+		<edge from-layer="711" from-port="0" to-layer="712" to-port="2" />
+		<edge from-layer="712" from-port="4" to-layer="713" to-port="0" />
+		<edge from-layer="712" from-port="5" to-layer="718" to-port="0" />
+		<edge from-layer="712" from-port="3" to-layer="715" to-port="0" />
+		<edge from-layer="713" from-port="2" to-layer="716" to-port="0" />
+		<edge from-layer="714" from-port="1" to-layer="715" to-port="1" />
+		<edge from-layer="715" from-port="2" to-layer="716" to-port="1" />
+		<edge from-layer="716" from-port="2" to-layer="717" to-port="0" />
+		<edge from-layer="716" from-port="2" to-layer="808" to-port="1" />
+		<edge from-layer="717" from-port="1" to-layer="718" to-port="1" />
+		<edge from-layer="718" from-port="2" to-layer="720" to-port="0" />
+		<edge from-layer="718" from-port="2" to-layer="799" to-port="1" />
+		<edge from-layer="719" from-port="0" to-layer="720" to-port="1" />
+		<edge from-layer="720" from-port="2" to-layer="722" to-port="0" />
+		<edge from-layer="721" from-port="0" to-layer="722" to-port="1" />
+		<edge from-layer="722" from-port="2" to-layer="723" to-port="0" />
+		<edge from-layer="723" from-port="2" to-layer="724" to-port="0" />
+		<edge from-layer="724" from-port="2" to-layer="725" to-port="0" />
+		<edge from-layer="725" from-port="1" to-layer="726" to-port="0" />
+		<edge from-layer="726" from-port="2" to-layer="727" to-port="0" />
+		<edge from-layer="727" from-port="2" to-layer="728" to-port="1" />
+		<edge from-layer="728" from-port="2" to-layer="730" to-port="0" />
+		<edge from-layer="729" from-port="0" to-layer="730" to-port="1" />
+		<edge from-layer="730" from-port="3" to-layer="731" to-port="0" />
+		<edge from-layer="730" from-port="4" to-layer="736" to-port="0" />
+		<edge from-layer="731" from-port="1" to-layer="734" to-port="0" />
+		<edge from-layer="732" from-port="0" to-layer="734" to-port="1" />
+		<edge from-layer="733" from-port="0" to-layer="734" to-port="2" />
+		<edge from-layer="734" from-port="3" to-layer="737" to-port="0" />
+		<edge from-layer="734" from-port="4" to-layer="735" to-port="0" />
+		<edge from-layer="734" from-port="5" to-layer="740" to-port="0" />
+		<edge from-layer="735" from-port="2" to-layer="738" to-port="0" />
+		<edge from-layer="736" from-port="1" to-layer="737" to-port="1" />
+		<edge from-layer="737" from-port="2" to-layer="738" to-port="1" />
+		<edge from-layer="738" from-port="2" to-layer="830" to-port="1" />
+		<edge from-layer="738" from-port="2" to-layer="739" to-port="0" />
+		<edge from-layer="739" from-port="1" to-layer="740" to-port="1" />
+		<edge from-layer="740" from-port="2" to-layer="821" to-port="1" />
+		<edge from-layer="740" from-port="2" to-layer="742" to-port="0" />
+		<edge from-layer="741" from-port="0" to-layer="742" to-port="1" />
+		<edge from-layer="742" from-port="2" to-layer="744" to-port="0" />
+		<edge from-layer="743" from-port="0" to-layer="744" to-port="1" />
+		<edge from-layer="744" from-port="2" to-layer="745" to-port="0" />
+		<edge from-layer="745" from-port="2" to-layer="746" to-port="0" />
+		<edge from-layer="746" from-port="2" to-layer="747" to-port="0" />
+		<edge from-layer="747" from-port="1" to-layer="748" to-port="0" />
+		<edge from-layer="748" from-port="2" to-layer="749" to-port="1" />
+		<edge from-layer="749" from-port="2" to-layer="769" to-port="0" />
+		<edge from-layer="749" from-port="2" to-layer="754" to-port="0" />
+		<edge from-layer="750" from-port="0" to-layer="754" to-port="1" />
+		<edge from-layer="751" from-port="0" to-layer="754" to-port="2" />
 		<edge from-layer="752" from-port="0" to-layer="754" to-port="3" />
 		<edge from-layer="753" from-port="0" to-layer="754" to-port="4" />
-		<edge from-layer="754" from-port="5" to-layer="755" to-port="0" />
-		<edge from-layer="755" from-port="1" to-layer="756" to-port="1" />
-		<edge from-layer="756" from-port="2" to-layer="757" to-port="1" />
-		<edge from-layer="757" from-port="2" to-layer="759" to-port="0" />
-		<edge from-layer="758" from-port="0" to-layer="759" to-port="1" />
-		<edge from-layer="759" from-port="2" to-layer="1383" to-port="2" />
+		<edge from-layer="754" from-port="5" to-layer="756" to-port="0" />
+		<edge from-layer="755" from-port="0" to-layer="756" to-port="1" />
+		<edge from-layer="756" from-port="2" to-layer="758" to-port="0" />
+		<edge from-layer="757" from-port="0" to-layer="758" to-port="1" />
+		<edge from-layer="758" from-port="2" to-layer="759" to-port="0" />
+		<edge from-layer="759" from-port="1" to-layer="764" to-port="1" />
+		<edge from-layer="759" from-port="1" to-layer="762" to-port="0" />
 		<edge from-layer="760" from-port="0" to-layer="761" to-port="2" />
-		<edge from-layer="761" from-port="3" to-layer="829" to-port="0" />
-		<edge from-layer="762" from-port="2" to-layer="764" to-port="0" />
-		<edge from-layer="763" from-port="0" to-layer="764" to-port="1" />
-		<edge from-layer="764" from-port="2" to-layer="766" to-port="0" />
-		<edge from-layer="765" from-port="0" to-layer="766" to-port="1" />
-		<edge from-layer="766" from-port="3" to-layer="767" to-port="0" />
-		<edge from-layer="766" from-port="4" to-layer="772" to-port="0" />
-		<edge from-layer="767" from-port="1" to-layer="770" to-port="0" />
-		<edge from-layer="768" from-port="0" to-layer="770" to-port="1" />
-		<edge from-layer="769" from-port="0" to-layer="770" to-port="2" />
-		<edge from-layer="770" from-port="4" to-layer="771" to-port="0" />
-		<edge from-layer="770" from-port="3" to-layer="773" to-port="0" />
-		<edge from-layer="770" from-port="5" to-layer="776" to-port="0" />
-		<edge from-layer="771" from-port="2" to-layer="774" to-port="0" />
-		<edge from-layer="772" from-port="1" to-layer="773" to-port="1" />
-		<edge from-layer="773" from-port="2" to-layer="774" to-port="1" />
-		<edge from-layer="774" from-port="2" to-layer="775" to-port="0" />
-		<edge from-layer="774" from-port="2" to-layer="860" to-port="1" />
-		<edge from-layer="775" from-port="1" to-layer="776" to-port="1" />
-		<edge from-layer="776" from-port="2" to-layer="851" to-port="0" />
-		<edge from-layer="776" from-port="2" to-layer="778" to-port="0" />
-		<edge from-layer="777" from-port="0" to-layer="778" to-port="1" />
-		<edge from-layer="778" from-port="2" to-layer="780" to-port="0" />
-		<edge from-layer="779" from-port="0" to-layer="780" to-port="1" />
-		<edge from-layer="780" from-port="2" to-layer="781" to-port="0" />
-		<edge from-layer="781" from-port="2" to-layer="782" to-port="0" />
-		<edge from-layer="782" from-port="2" to-layer="783" to-port="0" />
-		<edge from-layer="783" from-port="1" to-layer="784" to-port="0" />
-		<edge from-layer="784" from-port="2" to-layer="785" to-port="0" />
-		<edge from-layer="785" from-port="2" to-layer="786" to-port="1" />
-		<edge from-layer="786" from-port="2" to-layer="788" to-port="0" />
-		<edge from-layer="787" from-port="0" to-layer="788" to-port="1" />
-		<edge from-layer="788" from-port="4" to-layer="794" to-port="0" />
-		<edge from-layer="788" from-port="3" to-layer="789" to-port="0" />
-		<edge from-layer="789" from-port="1" to-layer="792" to-port="0" />
-		<edge from-layer="790" from-port="0" to-layer="792" to-port="1" />
-		<edge from-layer="791" from-port="0" to-layer="792" to-port="2" />
-		<edge from-layer="792" from-port="5" to-layer="798" to-port="0" />
-		<edge from-layer="792" from-port="4" to-layer="793" to-port="0" />
-		<edge from-layer="792" from-port="3" to-layer="795" to-port="0" />
-		<edge from-layer="793" from-port="2" to-layer="796" to-port="0" />
-		<edge from-layer="794" from-port="1" to-layer="795" to-port="1" />
-		<edge from-layer="795" from-port="2" to-layer="796" to-port="1" />
-		<edge from-layer="796" from-port="2" to-layer="882" to-port="1" />
+		<edge from-layer="761" from-port="3" to-layer="762" to-port="1" />
+		<edge from-layer="762" from-port="2" to-layer="772" to-port="0" />
+		<edge from-layer="763" from-port="0" to-layer="764" to-port="0" />
+		<edge from-layer="764" from-port="2" to-layer="771" to-port="0" />
+		<edge from-layer="765" from-port="0" to-layer="769" to-port="1" />
+		<edge from-layer="766" from-port="0" to-layer="769" to-port="2" />
+		<edge from-layer="767" from-port="0" to-layer="769" to-port="3" />
+		<edge from-layer="768" from-port="0" to-layer="769" to-port="4" />
+		<edge from-layer="769" from-port="5" to-layer="770" to-port="0" />
+		<edge from-layer="770" from-port="1" to-layer="771" to-port="1" />
+		<edge from-layer="771" from-port="2" to-layer="772" to-port="1" />
+		<edge from-layer="772" from-port="2" to-layer="774" to-port="0" />
+		<edge from-layer="773" from-port="0" to-layer="774" to-port="1" />
+		<edge from-layer="774" from-port="2" to-layer="1440" to-port="2" />
+		<edge from-layer="775" from-port="0" to-layer="776" to-port="2" />
+		<edge from-layer="776" from-port="3" to-layer="844" to-port="0" />
+		<edge from-layer="777" from-port="2" to-layer="779" to-port="0" />
+		<edge from-layer="778" from-port="0" to-layer="779" to-port="1" />
+		<edge from-layer="779" from-port="2" to-layer="781" to-port="0" />
+		<edge from-layer="780" from-port="0" to-layer="781" to-port="1" />
+		<edge from-layer="781" from-port="3" to-layer="782" to-port="0" />
+		<edge from-layer="781" from-port="4" to-layer="787" to-port="0" />
+		<edge from-layer="782" from-port="1" to-layer="785" to-port="0" />
+		<edge from-layer="783" from-port="0" to-layer="785" to-port="1" />
+		<edge from-layer="784" from-port="0" to-layer="785" to-port="2" />
+		<edge from-layer="785" from-port="4" to-layer="786" to-port="0" />
+		<edge from-layer="785" from-port="5" to-layer="791" to-port="0" />
+		<edge from-layer="785" from-port="3" to-layer="788" to-port="0" />
+		<edge from-layer="786" from-port="2" to-layer="789" to-port="0" />
+		<edge from-layer="787" from-port="1" to-layer="788" to-port="1" />
+		<edge from-layer="788" from-port="2" to-layer="789" to-port="1" />
+		<edge from-layer="789" from-port="2" to-layer="881" to-port="1" />
+		<edge from-layer="789" from-port="2" to-layer="790" to-port="0" />
+		<edge from-layer="790" from-port="1" to-layer="791" to-port="1" />
+		<edge from-layer="791" from-port="2" to-layer="872" to-port="0" />
+		<edge from-layer="791" from-port="2" to-layer="793" to-port="0" />
+		<edge from-layer="792" from-port="0" to-layer="793" to-port="1" />
+		<edge from-layer="793" from-port="2" to-layer="795" to-port="0" />
+		<edge from-layer="794" from-port="0" to-layer="795" to-port="1" />
+		<edge from-layer="795" from-port="2" to-layer="796" to-port="0" />
 		<edge from-layer="796" from-port="2" to-layer="797" to-port="0" />
-		<edge from-layer="797" from-port="1" to-layer="798" to-port="1" />
-		<edge from-layer="798" from-port="2" to-layer="800" to-port="0" />
-		<edge from-layer="798" from-port="2" to-layer="873" to-port="1" />
-		<edge from-layer="799" from-port="0" to-layer="800" to-port="1" />
-		<edge from-layer="800" from-port="2" to-layer="802" to-port="0" />
-		<edge from-layer="801" from-port="0" to-layer="802" to-port="1" />
-		<edge from-layer="802" from-port="2" to-layer="803" to-port="0" />
-		<edge from-layer="803" from-port="2" to-layer="804" to-port="0" />
-		<edge from-layer="804" from-port="2" to-layer="805" to-port="0" />
-		<edge from-layer="805" from-port="1" to-layer="806" to-port="0" />
-		<edge from-layer="806" from-port="2" to-layer="807" to-port="0" />
-		<edge from-layer="807" from-port="2" to-layer="808" to-port="1" />
-		<edge from-layer="808" from-port="2" to-layer="810" to-port="0" />
-		<edge from-layer="809" from-port="0" to-layer="810" to-port="1" />
-		<edge from-layer="810" from-port="3" to-layer="811" to-port="0" />
-		<edge from-layer="810" from-port="4" to-layer="816" to-port="0" />
-		<edge from-layer="811" from-port="1" to-layer="814" to-port="0" />
-		<edge from-layer="812" from-port="0" to-layer="814" to-port="1" />
-		<edge from-layer="813" from-port="0" to-layer="814" to-port="2" />
-		<edge from-layer="814" from-port="4" to-layer="815" to-port="0" />
-		<edge from-layer="814" from-port="5" to-layer="820" to-port="0" />
-		<edge from-layer="814" from-port="3" to-layer="817" to-port="0" />
-		<edge from-layer="815" from-port="2" to-layer="818" to-port="0" />
-		<edge from-layer="816" from-port="1" to-layer="817" to-port="1" />
-		<edge from-layer="817" from-port="2" to-layer="818" to-port="1" />
-		<edge from-layer="818" from-port="2" to-layer="904" to-port="1" />
+		<edge from-layer="797" from-port="2" to-layer="798" to-port="0" />
+		<edge from-layer="798" from-port="1" to-layer="799" to-port="0" />
+		<edge from-layer="799" from-port="2" to-layer="800" to-port="0" />
+		<edge from-layer="800" from-port="2" to-layer="801" to-port="1" />
+		<edge from-layer="801" from-port="2" to-layer="803" to-port="0" />
+		<edge from-layer="802" from-port="0" to-layer="803" to-port="1" />
+		<edge from-layer="803" from-port="3" to-layer="804" to-port="0" />
+		<edge from-layer="803" from-port="4" to-layer="809" to-port="0" />
+		<edge from-layer="804" from-port="1" to-layer="807" to-port="0" />
+		<edge from-layer="805" from-port="0" to-layer="807" to-port="1" />
+		<edge from-layer="806" from-port="0" to-layer="807" to-port="2" />
+		<edge from-layer="807" from-port="4" to-layer="808" to-port="0" />
+		<edge from-layer="807" from-port="5" to-layer="813" to-port="0" />
+		<edge from-layer="807" from-port="3" to-layer="810" to-port="0" />
+		<edge from-layer="808" from-port="2" to-layer="811" to-port="0" />
+		<edge from-layer="809" from-port="1" to-layer="810" to-port="1" />
+		<edge from-layer="810" from-port="2" to-layer="811" to-port="1" />
+		<edge from-layer="811" from-port="2" to-layer="903" to-port="1" />
+		<edge from-layer="811" from-port="2" to-layer="812" to-port="0" />
+		<edge from-layer="812" from-port="1" to-layer="813" to-port="1" />
+		<edge from-layer="813" from-port="2" to-layer="894" to-port="1" />
+		<edge from-layer="813" from-port="2" to-layer="815" to-port="0" />
+		<edge from-layer="814" from-port="0" to-layer="815" to-port="1" />
+		<edge from-layer="815" from-port="2" to-layer="817" to-port="0" />
+		<edge from-layer="816" from-port="0" to-layer="817" to-port="1" />
+		<edge from-layer="817" from-port="2" to-layer="818" to-port="0" />
 		<edge from-layer="818" from-port="2" to-layer="819" to-port="0" />
-		<edge from-layer="819" from-port="1" to-layer="820" to-port="1" />
-		<edge from-layer="820" from-port="2" to-layer="822" to-port="0" />
-		<edge from-layer="820" from-port="2" to-layer="895" to-port="1" />
-		<edge from-layer="821" from-port="0" to-layer="822" to-port="1" />
-		<edge from-layer="822" from-port="2" to-layer="824" to-port="0" />
-		<edge from-layer="823" from-port="0" to-layer="824" to-port="1" />
-		<edge from-layer="824" from-port="2" to-layer="825" to-port="0" />
-		<edge from-layer="825" from-port="2" to-layer="826" to-port="0" />
-		<edge from-layer="826" from-port="2" to-layer="827" to-port="0" />
-		<edge from-layer="827" from-port="1" to-layer="828" to-port="0" />
-		<edge from-layer="828" from-port="2" to-layer="829" to-port="1" />
-		<edge from-layer="829" from-port="2" to-layer="833" to-port="0" />
-		<edge from-layer="829" from-port="2" to-layer="843" to-port="0" />
-		<edge from-layer="830" from-port="0" to-layer="833" to-port="2" />
-		<edge from-layer="831" from-port="0" to-layer="833" to-port="3" />
-		<edge from-layer="832" from-port="0" to-layer="833" to-port="4" />
-		<edge from-layer="833" from-port="5" to-layer="834" to-port="0" />
-		<edge from-layer="834" from-port="1" to-layer="837" to-port="0" />
-		<edge from-layer="834" from-port="1" to-layer="839" to-port="1" />
-		<edge from-layer="835" from-port="0" to-layer="836" to-port="2" />
-		<edge from-layer="836" from-port="3" to-layer="837" to-port="1" />
-		<edge from-layer="837" from-port="2" to-layer="846" to-port="0" />
-		<edge from-layer="838" from-port="0" to-layer="839" to-port="0" />
-		<edge from-layer="839" from-port="2" to-layer="845" to-port="0" />
-		<edge from-layer="840" from-port="0" to-layer="843" to-port="1" />
-		<edge from-layer="841" from-port="0" to-layer="843" to-port="3" />
-		<edge from-layer="842" from-port="0" to-layer="843" to-port="4" />
-		<edge from-layer="843" from-port="5" to-layer="844" to-port="0" />
-		<edge from-layer="844" from-port="1" to-layer="845" to-port="1" />
-		<edge from-layer="845" from-port="2" to-layer="846" to-port="1" />
-		<edge from-layer="846" from-port="2" to-layer="848" to-port="0" />
-		<edge from-layer="847" from-port="0" to-layer="848" to-port="1" />
-		<edge from-layer="848" from-port="2" to-layer="1383" to-port="3" />
-		<edge from-layer="849" from-port="0" to-layer="850" to-port="2" />
-		<edge from-layer="850" from-port="3" to-layer="918" to-port="0" />
+		<edge from-layer="819" from-port="2" to-layer="820" to-port="0" />
+		<edge from-layer="820" from-port="1" to-layer="821" to-port="0" />
+		<edge from-layer="821" from-port="2" to-layer="822" to-port="0" />
+		<edge from-layer="822" from-port="2" to-layer="823" to-port="1" />
+		<edge from-layer="823" from-port="2" to-layer="825" to-port="0" />
+		<edge from-layer="824" from-port="0" to-layer="825" to-port="1" />
+		<edge from-layer="825" from-port="3" to-layer="826" to-port="0" />
+		<edge from-layer="825" from-port="4" to-layer="831" to-port="0" />
+		<edge from-layer="826" from-port="1" to-layer="829" to-port="0" />
+		<edge from-layer="827" from-port="0" to-layer="829" to-port="1" />
+		<edge from-layer="828" from-port="0" to-layer="829" to-port="2" />
+		<edge from-layer="829" from-port="5" to-layer="835" to-port="0" />
+		<edge from-layer="829" from-port="4" to-layer="830" to-port="0" />
+		<edge from-layer="829" from-port="3" to-layer="832" to-port="0" />
+		<edge from-layer="830" from-port="2" to-layer="833" to-port="0" />
+		<edge from-layer="831" from-port="1" to-layer="832" to-port="1" />
+		<edge from-layer="832" from-port="2" to-layer="833" to-port="1" />
+		<edge from-layer="833" from-port="2" to-layer="925" to-port="1" />
+		<edge from-layer="833" from-port="2" to-layer="834" to-port="0" />
+		<edge from-layer="834" from-port="1" to-layer="835" to-port="1" />
+		<edge from-layer="835" from-port="2" to-layer="916" to-port="1" />
+		<edge from-layer="835" from-port="2" to-layer="837" to-port="0" />
+		<edge from-layer="836" from-port="0" to-layer="837" to-port="1" />
+		<edge from-layer="837" from-port="2" to-layer="839" to-port="0" />
+		<edge from-layer="838" from-port="0" to-layer="839" to-port="1" />
+		<edge from-layer="839" from-port="2" to-layer="840" to-port="0" />
+		<edge from-layer="840" from-port="2" to-layer="841" to-port="0" />
+		<edge from-layer="841" from-port="2" to-layer="842" to-port="0" />
+		<edge from-layer="842" from-port="1" to-layer="843" to-port="0" />
+		<edge from-layer="843" from-port="2" to-layer="844" to-port="1" />
+		<edge from-layer="844" from-port="2" to-layer="864" to-port="0" />
+		<edge from-layer="844" from-port="2" to-layer="849" to-port="0" />
+		<edge from-layer="845" from-port="0" to-layer="849" to-port="1" />
+		<edge from-layer="846" from-port="0" to-layer="849" to-port="2" />
+		<edge from-layer="847" from-port="0" to-layer="849" to-port="3" />
+		<edge from-layer="848" from-port="0" to-layer="849" to-port="4" />
+		<edge from-layer="849" from-port="5" to-layer="851" to-port="0" />
+		<edge from-layer="850" from-port="0" to-layer="851" to-port="1" />
 		<edge from-layer="851" from-port="2" to-layer="853" to-port="0" />
 		<edge from-layer="852" from-port="0" to-layer="853" to-port="1" />
-		<edge from-layer="853" from-port="2" to-layer="855" to-port="0" />
-		<edge from-layer="854" from-port="0" to-layer="855" to-port="1" />
-		<edge from-layer="855" from-port="3" to-layer="856" to-port="0" />
-		<edge from-layer="855" from-port="4" to-layer="861" to-port="0" />
-		<edge from-layer="856" from-port="1" to-layer="859" to-port="0" />
-		<edge from-layer="857" from-port="0" to-layer="859" to-port="1" />
-		<edge from-layer="858" from-port="0" to-layer="859" to-port="2" />
-		<edge from-layer="859" from-port="5" to-layer="865" to-port="0" />
-		<edge from-layer="859" from-port="4" to-layer="860" to-port="0" />
-		<edge from-layer="859" from-port="3" to-layer="862" to-port="0" />
-		<edge from-layer="860" from-port="2" to-layer="863" to-port="0" />
-		<edge from-layer="861" from-port="1" to-layer="862" to-port="1" />
-		<edge from-layer="862" from-port="2" to-layer="863" to-port="1" />
-		<edge from-layer="863" from-port="2" to-layer="949" to-port="1" />
-		<edge from-layer="863" from-port="2" to-layer="864" to-port="0" />
-		<edge from-layer="864" from-port="1" to-layer="865" to-port="1" />
-		<edge from-layer="865" from-port="2" to-layer="940" to-port="0" />
-		<edge from-layer="865" from-port="2" to-layer="867" to-port="0" />
-		<edge from-layer="866" from-port="0" to-layer="867" to-port="1" />
+		<edge from-layer="853" from-port="2" to-layer="854" to-port="0" />
+		<edge from-layer="854" from-port="1" to-layer="859" to-port="1" />
+		<edge from-layer="854" from-port="1" to-layer="857" to-port="0" />
+		<edge from-layer="855" from-port="0" to-layer="856" to-port="2" />
+		<edge from-layer="856" from-port="3" to-layer="857" to-port="1" />
+		<edge from-layer="857" from-port="2" to-layer="867" to-port="0" />
+		<edge from-layer="858" from-port="0" to-layer="859" to-port="0" />
+		<edge from-layer="859" from-port="2" to-layer="866" to-port="0" />
+		<edge from-layer="860" from-port="0" to-layer="864" to-port="1" />
+		<edge from-layer="861" from-port="0" to-layer="864" to-port="2" />
+		<edge from-layer="862" from-port="0" to-layer="864" to-port="3" />
+		<edge from-layer="863" from-port="0" to-layer="864" to-port="4" />
+		<edge from-layer="864" from-port="5" to-layer="865" to-port="0" />
+		<edge from-layer="865" from-port="1" to-layer="866" to-port="1" />
+		<edge from-layer="866" from-port="2" to-layer="867" to-port="1" />
 		<edge from-layer="867" from-port="2" to-layer="869" to-port="0" />
 		<edge from-layer="868" from-port="0" to-layer="869" to-port="1" />
-		<edge from-layer="869" from-port="2" to-layer="870" to-port="0" />
-		<edge from-layer="870" from-port="2" to-layer="871" to-port="0" />
-		<edge from-layer="871" from-port="2" to-layer="872" to-port="0" />
-		<edge from-layer="872" from-port="1" to-layer="873" to-port="0" />
-		<edge from-layer="873" from-port="2" to-layer="874" to-port="0" />
-		<edge from-layer="874" from-port="2" to-layer="875" to-port="1" />
-		<edge from-layer="875" from-port="2" to-layer="877" to-port="0" />
-		<edge from-layer="876" from-port="0" to-layer="877" to-port="1" />
-		<edge from-layer="877" from-port="4" to-layer="883" to-port="0" />
-		<edge from-layer="877" from-port="3" to-layer="878" to-port="0" />
-		<edge from-layer="878" from-port="1" to-layer="881" to-port="0" />
-		<edge from-layer="879" from-port="0" to-layer="881" to-port="1" />
-		<edge from-layer="880" from-port="0" to-layer="881" to-port="2" />
-		<edge from-layer="881" from-port="5" to-layer="887" to-port="0" />
-		<edge from-layer="881" from-port="3" to-layer="884" to-port="0" />
-		<edge from-layer="881" from-port="4" to-layer="882" to-port="0" />
-		<edge from-layer="882" from-port="2" to-layer="885" to-port="0" />
-		<edge from-layer="883" from-port="1" to-layer="884" to-port="1" />
-		<edge from-layer="884" from-port="2" to-layer="885" to-port="1" />
-		<edge from-layer="885" from-port="2" to-layer="886" to-port="0" />
-		<edge from-layer="885" from-port="2" to-layer="971" to-port="1" />
-		<edge from-layer="886" from-port="1" to-layer="887" to-port="1" />
-		<edge from-layer="887" from-port="2" to-layer="962" to-port="1" />
-		<edge from-layer="887" from-port="2" to-layer="889" to-port="0" />
-		<edge from-layer="888" from-port="0" to-layer="889" to-port="1" />
-		<edge from-layer="889" from-port="2" to-layer="891" to-port="0" />
-		<edge from-layer="890" from-port="0" to-layer="891" to-port="1" />
+		<edge from-layer="869" from-port="2" to-layer="1440" to-port="3" />
+		<edge from-layer="870" from-port="0" to-layer="871" to-port="2" />
+		<edge from-layer="871" from-port="3" to-layer="939" to-port="0" />
+		<edge from-layer="872" from-port="2" to-layer="874" to-port="0" />
+		<edge from-layer="873" from-port="0" to-layer="874" to-port="1" />
+		<edge from-layer="874" from-port="2" to-layer="876" to-port="0" />
+		<edge from-layer="875" from-port="0" to-layer="876" to-port="1" />
+		<edge from-layer="876" from-port="3" to-layer="877" to-port="0" />
+		<edge from-layer="876" from-port="4" to-layer="882" to-port="0" />
+		<edge from-layer="877" from-port="1" to-layer="880" to-port="0" />
+		<edge from-layer="878" from-port="0" to-layer="880" to-port="1" />
+		<edge from-layer="879" from-port="0" to-layer="880" to-port="2" />
+		<edge from-layer="880" from-port="4" to-layer="881" to-port="0" />
+		<edge from-layer="880" from-port="5" to-layer="886" to-port="0" />
+		<edge from-layer="880" from-port="3" to-layer="883" to-port="0" />
+		<edge from-layer="881" from-port="2" to-layer="884" to-port="0" />
+		<edge from-layer="882" from-port="1" to-layer="883" to-port="1" />
+		<edge from-layer="883" from-port="2" to-layer="884" to-port="1" />
+		<edge from-layer="884" from-port="2" to-layer="976" to-port="1" />
+		<edge from-layer="884" from-port="2" to-layer="885" to-port="0" />
+		<edge from-layer="885" from-port="1" to-layer="886" to-port="1" />
+		<edge from-layer="886" from-port="2" to-layer="967" to-port="0" />
+		<edge from-layer="886" from-port="2" to-layer="888" to-port="0" />
+		<edge from-layer="887" from-port="0" to-layer="888" to-port="1" />
+		<edge from-layer="888" from-port="2" to-layer="890" to-port="0" />
+		<edge from-layer="889" from-port="0" to-layer="890" to-port="1" />
+		<edge from-layer="890" from-port="2" to-layer="891" to-port="0" />
 		<edge from-layer="891" from-port="2" to-layer="892" to-port="0" />
 		<edge from-layer="892" from-port="2" to-layer="893" to-port="0" />
-		<edge from-layer="893" from-port="2" to-layer="894" to-port="0" />
-		<edge from-layer="894" from-port="1" to-layer="895" to-port="0" />
-		<edge from-layer="895" from-port="2" to-layer="896" to-port="0" />
-		<edge from-layer="896" from-port="2" to-layer="897" to-port="1" />
-		<edge from-layer="897" from-port="2" to-layer="899" to-port="0" />
-		<edge from-layer="898" from-port="0" to-layer="899" to-port="1" />
-		<edge from-layer="899" from-port="4" to-layer="905" to-port="0" />
-		<edge from-layer="899" from-port="3" to-layer="900" to-port="0" />
-		<edge from-layer="900" from-port="1" to-layer="903" to-port="0" />
-		<edge from-layer="901" from-port="0" to-layer="903" to-port="1" />
-		<edge from-layer="902" from-port="0" to-layer="903" to-port="2" />
-		<edge from-layer="903" from-port="3" to-layer="906" to-port="0" />
-		<edge from-layer="903" from-port="4" to-layer="904" to-port="0" />
-		<edge from-layer="903" from-port="5" to-layer="909" to-port="0" />
-		<edge from-layer="904" from-port="2" to-layer="907" to-port="0" />
-		<edge from-layer="905" from-port="1" to-layer="906" to-port="1" />
-		<edge from-layer="906" from-port="2" to-layer="907" to-port="1" />
-		<edge from-layer="907" from-port="2" to-layer="993" to-port="1" />
-		<edge from-layer="907" from-port="2" to-layer="908" to-port="0" />
-		<edge from-layer="908" from-port="1" to-layer="909" to-port="1" />
-		<edge from-layer="909" from-port="2" to-layer="911" to-port="0" />
-		<edge from-layer="909" from-port="2" to-layer="984" to-port="1" />
-		<edge from-layer="910" from-port="0" to-layer="911" to-port="1" />
-		<edge from-layer="911" from-port="2" to-layer="913" to-port="0" />
-		<edge from-layer="912" from-port="0" to-layer="913" to-port="1" />
+		<edge from-layer="893" from-port="1" to-layer="894" to-port="0" />
+		<edge from-layer="894" from-port="2" to-layer="895" to-port="0" />
+		<edge from-layer="895" from-port="2" to-layer="896" to-port="1" />
+		<edge from-layer="896" from-port="2" to-layer="898" to-port="0" />
+		<edge from-layer="897" from-port="0" to-layer="898" to-port="1" />
+		<edge from-layer="898" from-port="4" to-layer="904" to-port="0" />
+		<edge from-layer="898" from-port="3" to-layer="899" to-port="0" />
+		<edge from-layer="899" from-port="1" to-layer="902" to-port="0" />
+		<edge from-layer="900" from-port="0" to-layer="902" to-port="1" />
+		<edge from-layer="901" from-port="0" to-layer="902" to-port="2" />
+		<edge from-layer="902" from-port="5" to-layer="908" to-port="0" />
+		<edge from-layer="902" from-port="3" to-layer="905" to-port="0" />
+		<edge from-layer="902" from-port="4" to-layer="903" to-port="0" />
+		<edge from-layer="903" from-port="2" to-layer="906" to-port="0" />
+		<edge from-layer="904" from-port="1" to-layer="905" to-port="1" />
+		<edge from-layer="905" from-port="2" to-layer="906" to-port="1" />
+		<edge from-layer="906" from-port="2" to-layer="998" to-port="1" />
+		<edge from-layer="906" from-port="2" to-layer="907" to-port="0" />
+		<edge from-layer="907" from-port="1" to-layer="908" to-port="1" />
+		<edge from-layer="908" from-port="2" to-layer="989" to-port="1" />
+		<edge from-layer="908" from-port="2" to-layer="910" to-port="0" />
+		<edge from-layer="909" from-port="0" to-layer="910" to-port="1" />
+		<edge from-layer="910" from-port="2" to-layer="912" to-port="0" />
+		<edge from-layer="911" from-port="0" to-layer="912" to-port="1" />
+		<edge from-layer="912" from-port="2" to-layer="913" to-port="0" />
 		<edge from-layer="913" from-port="2" to-layer="914" to-port="0" />
 		<edge from-layer="914" from-port="2" to-layer="915" to-port="0" />
-		<edge from-layer="915" from-port="2" to-layer="916" to-port="0" />
-		<edge from-layer="916" from-port="1" to-layer="917" to-port="0" />
+		<edge from-layer="915" from-port="1" to-layer="916" to-port="0" />
+		<edge from-layer="916" from-port="2" to-layer="917" to-port="0" />
 		<edge from-layer="917" from-port="2" to-layer="918" to-port="1" />
-		<edge from-layer="918" from-port="2" to-layer="932" to-port="0" />
-		<edge from-layer="918" from-port="2" to-layer="922" to-port="0" />
-		<edge from-layer="919" from-port="0" to-layer="922" to-port="2" />
-		<edge from-layer="920" from-port="0" to-layer="922" to-port="3" />
-		<edge from-layer="921" from-port="0" to-layer="922" to-port="4" />
-		<edge from-layer="922" from-port="5" to-layer="923" to-port="0" />
-		<edge from-layer="923" from-port="1" to-layer="926" to-port="0" />
-		<edge from-layer="923" from-port="1" to-layer="928" to-port="1" />
-		<edge from-layer="924" from-port="0" to-layer="925" to-port="2" />
-		<edge from-layer="925" from-port="3" to-layer="926" to-port="1" />
-		<edge from-layer="926" from-port="2" to-layer="935" to-port="0" />
-		<edge from-layer="927" from-port="0" to-layer="928" to-port="0" />
-		<edge from-layer="928" from-port="2" to-layer="934" to-port="0" />
-		<edge from-layer="929" from-port="0" to-layer="932" to-port="1" />
-		<edge from-layer="930" from-port="0" to-layer="932" to-port="3" />
-		<edge from-layer="931" from-port="0" to-layer="932" to-port="4" />
-		<edge from-layer="932" from-port="5" to-layer="933" to-port="0" />
-		<edge from-layer="933" from-port="1" to-layer="934" to-port="1" />
-		<edge from-layer="934" from-port="2" to-layer="935" to-port="1" />
-		<edge from-layer="935" from-port="2" to-layer="937" to-port="0" />
-		<edge from-layer="936" from-port="0" to-layer="937" to-port="1" />
-		<edge from-layer="937" from-port="2" to-layer="1383" to-port="4" />
-		<edge from-layer="938" from-port="0" to-layer="939" to-port="2" />
-		<edge from-layer="939" from-port="3" to-layer="1007" to-port="0" />
-		<edge from-layer="940" from-port="2" to-layer="942" to-port="0" />
-		<edge from-layer="941" from-port="0" to-layer="942" to-port="1" />
-		<edge from-layer="942" from-port="2" to-layer="944" to-port="0" />
-		<edge from-layer="943" from-port="0" to-layer="944" to-port="1" />
-		<edge from-layer="944" from-port="4" to-layer="950" to-port="0" />
-		<edge from-layer="944" from-port="3" to-layer="945" to-port="0" />
-		<edge from-layer="945" from-port="1" to-layer="948" to-port="0" />
-		<edge from-layer="946" from-port="0" to-layer="948" to-port="1" />
-		<edge from-layer="947" from-port="0" to-layer="948" to-port="2" />
-		<edge from-layer="948" from-port="3" to-layer="951" to-port="0" />
-		<edge from-layer="948" from-port="5" to-layer="954" to-port="0" />
-		<edge from-layer="948" from-port="4" to-layer="949" to-port="0" />
-		<edge from-layer="949" from-port="2" to-layer="952" to-port="0" />
-		<edge from-layer="950" from-port="1" to-layer="951" to-port="1" />
-		<edge from-layer="951" from-port="2" to-layer="952" to-port="1" />
-		<edge from-layer="952" from-port="2" to-layer="953" to-port="0" />
-		<edge from-layer="952" from-port="2" to-layer="1038" to-port="1" />
-		<edge from-layer="953" from-port="1" to-layer="954" to-port="1" />
-		<edge from-layer="954" from-port="2" to-layer="1029" to-port="0" />
-		<edge from-layer="954" from-port="2" to-layer="956" to-port="0" />
-		<edge from-layer="955" from-port="0" to-layer="956" to-port="1" />
-		<edge from-layer="956" from-port="2" to-layer="958" to-port="0" />
-		<edge from-layer="957" from-port="0" to-layer="958" to-port="1" />
-		<edge from-layer="958" from-port="2" to-layer="959" to-port="0" />
-		<edge from-layer="959" from-port="2" to-layer="960" to-port="0" />
-		<edge from-layer="960" from-port="2" to-layer="961" to-port="0" />
-		<edge from-layer="961" from-port="1" to-layer="962" to-port="0" />
-		<edge from-layer="962" from-port="2" to-layer="963" to-port="0" />
-		<edge from-layer="963" from-port="2" to-layer="964" to-port="1" />
-		<edge from-layer="964" from-port="2" to-layer="966" to-port="0" />
-		<edge from-layer="965" from-port="0" to-layer="966" to-port="1" />
-		<edge from-layer="966" from-port="3" to-layer="967" to-port="0" />
-		<edge from-layer="966" from-port="4" to-layer="972" to-port="0" />
-		<edge from-layer="967" from-port="1" to-layer="970" to-port="0" />
-		<edge from-layer="968" from-port="0" to-layer="970" to-port="1" />
-		<edge from-layer="969" from-port="0" to-layer="970" to-port="2" />
-		<edge from-layer="970" from-port="3" to-layer="973" to-port="0" />
-		<edge from-layer="970" from-port="4" to-layer="971" to-port="0" />
-		<edge from-layer="970" from-port="5" to-layer="976" to-port="0" />
-		<edge from-layer="971" from-port="2" to-layer="974" to-port="0" />
-		<edge from-layer="972" from-port="1" to-layer="973" to-port="1" />
-		<edge from-layer="973" from-port="2" to-layer="974" to-port="1" />
-		<edge from-layer="974" from-port="2" to-layer="975" to-port="0" />
-		<edge from-layer="974" from-port="2" to-layer="1060" to-port="1" />
-		<edge from-layer="975" from-port="1" to-layer="976" to-port="1" />
-		<edge from-layer="976" from-port="2" to-layer="1051" to-port="1" />
-		<edge from-layer="976" from-port="2" to-layer="978" to-port="0" />
-		<edge from-layer="977" from-port="0" to-layer="978" to-port="1" />
-		<edge from-layer="978" from-port="2" to-layer="980" to-port="0" />
-		<edge from-layer="979" from-port="0" to-layer="980" to-port="1" />
-		<edge from-layer="980" from-port="2" to-layer="981" to-port="0" />
-		<edge from-layer="981" from-port="2" to-layer="982" to-port="0" />
-		<edge from-layer="982" from-port="2" to-layer="983" to-port="0" />
-		<edge from-layer="983" from-port="1" to-layer="984" to-port="0" />
-		<edge from-layer="984" from-port="2" to-layer="985" to-port="0" />
-		<edge from-layer="985" from-port="2" to-layer="986" to-port="1" />
-		<edge from-layer="986" from-port="2" to-layer="988" to-port="0" />
-		<edge from-layer="987" from-port="0" to-layer="988" to-port="1" />
-		<edge from-layer="988" from-port="3" to-layer="989" to-port="0" />
-		<edge from-layer="988" from-port="4" to-layer="994" to-port="0" />
-		<edge from-layer="989" from-port="1" to-layer="992" to-port="0" />
-		<edge from-layer="990" from-port="0" to-layer="992" to-port="1" />
-		<edge from-layer="991" from-port="0" to-layer="992" to-port="2" />
-		<edge from-layer="992" from-port="4" to-layer="993" to-port="0" />
-		<edge from-layer="992" from-port="5" to-layer="998" to-port="0" />
-		<edge from-layer="992" from-port="3" to-layer="995" to-port="0" />
-		<edge from-layer="993" from-port="2" to-layer="996" to-port="0" />
-		<edge from-layer="994" from-port="1" to-layer="995" to-port="1" />
-		<edge from-layer="995" from-port="2" to-layer="996" to-port="1" />
-		<edge from-layer="996" from-port="2" to-layer="1082" to-port="1" />
-		<edge from-layer="996" from-port="2" to-layer="997" to-port="0" />
-		<edge from-layer="997" from-port="1" to-layer="998" to-port="1" />
-		<edge from-layer="998" from-port="2" to-layer="1073" to-port="1" />
-		<edge from-layer="998" from-port="2" to-layer="1000" to-port="0" />
-		<edge from-layer="999" from-port="0" to-layer="1000" to-port="1" />
-		<edge from-layer="1000" from-port="2" to-layer="1002" to-port="0" />
-		<edge from-layer="1001" from-port="0" to-layer="1002" to-port="1" />
-		<edge from-layer="1002" from-port="2" to-layer="1003" to-port="0" />
-		<edge from-layer="1003" from-port="2" to-layer="1004" to-port="0" />
-		<edge from-layer="1004" from-port="2" to-layer="1005" to-port="0" />
-		<edge from-layer="1005" from-port="1" to-layer="1006" to-port="0" />
-		<edge from-layer="1006" from-port="2" to-layer="1007" to-port="1" />
-		<edge from-layer="1007" from-port="2" to-layer="1021" to-port="0" />
-		<edge from-layer="1007" from-port="2" to-layer="1011" to-port="0" />
-		<edge from-layer="1008" from-port="0" to-layer="1011" to-port="2" />
-		<edge from-layer="1009" from-port="0" to-layer="1011" to-port="3" />
-		<edge from-layer="1010" from-port="0" to-layer="1011" to-port="4" />
-		<edge from-layer="1011" from-port="5" to-layer="1012" to-port="0" />
-		<edge from-layer="1012" from-port="1" to-layer="1015" to-port="0" />
-		<edge from-layer="1012" from-port="1" to-layer="1017" to-port="1" />
-		<edge from-layer="1013" from-port="0" to-layer="1014" to-port="2" />
-		<edge from-layer="1014" from-port="3" to-layer="1015" to-port="1" />
-		<edge from-layer="1015" from-port="2" to-layer="1024" to-port="0" />
-		<edge from-layer="1016" from-port="0" to-layer="1017" to-port="0" />
-		<edge from-layer="1017" from-port="2" to-layer="1023" to-port="0" />
-		<edge from-layer="1018" from-port="0" to-layer="1021" to-port="1" />
-		<edge from-layer="1019" from-port="0" to-layer="1021" to-port="3" />
-		<edge from-layer="1020" from-port="0" to-layer="1021" to-port="4" />
-		<edge from-layer="1021" from-port="5" to-layer="1022" to-port="0" />
-		<edge from-layer="1022" from-port="1" to-layer="1023" to-port="1" />
-		<edge from-layer="1023" from-port="2" to-layer="1024" to-port="1" />
-		<edge from-layer="1024" from-port="2" to-layer="1026" to-port="0" />
-		<edge from-layer="1025" from-port="0" to-layer="1026" to-port="1" />
-		<edge from-layer="1026" from-port="2" to-layer="1383" to-port="5" />
-		<edge from-layer="1027" from-port="0" to-layer="1028" to-port="2" />
-		<edge from-layer="1028" from-port="3" to-layer="1096" to-port="0" />
-		<edge from-layer="1029" from-port="2" to-layer="1031" to-port="0" />
-		<edge from-layer="1030" from-port="0" to-layer="1031" to-port="1" />
-		<edge from-layer="1031" from-port="2" to-layer="1033" to-port="0" />
-		<edge from-layer="1032" from-port="0" to-layer="1033" to-port="1" />
-		<edge from-layer="1033" from-port="4" to-layer="1039" to-port="0" />
-		<edge from-layer="1033" from-port="3" to-layer="1034" to-port="0" />
-		<edge from-layer="1034" from-port="1" to-layer="1037" to-port="0" />
-		<edge from-layer="1035" from-port="0" to-layer="1037" to-port="1" />
-		<edge from-layer="1036" from-port="0" to-layer="1037" to-port="2" />
-		<edge from-layer="1037" from-port="5" to-layer="1043" to-port="0" />
-		<edge from-layer="1037" from-port="3" to-layer="1040" to-port="0" />
-		<edge from-layer="1037" from-port="4" to-layer="1038" to-port="0" />
-		<edge from-layer="1038" from-port="2" to-layer="1041" to-port="0" />
-		<edge from-layer="1039" from-port="1" to-layer="1040" to-port="1" />
-		<edge from-layer="1040" from-port="2" to-layer="1041" to-port="1" />
-		<edge from-layer="1041" from-port="2" to-layer="1127" to-port="1" />
-		<edge from-layer="1041" from-port="2" to-layer="1042" to-port="0" />
-		<edge from-layer="1042" from-port="1" to-layer="1043" to-port="1" />
-		<edge from-layer="1043" from-port="2" to-layer="1045" to-port="0" />
-		<edge from-layer="1043" from-port="2" to-layer="1118" to-port="0" />
-		<edge from-layer="1044" from-port="0" to-layer="1045" to-port="1" />
-		<edge from-layer="1045" from-port="2" to-layer="1047" to-port="0" />
-		<edge from-layer="1046" from-port="0" to-layer="1047" to-port="1" />
-		<edge from-layer="1047" from-port="2" to-layer="1048" to-port="0" />
-		<edge from-layer="1048" from-port="2" to-layer="1049" to-port="0" />
-		<edge from-layer="1049" from-port="2" to-layer="1050" to-port="0" />
-		<edge from-layer="1050" from-port="1" to-layer="1051" to-port="0" />
-		<edge from-layer="1051" from-port="2" to-layer="1052" to-port="0" />
-		<edge from-layer="1052" from-port="2" to-layer="1053" to-port="1" />
-		<edge from-layer="1053" from-port="2" to-layer="1055" to-port="0" />
-		<edge from-layer="1054" from-port="0" to-layer="1055" to-port="1" />
-		<edge from-layer="1055" from-port="3" to-layer="1056" to-port="0" />
-		<edge from-layer="1055" from-port="4" to-layer="1061" to-port="0" />
-		<edge from-layer="1056" from-port="1" to-layer="1059" to-port="0" />
-		<edge from-layer="1057" from-port="0" to-layer="1059" to-port="1" />
-		<edge from-layer="1058" from-port="0" to-layer="1059" to-port="2" />
-		<edge from-layer="1059" from-port="5" to-layer="1065" to-port="0" />
-		<edge from-layer="1059" from-port="4" to-layer="1060" to-port="0" />
-		<edge from-layer="1059" from-port="3" to-layer="1062" to-port="0" />
-		<edge from-layer="1060" from-port="2" to-layer="1063" to-port="0" />
-		<edge from-layer="1061" from-port="1" to-layer="1062" to-port="1" />
-		<edge from-layer="1062" from-port="2" to-layer="1063" to-port="1" />
-		<edge from-layer="1063" from-port="2" to-layer="1064" to-port="0" />
-		<edge from-layer="1063" from-port="2" to-layer="1149" to-port="1" />
-		<edge from-layer="1064" from-port="1" to-layer="1065" to-port="1" />
-		<edge from-layer="1065" from-port="2" to-layer="1067" to-port="0" />
-		<edge from-layer="1065" from-port="2" to-layer="1140" to-port="1" />
-		<edge from-layer="1066" from-port="0" to-layer="1067" to-port="1" />
-		<edge from-layer="1067" from-port="2" to-layer="1069" to-port="0" />
-		<edge from-layer="1068" from-port="0" to-layer="1069" to-port="1" />
-		<edge from-layer="1069" from-port="2" to-layer="1070" to-port="0" />
-		<edge from-layer="1070" from-port="2" to-layer="1071" to-port="0" />
-		<edge from-layer="1071" from-port="2" to-layer="1072" to-port="0" />
-		<edge from-layer="1072" from-port="1" to-layer="1073" to-port="0" />
-		<edge from-layer="1073" from-port="2" to-layer="1074" to-port="0" />
-		<edge from-layer="1074" from-port="2" to-layer="1075" to-port="1" />
-		<edge from-layer="1075" from-port="2" to-layer="1077" to-port="0" />
-		<edge from-layer="1076" from-port="0" to-layer="1077" to-port="1" />
-		<edge from-layer="1077" from-port="4" to-layer="1083" to-port="0" />
-		<edge from-layer="1077" from-port="3" to-layer="1078" to-port="0" />
-		<edge from-layer="1078" from-port="1" to-layer="1081" to-port="0" />
-		<edge from-layer="1079" from-port="0" to-layer="1081" to-port="1" />
-		<edge from-layer="1080" from-port="0" to-layer="1081" to-port="2" />
-		<edge from-layer="1081" from-port="4" to-layer="1082" to-port="0" />
-		<edge from-layer="1081" from-port="5" to-layer="1087" to-port="0" />
-		<edge from-layer="1081" from-port="3" to-layer="1084" to-port="0" />
-		<edge from-layer="1082" from-port="2" to-layer="1085" to-port="0" />
-		<edge from-layer="1083" from-port="1" to-layer="1084" to-port="1" />
-		<edge from-layer="1084" from-port="2" to-layer="1085" to-port="1" />
-		<edge from-layer="1085" from-port="2" to-layer="1086" to-port="0" />
-		<edge from-layer="1085" from-port="2" to-layer="1171" to-port="1" />
-		<edge from-layer="1086" from-port="1" to-layer="1087" to-port="1" />
-		<edge from-layer="1087" from-port="2" to-layer="1089" to-port="0" />
-		<edge from-layer="1087" from-port="2" to-layer="1162" to-port="1" />
-		<edge from-layer="1088" from-port="0" to-layer="1089" to-port="1" />
-		<edge from-layer="1089" from-port="2" to-layer="1091" to-port="0" />
-		<edge from-layer="1090" from-port="0" to-layer="1091" to-port="1" />
-		<edge from-layer="1091" from-port="2" to-layer="1092" to-port="0" />
-		<edge from-layer="1092" from-port="2" to-layer="1093" to-port="0" />
-		<edge from-layer="1093" from-port="2" to-layer="1094" to-port="0" />
-		<edge from-layer="1094" from-port="1" to-layer="1095" to-port="0" />
+		<edge from-layer="918" from-port="2" to-layer="920" to-port="0" />
+		<edge from-layer="919" from-port="0" to-layer="920" to-port="1" />
+		<edge from-layer="920" from-port="4" to-layer="926" to-port="0" />
+		<edge from-layer="920" from-port="3" to-layer="921" to-port="0" />
+		<edge from-layer="921" from-port="1" to-layer="924" to-port="0" />
+		<edge from-layer="922" from-port="0" to-layer="924" to-port="1" />
+		<edge from-layer="923" from-port="0" to-layer="924" to-port="2" />
+		<edge from-layer="924" from-port="5" to-layer="930" to-port="0" />
+		<edge from-layer="924" from-port="4" to-layer="925" to-port="0" />
+		<edge from-layer="924" from-port="3" to-layer="927" to-port="0" />
+		<edge from-layer="925" from-port="2" to-layer="928" to-port="0" />
+		<edge from-layer="926" from-port="1" to-layer="927" to-port="1" />
+		<edge from-layer="927" from-port="2" to-layer="928" to-port="1" />
+		<edge from-layer="928" from-port="2" to-layer="929" to-port="0" />
+		<edge from-layer="928" from-port="2" to-layer="1020" to-port="1" />
+		<edge from-layer="929" from-port="1" to-layer="930" to-port="1" />
+		<edge from-layer="930" from-port="2" to-layer="1011" to-port="1" />
+		<edge from-layer="930" from-port="2" to-layer="932" to-port="0" />
+		<edge from-layer="931" from-port="0" to-layer="932" to-port="1" />
+		<edge from-layer="932" from-port="2" to-layer="934" to-port="0" />
+		<edge from-layer="933" from-port="0" to-layer="934" to-port="1" />
+		<edge from-layer="934" from-port="2" to-layer="935" to-port="0" />
+		<edge from-layer="935" from-port="2" to-layer="936" to-port="0" />
+		<edge from-layer="936" from-port="2" to-layer="937" to-port="0" />
+		<edge from-layer="937" from-port="1" to-layer="938" to-port="0" />
+		<edge from-layer="938" from-port="2" to-layer="939" to-port="1" />
+		<edge from-layer="939" from-port="2" to-layer="959" to-port="0" />
+		<edge from-layer="939" from-port="2" to-layer="944" to-port="0" />
+		<edge from-layer="940" from-port="0" to-layer="944" to-port="1" />
+		<edge from-layer="941" from-port="0" to-layer="944" to-port="2" />
+		<edge from-layer="942" from-port="0" to-layer="944" to-port="3" />
+		<edge from-layer="943" from-port="0" to-layer="944" to-port="4" />
+		<edge from-layer="944" from-port="5" to-layer="946" to-port="0" />
+		<edge from-layer="945" from-port="0" to-layer="946" to-port="1" />
+		<edge from-layer="946" from-port="2" to-layer="948" to-port="0" />
+		<edge from-layer="947" from-port="0" to-layer="948" to-port="1" />
+		<edge from-layer="948" from-port="2" to-layer="949" to-port="0" />
+		<edge from-layer="949" from-port="1" to-layer="954" to-port="1" />
+		<edge from-layer="949" from-port="1" to-layer="952" to-port="0" />
+		<edge from-layer="950" from-port="0" to-layer="951" to-port="2" />
+		<edge from-layer="951" from-port="3" to-layer="952" to-port="1" />
+		<edge from-layer="952" from-port="2" to-layer="962" to-port="0" />
+		<edge from-layer="953" from-port="0" to-layer="954" to-port="0" />
+		<edge from-layer="954" from-port="2" to-layer="961" to-port="0" />
+		<edge from-layer="955" from-port="0" to-layer="959" to-port="1" />
+		<edge from-layer="956" from-port="0" to-layer="959" to-port="2" />
+		<edge from-layer="957" from-port="0" to-layer="959" to-port="3" />
+		<edge from-layer="958" from-port="0" to-layer="959" to-port="4" />
+		<edge from-layer="959" from-port="5" to-layer="960" to-port="0" />
+		<edge from-layer="960" from-port="1" to-layer="961" to-port="1" />
+		<edge from-layer="961" from-port="2" to-layer="962" to-port="1" />
+		<edge from-layer="962" from-port="2" to-layer="964" to-port="0" />
+		<edge from-layer="963" from-port="0" to-layer="964" to-port="1" />
+		<edge from-layer="964" from-port="2" to-layer="1440" to-port="4" />
+		<edge from-layer="965" from-port="0" to-layer="966" to-port="2" />
+		<edge from-layer="966" from-port="3" to-layer="1034" to-port="0" />
+		<edge from-layer="967" from-port="2" to-layer="969" to-port="0" />
+		<edge from-layer="968" from-port="0" to-layer="969" to-port="1" />
+		<edge from-layer="969" from-port="2" to-layer="971" to-port="0" />
+		<edge from-layer="970" from-port="0" to-layer="971" to-port="1" />
+		<edge from-layer="971" from-port="3" to-layer="972" to-port="0" />
+		<edge from-layer="971" from-port="4" to-layer="977" to-port="0" />
+		<edge from-layer="972" from-port="1" to-layer="975" to-port="0" />
+		<edge from-layer="973" from-port="0" to-layer="975" to-port="1" />
+		<edge from-layer="974" from-port="0" to-layer="975" to-port="2" />
+		<edge from-layer="975" from-port="4" to-layer="976" to-port="0" />
+		<edge from-layer="975" from-port="3" to-layer="978" to-port="0" />
+		<edge from-layer="975" from-port="5" to-layer="981" to-port="0" />
+		<edge from-layer="976" from-port="2" to-layer="979" to-port="0" />
+		<edge from-layer="977" from-port="1" to-layer="978" to-port="1" />
+		<edge from-layer="978" from-port="2" to-layer="979" to-port="1" />
+		<edge from-layer="979" from-port="2" to-layer="980" to-port="0" />
+		<edge from-layer="979" from-port="2" to-layer="1071" to-port="1" />
+		<edge from-layer="980" from-port="1" to-layer="981" to-port="1" />
+		<edge from-layer="981" from-port="2" to-layer="1062" to-port="0" />
+		<edge from-layer="981" from-port="2" to-layer="983" to-port="0" />
+		<edge from-layer="982" from-port="0" to-layer="983" to-port="1" />
+		<edge from-layer="983" from-port="2" to-layer="985" to-port="0" />
+		<edge from-layer="984" from-port="0" to-layer="985" to-port="1" />
+		<edge from-layer="985" from-port="2" to-layer="986" to-port="0" />
+		<edge from-layer="986" from-port="2" to-layer="987" to-port="0" />
+		<edge from-layer="987" from-port="2" to-layer="988" to-port="0" />
+		<edge from-layer="988" from-port="1" to-layer="989" to-port="0" />
+		<edge from-layer="989" from-port="2" to-layer="990" to-port="0" />
+		<edge from-layer="990" from-port="2" to-layer="991" to-port="1" />
+		<edge from-layer="991" from-port="2" to-layer="993" to-port="0" />
+		<edge from-layer="992" from-port="0" to-layer="993" to-port="1" />
+		<edge from-layer="993" from-port="3" to-layer="994" to-port="0" />
+		<edge from-layer="993" from-port="4" to-layer="999" to-port="0" />
+		<edge from-layer="994" from-port="1" to-layer="997" to-port="0" />
+		<edge from-layer="995" from-port="0" to-layer="997" to-port="1" />
+		<edge from-layer="996" from-port="0" to-layer="997" to-port="2" />
+		<edge from-layer="997" from-port="5" to-layer="1003" to-port="0" />
+		<edge from-layer="997" from-port="4" to-layer="998" to-port="0" />
+		<edge from-layer="997" from-port="3" to-layer="1000" to-port="0" />
+		<edge from-layer="998" from-port="2" to-layer="1001" to-port="0" />
+		<edge from-layer="999" from-port="1" to-layer="1000" to-port="1" />
+		<edge from-layer="1000" from-port="2" to-layer="1001" to-port="1" />
+		<edge from-layer="1001" from-port="2" to-layer="1093" to-port="1" />
+		<edge from-layer="1001" from-port="2" to-layer="1002" to-port="0" />
+		<edge from-layer="1002" from-port="1" to-layer="1003" to-port="1" />
+		<edge from-layer="1003" from-port="2" to-layer="1005" to-port="0" />
+		<edge from-layer="1003" from-port="2" to-layer="1084" to-port="1" />
+		<edge from-layer="1004" from-port="0" to-layer="1005" to-port="1" />
+		<edge from-layer="1005" from-port="2" to-layer="1007" to-port="0" />
+		<edge from-layer="1006" from-port="0" to-layer="1007" to-port="1" />
+		<edge from-layer="1007" from-port="2" to-layer="1008" to-port="0" />
+		<edge from-layer="1008" from-port="2" to-layer="1009" to-port="0" />
+		<edge from-layer="1009" from-port="2" to-layer="1010" to-port="0" />
+		<edge from-layer="1010" from-port="1" to-layer="1011" to-port="0" />
+		<edge from-layer="1011" from-port="2" to-layer="1012" to-port="0" />
+		<edge from-layer="1012" from-port="2" to-layer="1013" to-port="1" />
+		<edge from-layer="1013" from-port="2" to-layer="1015" to-port="0" />
+		<edge from-layer="1014" from-port="0" to-layer="1015" to-port="1" />
+		<edge from-layer="1015" from-port="3" to-layer="1016" to-port="0" />
+		<edge from-layer="1015" from-port="4" to-layer="1021" to-port="0" />
+		<edge from-layer="1016" from-port="1" to-layer="1019" to-port="0" />
+		<edge from-layer="1017" from-port="0" to-layer="1019" to-port="1" />
+		<edge from-layer="1018" from-port="0" to-layer="1019" to-port="2" />
+		<edge from-layer="1019" from-port="4" to-layer="1020" to-port="0" />
+		<edge from-layer="1019" from-port="3" to-layer="1022" to-port="0" />
+		<edge from-layer="1019" from-port="5" to-layer="1025" to-port="0" />
+		<edge from-layer="1020" from-port="2" to-layer="1023" to-port="0" />
+		<edge from-layer="1021" from-port="1" to-layer="1022" to-port="1" />
+		<edge from-layer="1022" from-port="2" to-layer="1023" to-port="1" />
+		<edge from-layer="1023" from-port="2" to-layer="1115" to-port="1" />
+		<edge from-layer="1023" from-port="2" to-layer="1024" to-port="0" />
+		<edge from-layer="1024" from-port="1" to-layer="1025" to-port="1" />
+		<edge from-layer="1025" from-port="2" to-layer="1106" to-port="1" />
+		<edge from-layer="1025" from-port="2" to-layer="1027" to-port="0" />
+		<edge from-layer="1026" from-port="0" to-layer="1027" to-port="1" />
+		<edge from-layer="1027" from-port="2" to-layer="1029" to-port="0" />
+		<edge from-layer="1028" from-port="0" to-layer="1029" to-port="1" />
+		<edge from-layer="1029" from-port="2" to-layer="1030" to-port="0" />
+		<edge from-layer="1030" from-port="2" to-layer="1031" to-port="0" />
+		<edge from-layer="1031" from-port="2" to-layer="1032" to-port="0" />
+		<edge from-layer="1032" from-port="1" to-layer="1033" to-port="0" />
+		<edge from-layer="1033" from-port="2" to-layer="1034" to-port="1" />
+		<edge from-layer="1034" from-port="2" to-layer="1054" to-port="0" />
+		<edge from-layer="1034" from-port="2" to-layer="1039" to-port="0" />
+		<edge from-layer="1035" from-port="0" to-layer="1039" to-port="1" />
+		<edge from-layer="1036" from-port="0" to-layer="1039" to-port="2" />
+		<edge from-layer="1037" from-port="0" to-layer="1039" to-port="3" />
+		<edge from-layer="1038" from-port="0" to-layer="1039" to-port="4" />
+		<edge from-layer="1039" from-port="5" to-layer="1041" to-port="0" />
+		<edge from-layer="1040" from-port="0" to-layer="1041" to-port="1" />
+		<edge from-layer="1041" from-port="2" to-layer="1043" to-port="0" />
+		<edge from-layer="1042" from-port="0" to-layer="1043" to-port="1" />
+		<edge from-layer="1043" from-port="2" to-layer="1044" to-port="0" />
+		<edge from-layer="1044" from-port="1" to-layer="1049" to-port="1" />
+		<edge from-layer="1044" from-port="1" to-layer="1047" to-port="0" />
+		<edge from-layer="1045" from-port="0" to-layer="1046" to-port="2" />
+		<edge from-layer="1046" from-port="3" to-layer="1047" to-port="1" />
+		<edge from-layer="1047" from-port="2" to-layer="1057" to-port="0" />
+		<edge from-layer="1048" from-port="0" to-layer="1049" to-port="0" />
+		<edge from-layer="1049" from-port="2" to-layer="1056" to-port="0" />
+		<edge from-layer="1050" from-port="0" to-layer="1054" to-port="1" />
+		<edge from-layer="1051" from-port="0" to-layer="1054" to-port="2" />
+		<edge from-layer="1052" from-port="0" to-layer="1054" to-port="3" />
+		<edge from-layer="1053" from-port="0" to-layer="1054" to-port="4" />
+		<edge from-layer="1054" from-port="5" to-layer="1055" to-port="0" />
+		<edge from-layer="1055" from-port="1" to-layer="1056" to-port="1" />
+		<edge from-layer="1056" from-port="2" to-layer="1057" to-port="1" />
+		<edge from-layer="1057" from-port="2" to-layer="1059" to-port="0" />
+		<edge from-layer="1058" from-port="0" to-layer="1059" to-port="1" />
+		<edge from-layer="1059" from-port="2" to-layer="1440" to-port="5" />
+		<edge from-layer="1060" from-port="0" to-layer="1061" to-port="2" />
+		<edge from-layer="1061" from-port="3" to-layer="1129" to-port="0" />
+		<edge from-layer="1062" from-port="2" to-layer="1064" to-port="0" />
+		<edge from-layer="1063" from-port="0" to-layer="1064" to-port="1" />
+		<edge from-layer="1064" from-port="2" to-layer="1066" to-port="0" />
+		<edge from-layer="1065" from-port="0" to-layer="1066" to-port="1" />
+		<edge from-layer="1066" from-port="4" to-layer="1072" to-port="0" />
+		<edge from-layer="1066" from-port="3" to-layer="1067" to-port="0" />
+		<edge from-layer="1067" from-port="1" to-layer="1070" to-port="0" />
+		<edge from-layer="1068" from-port="0" to-layer="1070" to-port="1" />
+		<edge from-layer="1069" from-port="0" to-layer="1070" to-port="2" />
+		<edge from-layer="1070" from-port="4" to-layer="1071" to-port="0" />
+		<edge from-layer="1070" from-port="3" to-layer="1073" to-port="0" />
+		<edge from-layer="1070" from-port="5" to-layer="1076" to-port="0" />
+		<edge from-layer="1071" from-port="2" to-layer="1074" to-port="0" />
+		<edge from-layer="1072" from-port="1" to-layer="1073" to-port="1" />
+		<edge from-layer="1073" from-port="2" to-layer="1074" to-port="1" />
+		<edge from-layer="1074" from-port="2" to-layer="1166" to-port="1" />
+		<edge from-layer="1074" from-port="2" to-layer="1075" to-port="0" />
+		<edge from-layer="1075" from-port="1" to-layer="1076" to-port="1" />
+		<edge from-layer="1076" from-port="2" to-layer="1078" to-port="0" />
+		<edge from-layer="1076" from-port="2" to-layer="1157" to-port="0" />
+		<edge from-layer="1077" from-port="0" to-layer="1078" to-port="1" />
+		<edge from-layer="1078" from-port="2" to-layer="1080" to-port="0" />
+		<edge from-layer="1079" from-port="0" to-layer="1080" to-port="1" />
+		<edge from-layer="1080" from-port="2" to-layer="1081" to-port="0" />
+		<edge from-layer="1081" from-port="2" to-layer="1082" to-port="0" />
+		<edge from-layer="1082" from-port="2" to-layer="1083" to-port="0" />
+		<edge from-layer="1083" from-port="1" to-layer="1084" to-port="0" />
+		<edge from-layer="1084" from-port="2" to-layer="1085" to-port="0" />
+		<edge from-layer="1085" from-port="2" to-layer="1086" to-port="1" />
+		<edge from-layer="1086" from-port="2" to-layer="1088" to-port="0" />
+		<edge from-layer="1087" from-port="0" to-layer="1088" to-port="1" />
+		<edge from-layer="1088" from-port="3" to-layer="1089" to-port="0" />
+		<edge from-layer="1088" from-port="4" to-layer="1094" to-port="0" />
+		<edge from-layer="1089" from-port="1" to-layer="1092" to-port="0" />
+		<edge from-layer="1090" from-port="0" to-layer="1092" to-port="1" />
+		<edge from-layer="1091" from-port="0" to-layer="1092" to-port="2" />
+		<edge from-layer="1092" from-port="4" to-layer="1093" to-port="0" />
+		<edge from-layer="1092" from-port="3" to-layer="1095" to-port="0" />
+		<edge from-layer="1092" from-port="5" to-layer="1098" to-port="0" />
+		<edge from-layer="1093" from-port="2" to-layer="1096" to-port="0" />
+		<edge from-layer="1094" from-port="1" to-layer="1095" to-port="1" />
 		<edge from-layer="1095" from-port="2" to-layer="1096" to-port="1" />
-		<edge from-layer="1096" from-port="2" to-layer="1100" to-port="0" />
-		<edge from-layer="1096" from-port="2" to-layer="1110" to-port="0" />
-		<edge from-layer="1097" from-port="0" to-layer="1100" to-port="2" />
-		<edge from-layer="1098" from-port="0" to-layer="1100" to-port="3" />
-		<edge from-layer="1099" from-port="0" to-layer="1100" to-port="4" />
-		<edge from-layer="1100" from-port="5" to-layer="1101" to-port="0" />
-		<edge from-layer="1101" from-port="1" to-layer="1104" to-port="0" />
-		<edge from-layer="1101" from-port="1" to-layer="1106" to-port="1" />
-		<edge from-layer="1102" from-port="0" to-layer="1103" to-port="2" />
-		<edge from-layer="1103" from-port="3" to-layer="1104" to-port="1" />
-		<edge from-layer="1104" from-port="2" to-layer="1113" to-port="0" />
-		<edge from-layer="1105" from-port="0" to-layer="1106" to-port="0" />
-		<edge from-layer="1106" from-port="2" to-layer="1112" to-port="0" />
-		<edge from-layer="1107" from-port="0" to-layer="1110" to-port="1" />
-		<edge from-layer="1108" from-port="0" to-layer="1110" to-port="3" />
-		<edge from-layer="1109" from-port="0" to-layer="1110" to-port="4" />
-		<edge from-layer="1110" from-port="5" to-layer="1111" to-port="0" />
-		<edge from-layer="1111" from-port="1" to-layer="1112" to-port="1" />
-		<edge from-layer="1112" from-port="2" to-layer="1113" to-port="1" />
-		<edge from-layer="1113" from-port="2" to-layer="1115" to-port="0" />
-		<edge from-layer="1114" from-port="0" to-layer="1115" to-port="1" />
-		<edge from-layer="1115" from-port="2" to-layer="1383" to-port="6" />
-		<edge from-layer="1116" from-port="0" to-layer="1117" to-port="2" />
-		<edge from-layer="1117" from-port="3" to-layer="1185" to-port="0" />
-		<edge from-layer="1118" from-port="2" to-layer="1120" to-port="0" />
-		<edge from-layer="1119" from-port="0" to-layer="1120" to-port="1" />
+		<edge from-layer="1096" from-port="2" to-layer="1188" to-port="1" />
+		<edge from-layer="1096" from-port="2" to-layer="1097" to-port="0" />
+		<edge from-layer="1097" from-port="1" to-layer="1098" to-port="1" />
+		<edge from-layer="1098" from-port="2" to-layer="1100" to-port="0" />
+		<edge from-layer="1098" from-port="2" to-layer="1179" to-port="1" />
+		<edge from-layer="1099" from-port="0" to-layer="1100" to-port="1" />
+		<edge from-layer="1100" from-port="2" to-layer="1102" to-port="0" />
+		<edge from-layer="1101" from-port="0" to-layer="1102" to-port="1" />
+		<edge from-layer="1102" from-port="2" to-layer="1103" to-port="0" />
+		<edge from-layer="1103" from-port="2" to-layer="1104" to-port="0" />
+		<edge from-layer="1104" from-port="2" to-layer="1105" to-port="0" />
+		<edge from-layer="1105" from-port="1" to-layer="1106" to-port="0" />
+		<edge from-layer="1106" from-port="2" to-layer="1107" to-port="0" />
+		<edge from-layer="1107" from-port="2" to-layer="1108" to-port="1" />
+		<edge from-layer="1108" from-port="2" to-layer="1110" to-port="0" />
+		<edge from-layer="1109" from-port="0" to-layer="1110" to-port="1" />
+		<edge from-layer="1110" from-port="3" to-layer="1111" to-port="0" />
+		<edge from-layer="1110" from-port="4" to-layer="1116" to-port="0" />
+		<edge from-layer="1111" from-port="1" to-layer="1114" to-port="0" />
+		<edge from-layer="1112" from-port="0" to-layer="1114" to-port="1" />
+		<edge from-layer="1113" from-port="0" to-layer="1114" to-port="2" />
+		<edge from-layer="1114" from-port="5" to-layer="1120" to-port="0" />
+		<edge from-layer="1114" from-port="3" to-layer="1117" to-port="0" />
+		<edge from-layer="1114" from-port="4" to-layer="1115" to-port="0" />
+		<edge from-layer="1115" from-port="2" to-layer="1118" to-port="0" />
+		<edge from-layer="1116" from-port="1" to-layer="1117" to-port="1" />
+		<edge from-layer="1117" from-port="2" to-layer="1118" to-port="1" />
+		<edge from-layer="1118" from-port="2" to-layer="1210" to-port="1" />
+		<edge from-layer="1118" from-port="2" to-layer="1119" to-port="0" />
+		<edge from-layer="1119" from-port="1" to-layer="1120" to-port="1" />
 		<edge from-layer="1120" from-port="2" to-layer="1122" to-port="0" />
+		<edge from-layer="1120" from-port="2" to-layer="1201" to-port="1" />
 		<edge from-layer="1121" from-port="0" to-layer="1122" to-port="1" />
-		<edge from-layer="1122" from-port="4" to-layer="1128" to-port="0" />
-		<edge from-layer="1122" from-port="3" to-layer="1123" to-port="0" />
-		<edge from-layer="1123" from-port="1" to-layer="1126" to-port="0" />
-		<edge from-layer="1124" from-port="0" to-layer="1126" to-port="1" />
-		<edge from-layer="1125" from-port="0" to-layer="1126" to-port="2" />
-		<edge from-layer="1126" from-port="4" to-layer="1127" to-port="0" />
-		<edge from-layer="1126" from-port="3" to-layer="1129" to-port="0" />
-		<edge from-layer="1126" from-port="5" to-layer="1132" to-port="0" />
-		<edge from-layer="1127" from-port="2" to-layer="1130" to-port="0" />
-		<edge from-layer="1128" from-port="1" to-layer="1129" to-port="1" />
-		<edge from-layer="1129" from-port="2" to-layer="1130" to-port="1" />
-		<edge from-layer="1130" from-port="2" to-layer="1131" to-port="0" />
-		<edge from-layer="1130" from-port="2" to-layer="1216" to-port="1" />
-		<edge from-layer="1131" from-port="1" to-layer="1132" to-port="1" />
-		<edge from-layer="1132" from-port="2" to-layer="1134" to-port="0" />
-		<edge from-layer="1132" from-port="2" to-layer="1207" to-port="0" />
-		<edge from-layer="1133" from-port="0" to-layer="1134" to-port="1" />
-		<edge from-layer="1134" from-port="2" to-layer="1136" to-port="0" />
+		<edge from-layer="1122" from-port="2" to-layer="1124" to-port="0" />
+		<edge from-layer="1123" from-port="0" to-layer="1124" to-port="1" />
+		<edge from-layer="1124" from-port="2" to-layer="1125" to-port="0" />
+		<edge from-layer="1125" from-port="2" to-layer="1126" to-port="0" />
+		<edge from-layer="1126" from-port="2" to-layer="1127" to-port="0" />
+		<edge from-layer="1127" from-port="1" to-layer="1128" to-port="0" />
+		<edge from-layer="1128" from-port="2" to-layer="1129" to-port="1" />
+		<edge from-layer="1129" from-port="2" to-layer="1149" to-port="0" />
+		<edge from-layer="1129" from-port="2" to-layer="1134" to-port="0" />
+		<edge from-layer="1130" from-port="0" to-layer="1134" to-port="1" />
+		<edge from-layer="1131" from-port="0" to-layer="1134" to-port="2" />
+		<edge from-layer="1132" from-port="0" to-layer="1134" to-port="3" />
+		<edge from-layer="1133" from-port="0" to-layer="1134" to-port="4" />
+		<edge from-layer="1134" from-port="5" to-layer="1136" to-port="0" />
 		<edge from-layer="1135" from-port="0" to-layer="1136" to-port="1" />
-		<edge from-layer="1136" from-port="2" to-layer="1137" to-port="0" />
-		<edge from-layer="1137" from-port="2" to-layer="1138" to-port="0" />
+		<edge from-layer="1136" from-port="2" to-layer="1138" to-port="0" />
+		<edge from-layer="1137" from-port="0" to-layer="1138" to-port="1" />
 		<edge from-layer="1138" from-port="2" to-layer="1139" to-port="0" />
-		<edge from-layer="1139" from-port="1" to-layer="1140" to-port="0" />
-		<edge from-layer="1140" from-port="2" to-layer="1141" to-port="0" />
-		<edge from-layer="1141" from-port="2" to-layer="1142" to-port="1" />
-		<edge from-layer="1142" from-port="2" to-layer="1144" to-port="0" />
-		<edge from-layer="1143" from-port="0" to-layer="1144" to-port="1" />
-		<edge from-layer="1144" from-port="4" to-layer="1150" to-port="0" />
-		<edge from-layer="1144" from-port="3" to-layer="1145" to-port="0" />
-		<edge from-layer="1145" from-port="1" to-layer="1148" to-port="0" />
-		<edge from-layer="1146" from-port="0" to-layer="1148" to-port="1" />
-		<edge from-layer="1147" from-port="0" to-layer="1148" to-port="2" />
-		<edge from-layer="1148" from-port="4" to-layer="1149" to-port="0" />
-		<edge from-layer="1148" from-port="3" to-layer="1151" to-port="0" />
-		<edge from-layer="1148" from-port="5" to-layer="1154" to-port="0" />
-		<edge from-layer="1149" from-port="2" to-layer="1152" to-port="0" />
+		<edge from-layer="1139" from-port="1" to-layer="1142" to-port="0" />
+		<edge from-layer="1139" from-port="1" to-layer="1144" to-port="1" />
+		<edge from-layer="1140" from-port="0" to-layer="1141" to-port="2" />
+		<edge from-layer="1141" from-port="3" to-layer="1142" to-port="1" />
+		<edge from-layer="1142" from-port="2" to-layer="1152" to-port="0" />
+		<edge from-layer="1143" from-port="0" to-layer="1144" to-port="0" />
+		<edge from-layer="1144" from-port="2" to-layer="1151" to-port="0" />
+		<edge from-layer="1145" from-port="0" to-layer="1149" to-port="1" />
+		<edge from-layer="1146" from-port="0" to-layer="1149" to-port="2" />
+		<edge from-layer="1147" from-port="0" to-layer="1149" to-port="3" />
+		<edge from-layer="1148" from-port="0" to-layer="1149" to-port="4" />
+		<edge from-layer="1149" from-port="5" to-layer="1150" to-port="0" />
 		<edge from-layer="1150" from-port="1" to-layer="1151" to-port="1" />
 		<edge from-layer="1151" from-port="2" to-layer="1152" to-port="1" />
-		<edge from-layer="1152" from-port="2" to-layer="1238" to-port="1" />
-		<edge from-layer="1152" from-port="2" to-layer="1153" to-port="0" />
-		<edge from-layer="1153" from-port="1" to-layer="1154" to-port="1" />
-		<edge from-layer="1154" from-port="2" to-layer="1229" to-port="1" />
-		<edge from-layer="1154" from-port="2" to-layer="1156" to-port="0" />
-		<edge from-layer="1155" from-port="0" to-layer="1156" to-port="1" />
-		<edge from-layer="1156" from-port="2" to-layer="1158" to-port="0" />
-		<edge from-layer="1157" from-port="0" to-layer="1158" to-port="1" />
-		<edge from-layer="1158" from-port="2" to-layer="1159" to-port="0" />
-		<edge from-layer="1159" from-port="2" to-layer="1160" to-port="0" />
-		<edge from-layer="1160" from-port="2" to-layer="1161" to-port="0" />
-		<edge from-layer="1161" from-port="1" to-layer="1162" to-port="0" />
-		<edge from-layer="1162" from-port="2" to-layer="1163" to-port="0" />
-		<edge from-layer="1163" from-port="2" to-layer="1164" to-port="1" />
-		<edge from-layer="1164" from-port="2" to-layer="1166" to-port="0" />
-		<edge from-layer="1165" from-port="0" to-layer="1166" to-port="1" />
-		<edge from-layer="1166" from-port="4" to-layer="1172" to-port="0" />
-		<edge from-layer="1166" from-port="3" to-layer="1167" to-port="0" />
-		<edge from-layer="1167" from-port="1" to-layer="1170" to-port="0" />
-		<edge from-layer="1168" from-port="0" to-layer="1170" to-port="1" />
-		<edge from-layer="1169" from-port="0" to-layer="1170" to-port="2" />
-		<edge from-layer="1170" from-port="5" to-layer="1176" to-port="0" />
-		<edge from-layer="1170" from-port="3" to-layer="1173" to-port="0" />
-		<edge from-layer="1170" from-port="4" to-layer="1171" to-port="0" />
-		<edge from-layer="1171" from-port="2" to-layer="1174" to-port="0" />
-		<edge from-layer="1172" from-port="1" to-layer="1173" to-port="1" />
-		<edge from-layer="1173" from-port="2" to-layer="1174" to-port="1" />
-		<edge from-layer="1174" from-port="2" to-layer="1175" to-port="0" />
-		<edge from-layer="1174" from-port="2" to-layer="1260" to-port="1" />
-		<edge from-layer="1175" from-port="1" to-layer="1176" to-port="1" />
-		<edge from-layer="1176" from-port="2" to-layer="1251" to-port="1" />
-		<edge from-layer="1176" from-port="2" to-layer="1178" to-port="0" />
-		<edge from-layer="1177" from-port="0" to-layer="1178" to-port="1" />
-		<edge from-layer="1178" from-port="2" to-layer="1180" to-port="0" />
-		<edge from-layer="1179" from-port="0" to-layer="1180" to-port="1" />
-		<edge from-layer="1180" from-port="2" to-layer="1181" to-port="0" />
-		<edge from-layer="1181" from-port="2" to-layer="1182" to-port="0" />
-		<edge from-layer="1182" from-port="2" to-layer="1183" to-port="0" />
-		<edge from-layer="1183" from-port="1" to-layer="1184" to-port="0" />
-		<edge from-layer="1184" from-port="2" to-layer="1185" to-port="1" />
-		<edge from-layer="1185" from-port="2" to-layer="1189" to-port="0" />
-		<edge from-layer="1185" from-port="2" to-layer="1199" to-port="0" />
-		<edge from-layer="1186" from-port="0" to-layer="1189" to-port="2" />
-		<edge from-layer="1187" from-port="0" to-layer="1189" to-port="3" />
-		<edge from-layer="1188" from-port="0" to-layer="1189" to-port="4" />
-		<edge from-layer="1189" from-port="5" to-layer="1190" to-port="0" />
-		<edge from-layer="1190" from-port="1" to-layer="1193" to-port="0" />
-		<edge from-layer="1190" from-port="1" to-layer="1195" to-port="1" />
-		<edge from-layer="1191" from-port="0" to-layer="1192" to-port="2" />
-		<edge from-layer="1192" from-port="3" to-layer="1193" to-port="1" />
-		<edge from-layer="1193" from-port="2" to-layer="1202" to-port="0" />
-		<edge from-layer="1194" from-port="0" to-layer="1195" to-port="0" />
-		<edge from-layer="1195" from-port="2" to-layer="1201" to-port="0" />
-		<edge from-layer="1196" from-port="0" to-layer="1199" to-port="1" />
-		<edge from-layer="1197" from-port="0" to-layer="1199" to-port="3" />
-		<edge from-layer="1198" from-port="0" to-layer="1199" to-port="4" />
-		<edge from-layer="1199" from-port="5" to-layer="1200" to-port="0" />
-		<edge from-layer="1200" from-port="1" to-layer="1201" to-port="1" />
-		<edge from-layer="1201" from-port="2" to-layer="1202" to-port="1" />
-		<edge from-layer="1202" from-port="2" to-layer="1204" to-port="0" />
-		<edge from-layer="1203" from-port="0" to-layer="1204" to-port="1" />
-		<edge from-layer="1204" from-port="2" to-layer="1383" to-port="7" />
-		<edge from-layer="1205" from-port="0" to-layer="1206" to-port="2" />
-		<edge from-layer="1206" from-port="3" to-layer="1274" to-port="0" />
-		<edge from-layer="1207" from-port="2" to-layer="1209" to-port="0" />
-		<edge from-layer="1208" from-port="0" to-layer="1209" to-port="1" />
-		<edge from-layer="1209" from-port="2" to-layer="1211" to-port="0" />
-		<edge from-layer="1210" from-port="0" to-layer="1211" to-port="1" />
-		<edge from-layer="1211" from-port="3" to-layer="1212" to-port="0" />
-		<edge from-layer="1211" from-port="4" to-layer="1217" to-port="0" />
-		<edge from-layer="1212" from-port="1" to-layer="1215" to-port="0" />
-		<edge from-layer="1213" from-port="0" to-layer="1215" to-port="1" />
-		<edge from-layer="1214" from-port="0" to-layer="1215" to-port="2" />
-		<edge from-layer="1215" from-port="5" to-layer="1221" to-port="0" />
-		<edge from-layer="1215" from-port="3" to-layer="1218" to-port="0" />
-		<edge from-layer="1215" from-port="4" to-layer="1216" to-port="0" />
-		<edge from-layer="1216" from-port="2" to-layer="1219" to-port="0" />
-		<edge from-layer="1217" from-port="1" to-layer="1218" to-port="1" />
-		<edge from-layer="1218" from-port="2" to-layer="1219" to-port="1" />
-		<edge from-layer="1219" from-port="2" to-layer="1305" to-port="1" />
+		<edge from-layer="1152" from-port="2" to-layer="1154" to-port="0" />
+		<edge from-layer="1153" from-port="0" to-layer="1154" to-port="1" />
+		<edge from-layer="1154" from-port="2" to-layer="1440" to-port="6" />
+		<edge from-layer="1155" from-port="0" to-layer="1156" to-port="2" />
+		<edge from-layer="1156" from-port="3" to-layer="1224" to-port="0" />
+		<edge from-layer="1157" from-port="2" to-layer="1159" to-port="0" />
+		<edge from-layer="1158" from-port="0" to-layer="1159" to-port="1" />
+		<edge from-layer="1159" from-port="2" to-layer="1161" to-port="0" />
+		<edge from-layer="1160" from-port="0" to-layer="1161" to-port="1" />
+		<edge from-layer="1161" from-port="4" to-layer="1167" to-port="0" />
+		<edge from-layer="1161" from-port="3" to-layer="1162" to-port="0" />
+		<edge from-layer="1162" from-port="1" to-layer="1165" to-port="0" />
+		<edge from-layer="1163" from-port="0" to-layer="1165" to-port="1" />
+		<edge from-layer="1164" from-port="0" to-layer="1165" to-port="2" />
+		<edge from-layer="1165" from-port="5" to-layer="1171" to-port="0" />
+		<edge from-layer="1165" from-port="4" to-layer="1166" to-port="0" />
+		<edge from-layer="1165" from-port="3" to-layer="1168" to-port="0" />
+		<edge from-layer="1166" from-port="2" to-layer="1169" to-port="0" />
+		<edge from-layer="1167" from-port="1" to-layer="1168" to-port="1" />
+		<edge from-layer="1168" from-port="2" to-layer="1169" to-port="1" />
+		<edge from-layer="1169" from-port="2" to-layer="1261" to-port="1" />
+		<edge from-layer="1169" from-port="2" to-layer="1170" to-port="0" />
+		<edge from-layer="1170" from-port="1" to-layer="1171" to-port="1" />
+		<edge from-layer="1171" from-port="2" to-layer="1252" to-port="0" />
+		<edge from-layer="1171" from-port="2" to-layer="1173" to-port="0" />
+		<edge from-layer="1172" from-port="0" to-layer="1173" to-port="1" />
+		<edge from-layer="1173" from-port="2" to-layer="1175" to-port="0" />
+		<edge from-layer="1174" from-port="0" to-layer="1175" to-port="1" />
+		<edge from-layer="1175" from-port="2" to-layer="1176" to-port="0" />
+		<edge from-layer="1176" from-port="2" to-layer="1177" to-port="0" />
+		<edge from-layer="1177" from-port="2" to-layer="1178" to-port="0" />
+		<edge from-layer="1178" from-port="1" to-layer="1179" to-port="0" />
+		<edge from-layer="1179" from-port="2" to-layer="1180" to-port="0" />
+		<edge from-layer="1180" from-port="2" to-layer="1181" to-port="1" />
+		<edge from-layer="1181" from-port="2" to-layer="1183" to-port="0" />
+		<edge from-layer="1182" from-port="0" to-layer="1183" to-port="1" />
+		<edge from-layer="1183" from-port="3" to-layer="1184" to-port="0" />
+		<edge from-layer="1183" from-port="4" to-layer="1189" to-port="0" />
+		<edge from-layer="1184" from-port="1" to-layer="1187" to-port="0" />
+		<edge from-layer="1185" from-port="0" to-layer="1187" to-port="1" />
+		<edge from-layer="1186" from-port="0" to-layer="1187" to-port="2" />
+		<edge from-layer="1187" from-port="5" to-layer="1193" to-port="0" />
+		<edge from-layer="1187" from-port="3" to-layer="1190" to-port="0" />
+		<edge from-layer="1187" from-port="4" to-layer="1188" to-port="0" />
+		<edge from-layer="1188" from-port="2" to-layer="1191" to-port="0" />
+		<edge from-layer="1189" from-port="1" to-layer="1190" to-port="1" />
+		<edge from-layer="1190" from-port="2" to-layer="1191" to-port="1" />
+		<edge from-layer="1191" from-port="2" to-layer="1192" to-port="0" />
+		<edge from-layer="1191" from-port="2" to-layer="1283" to-port="1" />
+		<edge from-layer="1192" from-port="1" to-layer="1193" to-port="1" />
+		<edge from-layer="1193" from-port="2" to-layer="1274" to-port="1" />
+		<edge from-layer="1193" from-port="2" to-layer="1195" to-port="0" />
+		<edge from-layer="1194" from-port="0" to-layer="1195" to-port="1" />
+		<edge from-layer="1195" from-port="2" to-layer="1197" to-port="0" />
+		<edge from-layer="1196" from-port="0" to-layer="1197" to-port="1" />
+		<edge from-layer="1197" from-port="2" to-layer="1198" to-port="0" />
+		<edge from-layer="1198" from-port="2" to-layer="1199" to-port="0" />
+		<edge from-layer="1199" from-port="2" to-layer="1200" to-port="0" />
+		<edge from-layer="1200" from-port="1" to-layer="1201" to-port="0" />
+		<edge from-layer="1201" from-port="2" to-layer="1202" to-port="0" />
+		<edge from-layer="1202" from-port="2" to-layer="1203" to-port="1" />
+		<edge from-layer="1203" from-port="2" to-layer="1205" to-port="0" />
+		<edge from-layer="1204" from-port="0" to-layer="1205" to-port="1" />
+		<edge from-layer="1205" from-port="4" to-layer="1211" to-port="0" />
+		<edge from-layer="1205" from-port="3" to-layer="1206" to-port="0" />
+		<edge from-layer="1206" from-port="1" to-layer="1209" to-port="0" />
+		<edge from-layer="1207" from-port="0" to-layer="1209" to-port="1" />
+		<edge from-layer="1208" from-port="0" to-layer="1209" to-port="2" />
+		<edge from-layer="1209" from-port="4" to-layer="1210" to-port="0" />
+		<edge from-layer="1209" from-port="5" to-layer="1215" to-port="0" />
+		<edge from-layer="1209" from-port="3" to-layer="1212" to-port="0" />
+		<edge from-layer="1210" from-port="2" to-layer="1213" to-port="0" />
+		<edge from-layer="1211" from-port="1" to-layer="1212" to-port="1" />
+		<edge from-layer="1212" from-port="2" to-layer="1213" to-port="1" />
+		<edge from-layer="1213" from-port="2" to-layer="1214" to-port="0" />
+		<edge from-layer="1213" from-port="2" to-layer="1305" to-port="1" />
+		<edge from-layer="1214" from-port="1" to-layer="1215" to-port="1" />
+		<edge from-layer="1215" from-port="2" to-layer="1217" to-port="0" />
+		<edge from-layer="1215" from-port="2" to-layer="1296" to-port="1" />
+		<edge from-layer="1216" from-port="0" to-layer="1217" to-port="1" />
+		<edge from-layer="1217" from-port="2" to-layer="1219" to-port="0" />
+		<edge from-layer="1218" from-port="0" to-layer="1219" to-port="1" />
 		<edge from-layer="1219" from-port="2" to-layer="1220" to-port="0" />
-		<edge from-layer="1220" from-port="1" to-layer="1221" to-port="1" />
-		<edge from-layer="1221" from-port="2" to-layer="1296" to-port="0" />
-		<edge from-layer="1221" from-port="2" to-layer="1223" to-port="0" />
-		<edge from-layer="1222" from-port="0" to-layer="1223" to-port="1" />
-		<edge from-layer="1223" from-port="2" to-layer="1225" to-port="0" />
-		<edge from-layer="1224" from-port="0" to-layer="1225" to-port="1" />
-		<edge from-layer="1225" from-port="2" to-layer="1226" to-port="0" />
-		<edge from-layer="1226" from-port="2" to-layer="1227" to-port="0" />
-		<edge from-layer="1227" from-port="2" to-layer="1228" to-port="0" />
-		<edge from-layer="1228" from-port="1" to-layer="1229" to-port="0" />
-		<edge from-layer="1229" from-port="2" to-layer="1230" to-port="0" />
-		<edge from-layer="1230" from-port="2" to-layer="1231" to-port="1" />
+		<edge from-layer="1220" from-port="2" to-layer="1221" to-port="0" />
+		<edge from-layer="1221" from-port="2" to-layer="1222" to-port="0" />
+		<edge from-layer="1222" from-port="1" to-layer="1223" to-port="0" />
+		<edge from-layer="1223" from-port="2" to-layer="1224" to-port="1" />
+		<edge from-layer="1224" from-port="2" to-layer="1229" to-port="0" />
+		<edge from-layer="1224" from-port="2" to-layer="1244" to-port="0" />
+		<edge from-layer="1225" from-port="0" to-layer="1229" to-port="1" />
+		<edge from-layer="1226" from-port="0" to-layer="1229" to-port="2" />
+		<edge from-layer="1227" from-port="0" to-layer="1229" to-port="3" />
+		<edge from-layer="1228" from-port="0" to-layer="1229" to-port="4" />
+		<edge from-layer="1229" from-port="5" to-layer="1231" to-port="0" />
+		<edge from-layer="1230" from-port="0" to-layer="1231" to-port="1" />
 		<edge from-layer="1231" from-port="2" to-layer="1233" to-port="0" />
 		<edge from-layer="1232" from-port="0" to-layer="1233" to-port="1" />
-		<edge from-layer="1233" from-port="4" to-layer="1239" to-port="0" />
-		<edge from-layer="1233" from-port="3" to-layer="1234" to-port="0" />
+		<edge from-layer="1233" from-port="2" to-layer="1234" to-port="0" />
+		<edge from-layer="1234" from-port="1" to-layer="1239" to-port="1" />
 		<edge from-layer="1234" from-port="1" to-layer="1237" to-port="0" />
-		<edge from-layer="1235" from-port="0" to-layer="1237" to-port="1" />
-		<edge from-layer="1236" from-port="0" to-layer="1237" to-port="2" />
-		<edge from-layer="1237" from-port="4" to-layer="1238" to-port="0" />
-		<edge from-layer="1237" from-port="3" to-layer="1240" to-port="0" />
-		<edge from-layer="1237" from-port="5" to-layer="1243" to-port="0" />
-		<edge from-layer="1238" from-port="2" to-layer="1241" to-port="0" />
-		<edge from-layer="1239" from-port="1" to-layer="1240" to-port="1" />
-		<edge from-layer="1240" from-port="2" to-layer="1241" to-port="1" />
-		<edge from-layer="1241" from-port="2" to-layer="1327" to-port="1" />
-		<edge from-layer="1241" from-port="2" to-layer="1242" to-port="0" />
-		<edge from-layer="1242" from-port="1" to-layer="1243" to-port="1" />
-		<edge from-layer="1243" from-port="2" to-layer="1245" to-port="0" />
-		<edge from-layer="1243" from-port="2" to-layer="1318" to-port="1" />
-		<edge from-layer="1244" from-port="0" to-layer="1245" to-port="1" />
-		<edge from-layer="1245" from-port="2" to-layer="1247" to-port="0" />
-		<edge from-layer="1246" from-port="0" to-layer="1247" to-port="1" />
-		<edge from-layer="1247" from-port="2" to-layer="1248" to-port="0" />
-		<edge from-layer="1248" from-port="2" to-layer="1249" to-port="0" />
-		<edge from-layer="1249" from-port="2" to-layer="1250" to-port="0" />
-		<edge from-layer="1250" from-port="1" to-layer="1251" to-port="0" />
-		<edge from-layer="1251" from-port="2" to-layer="1252" to-port="0" />
-		<edge from-layer="1252" from-port="2" to-layer="1253" to-port="1" />
-		<edge from-layer="1253" from-port="2" to-layer="1255" to-port="0" />
-		<edge from-layer="1254" from-port="0" to-layer="1255" to-port="1" />
-		<edge from-layer="1255" from-port="3" to-layer="1256" to-port="0" />
-		<edge from-layer="1255" from-port="4" to-layer="1261" to-port="0" />
-		<edge from-layer="1256" from-port="1" to-layer="1259" to-port="0" />
-		<edge from-layer="1257" from-port="0" to-layer="1259" to-port="1" />
-		<edge from-layer="1258" from-port="0" to-layer="1259" to-port="2" />
-		<edge from-layer="1259" from-port="3" to-layer="1262" to-port="0" />
-		<edge from-layer="1259" from-port="5" to-layer="1265" to-port="0" />
-		<edge from-layer="1259" from-port="4" to-layer="1260" to-port="0" />
-		<edge from-layer="1260" from-port="2" to-layer="1263" to-port="0" />
-		<edge from-layer="1261" from-port="1" to-layer="1262" to-port="1" />
-		<edge from-layer="1262" from-port="2" to-layer="1263" to-port="1" />
-		<edge from-layer="1263" from-port="2" to-layer="1349" to-port="1" />
-		<edge from-layer="1263" from-port="2" to-layer="1264" to-port="0" />
-		<edge from-layer="1264" from-port="1" to-layer="1265" to-port="1" />
-		<edge from-layer="1265" from-port="2" to-layer="1340" to-port="1" />
-		<edge from-layer="1265" from-port="2" to-layer="1267" to-port="0" />
-		<edge from-layer="1266" from-port="0" to-layer="1267" to-port="1" />
-		<edge from-layer="1267" from-port="2" to-layer="1269" to-port="0" />
-		<edge from-layer="1268" from-port="0" to-layer="1269" to-port="1" />
-		<edge from-layer="1269" from-port="2" to-layer="1270" to-port="0" />
+		<edge from-layer="1235" from-port="0" to-layer="1236" to-port="2" />
+		<edge from-layer="1236" from-port="3" to-layer="1237" to-port="1" />
+		<edge from-layer="1237" from-port="2" to-layer="1247" to-port="0" />
+		<edge from-layer="1238" from-port="0" to-layer="1239" to-port="0" />
+		<edge from-layer="1239" from-port="2" to-layer="1246" to-port="0" />
+		<edge from-layer="1240" from-port="0" to-layer="1244" to-port="1" />
+		<edge from-layer="1241" from-port="0" to-layer="1244" to-port="2" />
+		<edge from-layer="1242" from-port="0" to-layer="1244" to-port="3" />
+		<edge from-layer="1243" from-port="0" to-layer="1244" to-port="4" />
+		<edge from-layer="1244" from-port="5" to-layer="1245" to-port="0" />
+		<edge from-layer="1245" from-port="1" to-layer="1246" to-port="1" />
+		<edge from-layer="1246" from-port="2" to-layer="1247" to-port="1" />
+		<edge from-layer="1247" from-port="2" to-layer="1249" to-port="0" />
+		<edge from-layer="1248" from-port="0" to-layer="1249" to-port="1" />
+		<edge from-layer="1249" from-port="2" to-layer="1440" to-port="7" />
+		<edge from-layer="1250" from-port="0" to-layer="1251" to-port="2" />
+		<edge from-layer="1251" from-port="3" to-layer="1319" to-port="0" />
+		<edge from-layer="1252" from-port="2" to-layer="1254" to-port="0" />
+		<edge from-layer="1253" from-port="0" to-layer="1254" to-port="1" />
+		<edge from-layer="1254" from-port="2" to-layer="1256" to-port="0" />
+		<edge from-layer="1255" from-port="0" to-layer="1256" to-port="1" />
+		<edge from-layer="1256" from-port="4" to-layer="1262" to-port="0" />
+		<edge from-layer="1256" from-port="3" to-layer="1257" to-port="0" />
+		<edge from-layer="1257" from-port="1" to-layer="1260" to-port="0" />
+		<edge from-layer="1258" from-port="0" to-layer="1260" to-port="1" />
+		<edge from-layer="1259" from-port="0" to-layer="1260" to-port="2" />
+		<edge from-layer="1260" from-port="5" to-layer="1266" to-port="0" />
+		<edge from-layer="1260" from-port="4" to-layer="1261" to-port="0" />
+		<edge from-layer="1260" from-port="3" to-layer="1263" to-port="0" />
+		<edge from-layer="1261" from-port="2" to-layer="1264" to-port="0" />
+		<edge from-layer="1262" from-port="1" to-layer="1263" to-port="1" />
+		<edge from-layer="1263" from-port="2" to-layer="1264" to-port="1" />
+		<edge from-layer="1264" from-port="2" to-layer="1356" to-port="1" />
+		<edge from-layer="1264" from-port="2" to-layer="1265" to-port="0" />
+		<edge from-layer="1265" from-port="1" to-layer="1266" to-port="1" />
+		<edge from-layer="1266" from-port="2" to-layer="1347" to-port="0" />
+		<edge from-layer="1266" from-port="2" to-layer="1268" to-port="0" />
+		<edge from-layer="1267" from-port="0" to-layer="1268" to-port="1" />
+		<edge from-layer="1268" from-port="2" to-layer="1270" to-port="0" />
+		<edge from-layer="1269" from-port="0" to-layer="1270" to-port="1" />
 		<edge from-layer="1270" from-port="2" to-layer="1271" to-port="0" />
 		<edge from-layer="1271" from-port="2" to-layer="1272" to-port="0" />
-		<edge from-layer="1272" from-port="1" to-layer="1273" to-port="0" />
-		<edge from-layer="1273" from-port="2" to-layer="1274" to-port="1" />
-		<edge from-layer="1274" from-port="2" to-layer="1278" to-port="0" />
-		<edge from-layer="1274" from-port="2" to-layer="1288" to-port="0" />
-		<edge from-layer="1275" from-port="0" to-layer="1278" to-port="2" />
-		<edge from-layer="1276" from-port="0" to-layer="1278" to-port="3" />
-		<edge from-layer="1277" from-port="0" to-layer="1278" to-port="4" />
-		<edge from-layer="1278" from-port="5" to-layer="1279" to-port="0" />
+		<edge from-layer="1272" from-port="2" to-layer="1273" to-port="0" />
+		<edge from-layer="1273" from-port="1" to-layer="1274" to-port="0" />
+		<edge from-layer="1274" from-port="2" to-layer="1275" to-port="0" />
+		<edge from-layer="1275" from-port="2" to-layer="1276" to-port="1" />
+		<edge from-layer="1276" from-port="2" to-layer="1278" to-port="0" />
+		<edge from-layer="1277" from-port="0" to-layer="1278" to-port="1" />
+		<edge from-layer="1278" from-port="3" to-layer="1279" to-port="0" />
+		<edge from-layer="1278" from-port="4" to-layer="1284" to-port="0" />
 		<edge from-layer="1279" from-port="1" to-layer="1282" to-port="0" />
-		<edge from-layer="1279" from-port="1" to-layer="1284" to-port="1" />
-		<edge from-layer="1280" from-port="0" to-layer="1281" to-port="2" />
-		<edge from-layer="1281" from-port="3" to-layer="1282" to-port="1" />
-		<edge from-layer="1282" from-port="2" to-layer="1291" to-port="0" />
-		<edge from-layer="1283" from-port="0" to-layer="1284" to-port="0" />
-		<edge from-layer="1284" from-port="2" to-layer="1290" to-port="0" />
-		<edge from-layer="1285" from-port="0" to-layer="1288" to-port="1" />
-		<edge from-layer="1286" from-port="0" to-layer="1288" to-port="3" />
-		<edge from-layer="1287" from-port="0" to-layer="1288" to-port="4" />
-		<edge from-layer="1288" from-port="5" to-layer="1289" to-port="0" />
-		<edge from-layer="1289" from-port="1" to-layer="1290" to-port="1" />
-		<edge from-layer="1290" from-port="2" to-layer="1291" to-port="1" />
-		<edge from-layer="1291" from-port="2" to-layer="1293" to-port="0" />
-		<edge from-layer="1292" from-port="0" to-layer="1293" to-port="1" />
-		<edge from-layer="1293" from-port="2" to-layer="1383" to-port="8" />
-		<edge from-layer="1294" from-port="0" to-layer="1295" to-port="2" />
-		<edge from-layer="1295" from-port="3" to-layer="1363" to-port="0" />
-		<edge from-layer="1296" from-port="2" to-layer="1298" to-port="0" />
-		<edge from-layer="1297" from-port="0" to-layer="1298" to-port="1" />
+		<edge from-layer="1280" from-port="0" to-layer="1282" to-port="1" />
+		<edge from-layer="1281" from-port="0" to-layer="1282" to-port="2" />
+		<edge from-layer="1282" from-port="5" to-layer="1288" to-port="0" />
+		<edge from-layer="1282" from-port="4" to-layer="1283" to-port="0" />
+		<edge from-layer="1282" from-port="3" to-layer="1285" to-port="0" />
+		<edge from-layer="1283" from-port="2" to-layer="1286" to-port="0" />
+		<edge from-layer="1284" from-port="1" to-layer="1285" to-port="1" />
+		<edge from-layer="1285" from-port="2" to-layer="1286" to-port="1" />
+		<edge from-layer="1286" from-port="2" to-layer="1378" to-port="1" />
+		<edge from-layer="1286" from-port="2" to-layer="1287" to-port="0" />
+		<edge from-layer="1287" from-port="1" to-layer="1288" to-port="1" />
+		<edge from-layer="1288" from-port="2" to-layer="1369" to-port="1" />
+		<edge from-layer="1288" from-port="2" to-layer="1290" to-port="0" />
+		<edge from-layer="1289" from-port="0" to-layer="1290" to-port="1" />
+		<edge from-layer="1290" from-port="2" to-layer="1292" to-port="0" />
+		<edge from-layer="1291" from-port="0" to-layer="1292" to-port="1" />
+		<edge from-layer="1292" from-port="2" to-layer="1293" to-port="0" />
+		<edge from-layer="1293" from-port="2" to-layer="1294" to-port="0" />
+		<edge from-layer="1294" from-port="2" to-layer="1295" to-port="0" />
+		<edge from-layer="1295" from-port="1" to-layer="1296" to-port="0" />
+		<edge from-layer="1296" from-port="2" to-layer="1297" to-port="0" />
+		<edge from-layer="1297" from-port="2" to-layer="1298" to-port="1" />
 		<edge from-layer="1298" from-port="2" to-layer="1300" to-port="0" />
 		<edge from-layer="1299" from-port="0" to-layer="1300" to-port="1" />
 		<edge from-layer="1300" from-port="3" to-layer="1301" to-port="0" />
@@ -28084,14 +28906,16 @@
 		<edge from-layer="1301" from-port="1" to-layer="1304" to-port="0" />
 		<edge from-layer="1302" from-port="0" to-layer="1304" to-port="1" />
 		<edge from-layer="1303" from-port="0" to-layer="1304" to-port="2" />
+		<edge from-layer="1304" from-port="3" to-layer="1307" to-port="0" />
 		<edge from-layer="1304" from-port="5" to-layer="1310" to-port="0" />
 		<edge from-layer="1304" from-port="4" to-layer="1305" to-port="0" />
-		<edge from-layer="1304" from-port="3" to-layer="1307" to-port="0" />
 		<edge from-layer="1305" from-port="2" to-layer="1308" to-port="0" />
 		<edge from-layer="1306" from-port="1" to-layer="1307" to-port="1" />
 		<edge from-layer="1307" from-port="2" to-layer="1308" to-port="1" />
+		<edge from-layer="1308" from-port="2" to-layer="1400" to-port="1" />
 		<edge from-layer="1308" from-port="2" to-layer="1309" to-port="0" />
 		<edge from-layer="1309" from-port="1" to-layer="1310" to-port="1" />
+		<edge from-layer="1310" from-port="2" to-layer="1391" to-port="1" />
 		<edge from-layer="1310" from-port="2" to-layer="1312" to-port="0" />
 		<edge from-layer="1311" from-port="0" to-layer="1312" to-port="1" />
 		<edge from-layer="1312" from-port="2" to-layer="1314" to-port="0" />
@@ -28100,80 +28924,142 @@
 		<edge from-layer="1315" from-port="2" to-layer="1316" to-port="0" />
 		<edge from-layer="1316" from-port="2" to-layer="1317" to-port="0" />
 		<edge from-layer="1317" from-port="1" to-layer="1318" to-port="0" />
-		<edge from-layer="1318" from-port="2" to-layer="1319" to-port="0" />
-		<edge from-layer="1319" from-port="2" to-layer="1320" to-port="1" />
-		<edge from-layer="1320" from-port="2" to-layer="1322" to-port="0" />
-		<edge from-layer="1321" from-port="0" to-layer="1322" to-port="1" />
-		<edge from-layer="1322" from-port="3" to-layer="1323" to-port="0" />
-		<edge from-layer="1322" from-port="4" to-layer="1328" to-port="0" />
-		<edge from-layer="1323" from-port="1" to-layer="1326" to-port="0" />
-		<edge from-layer="1324" from-port="0" to-layer="1326" to-port="1" />
-		<edge from-layer="1325" from-port="0" to-layer="1326" to-port="2" />
-		<edge from-layer="1326" from-port="4" to-layer="1327" to-port="0" />
-		<edge from-layer="1326" from-port="3" to-layer="1329" to-port="0" />
-		<edge from-layer="1326" from-port="5" to-layer="1332" to-port="0" />
-		<edge from-layer="1327" from-port="2" to-layer="1330" to-port="0" />
-		<edge from-layer="1328" from-port="1" to-layer="1329" to-port="1" />
-		<edge from-layer="1329" from-port="2" to-layer="1330" to-port="1" />
-		<edge from-layer="1330" from-port="2" to-layer="1331" to-port="0" />
-		<edge from-layer="1331" from-port="1" to-layer="1332" to-port="1" />
-		<edge from-layer="1332" from-port="2" to-layer="1334" to-port="0" />
-		<edge from-layer="1333" from-port="0" to-layer="1334" to-port="1" />
-		<edge from-layer="1334" from-port="2" to-layer="1336" to-port="0" />
-		<edge from-layer="1335" from-port="0" to-layer="1336" to-port="1" />
-		<edge from-layer="1336" from-port="2" to-layer="1337" to-port="0" />
-		<edge from-layer="1337" from-port="2" to-layer="1338" to-port="0" />
-		<edge from-layer="1338" from-port="2" to-layer="1339" to-port="0" />
-		<edge from-layer="1339" from-port="1" to-layer="1340" to-port="0" />
-		<edge from-layer="1340" from-port="2" to-layer="1341" to-port="0" />
+		<edge from-layer="1318" from-port="2" to-layer="1319" to-port="1" />
+		<edge from-layer="1319" from-port="2" to-layer="1339" to-port="0" />
+		<edge from-layer="1319" from-port="2" to-layer="1324" to-port="0" />
+		<edge from-layer="1320" from-port="0" to-layer="1324" to-port="1" />
+		<edge from-layer="1321" from-port="0" to-layer="1324" to-port="2" />
+		<edge from-layer="1322" from-port="0" to-layer="1324" to-port="3" />
+		<edge from-layer="1323" from-port="0" to-layer="1324" to-port="4" />
+		<edge from-layer="1324" from-port="5" to-layer="1326" to-port="0" />
+		<edge from-layer="1325" from-port="0" to-layer="1326" to-port="1" />
+		<edge from-layer="1326" from-port="2" to-layer="1328" to-port="0" />
+		<edge from-layer="1327" from-port="0" to-layer="1328" to-port="1" />
+		<edge from-layer="1328" from-port="2" to-layer="1329" to-port="0" />
+		<edge from-layer="1329" from-port="1" to-layer="1334" to-port="1" />
+		<edge from-layer="1329" from-port="1" to-layer="1332" to-port="0" />
+		<edge from-layer="1330" from-port="0" to-layer="1331" to-port="2" />
+		<edge from-layer="1331" from-port="3" to-layer="1332" to-port="1" />
+		<edge from-layer="1332" from-port="2" to-layer="1342" to-port="0" />
+		<edge from-layer="1333" from-port="0" to-layer="1334" to-port="0" />
+		<edge from-layer="1334" from-port="2" to-layer="1341" to-port="0" />
+		<edge from-layer="1335" from-port="0" to-layer="1339" to-port="1" />
+		<edge from-layer="1336" from-port="0" to-layer="1339" to-port="2" />
+		<edge from-layer="1337" from-port="0" to-layer="1339" to-port="3" />
+		<edge from-layer="1338" from-port="0" to-layer="1339" to-port="4" />
+		<edge from-layer="1339" from-port="5" to-layer="1340" to-port="0" />
+		<edge from-layer="1340" from-port="1" to-layer="1341" to-port="1" />
 		<edge from-layer="1341" from-port="2" to-layer="1342" to-port="1" />
 		<edge from-layer="1342" from-port="2" to-layer="1344" to-port="0" />
 		<edge from-layer="1343" from-port="0" to-layer="1344" to-port="1" />
-		<edge from-layer="1344" from-port="4" to-layer="1350" to-port="0" />
-		<edge from-layer="1344" from-port="3" to-layer="1345" to-port="0" />
-		<edge from-layer="1345" from-port="1" to-layer="1348" to-port="0" />
-		<edge from-layer="1346" from-port="0" to-layer="1348" to-port="1" />
-		<edge from-layer="1347" from-port="0" to-layer="1348" to-port="2" />
-		<edge from-layer="1348" from-port="4" to-layer="1349" to-port="0" />
-		<edge from-layer="1348" from-port="5" to-layer="1354" to-port="0" />
-		<edge from-layer="1348" from-port="3" to-layer="1351" to-port="0" />
-		<edge from-layer="1349" from-port="2" to-layer="1352" to-port="0" />
-		<edge from-layer="1350" from-port="1" to-layer="1351" to-port="1" />
-		<edge from-layer="1351" from-port="2" to-layer="1352" to-port="1" />
-		<edge from-layer="1352" from-port="2" to-layer="1353" to-port="0" />
-		<edge from-layer="1353" from-port="1" to-layer="1354" to-port="1" />
-		<edge from-layer="1354" from-port="2" to-layer="1356" to-port="0" />
-		<edge from-layer="1355" from-port="0" to-layer="1356" to-port="1" />
-		<edge from-layer="1356" from-port="2" to-layer="1358" to-port="0" />
-		<edge from-layer="1357" from-port="0" to-layer="1358" to-port="1" />
-		<edge from-layer="1358" from-port="2" to-layer="1359" to-port="0" />
+		<edge from-layer="1344" from-port="2" to-layer="1440" to-port="8" />
+		<edge from-layer="1345" from-port="0" to-layer="1346" to-port="2" />
+		<edge from-layer="1346" from-port="3" to-layer="1414" to-port="0" />
+		<edge from-layer="1347" from-port="2" to-layer="1349" to-port="0" />
+		<edge from-layer="1348" from-port="0" to-layer="1349" to-port="1" />
+		<edge from-layer="1349" from-port="2" to-layer="1351" to-port="0" />
+		<edge from-layer="1350" from-port="0" to-layer="1351" to-port="1" />
+		<edge from-layer="1351" from-port="3" to-layer="1352" to-port="0" />
+		<edge from-layer="1351" from-port="4" to-layer="1357" to-port="0" />
+		<edge from-layer="1352" from-port="1" to-layer="1355" to-port="0" />
+		<edge from-layer="1353" from-port="0" to-layer="1355" to-port="1" />
+		<edge from-layer="1354" from-port="0" to-layer="1355" to-port="2" />
+		<edge from-layer="1355" from-port="5" to-layer="1361" to-port="0" />
+		<edge from-layer="1355" from-port="4" to-layer="1356" to-port="0" />
+		<edge from-layer="1355" from-port="3" to-layer="1358" to-port="0" />
+		<edge from-layer="1356" from-port="2" to-layer="1359" to-port="0" />
+		<edge from-layer="1357" from-port="1" to-layer="1358" to-port="1" />
+		<edge from-layer="1358" from-port="2" to-layer="1359" to-port="1" />
 		<edge from-layer="1359" from-port="2" to-layer="1360" to-port="0" />
-		<edge from-layer="1360" from-port="2" to-layer="1361" to-port="0" />
-		<edge from-layer="1361" from-port="1" to-layer="1362" to-port="0" />
-		<edge from-layer="1362" from-port="2" to-layer="1363" to-port="1" />
-		<edge from-layer="1363" from-port="2" to-layer="1367" to-port="0" />
-		<edge from-layer="1363" from-port="2" to-layer="1377" to-port="0" />
-		<edge from-layer="1364" from-port="0" to-layer="1367" to-port="2" />
-		<edge from-layer="1365" from-port="0" to-layer="1367" to-port="3" />
-		<edge from-layer="1366" from-port="0" to-layer="1367" to-port="4" />
-		<edge from-layer="1367" from-port="5" to-layer="1368" to-port="0" />
-		<edge from-layer="1368" from-port="1" to-layer="1371" to-port="0" />
-		<edge from-layer="1368" from-port="1" to-layer="1373" to-port="1" />
-		<edge from-layer="1369" from-port="0" to-layer="1370" to-port="2" />
-		<edge from-layer="1370" from-port="3" to-layer="1371" to-port="1" />
-		<edge from-layer="1371" from-port="2" to-layer="1380" to-port="0" />
-		<edge from-layer="1372" from-port="0" to-layer="1373" to-port="0" />
-		<edge from-layer="1373" from-port="2" to-layer="1379" to-port="0" />
-		<edge from-layer="1374" from-port="0" to-layer="1377" to-port="1" />
-		<edge from-layer="1375" from-port="0" to-layer="1377" to-port="3" />
-		<edge from-layer="1376" from-port="0" to-layer="1377" to-port="4" />
-		<edge from-layer="1377" from-port="5" to-layer="1378" to-port="0" />
-		<edge from-layer="1378" from-port="1" to-layer="1379" to-port="1" />
-		<edge from-layer="1379" from-port="2" to-layer="1380" to-port="1" />
-		<edge from-layer="1380" from-port="2" to-layer="1382" to-port="0" />
-		<edge from-layer="1381" from-port="0" to-layer="1382" to-port="1" />
-		<edge from-layer="1382" from-port="2" to-layer="1383" to-port="9" />
-		<edge from-layer="1383" from-port="10" to-layer="1384" to-port="0" />
+		<edge from-layer="1360" from-port="1" to-layer="1361" to-port="1" />
+		<edge from-layer="1361" from-port="2" to-layer="1363" to-port="0" />
+		<edge from-layer="1362" from-port="0" to-layer="1363" to-port="1" />
+		<edge from-layer="1363" from-port="2" to-layer="1365" to-port="0" />
+		<edge from-layer="1364" from-port="0" to-layer="1365" to-port="1" />
+		<edge from-layer="1365" from-port="2" to-layer="1366" to-port="0" />
+		<edge from-layer="1366" from-port="2" to-layer="1367" to-port="0" />
+		<edge from-layer="1367" from-port="2" to-layer="1368" to-port="0" />
+		<edge from-layer="1368" from-port="1" to-layer="1369" to-port="0" />
+		<edge from-layer="1369" from-port="2" to-layer="1370" to-port="0" />
+		<edge from-layer="1370" from-port="2" to-layer="1371" to-port="1" />
+		<edge from-layer="1371" from-port="2" to-layer="1373" to-port="0" />
+		<edge from-layer="1372" from-port="0" to-layer="1373" to-port="1" />
+		<edge from-layer="1373" from-port="4" to-layer="1379" to-port="0" />
+		<edge from-layer="1373" from-port="3" to-layer="1374" to-port="0" />
+		<edge from-layer="1374" from-port="1" to-layer="1377" to-port="0" />
+		<edge from-layer="1375" from-port="0" to-layer="1377" to-port="1" />
+		<edge from-layer="1376" from-port="0" to-layer="1377" to-port="2" />
+		<edge from-layer="1377" from-port="3" to-layer="1380" to-port="0" />
+		<edge from-layer="1377" from-port="5" to-layer="1383" to-port="0" />
+		<edge from-layer="1377" from-port="4" to-layer="1378" to-port="0" />
+		<edge from-layer="1378" from-port="2" to-layer="1381" to-port="0" />
+		<edge from-layer="1379" from-port="1" to-layer="1380" to-port="1" />
+		<edge from-layer="1380" from-port="2" to-layer="1381" to-port="1" />
+		<edge from-layer="1381" from-port="2" to-layer="1382" to-port="0" />
+		<edge from-layer="1382" from-port="1" to-layer="1383" to-port="1" />
+		<edge from-layer="1383" from-port="2" to-layer="1385" to-port="0" />
+		<edge from-layer="1384" from-port="0" to-layer="1385" to-port="1" />
+		<edge from-layer="1385" from-port="2" to-layer="1387" to-port="0" />
+		<edge from-layer="1386" from-port="0" to-layer="1387" to-port="1" />
+		<edge from-layer="1387" from-port="2" to-layer="1388" to-port="0" />
+		<edge from-layer="1388" from-port="2" to-layer="1389" to-port="0" />
+		<edge from-layer="1389" from-port="2" to-layer="1390" to-port="0" />
+		<edge from-layer="1390" from-port="1" to-layer="1391" to-port="0" />
+		<edge from-layer="1391" from-port="2" to-layer="1392" to-port="0" />
+		<edge from-layer="1392" from-port="2" to-layer="1393" to-port="1" />
+		<edge from-layer="1393" from-port="2" to-layer="1395" to-port="0" />
+		<edge from-layer="1394" from-port="0" to-layer="1395" to-port="1" />
+		<edge from-layer="1395" from-port="3" to-layer="1396" to-port="0" />
+		<edge from-layer="1395" from-port="4" to-layer="1401" to-port="0" />
+		<edge from-layer="1396" from-port="1" to-layer="1399" to-port="0" />
+		<edge from-layer="1397" from-port="0" to-layer="1399" to-port="1" />
+		<edge from-layer="1398" from-port="0" to-layer="1399" to-port="2" />
+		<edge from-layer="1399" from-port="5" to-layer="1405" to-port="0" />
+		<edge from-layer="1399" from-port="4" to-layer="1400" to-port="0" />
+		<edge from-layer="1399" from-port="3" to-layer="1402" to-port="0" />
+		<edge from-layer="1400" from-port="2" to-layer="1403" to-port="0" />
+		<edge from-layer="1401" from-port="1" to-layer="1402" to-port="1" />
+		<edge from-layer="1402" from-port="2" to-layer="1403" to-port="1" />
+		<edge from-layer="1403" from-port="2" to-layer="1404" to-port="0" />
+		<edge from-layer="1404" from-port="1" to-layer="1405" to-port="1" />
+		<edge from-layer="1405" from-port="2" to-layer="1407" to-port="0" />
+		<edge from-layer="1406" from-port="0" to-layer="1407" to-port="1" />
+		<edge from-layer="1407" from-port="2" to-layer="1409" to-port="0" />
+		<edge from-layer="1408" from-port="0" to-layer="1409" to-port="1" />
+		<edge from-layer="1409" from-port="2" to-layer="1410" to-port="0" />
+		<edge from-layer="1410" from-port="2" to-layer="1411" to-port="0" />
+		<edge from-layer="1411" from-port="2" to-layer="1412" to-port="0" />
+		<edge from-layer="1412" from-port="1" to-layer="1413" to-port="0" />
+		<edge from-layer="1413" from-port="2" to-layer="1414" to-port="1" />
+		<edge from-layer="1414" from-port="2" to-layer="1419" to-port="0" />
+		<edge from-layer="1414" from-port="2" to-layer="1434" to-port="0" />
+		<edge from-layer="1415" from-port="0" to-layer="1419" to-port="1" />
+		<edge from-layer="1416" from-port="0" to-layer="1419" to-port="2" />
+		<edge from-layer="1417" from-port="0" to-layer="1419" to-port="3" />
+		<edge from-layer="1418" from-port="0" to-layer="1419" to-port="4" />
+		<edge from-layer="1419" from-port="5" to-layer="1421" to-port="0" />
+		<edge from-layer="1420" from-port="0" to-layer="1421" to-port="1" />
+		<edge from-layer="1421" from-port="2" to-layer="1423" to-port="0" />
+		<edge from-layer="1422" from-port="0" to-layer="1423" to-port="1" />
+		<edge from-layer="1423" from-port="2" to-layer="1424" to-port="0" />
+		<edge from-layer="1424" from-port="1" to-layer="1427" to-port="0" />
+		<edge from-layer="1424" from-port="1" to-layer="1429" to-port="1" />
+		<edge from-layer="1425" from-port="0" to-layer="1426" to-port="2" />
+		<edge from-layer="1426" from-port="3" to-layer="1427" to-port="1" />
+		<edge from-layer="1427" from-port="2" to-layer="1437" to-port="0" />
+		<edge from-layer="1428" from-port="0" to-layer="1429" to-port="0" />
+		<edge from-layer="1429" from-port="2" to-layer="1436" to-port="0" />
+		<edge from-layer="1430" from-port="0" to-layer="1434" to-port="1" />
+		<edge from-layer="1431" from-port="0" to-layer="1434" to-port="2" />
+		<edge from-layer="1432" from-port="0" to-layer="1434" to-port="3" />
+		<edge from-layer="1433" from-port="0" to-layer="1434" to-port="4" />
+		<edge from-layer="1434" from-port="5" to-layer="1435" to-port="0" />
+		<edge from-layer="1435" from-port="1" to-layer="1436" to-port="1" />
+		<edge from-layer="1436" from-port="2" to-layer="1437" to-port="1" />
+		<edge from-layer="1437" from-port="2" to-layer="1439" to-port="0" />
+		<edge from-layer="1438" from-port="0" to-layer="1439" to-port="1" />
+		<edge from-layer="1439" from-port="2" to-layer="1440" to-port="9" />
+		<edge from-layer="1440" from-port="10" to-layer="1441" to-port="0" />
 	</edges>
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />

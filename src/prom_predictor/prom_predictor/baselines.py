@@ -41,25 +41,33 @@ class CopyLast:
 
 class OpticalFlow:
     """The practitioner's first try: dense optical flow (OpenCV DIS) between the last two frames, and the last frame
-    warped along it k times for step k (the motion of each pixel held constant)."""
+    warped along it k times for step k (the motion of each pixel held constant). `pairs` > 1 averages the flow per
+    frame over the last frame against each of the `pairs` before it (scripts/bench/flow_variants.py measures it);
+    `preset` is DIS's (ultrafast, fast, medium)."""
 
-    def __init__(self, n_out: int = 10, name: str = 'optical_flow') -> None:
+    PRESETS = ('ultrafast', 'fast', 'medium')
+
+    def __init__(self, n_out: int = 10, name: str = 'optical_flow', pairs: int = 1, preset: str = 'ultrafast') -> None:
         import cv2
 
-        self.name, self.n_out = name, n_out
+        if pairs < 1 or preset not in self.PRESETS:
+            raise ConfigError(f'optical flow: pairs must be ≥ 1 and preset one of {", ".join(self.PRESETS)}')
+        self.name, self.n_out, self.pairs = name, n_out, pairs
         self.cv2 = cv2
-        self.flow = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST)  # type: ignore[attr-defined]
+        self.flow = cv2.DISOpticalFlow_create(  # type: ignore[attr-defined]
+            getattr(cv2, f'DISOPTICAL_FLOW_PRESET_{preset.upper()}'))
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None) -> np.ndarray:
         cv2 = self.cv2
-        B, _, C, H, W = frames.shape
+        B, T, C, H, W = frames.shape
+        pairs = min(self.pairs, T - 1)
         out = np.empty((B, self.n_out, C, H, W), np.float32)
         grid = np.stack(np.meshgrid(np.arange(W, dtype=np.float32), np.arange(H, dtype=np.float32)), axis=-1)
         for b in range(B):
-            grey = [np.clip(f.mean(axis=0) * 255.0 + 0.5, 0, 255).astype(np.uint8) for f in frames[b, -2:]]
+            grey = [np.clip(f.mean(axis=0) * 255.0 + 0.5, 0, 255).astype(np.uint8) for f in frames[b, -1 - pairs:]]
             # flow from the last frame back to the one before: last(p) ≈ before(p + back(p)), so one frame on,
-            # p shows what was at p + back(p) now
-            back = self.flow.calc(grey[1], grey[0], None)                             # (H, W, 2)
+            # p shows what was at p + back(p) now; against the frame j back, per frame: divided by j
+            back = sum(self.flow.calc(grey[-1], grey[-1 - j], None) / j for j in range(1, pairs + 1)) / pairs
             last = np.ascontiguousarray(frames[b, -1].transpose(1, 2, 0))             # (H, W, C)
             for k in range(self.n_out):
                 where = grid + (k + 1) * back
@@ -72,12 +80,13 @@ class OpticalFlow:
 _per_thread = threading.local()   # an OpenCV DIS object is not shared between threads
 
 
-def flow_extrapolation(frames: np.ndarray, n_out: int) -> np.ndarray:
-    """OpticalFlow's prediction of frames (B, n_in, C, H, W): what a flow-base PROM-Net composites against (its
-    `base` input, made from the frames by whoever runs the model: the backends, training, evaluation)."""
+def flow_extrapolation(frames: np.ndarray, n_out: int, pairs: int = 1) -> np.ndarray:
+    """OpticalFlow's prediction of frames (B, n_in, C, H, W), its flow averaged over `pairs` frame pairs: what a
+    flow-base PROM-Net composites against (its `base` input, made from the frames by whoever runs the model: the
+    backends, training, evaluation; the model's `flow_pairs`)."""
     flow = getattr(_per_thread, 'flow', None)
-    if flow is None or flow.n_out != n_out:
-        flow = _per_thread.flow = OpticalFlow(n_out, name='flow_base')
+    if flow is None or (flow.n_out, flow.pairs) != (n_out, pairs):
+        flow = _per_thread.flow = OpticalFlow(n_out, name='flow_base', pairs=pairs)
     return flow.predict(np.ascontiguousarray(frames, np.float32))
 
 
@@ -108,7 +117,7 @@ class TorchPredictor:
                 raise ConfigError(f'{self.name} composites against the ego-warped frame: it needs the camera model')
             conditions['base'] = torch.from_numpy(np.ascontiguousarray(self.warp.predict(frames, motion), np.float32))
         elif getattr(cfg, 'flow_base', False):
-            conditions['base'] = torch.from_numpy(flow_extrapolation(frames, self.n_out))
+            conditions['base'] = torch.from_numpy(flow_extrapolation(frames, self.n_out, getattr(cfg, 'flow_pairs', 1)))
         with torch.no_grad():
             predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)), **conditions)
         return predicted.numpy()

@@ -188,7 +188,7 @@ def calibration_windows(spec: Any, cfg: Any = None, count: int = CALIBRATION_WIN
         if 'base' in names:
             out['base'] = bases_of(source, picks, torch.from_numpy(frames), motion).numpy().astype(np.float32)
     elif 'base' in names:   # a flow base: made from the frames
-        out['base'] = flow_extrapolation(frames, spec.n_out)
+        out['base'] = flow_extrapolation(frames, spec.n_out, getattr(cfg, 'flow_pairs', 1))
     return out
 
 
@@ -258,9 +258,11 @@ def conditioning(cfg: Any, frame_period: float, camera: dict[str, Any] | None = 
             'summary': 'the last input frame extrapolated by dense optical flow to each predicted frame',
             'shape': [n_out, cfg.channels, cfg.height, cfg.width], 'units': 'frame values in [0, 1]',
             'source': FLOW_BASE,
-            'what': 'prom_predictor.baselines.flow_extrapolation(frames, n_out): OpenCV DIS flow (ultrafast preset) '
-                    'from the last frame back to the one before, the last frame remapped along k times that flow '
-                    'for predicted frame k',
+            'what': f'prom_predictor.baselines.flow_extrapolation(frames, n_out, {cfg.flow_pairs}): OpenCV DIS flow '
+                    '(ultrafast preset) from the last frame back to '
+                    + ('the one before' if cfg.flow_pairs == 1 else
+                       f'each of the {cfg.flow_pairs} before it, per frame and averaged')
+                    + ', the last frame remapped along k times that flow for predicted frame k',
             'needs': 'nothing beyond the frames: every backend makes it from them'}}
     out: dict[str, dict[str, Any]] = {'motion': {
         'summary': "the robot's (v, w): odometry at each input frame, then planned to each predicted frame",

@@ -55,7 +55,7 @@ def model_inputs(card: ModelCard, frames: np.ndarray, motion: np.ndarray | None 
     wanted = {'motion': (batch, card.n_in + card.n_out, 2),
               'base': (batch, card.n_out, card.channels, card.height, card.width)}
     if base is None and card.base_from_frames:   # a flow base is made here, from the frames, for every backend
-        base = flow_extrapolation(frames, card.n_out)
+        base = flow_extrapolation(frames, card.n_out, card.flow_pairs)
     given = {'motion': motion, 'base': base}
     feed = {'frames': frames}
     for name in card.input_names[1:]:

@@ -52,6 +52,7 @@ class PromNetConfig:
     motion: bool = False  # conditioned on the robot's (v, w) per frame: measured over the inputs, planned after
     ego_warp: bool = False  # composite against the ego-warped last frame (a `base` input); needs motion, composite
     flow_base: bool = False  # composite against the flow-extrapolated last frame (a `base` made from the frames)
+    flow_pairs: int = 1  # the flow base's flow averaged over the last frame against each of this many before it
     mask_calibration: bool = False  # a gain and a shift per predicted frame on the mask's logit (--calibrate-mask)
 
     def ch(self, n: int) -> int:
@@ -81,6 +82,8 @@ class PromNetConfig:
                                or self.n_in < 2):
             raise ValueError('flow_base needs the composite output, skip64 and two input frames or more (the flow '
                              'is taken between the last two), and excludes motion and ego_warp')
+        if self.flow_pairs != 1 and not (self.flow_base and 1 <= self.flow_pairs < self.n_in):
+            raise ValueError(f'flow_pairs {self.flow_pairs}: needs flow_base, and 1 ≤ flow_pairs < n_in')
         if self.mask_calibration and self.output != 'composite':
             raise ValueError('mask_calibration needs the composite output (it calibrates the mask)')
 

@@ -86,6 +86,11 @@ class ModelCard:
         return self.conditioning.get('base', {}).get('source') == FLOW_BASE
 
     @property
+    def flow_pairs(self) -> int:
+        """The frame pairs a flow base's flow is averaged over (PromNetConfig.flow_pairs; 1 for cards before it)."""
+        return int(self.arch.get('flow_pairs', 1))
+
+    @property
     def ego_warped(self) -> bool:
         """Its `base` is the last frame warped along the planned ego-motion (needs camera_info and motion)."""
         return 'base' in self.conditioning and not self.base_from_frames

@@ -100,6 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help='composite each predicted frame against the last frame extrapolated by optical flow '
                    '(prom_predictor.baselines.flow_extrapolation) instead of the last frame itself; with --fine-tune '
                    "it may be added to a card without it (its weights, the mask's bias set to trust the flow)")
+    p.add_argument('--flow-pairs', type=int, default=1, metavar='N',
+                   help="with a flow base: average its flow over the last frame against each of the N before it (per "
+                   'frame); with --fine-tune it replaces the card\'s')
     p.add_argument('--calibrate-mask', action='store_true',
                    help="with --fine-tune: fit only a gain and a shift per horizon on the composite mask's logit "
                    '(2 × n_out numbers), every weight of the card frozen and in eval mode; an lr near 1e-2 suits')
@@ -200,7 +203,7 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
             raise ConfigError('--flow-base, --motion and --ego-warp are PROM-Net options (--arch prom_net)')
         return FcLstmConfig(hidden=args.hidden, **common)
     cfg = PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion or args.ego_warp,
-                        ego_warp=args.ego_warp, flow_base=args.flow_base, **common)
+                        ego_warp=args.ego_warp, flow_base=args.flow_base, flow_pairs=args.flow_pairs, **common)
     try:
         cfg.validate()
     except ValueError as e:
@@ -334,6 +337,12 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
             cfg.validate()
         except (TypeError, ValueError) as e:
             raise ConfigError(f'--flow-base on {args.fine_tune}: {e}') from None
+    if card is not None and args.flow_pairs != 1:
+        try:   # the card's weights on a flow averaged over more frame pairs
+            cfg = dataclasses.replace(cast(PromNetConfig, cfg), flow_pairs=args.flow_pairs)
+            cfg.validate()
+        except (TypeError, ValueError) as e:
+            raise ConfigError(f'--flow-pairs on {args.fine_tune}: {e}') from None
     if args.calibrate_mask:
         if card is None or not isinstance(cfg, PromNetConfig) or cfg.output != 'composite':
             raise ConfigError('--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune '
@@ -427,7 +436,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
             base = conditions['base'] = bases_of(batch_source, idx, x[:, :cfg.n_in], conditions['motion'])
         elif getattr(cfg, 'flow_base', False):   # the last frame extrapolated by optical flow: what the mask keeps
             base = conditions['base'] = torch.from_numpy(
-                flow_extrapolation(x[:, :cfg.n_in].cpu().numpy(), cfg.n_out)).to(device)
+                flow_extrapolation(x[:, :cfg.n_in].cpu().numpy(), cfg.n_out, getattr(cfg, 'flow_pairs', 1))).to(device)
         pred, _ = module(x[:, :cfg.n_in], **conditions)
         return objective(pred, x[:, cfg.n_in:], base, args.mover_weight, args.mover_threshold, args.base_relative)
 

@@ -240,20 +240,25 @@ def test_every_backend_runs_a_conditioned_model_and_refuses_it_without_motion_or
 
 # ---- a flow-base model: composited against the frames extrapolated by optical flow, made from the frames -----------
 
-def test_a_flow_base_model_trains_exports_and_runs_on_every_backend_from_the_frames_alone(tmp_path):
+@pytest.mark.parametrize('pairs', [1, 2])
+def test_a_flow_base_model_trains_exports_and_runs_on_every_backend_from_the_frames_alone(tmp_path, pairs):
     from prom_predictor.baselines import flow_extrapolation
 
     assert train_main(['--synthetic', '8', '--flow-base', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25',
-                       '--batch', '4', '--steps', '2', '--threads', '1', '--out', str(tmp_path / 'run')]) == 0
+                       '--flow-pairs', str(pairs), '--batch', '4', '--steps', '2', '--threads', '1',
+                       '--out', str(tmp_path / 'run')]) == 0
     assert export_main(['--checkpoint', str(tmp_path / 'run'), '--out', str(tmp_path / 'model'),
                         '--data', 'synthetic:8', '--threads', '1']) == 0
     card = load_card(tmp_path / 'model')
     assert card.input_names == ['frames', 'base'] and card.base_from_frames and card.arch['flow_base']
     assert card.conditioning['base']['source'] == 'optical_flow' and 'motion' not in card.conditioning
+    assert card.flow_pairs == pairs
+    assert f'flow_extrapolation(frames, n_out, {pairs})' in card.conditioning['base']['what']
     assert all(entry['accuracy']['passed'] for entry in card.backends.values()), card.backends
     frames = np.random.default_rng(0).random((1, 3, 1, 64, 64), dtype=np.float32)
-    with torch.no_grad():
-        want, _ = load_model(card)(torch.from_numpy(frames), base=torch.from_numpy(flow_extrapolation(frames, 2)))
+    with torch.no_grad():   # the base over the card's frame pairs
+        base = torch.from_numpy(flow_extrapolation(frames, 2, pairs))
+        want, _ = load_model(card)(torch.from_numpy(frames), base=base)
     for name in ('onnxruntime', *card.backends):   # each makes the base itself: the frames are all it needs
         predicted, _ = load_backend(name, card, 1).predict(frames)
         assert np.abs(predicted - want.numpy()).max() < (0.05 if name == 'onnxruntime_int8' else 1e-4), name

@@ -32,7 +32,7 @@ def test_the_paper_models_card_matches_the_node_contract():
     assert {'trajectory', 'goal'} <= set(card.evaluation)
 
 
-def test_the_default_model_is_trained_on_every_arm_environment_and_beats_copy_last_in_each():
+def test_the_default_model_is_trained_on_every_arm_environment_and_beats_copy_last_in_each_and_optical_flow():
     card = load_card(SHIPPED)  # every file's sha256 checked
     assert SHIPPED.name == 'prom_net_small_arm' and card.name == 'prom_net_small_arm'
     assert (card.n_in, card.n_out, card.channels, card.height, card.width, card.frame_period) == \
@@ -44,6 +44,11 @@ def test_the_default_model_is_trained_on_every_arm_environment_and_beats_copy_la
     for name, scores in environments.items():   # on the held-out videos, at every horizon, 0.1 s included
         model, copy_last = scores['models']['prom_net_small_arm'], scores['models']['copy_last']
         assert all(m > c for m, c in zip(model['ssim'], copy_last['ssim'], strict=True)), name
+    overall = card.evaluation['trajectory']['models']   # and optical flow, over every held-out window
+    for metric in ('ssim', 'psnr'):
+        model, flow = overall['prom_net_small_arm'][metric], overall['optical_flow'][metric]
+        assert all(m > f for m, f in zip(model, flow, strict=True)), metric
+    assert card.flow_pairs == 3 and card.arch['mask_calibration']
 
 
 def test_the_arm_model_names_its_data_by_preset_and_is_the_shipped_one_fine_tuned():
@@ -82,7 +87,7 @@ def test_onnx_runtime_matches_torch_on_the_models_of_frames_alone(folder):
 @pytest.mark.parametrize('folder, preset, fine_tuned_from', [(FLOW, 'paper', 'prom_net_paper'),
                                                                (ARM_FLOW, 'arm+paper', 'prom_net_arm'),
                                                                (SMALL, 'paper', None),
-                                                               (SHIPPED, 'arm+paper', 'prom_net_small')],
+                                                               (SHIPPED, 'arm+paper', 'prom_net_small_arm')],
                          ids=['flow', 'arm_flow', 'small', 'shipped'])
 def test_the_flow_base_models_name_their_data_and_make_their_base_from_the_frames(folder, preset, fine_tuned_from):
     from prom_predictor.baselines import flow_extrapolation
@@ -110,7 +115,8 @@ def test_the_flow_base_models_name_their_data_and_make_their_base_from_the_frame
     frames = np.clip(frames + rng.normal(0, 0.02, frames.shape), 0, 1).astype(np.float32)
     predicted, _ = load_backend('onnxruntime', card, 1).predict(frames)   # the backend makes the base itself
     with torch.no_grad():
-        want, _ = load_model(card)(torch.from_numpy(frames), base=torch.from_numpy(flow_extrapolation(frames, 10)))
+        base = torch.from_numpy(flow_extrapolation(frames, 10, card.flow_pairs))
+        want, _ = load_model(card)(torch.from_numpy(frames), base=base)
     assert np.abs(predicted - want.numpy()).max() < 1e-4
 
 

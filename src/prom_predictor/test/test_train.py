@@ -324,6 +324,21 @@ def test_calibrating_the_mask_fits_only_its_gain_and_shift_per_horizon(tiny_card
     assert not torch.equal(weights['mask_shift'], torch.zeros(n_out))   # fitted
 
 
+def test_more_flow_pairs_on_a_cards_flow_base_keep_its_weights_and_need_a_flow_base(tiny_card, tmp_path, capsys):
+    from prom_predictor.model_card import load_card
+
+    card_dir, _ = tiny_card
+    card = load_card(card_dir)
+    run = tmp_path / 'pairs'
+    assert main(['--synthetic', '8', '--batch', '4', '--threads', '1', '--steps', '1', '--fine-tune', str(card_dir),
+                 '--flow-base', '--flow-pairs', '2', '--out', str(run)]) == 0
+    assert _state(run)['arch'] == {**card.arch, 'flow_base': True, 'flow_pairs': 2}
+    capsys.readouterr()
+    assert main(['--synthetic', '8', '--steps', '1', '--flow-pairs', '2', '--out', str(tmp_path / 'no_base')]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'flow_pairs 2: needs flow_base' in err[0], err
+
+
 def test_calibrating_the_mask_needs_a_card_to_calibrate(tmp_path, capsys):
     assert main(['--synthetic', '8', '--steps', '1', '--calibrate-mask', '--out', str(tmp_path / 'run')]) == 1
     err = capsys.readouterr().err.strip().splitlines()
