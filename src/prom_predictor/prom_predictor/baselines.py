@@ -77,17 +77,24 @@ class OpticalFlow:
         return out
 
 
-_per_thread = threading.local()   # an OpenCV DIS object is not shared between threads
+_per_thread = threading.local()   # OpenCV DIS objects are not shared between threads
 
 
 def flow_extrapolation(frames: np.ndarray, n_out: int, pairs: int = 1) -> np.ndarray:
     """OpticalFlow's prediction of frames (B, n_in, C, H, W), its flow averaged over `pairs` frame pairs: what a
     flow-base PROM-Net composites against (its `base` input, made from the frames by whoever runs the model: the
     backends, training, evaluation; the model's `flow_pairs`)."""
-    flow = getattr(_per_thread, 'flow', None)
-    if flow is None or (flow.n_out, flow.pairs) != (n_out, pairs):
-        flow = _per_thread.flow = OpticalFlow(n_out, name='flow_base', pairs=pairs)
+    flows = _per_thread.__dict__.setdefault('flows', {})   # one per (n_out, pairs): cards may differ in a thread
+    flow = flows.get((n_out, pairs))
+    if flow is None:
+        flow = flows[n_out, pairs] = OpticalFlow(n_out, name='flow_base', pairs=pairs)
     return flow.predict(np.ascontiguousarray(frames, np.float32))
+
+
+def flow_base(cfg: Any, frames: np.ndarray) -> np.ndarray:
+    """The `base` input of a flow-base PROM-Net of config `cfg` (a PromNetConfig with flow_base) from its input
+    frames (B, n_in, C, H, W) in [0, 1]."""
+    return flow_extrapolation(frames, cfg.n_out, cfg.flow_pairs)
 
 
 class TorchPredictor:
@@ -117,7 +124,7 @@ class TorchPredictor:
                 raise ConfigError(f'{self.name} composites against the ego-warped frame: it needs the camera model')
             conditions['base'] = torch.from_numpy(np.ascontiguousarray(self.warp.predict(frames, motion), np.float32))
         elif getattr(cfg, 'flow_base', False):
-            conditions['base'] = torch.from_numpy(flow_extrapolation(frames, self.n_out, getattr(cfg, 'flow_pairs', 1)))
+            conditions['base'] = torch.from_numpy(flow_base(cfg, frames))
         with torch.no_grad():
             predicted, _ = self.model(torch.from_numpy(np.ascontiguousarray(frames, np.float32)), **conditions)
         return predicted.numpy()

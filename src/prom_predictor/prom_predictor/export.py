@@ -174,7 +174,7 @@ def calibration_windows(spec: Any, cfg: Any = None, count: int = CALIBRATION_WIN
     """`count` input windows evenly spaced over the training split, per input of the model `cfg` describes: frames
     (N, n_in, C, H, W) float32 in [0, 1], and for a conditioned model their motion and warped last frames, made as
     training makes them."""
-    from prom_predictor.baselines import flow_extrapolation
+    from prom_predictor.baselines import flow_base
     from prom_predictor.data import bases_of, make_windows, motion_of
 
     source = make_windows(splits(spec).train, spec, spec.train_step)
@@ -188,7 +188,7 @@ def calibration_windows(spec: Any, cfg: Any = None, count: int = CALIBRATION_WIN
         if 'base' in names:
             out['base'] = bases_of(source, picks, torch.from_numpy(frames), motion).numpy().astype(np.float32)
     elif 'base' in names:   # a flow base: made from the frames
-        out['base'] = flow_extrapolation(frames, spec.n_out, getattr(cfg, 'flow_pairs', 1))
+        out['base'] = flow_base(cfg, frames)
     return out
 
 

@@ -30,7 +30,7 @@ from prom_common.cli import run_cli
 from torch import nn
 from torch.utils.data.distributed import DistributedSampler
 
-from prom_predictor.baselines import flow_extrapolation
+from prom_predictor.baselines import flow_base
 from prom_predictor.data import (
     DEFAULT_HELD_OUT_GOAL,
     SPLITS,
@@ -211,6 +211,35 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
     return cfg
 
 
+# The options that change a card's architecture and keep its weights: (config field, option, its "no change").
+CARD_OVERRIDES = (('flow_base', '--flow-base', False), ('flow_pairs', '--flow-pairs', 1),
+                  ('mask_calibration', '--calibrate-mask', False))
+
+
+def card_config(card: ModelCard, args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
+    """The architecture of `card` (--fine-tune) with the command line's changes that keep its weights: a flow base
+    added (--flow-base), the frame pairs of its flow (--flow-pairs), a calibration of its mask (--calibrate-mask)."""
+    cfg = config_from_dict(card.arch)
+    changes: dict[str, Any] = {}
+    options = []
+    for field, option, same in CARD_OVERRIDES:
+        value = getattr(args, option[2:].replace('-', '_'))
+        if value != same:
+            changes[field] = value
+            options.append(option)
+    if not changes:
+        return cfg
+    if 'mask_calibration' in changes and not (isinstance(cfg, PromNetConfig) and cfg.output == 'composite'):
+        raise ConfigError('--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune CARD '
+                          'of one')
+    try:
+        cfg = dataclasses.replace(cast(PromNetConfig, cfg), **changes)
+        cfg.validate()
+    except (TypeError, ValueError) as e:
+        raise ConfigError(f'{" ".join(options)} on {args.fine_tune}: {e}') from None
+    return cfg
+
+
 def objective(pred: torch.Tensor, target: torch.Tensor, base: torch.Tensor, mover_weight: float = 0.0,
               threshold: float = 0.05, base_relative: float = 0.0) -> torch.Tensor:
     """Per-window loss (B,) of predicted frames (B, n_out, C, H, W): the MSE, or with `mover_weight` > 0 the squared
@@ -329,25 +358,11 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     out = Path(args.out)
     ckpt_path, best_path = out / CHECKPOINT, out / BEST
     spec = data_spec(args)
-    cfg = config_from_dict(card.arch) if card is not None else model_config(args)
-    adds_flow_base = card is not None and args.flow_base and not card.arch.get('flow_base', False)
-    if adds_flow_base:
-        try:   # a flow base added to the card's model: the same weights
-            cfg = dataclasses.replace(cast(PromNetConfig, cfg), flow_base=True)
-            cfg.validate()
-        except (TypeError, ValueError) as e:
-            raise ConfigError(f'--flow-base on {args.fine_tune}: {e}') from None
-    if card is not None and args.flow_pairs != 1:
-        try:   # the card's weights on a flow averaged over more frame pairs
-            cfg = dataclasses.replace(cast(PromNetConfig, cfg), flow_pairs=args.flow_pairs)
-            cfg.validate()
-        except (TypeError, ValueError) as e:
-            raise ConfigError(f'--flow-pairs on {args.fine_tune}: {e}') from None
-    if args.calibrate_mask:
-        if card is None or not isinstance(cfg, PromNetConfig) or cfg.output != 'composite':
-            raise ConfigError('--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune '
-                              'CARD of one')
-        cfg = dataclasses.replace(cfg, mask_calibration=True)
+    cfg = card_config(card, args) if card is not None else model_config(args)
+    adds_flow_base = card is not None and getattr(cfg, 'flow_base', False) and not card.arch.get('flow_base', False)
+    if args.calibrate_mask and card is None:
+        raise ConfigError('--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune CARD '
+                          'of one')
     state: dict[str, Any] | None = None
     if args.resume:
         state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')
@@ -435,8 +450,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
         if getattr(cfg, 'ego_warp', False):   # the last frame warped along the plan: what the mask keeps
             base = conditions['base'] = bases_of(batch_source, idx, x[:, :cfg.n_in], conditions['motion'])
         elif getattr(cfg, 'flow_base', False):   # the last frame extrapolated by optical flow: what the mask keeps
-            base = conditions['base'] = torch.from_numpy(
-                flow_extrapolation(x[:, :cfg.n_in].cpu().numpy(), cfg.n_out, getattr(cfg, 'flow_pairs', 1))).to(device)
+            base = conditions['base'] = torch.from_numpy(flow_base(cfg, x[:, :cfg.n_in].cpu().numpy())).to(device)
         pred, _ = module(x[:, :cfg.n_in], **conditions)
         return objective(pred, x[:, cfg.n_in:], base, args.mover_weight, args.mover_threshold, args.base_relative)
 

@@ -337,6 +337,11 @@ def test_more_flow_pairs_on_a_cards_flow_base_keep_its_weights_and_need_a_flow_b
     assert main(['--synthetic', '8', '--steps', '1', '--flow-pairs', '2', '--out', str(tmp_path / 'no_base')]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and 'flow_pairs 2: needs flow_base' in err[0], err
+    # the same on a card without a flow base: one line that names the option and the card
+    assert main(['--synthetic', '8', '--steps', '1', '--fine-tune', str(card_dir), '--flow-pairs', '2', '--out',
+                 str(tmp_path / 'card_no_base')]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and '--flow-pairs on' in err[0] and 'needs flow_base' in err[0], err
 
 
 def test_calibrating_the_mask_needs_a_card_to_calibrate(tmp_path, capsys):
