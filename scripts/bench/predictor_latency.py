@@ -180,12 +180,13 @@ def time_cases(cases: dict[str, Case], frames: np.ndarray, seconds: float,
 
 
 def waiting_cpu(cases: dict[str, Case], frames: np.ndarray, idle_s: float = 1.0,
-                rate: float = 10.0, duty_s: float = 2.0) -> dict[str, dict[str, float]]:
-    """CPU of each case while the node waits for frames: the process's CPU % in the `idle_s` after one prediction
-    (idle pools that spin show here), and at the node's pace, one prediction every 1/rate s for `duty_s`."""
+                rate: float = 10.0, duty_s: float = 5.0) -> dict[str, dict[str, Any]]:
+    """Each case as the node runs it, waiting for frames: the process's CPU % in the `idle_s` after one prediction
+    (idle pools that spin show here); and at the node's pace, one prediction every 1/rate s for `duty_s`, its CPU %
+    and the latency of those predictions (the CPU idles between them, as in the node; back to back it does not)."""
     import torch
 
-    out: dict[str, dict[str, float]] = {}
+    out: dict[str, dict[str, Any]] = {}
     for name, case in cases.items():
         torch.set_num_threads(case.threads)
         case.backend.predict(frames)
@@ -193,11 +194,15 @@ def waiting_cpu(cases: dict[str, Case], frames: np.ndarray, idle_s: float = 1.0,
         time.sleep(idle_s)
         idle = (time.process_time() - start_cpu) / (time.perf_counter() - start_wall)
         start_wall, start_cpu = time.perf_counter(), time.process_time()
+        paced = []
         for k in range(round(duty_s * rate)):
+            start = time.perf_counter()
             case.backend.predict(frames)
+            paced.append(time.perf_counter() - start)
             time.sleep(max(0.0, start_wall + (k + 1) / rate - time.perf_counter()))
         duty = (time.process_time() - start_cpu) / (time.perf_counter() - start_wall)
-        out[name] = {'idle_cpu_percent': round(100 * idle, 1), f'cpu_percent_at_{rate:g}_hz': round(100 * duty, 1)}
+        out[name] = {'idle_cpu_percent': round(100 * idle, 1), f'cpu_percent_at_{rate:g}_hz': round(100 * duty, 1),
+                     f'at_{rate:g}_hz': summary(paced)}
     return out
 
 
@@ -379,7 +384,8 @@ def _measure(args: argparse.Namespace, argv: list[str], threads: tuple[int, ...]
                 results[name]['compile_s'] = round(case.backend.compile_s, 1)
             print(f"{name:30s}: p50 {r['p50_ms']:7.2f} ms  p99 {r['p99_ms']:7.2f} ms  CPU "
                   f"{results[name]['cpu_ms_per_prediction']:6.2f} ms/prediction, idle "
-                  f"{results[name]['idle_cpu_percent']} %  ({r['runs']} runs)")
+                  f"{results[name]['idle_cpu_percent']} %  ({r['runs']} runs); at 10 Hz p50 "
+                  f"{results[name]['at_10_hz']['p50_ms']:7.2f} ms")
         del cases
         selection = choose_backend(card, max(threads))
         auto = {'threads': max(threads), 'chose': selection.backend.name, 'timings_ms': selection.timings_ms,
@@ -408,7 +414,8 @@ def _measure(args: argparse.Namespace, argv: list[str], threads: tuple[int, ...]
                      'busy_cores': args.busy_cores,
                      'seconds_per_case': args.seconds, 'timing': 'cases interleaved in blocks of 5 runs',
                      'idle_cpu': 'process CPU % in the 1 s after a prediction',
-                     'cpu_at_10_hz': 'process CPU % predicting every 0.1 s for 2 s'},
+                     'cpu_at_10_hz': 'process CPU % predicting every 0.1 s for 5 s, and those predictions\' '
+                                     'latency (at_10_hz)'},
         'node': node,
         'goal': 'p50 ≤ 10 ms and p99 ≤ 15 ms for one prediction with the default backend (auto) on 2 threads',
     }
@@ -437,26 +444,29 @@ def markdown(result: dict[str, Any]) -> str:
             f"{load[1]:.2f} / {load[2]:.2f} at the start, {machine['load_average_at_end'][0]:.2f} at the end. "
             f"`auto` at {auto['threads']} threads chose **{auto['chose']}** (start-up p50: "
             + ', '.join(f'{n} {t:.1f} ms' for n, t in auto['timings_ms'].items()) + ').', '',
-            '| one prediction | p50 ms | p99 ms | GFLOP/s at p50 | CPU ms per prediction | idle CPU % | CPU % at '
-            '10 Hz | worst ΔSSIM / ΔPSNR dB vs f32 (held out) |', '|---|---|---|---|---|---|---|---|']
+            '| one prediction | p50 ms | p99 ms | at 10 Hz: p50 / p99 ms | GFLOP/s at p50 | CPU ms per prediction | '
+            'idle CPU % | CPU % at 10 Hz | worst ΔSSIM / ΔPSNR dB vs f32 (held out) |',
+            '|---|---|---|---|---|---|---|---|---|']
     for name, case in result['prediction_latency'].items():
         acc = case['accuracy']
         gate = '—' if acc is None else ('reference' if acc.get('reference') else
                                         f"{acc['worst_ssim_delta']:+.4f} / {acc['worst_psnr_delta_db']:+.2f} "
                                         f"({'passed' if acc['passed'] else 'failed'})")
         label = name + (f" ({case['note']})" if case['note'] else '')
-        rows.append(f"| {label} | {case['p50_ms']:.1f} | {case['p99_ms']:.1f} | {case['gflops_at_p50'] or '—'} | "
-                    f"{case['cpu_ms_per_prediction']:.1f} | {case['idle_cpu_percent']:.1f} | "
-                    f"{case['cpu_percent_at_10_hz']:.1f} | {gate} |")
+        paced = case.get('at_10_hz')   # results before it was measured lack it
+        at_pace = '—' if paced is None else f"{paced['p50_ms']:.1f} / {paced['p99_ms']:.1f}"
+        rows.append(f"| {label} | {case['p50_ms']:.1f} | {case['p99_ms']:.1f} | {at_pace} | "
+                    f"{case['gflops_at_p50'] or '—'} | {case['cpu_ms_per_prediction']:.1f} | "
+                    f"{case['idle_cpu_percent']:.1f} | {case['cpu_percent_at_10_hz']:.1f} | {gate} |")
     node = result['node']
     if node:
         e2e, dds = node['end_to_end_ms_in_node'], node['publish_to_receive_ms_over_dds']
         rows.append(f"| node (auto: {node.get('backend') or '?'}): image received → Prediction published "
                     f"({node['camera']}) | {e2e['p50']:.1f} | "
-                    f"{e2e['p99']:.1f} | | | | | |")
+                    f"{e2e['p99']:.1f} | | | | | | |")
         if dds['p50'] is not None:
             rows.append(f"| node over DDS: image published → Prediction received | {dds['p50']:.1f} | "
-                        f"{dds['p99']:.1f} | | | | | |")
+                        f"{dds['p99']:.1f} | | | | | | |")
     return '\n'.join(rows)
 
 
@@ -474,8 +484,11 @@ def write_docs(result: dict[str, Any], table: str) -> None:
         if reference else ''
     met = chosen['p50_ms'] <= 10 and chosen['p99_ms'] <= 15
     rows = (f"{README_ROWS[0]}, shipped model, default backend (`auto` chose {auto['chose']}, {auto['threads']} "
-            f"threads) | p50 {chosen['p50_ms']:.1f} ms, p99 {chosen['p99_ms']:.1f} ms (load {load:.2f}; `auto`'s own "
-            f"start-up timing of it, later in the run: {auto['timings_ms'][auto['chose']]:.1f} ms){before}. "
+            f"threads) | p50 {chosen['p50_ms']:.1f} ms, p99 {chosen['p99_ms']:.1f} ms (load {load:.2f}, fp32 GEMM "
+            f"peak {result['gemm_fp32_peak_gflops']['2_threads']:.0f} GFLOP/s at 2 threads; `auto`'s own "
+            f"start-up timing of it, later in the run: {auto['timings_ms'][auto['chose']]:.1f} ms){before}; "
+            f"at the node's 10 Hz pace, the CPU idle between predictions: p50 {chosen['at_10_hz']['p50_ms']:.1f}, "
+            f"p99 {chosen['at_10_hz']['p99_ms']:.1f} ms. "
             f"Goal p50 ≤ 10 ms, p99 ≤ 15 ms {'met' if met else 'not met'}; every backend with its accuracy and CPU "
             'use, and the profile, in [docs/prom_predictor.md](docs/prom_predictor.md#speed) '
             '| `python scripts/bench/predictor_latency.py --write-docs` |')
