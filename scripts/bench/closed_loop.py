@@ -100,6 +100,7 @@ def main(argv: list[str]) -> int:
                          compensation=args.background_compensation, min_obstacle_height=args.min_obstacle_height,
                          detour_patience=args.detour_patience)
     card = load_card(args.model)
+    ego_card = load_card(args.ego_model) if args.ego_model else None
     log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)
@@ -113,7 +114,7 @@ def main(argv: list[str]) -> int:
     if args.report_only:
         if log is None or not log.is_file():
             raise ConfigError(f'--report-only: no episode log at {log}')
-        found = logged(log, config, models_of(policies, card, load_card(args.ego_model) if args.ego_model else None))
+        found = logged(log, config, models_of(policies, card, ego_card))
         episodes = {p: [e for (q, _), e in sorted(found.items()) if q == p] for p in policies}
         episodes = {p: rows for p, rows in episodes.items() if rows}
         if not episodes:
@@ -124,8 +125,8 @@ def main(argv: list[str]) -> int:
                 datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
                 round(time.perf_counter() - started, 1),
                 {'id': card.id, 'name': card.name, 'frame_period_s': card.frame_period, 'n_in': card.n_in,
-                 'n_out': card.n_out, **({'ego_model': load_card(args.ego_model).id}
-                                         if 'mpc_prom_net_ego' in episodes else {})})
+                 'n_out': card.n_out, **({'ego_model': ego_card.id}
+                                         if ego_card is not None and 'mpc_prom_net_ego' in episodes else {})})
     results = merge(Path(args.out), new) if not args.quick else {'benchmark': 'closed_loop', 'runs': [new]}
     table = markdown(results)
     print(table)
