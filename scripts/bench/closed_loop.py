@@ -100,7 +100,7 @@ def main(argv: list[str]) -> int:
                          compensation=args.background_compensation, min_obstacle_height=args.min_obstacle_height,
                          detour_patience=args.detour_patience)
     card = load_card(args.model)
-    ego_card = load_card(args.ego_model) if args.ego_model else None
+    ego_card = load_card(args.ego_model) if args.ego_model and 'mpc_prom_net_ego' in policies else None
     log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)

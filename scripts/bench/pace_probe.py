@@ -13,6 +13,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
@@ -35,6 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--runs', type=int, default=30, help='predictions per case and round')
     parser.add_argument('--lead-in', type=float, default=1.0, help='seconds of each case untimed before its runs')
     args = parser.parse_args(argv)
+    cv2.setNumThreads(1)   # the flow base's DIS on this thread too, as the node's backend at threads:=1 sets it
     card = load_card(args.model)
     backend = OnnxRuntimeBackend(card, 1)
     frames = np.random.default_rng(0).random((1, card.n_in, card.channels, card.height, card.width), np.float32)

@@ -483,12 +483,13 @@ def write_docs(result: dict[str, Any], table: str) -> None:
     before = f"; the model's graph as trained on float32 ONNX Runtime: p50 {reference['p50_ms']:.1f} ms" \
         if reference else ''
     met = chosen['p50_ms'] <= 10 and chosen['p99_ms'] <= 15
+    paced = chosen.get('at_10_hz')   # results before it was measured lack it
+    at_pace = '' if paced is None else (f"; at the node's 10 Hz pace, the CPU idle between predictions: p50 "
+                                        f"{paced['p50_ms']:.1f}, p99 {paced['p99_ms']:.1f} ms")
     rows = (f"{README_ROWS[0]}, shipped model, default backend (`auto` chose {auto['chose']}, {auto['threads']} "
             f"threads) | p50 {chosen['p50_ms']:.1f} ms, p99 {chosen['p99_ms']:.1f} ms (load {load:.2f}, fp32 GEMM "
             f"peak {result['gemm_fp32_peak_gflops']['2_threads']:.0f} GFLOP/s at 2 threads; `auto`'s own "
-            f"start-up timing of it, later in the run: {auto['timings_ms'][auto['chose']]:.1f} ms){before}; "
-            f"at the node's 10 Hz pace, the CPU idle between predictions: p50 {chosen['at_10_hz']['p50_ms']:.1f}, "
-            f"p99 {chosen['at_10_hz']['p99_ms']:.1f} ms. "
+            f"start-up timing of it, later in the run: {auto['timings_ms'][auto['chose']]:.1f} ms){before}{at_pace}. "
             f"Goal p50 ≤ 10 ms, p99 ≤ 15 ms {'met' if met else 'not met'}; every backend with its accuracy and CPU "
             'use, and the profile, in [docs/prom_predictor.md](docs/prom_predictor.md#speed) '
             '| `python scripts/bench/predictor_latency.py --write-docs` |')

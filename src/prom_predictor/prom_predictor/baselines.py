@@ -93,7 +93,8 @@ def flow_extrapolation(frames: np.ndarray, n_out: int, pairs: int = 1) -> np.nda
 
 def flow_base(cfg: Any, frames: np.ndarray) -> np.ndarray:
     """The `base` input of a flow-base PROM-Net of config `cfg` (a PromNetConfig with flow_base) from its input
-    frames (B, n_in, C, H, W) in [0, 1]."""
+    frames (B, n_in, C, H, W) in [0, 1], where a config is at hand (training, evaluation, export); the backends make
+    the same from the card (`inference.model_inputs`)."""
     return flow_extrapolation(frames, cfg.n_out, cfg.flow_pairs)
 
 

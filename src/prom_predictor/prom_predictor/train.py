@@ -212,6 +212,7 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
 
 
 # The options that change a card's architecture and keep its weights: (config field, option, its "no change").
+CALIBRATE_WHAT = '--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune CARD of one'
 CARD_OVERRIDES = (('flow_base', '--flow-base', False), ('flow_pairs', '--flow-pairs', 1),
                   ('mask_calibration', '--calibrate-mask', False))
 
@@ -224,14 +225,13 @@ def card_config(card: ModelCard, args: argparse.Namespace) -> PromNetConfig | Fc
     options = []
     for field, option, same in CARD_OVERRIDES:
         value = getattr(args, option[2:].replace('-', '_'))
-        if value != same:
+        if value != same and value != getattr(cfg, field, same):   # what the card has already is no change
             changes[field] = value
             options.append(option)
     if not changes:
         return cfg
     if 'mask_calibration' in changes and not (isinstance(cfg, PromNetConfig) and cfg.output == 'composite'):
-        raise ConfigError('--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune CARD '
-                          'of one')
+        raise ConfigError(CALIBRATE_WHAT)
     try:
         cfg = dataclasses.replace(cast(PromNetConfig, cfg), **changes)
         cfg.validate()
@@ -361,8 +361,7 @@ def train(args: argparse.Namespace, device: torch.device, rank: int, world: int,
     cfg = card_config(card, args) if card is not None else model_config(args)
     adds_flow_base = card is not None and getattr(cfg, 'flow_base', False) and not card.arch.get('flow_base', False)
     if args.calibrate_mask and card is None:
-        raise ConfigError('--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune CARD '
-                          'of one')
+        raise ConfigError(CALIBRATE_WHAT)
     state: dict[str, Any] | None = None
     if args.resume:
         state = load_checkpoint(ckpt_path, 'nothing to resume; drop --resume to start afresh')
