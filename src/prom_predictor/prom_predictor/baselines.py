@@ -69,9 +69,8 @@ class OpticalFlow:
             # p shows what was at p + back(p) now; against the frame j back, per frame: divided by j
             back = sum(self.flow.calc(grey[-1], grey[-1 - j], None) / j for j in range(1, pairs + 1)) / pairs
             last = np.ascontiguousarray(frames[b, -1].transpose(1, 2, 0))             # (H, W, C)
-            for k in range(self.n_out):
-                where = grid + (k + 1) * back
-                warped = cv2.remap(last, where[..., 0], where[..., 1], cv2.INTER_LINEAR,
+            for k in range(self.n_out):   # one (H, W, 2) map: where each pixel of step k is read from
+                warped = cv2.remap(last, grid + (k + 1) * back, None, cv2.INTER_LINEAR,
                                    borderMode=cv2.BORDER_REPLICATE)
                 out[b, k] = warped.reshape(H, W, C).transpose(2, 0, 1)
         return out
@@ -91,11 +90,10 @@ def flow_extrapolation(frames: np.ndarray, n_out: int, pairs: int = 1) -> np.nda
     return flow.predict(np.ascontiguousarray(frames, np.float32))
 
 
-def flow_base(cfg: Any, frames: np.ndarray) -> np.ndarray:
-    """The `base` input of a flow-base PROM-Net of config `cfg` (a PromNetConfig with flow_base) from its input
-    frames (B, n_in, C, H, W) in [0, 1], where a config is at hand (training, evaluation, export); the backends make
-    the same from the card (`inference.model_inputs`)."""
-    return flow_extrapolation(frames, cfg.n_out, cfg.flow_pairs)
+def flow_base(model: Any, frames: np.ndarray) -> np.ndarray:
+    """The `base` input of a flow-base PROM-Net from its input frames (B, n_in, C, H, W) in [0, 1]; `model` is its
+    PromNetConfig (training, evaluation, export) or its ModelCard (the backends): both say n_out and flow_pairs."""
+    return flow_extrapolation(frames, model.n_out, model.flow_pairs)
 
 
 class TorchPredictor:

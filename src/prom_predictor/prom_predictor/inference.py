@@ -27,7 +27,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from prom_predictor.baselines import flow_extrapolation
+from prom_predictor.baselines import flow_base
 from prom_predictor.errors import ConditioningError, ModelCardError
 from prom_predictor.model_card import ModelCard
 
@@ -55,7 +55,7 @@ def model_inputs(card: ModelCard, frames: np.ndarray, motion: np.ndarray | None 
     wanted = {'motion': (batch, card.n_in + card.n_out, 2),
               'base': (batch, card.n_out, card.channels, card.height, card.width)}
     if base is None and card.base_from_frames:   # a flow base is made here, from the frames, for every backend
-        base = flow_extrapolation(frames, card.n_out, card.flow_pairs)
+        base = flow_base(card, frames)
     given = {'motion': motion, 'base': base}
     feed = {'frames': frames}
     for name in card.input_names[1:]:
