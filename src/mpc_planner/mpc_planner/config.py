@@ -118,13 +118,13 @@ class PlannerConfig:
     detour_lookahead: float = field(default=1.0, metadata=param(
         'While the path is blocked, the critics steer for the point this far along the route round (m)',
         min=0.1, max=10.0))
-    detour_patience: float = field(default=0.0, metadata=param(
+    detour_patience: float = field(default=3.0, metadata=param(
         'Blocked now for this long, the route round is taken even where the path clears by the plan\'s end: an '
         'obstacle that stopped on the path, forecast to move on, is not waited for (s; 0: wait while it is forecast '
         'to clear)', min=0.0, max=60.0))
 
     # --- obstacles past the forecast, and out of view
-    obstacle_extrapolation: str = field(default='constant_velocity', metadata=param(
+    obstacle_extrapolation: str = field(default='tracked', metadata=param(
         "Obstacles after the forecast's last frame: moved on at the velocity seen over the forecast, along their "
         "track over the last forecasts' first frames (tracked; the forecast's velocity where no track is long "
         "enough yet), or held",

@@ -253,11 +253,11 @@ class MpcPlanner:
         reach = 0.5 * c.costmap_size + OBSTACLE_MARGIN   # farther obstacles cannot reach the plan's cost map
         current = [o for o in obstacles_of(forecast) if np.hypot(*o.points.mean(axis=0)) <= reach]
         to_world, from_world = self.forecast_pose, relative_pose(np.zeros(3), self.forecast_pose)
+        if c.obstacle_extrapolation == 'tracked':   # before the memory takes them: it moves them on out of view
+            self._track(forecast, current, to_world)
         self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(
             [o.moved(to_world) for o in current], forecast.stamp, self._sees_from(self.forecast_pose))
         remembered = [o.moved(from_world) for o in self.remembered]   # in the forecast's frame
-        if c.obstacle_extrapolation == 'tracked':
-            self._track(forecast, current, to_world)
         extrapolate = c.obstacle_extrapolation != 'hold'
         lost = [o for o in current if o.lost]   # the frames lost them: in the frames' own layers too
         points = []

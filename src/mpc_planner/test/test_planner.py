@@ -293,13 +293,16 @@ def test_an_obstacle_parked_on_the_path_is_driven_round_and_the_goal_reached():
 
 def test_an_obstacle_that_stays_where_every_forecast_has_it_leave_is_driven_round_after_detour_patience():
     """A crosser stopped on the path, each forecast sending it off again: the path is blocked now but clear by the
-    plan's end, so the route round is not taken and the robot waits for it; with detour_patience it goes round."""
-    config = PlannerConfig(goal_x=3.0, goal_y=0.0, samples=1000)
+    plan's end, so without patience the route round is not taken and the robot waits for it; with the default
+    detour_patience it goes round. (The forecast's velocity believed past it: a track over the forecasts' first
+    frames, the default obstacle_extrapolation, sees that it does not move and goes round without patience.)"""
+    config = PlannerConfig(goal_x=3.0, goal_y=0.0, samples=1000, obstacle_extrapolation='constant_velocity')
     parked = lambda t: (1.5, 0.0)   # noqa: E731
     leaving = lambda t, dt: (1.5, min(0.5 * dt, 0.5))   # noqa: E731 - off the path within a second, every time anew
-    poses, _, status = drive_with_oracle(config, parked, forecast_at=leaving)
+    poses, _, status = drive_with_oracle(replace(config, detour_patience=0.0), parked, forecast_at=leaving)
     assert poses[:, 0].max() < 1.5 and status == 'ok'
-    poses, closest, status = drive_with_oracle(replace(config, detour_patience=2.0), parked, forecast_at=leaving)
+    assert config.detour_patience > 0.0
+    poses, closest, status = drive_with_oracle(config, parked, forecast_at=leaving)
     assert closest > config.robot_radius + 0.2 and status == 'goal_reached'
 
 

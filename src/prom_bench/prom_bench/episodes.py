@@ -39,6 +39,13 @@ HIT_RANGE = 3.0          # m: crossers farther away are out of the planner's cos
 OUT_OF_VIEW_DEG = math.degrees(HALF_FOV)   # a collision with the crosser's centre beyond this bearing: out of view
 
 
+# The planner settings an episode log's name is relative to: mpc_planner's defaults when the logs were begun.
+# `sim_lab-ahead.jsonl` holds episodes on these; `sim_lab-ahead-tracked-patience-3.jsonl` on today's defaults
+# (obstacle_extrapolation: tracked, detour_patience: 3, since 2026-12-24).
+LOG_REFERENCE: dict[str, Any] = {'obstacle_extrapolation': 'constant_velocity', 'background_compensation': False,
+                                 'min_obstacle_height': 0.0, 'detour_patience': 0.0}
+
+
 @dataclass(frozen=True)
 class BenchConfig:
     family: str = 'ahead'
@@ -65,16 +72,18 @@ class BenchConfig:
 
     @property
     def log_name(self) -> str:
-        """The episode log's file name: `<environment>-<family>`, and what an ablation changed."""
+        """The episode log's file name: `<environment>-<family>`, and what differs from LOG_REFERENCE (fixed, so a
+        change of the planner's defaults does not change what a log holds)."""
+        ref = LOG_REFERENCE
         return (f'{self.environment}-{self.family}'
                 + ('-without-' + '-'.join(self.without_critics) if self.without_critics else '')
                 + ('' if self.fallback else '-no-fallback')
-                + ('' if self.extrapolation == PlannerConfig.obstacle_extrapolation else f'-{self.extrapolation}')
-                + ('' if self.compensation == PlannerConfig.background_compensation else
+                + ('' if self.extrapolation == ref['obstacle_extrapolation'] else f'-{self.extrapolation}')
+                + ('' if self.compensation == ref['background_compensation'] else
                    '-compensated' if self.compensation else '-uncompensated')
-                + ('' if self.min_obstacle_height == PlannerConfig.min_obstacle_height else
+                + ('' if self.min_obstacle_height == ref['min_obstacle_height'] else
                    f'-min-height-{self.min_obstacle_height:g}')
-                + ('' if self.detour_patience == PlannerConfig.detour_patience else
+                + ('' if self.detour_patience == ref['detour_patience'] else
                    f'-patience-{self.detour_patience:g}')
                 + '.jsonl')
 

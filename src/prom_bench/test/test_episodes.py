@@ -164,10 +164,13 @@ def test_a_log_keeps_each_models_episodes_apart(card, tmp_path):
 def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card):
     from mpc_planner.config import PlannerConfig
 
-    assert BenchConfig(family='ahead').log_name == 'sim_lab-ahead.jsonl'
+    # named against the planner's defaults when the logs were begun, not today's
+    assert BenchConfig(family='ahead').log_name == 'sim_lab-ahead-tracked-patience-3.jsonl'
+    assert BenchConfig(family='ahead', extrapolation='constant_velocity', detour_patience=0.0).log_name \
+        == 'sim_lab-ahead.jsonl'
     ablation = BenchConfig(family='ahead', extrapolation='tracked', compensation=True, fallback=False,
                            min_obstacle_height=0.1)
-    assert ablation.log_name == 'sim_lab-ahead-no-fallback-tracked-compensated-min-height-0.1.jsonl'
+    assert ablation.log_name == 'sim_lab-ahead-no-fallback-tracked-compensated-min-height-0.1-patience-3.jsonl'
     env_config = SimEnvConfig(width=64, height=48)
     for name in ('mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle'):
         policy = make_policy(name, card, None, env_config, planner=ablation.planner)
