@@ -30,7 +30,7 @@ def entry(config: BenchConfig, episodes: dict[str, list[Episode]], command: str,
     return {'family': config.family, 'environment': config.environment, 'episodes': most,
             'seeds': f'{config.seed}..{config.seed + most - 1}', 'max_steps': config.max_steps,
             'without_critics': list(config.without_critics), 'fallback': config.fallback,
-            'obstacle_extrapolation': config.extrapolation, 'command': command,
+            'obstacle_extrapolation': config.extrapolation, 'planner': config.planner, 'command': command,
             'date': date, 'wall_s': wall_s,
             'model': model,
             'policies': {name: {'summary': summarise(rows),
@@ -56,7 +56,8 @@ def success_table(results: dict[str, Any], environment: str) -> list[str]:
     runs = [r for r in results['runs'] if r['environment'] == environment]
     policies = list(dict.fromkeys(p for r in runs for p in r['policies']))
     counts = ', '.join(f"{r['family']}: {r['episodes']} episodes" for r in runs)
-    lines = [f'**{environment}** — success [95 % interval] / collisions, per family ({counts}):', '',
+    lines = [f'**{environment}** — success [95 % interval] / collisions, per family ({counts}; {settings(runs)}):',
+             '',
              '| policy | ' + ' | '.join(f"`{r['family']}`" for r in runs) + ' |', '|---|' + '---|' * len(runs)]
     for name in policies:
         cells = []
@@ -66,6 +67,14 @@ def success_table(results: dict[str, Any], environment: str) -> list[str]:
             cells.append('–' if s is None else f"{_cell(s, 'success')} / {s['collision_rate']:.0%}{fewer}")
         lines.append(f'| `{name}` | ' + ' | '.join(cells) + ' |')
     return lines + ['']
+
+
+def settings(runs: list[dict[str, Any]]) -> str:
+    """The mpc_planner settings the runs were made with (an entry written before they were recorded has only its
+    obstacle_extrapolation)."""
+    seen = {json.dumps(r.get('planner', {'obstacle_extrapolation': r['obstacle_extrapolation']}), sort_keys=True)
+            for r in runs}
+    return ' | '.join(', '.join(f'{k}: {v}' for k, v in json.loads(one).items()) for one in sorted(seen))
 
 
 def readme_table(results: dict[str, Any]) -> str:

@@ -35,3 +35,13 @@ def test_a_family_rerun_replaces_its_entry_and_keeps_the_others(tmp_path):
     assert readme_table(results) in table
     plot(results, tmp_path / 'closed_loop.png')
     assert (tmp_path / 'closed_loop.png').stat().st_size > 1000
+
+
+def test_each_table_says_which_planner_settings_its_episodes_ran_on():
+    held = entry(BenchConfig(family='ahead', episodes=2, extrapolation='hold', detour_patience=0.0),
+                 {'mpc_oracle': episodes('GG', 'mpc_oracle')}, 'cmd', 'today', 1.0, {'id': 'm'})
+    table = readme_table({'runs': [held]})
+    assert 'obstacle_extrapolation: hold' in table and 'detour_patience: 0.0' in table
+    older = {**held, 'obstacle_extrapolation': 'constant_velocity'}
+    del older['planner']   # an entry written before the settings were recorded
+    assert 'obstacle_extrapolation: constant_velocity)' in readme_table({'runs': [older]})
