@@ -100,9 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help='composite each predicted frame against the last frame extrapolated by optical flow '
                    '(prom_predictor.baselines.flow_extrapolation) instead of the last frame itself; with --fine-tune '
                    "it may be added to a card without it (its weights, the mask's bias set to trust the flow)")
-    p.add_argument('--flow-pairs', type=int, default=1, metavar='N',
+    p.add_argument('--flow-pairs', type=int, default=None, metavar='N',
                    help="with a flow base: average its flow over the last frame against each of the N before it (per "
-                   'frame); with --fine-tune it replaces the card\'s')
+                   f'frame; default {PromNetConfig.flow_pairs}); with --fine-tune it replaces the card\'s')
     p.add_argument('--calibrate-mask', action='store_true',
                    help="with --fine-tune: fit only a gain and a shift per horizon on the composite mask's logit "
                    '(2 × n_out numbers), every weight of the card frozen and in eval mode; an lr near 1e-2 suits')
@@ -203,7 +203,8 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
             raise ConfigError('--flow-base, --motion and --ego-warp are PROM-Net options (--arch prom_net)')
         return FcLstmConfig(hidden=args.hidden, **common)
     cfg = PromNetConfig(width_mult=args.width_mult, output=args.output, motion=args.motion or args.ego_warp,
-                        ego_warp=args.ego_warp, flow_base=args.flow_base, flow_pairs=args.flow_pairs, **common)
+                        ego_warp=args.ego_warp, flow_base=args.flow_base,
+                        flow_pairs=PromNetConfig.flow_pairs if args.flow_pairs is None else args.flow_pairs, **common)
     try:
         cfg.validate()
     except ValueError as e:
@@ -211,9 +212,9 @@ def model_config(args: argparse.Namespace) -> PromNetConfig | FcLstmConfig:
     return cfg
 
 
-# The options that change a card's architecture and keep its weights: (config field, option, its "no change").
+# The options that change a card's architecture and keep its weights: (config field, option, its "not given").
 CALIBRATE_WHAT = '--calibrate-mask calibrates the mask of a composite PROM-Net card: pass --fine-tune CARD of one'
-CARD_OVERRIDES = (('flow_base', '--flow-base', False), ('flow_pairs', '--flow-pairs', 1),
+CARD_OVERRIDES = (('flow_base', '--flow-base', False), ('flow_pairs', '--flow-pairs', None),
                   ('mask_calibration', '--calibrate-mask', False))
 
 

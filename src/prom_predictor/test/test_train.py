@@ -6,12 +6,13 @@ import signal
 import subprocess
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
-from prom_predictor.train import main, objective
+from prom_predictor.train import build_parser, card_config, main, objective
 from prom_testing.footage import merge_bags, scene, write_bag
 
 TINY = ['--synthetic', '8', '--size', '32', '--n-in', '3', '--n-out', '2', '--width-mult', '0.25', '--batch', '4',
@@ -333,6 +334,11 @@ def test_more_flow_pairs_on_a_cards_flow_base_keep_its_weights_and_need_a_flow_b
     assert main(['--synthetic', '8', '--batch', '4', '--threads', '1', '--steps', '1', '--fine-tune', str(card_dir),
                  '--flow-base', '--flow-pairs', '2', '--out', str(run)]) == 0
     assert _state(run)['arch'] == {**card.arch, 'flow_base': True, 'flow_pairs': 2}
+    # and back to one pair: any --flow-pairs given replaces the card's (not given, the card's stays)
+    two_pairs = replace(card, arch={**card.arch, 'flow_base': True, 'flow_pairs': 2})
+    args = (lambda *options: build_parser().parse_args(['--synthetic', '8', '--out', 'x', *options]))   # noqa: E731
+    assert card_config(two_pairs, args('--flow-pairs', '1')).flow_pairs == 1
+    assert card_config(two_pairs, args()).flow_pairs == 2
     capsys.readouterr()
     assert main(['--synthetic', '8', '--steps', '1', '--flow-pairs', '2', '--out', str(tmp_path / 'no_base')]) == 1
     err = capsys.readouterr().err.strip().splitlines()
