@@ -3,12 +3,15 @@
 
 The same seeded episodes of one scenario family (prom_sim.scenarios) for every policy (prom_bench.policies), in
 SimEnv with the camera and noisy odometry the node publishes; no ROS. Each finished episode is appended to
-docs/results/closed_loop/<environment>-<family>.jsonl (committed), so a stopped run resumes where it stopped.
+docs/results/closed_loop/<environment>-<family>[-what its settings change].jsonl (committed), so a stopped run
+resumes where it stopped.
 
     source scripts/env.sh && python scripts/bench/closed_loop.py --family ahead --quick      # a smoke run
     python scripts/bench/closed_loop.py --family ahead --episodes 100 --workers 2
 
-Writes docs/results/closed_loop.json (an entry per environment and family), .md and .png, and docs/closed_loop.md.
+Writes docs/results/closed_loop.json (an entry per environment and family), .md and .png, and docs/closed_loop.md
+and the README: the planner's defaults only; an ablation (other planner settings, --without-critics,
+--no-fallback) writes its own --out.
 """
 from __future__ import annotations
 
@@ -82,7 +85,8 @@ def main(argv: list[str]) -> int:
     parser.add_argument('--report-only', action='store_true',
                         help='run nothing: report the episodes the log already has (each policy with its own count)')
     parser.add_argument('--log', default=None, help='per-episode log to resume from (default docs/results/'
-                        'closed_loop/<environment>-<family>.jsonl; --quick: none)')
+                        'closed_loop/<environment>-<family>[-what the settings change].jsonl, '
+                        'prom_bench.episodes.LOG_REFERENCE; --quick: none)')
     parser.add_argument('--out', default=str(DEFAULT_OUT), help='results JSON (.md and .png beside it)')
     args = parser.parse_args(argv)
     if args.episodes < 1 or args.max_steps < 1:
@@ -99,6 +103,10 @@ def main(argv: list[str]) -> int:
                          fallback=not args.no_fallback, extrapolation=args.obstacle_extrapolation,
                          compensation=args.background_compensation, min_obstacle_height=args.min_obstacle_height,
                          detour_patience=args.detour_patience)
+    ablation = config.planner != BenchConfig().planner or without or args.no_fallback
+    if ablation and not args.quick and Path(args.out).resolve() == DEFAULT_OUT.resolve():
+        raise ConfigError(f'{DEFAULT_OUT.name} and the README hold the planner\'s defaults: give this ablation its '
+                          'own --out (e.g. docs/results/closed_loop_<what it changes>.json)')
     card = load_card(args.model)
     ego_card = load_card(args.ego_model) if args.ego_model and 'mpc_prom_net_ego' in policies else None
     log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
