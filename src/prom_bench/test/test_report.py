@@ -44,4 +44,4 @@ def test_each_table_says_which_planner_settings_its_episodes_ran_on():
     assert 'obstacle_extrapolation: hold' in table and 'detour_patience: 0.0' in table
     older = {**held, 'obstacle_extrapolation': 'constant_velocity'}
     del older['planner']   # an entry written before the settings were recorded
-    assert 'obstacle_extrapolation: constant_velocity)' in readme_table({'runs': [older]})
+    assert 'obstacle_extrapolation: constant_velocity, the rest: not recorded)' in readme_table({'runs': [older]})
