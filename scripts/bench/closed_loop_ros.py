@@ -22,11 +22,9 @@ import os
 import signal
 import subprocess
 import sys
-import threading
 import time
 from pathlib import Path
 
-import rclpy
 from prom_bench.episodes import BenchConfig, run
 from prom_bench.policies import planner_config
 from prom_common.cli import run_cli
@@ -35,7 +33,7 @@ from prom_predictor.config import DEFAULT_MODEL
 from prom_predictor.model_card import load_card
 from prom_sim.env import SimEnvConfig
 from prom_sim.scenarios import FAMILIES
-from rclpy.executors import SingleThreadedExecutor
+from prom_testing.harness import Probe
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import String
 
@@ -69,16 +67,10 @@ def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float
     """One episode through the three nodes; prom_sim's episode report (outcome, time), or a timeout."""
     card = load_card(card_path)
     planner = planner_config(card, SimEnvConfig())
-    context = rclpy.Context()
-    rclpy.init(context=context)
-    node = rclpy.create_node('closed_loop_ros_bench', context=context)
+    probe = Probe('closed_loop_ros_bench')   # spun in its own thread, joined by close()
     reports: list[dict] = []
-    node.create_subscription(String, '/prom_sim/episode', lambda m: reports.append(json.loads(m.data)),
-                             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
-    spinner.start()
+    probe.node.create_subscription(String, '/prom_sim/episode', lambda m: reports.append(json.loads(m.data)),
+                                   QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
     # the listener first, so the episode report cannot be missed; the planner and predictor before the world moves
     processes = [
         start('mpc_planner', {'use_sim_time': True, 'vx_max': planner.vx_max, 'wz_max': planner.wz_max,
@@ -96,9 +88,7 @@ def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float
     while not reports and time.monotonic() < deadline and all(p.poll() is None for p in processes):
         time.sleep(0.1)
     codes = [stop(p) for p in reversed(processes)]
-    executor.shutdown()
-    node.destroy_node()
-    rclpy.shutdown(context=context)
+    probe.close()   # before exit: a spin thread still in rcl when the interpreter ends aborts it (std::terminate)
     if not reports:
         return {'seed': seed, 'outcome': 'no_report', 'exit_codes': codes}
     return {**reports[0], 'seed': seed, 'exit_codes': codes}
