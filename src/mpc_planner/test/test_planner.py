@@ -391,3 +391,24 @@ def test_a_prediction_conditioned_on_a_plan_is_placed_where_that_plan_goes_not_w
     assert not recording.egos[0].future.any()                           # before its first plan the robot stands
     np.testing.assert_allclose(recording.egos[1].future, future_poses(planned, frames.frame_period))
     assert (p.accepted, p.conditioned) == (2, 1)
+
+
+@pytest.mark.parametrize('extrapolation', ['tracked', 'constant_velocity'])
+def test_a_crosser_that_leaves_the_view_is_remembered_moving_on_along_its_track(extrapolation):
+    """Predicted frames lose a crosser as it leaves the view (their last frames no longer have it); the memory keeps
+    it out of view. Tracked, it is remembered moving on along its track over the forecasts' first frames, not
+    standing at the edge of the view where the frames lost it (the memory took it before the track until
+    2026-12-24); with the forecast's own velocity (none, for a lost obstacle) it stays where it was last seen."""
+    p = planner(obstacle_extrapolation=extrapolation)
+    velocities = []   # of the remembered obstacles, cycle by cycle, as the robot drives past the crossing box
+    for i in range(45):
+        t = 0.1 * i
+        here = p.pose_at(t)
+        seen = [[Box(*(float(v) for v in relative_pose(np.array([b.x, b.y, 0.0]), here)[:2]))
+                 for b in crossing_box(t + 0.1 * (k + 1))] for k in range(p.config.horizon)]
+        p.on_prediction(prediction(CAMERA, seen, stamp=t), t)
+        p.step(t)
+        velocities += [o.velocity for o in p.remembered]
+    assert velocities, 'the crosser left the view and is remembered'
+    vy = np.array(velocities)[:, 1]   # it crosses to the right (−y) at 0.5 m/s
+    assert (vy < -0.1).all() if extrapolation == 'tracked' else (vy == 0.0).all()
