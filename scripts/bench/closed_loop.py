@@ -103,8 +103,7 @@ def main(argv: list[str]) -> int:
                          fallback=not args.no_fallback, extrapolation=args.obstacle_extrapolation,
                          compensation=args.background_compensation, min_obstacle_height=args.min_obstacle_height,
                          detour_patience=args.detour_patience)
-    ablation = config.planner != BenchConfig().planner or without or args.no_fallback
-    if ablation and not args.quick and Path(args.out).resolve() == DEFAULT_OUT.resolve():
+    if config.is_ablation and not args.quick and Path(args.out).resolve() == DEFAULT_OUT.resolve():
         raise ConfigError(f'{DEFAULT_OUT.name} and the README hold the planner\'s defaults: give this ablation its '
                           'own --out (e.g. docs/results/closed_loop_<what it changes>.json)')
     card = load_card(args.model)

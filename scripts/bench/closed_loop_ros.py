@@ -8,7 +8,7 @@ run in process (mpc_prom_net, or mpc_prom_net_ego for an ego-motion-aware card; 
 them).
 
     source scripts/env.sh && python scripts/bench/closed_loop_ros.py --family ahead --seeds 5   # ~3 min
-    python scripts/bench/closed_loop_ros.py --model models/prom_net_ego --obstacle-extrapolation tracked \
+    python scripts/bench/closed_loop_ros.py --model models/prom_net_ego --seeds 3 \
         --out docs/results/closed_loop_ros_ego.json
 
 Writes docs/results/closed_loop_ros.json; the nodes' logs of the last run go to runs/closed_loop_ros/.
@@ -63,8 +63,9 @@ def stop(process: subprocess.Popen) -> int:
 
 
 def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float, max_steps: int,
-                timeout: float, logs: Path, extrapolation: str = BenchConfig.extrapolation) -> dict:
-    """One episode through the three nodes; prom_sim's episode report (outcome, time), or a timeout."""
+                timeout: float, logs: Path, settings: dict | None = None) -> dict:
+    """One episode through the three nodes (the planner node with `settings`, BenchConfig.planner's fields, on top
+    of its defaults); prom_sim's episode report (outcome, time), or a timeout."""
     card = load_card(card_path)
     planner = planner_config(card, SimEnvConfig())
     probe = Probe('closed_loop_ros_bench')   # spun in its own thread, joined by close()
@@ -75,7 +76,7 @@ def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float
     processes = [
         start('mpc_planner', {'use_sim_time': True, 'vx_max': planner.vx_max, 'wz_max': planner.wz_max,
                               'goal_x': 0.0, 'goal_y': 0.0, 'goal_tolerance': planner.goal_tolerance,
-                              'obstacle_extrapolation': extrapolation},
+                              **(settings or {})},
               {'goal_pose': '/prom_sim/goal'}, logs / f'{seed}-mpc_planner.log'),
         start('prom_predictor', {'use_sim_time': True, 'model': str(card_path), 'threads': 1,
                                  'publish_filmstrip': False}, {}, logs / f'{seed}-prom_predictor.log'),
@@ -106,6 +107,8 @@ def main(argv: list[str]) -> int:
                         choices=('constant_velocity', 'tracked', 'hold'),
                         help="the planner node's obstacle_extrapolation, and the in-process episodes' (their log is "
                         "then the benchmark's for that ablation)")
+    parser.add_argument('--detour-patience', type=float, default=BenchConfig.detour_patience,
+                        help="the planner node's detour_patience (s), and the in-process episodes'")
     parser.add_argument('--log', default=None, help='in-process episode log (default: the benchmark\'s, '
                         'docs/results/closed_loop/<environment>-<family>.jsonl)')
     parser.add_argument('--out', default=str(REPO / 'docs' / 'results' / 'closed_loop_ros.json'))
@@ -117,7 +120,8 @@ def main(argv: list[str]) -> int:
     ego = 'motion' in card.conditioning   # ego-motion-aware (not a flow base): in process mpc_prom_net_ego's model
     policy = 'mpc_prom_net_ego' if ego else 'mpc_prom_net'
     config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps,
-                         ego_model=args.model if ego else '', extrapolation=args.obstacle_extrapolation)
+                         ego_model=args.model if ego else '', extrapolation=args.obstacle_extrapolation,
+                         detour_patience=args.detour_patience)
     log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     log.parent.mkdir(parents=True, exist_ok=True)
     in_process = run(config, load_card(SHIPPED_MODEL) if ego else card, [policy], log=log)[policy]
@@ -127,7 +131,7 @@ def main(argv: list[str]) -> int:
     for seed in range(args.seeds):
         timeout = args.max_steps * 0.1 / args.real_time_factor + 60.0
         ros = ros_episode(args.family, seed, Path(args.model), args.real_time_factor, args.max_steps, timeout,
-                          logs, config.extrapolation)
+                          logs, config.planner)
         local = in_process[seed]
         rows.append({'seed': seed, 'ros': ros, 'in_process': {'outcome': local.outcome, 'time': local.time_s},
                      'same_end': ros['outcome'] == local.outcome})
@@ -135,7 +139,7 @@ def main(argv: list[str]) -> int:
               f'({local.time_s} s)', flush=True)
     same = sum(r['same_end'] for r in rows)
     result = {'benchmark': 'closed_loop_ros', 'family': args.family, 'model': card.id, 'in_process_policy': policy,
-              'obstacle_extrapolation': config.extrapolation,
+              'planner': config.planner,
               'command': ' '.join(['python', 'scripts/bench/closed_loop_ros.py', *argv]),
               'date': datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
               'real_time_factor': args.real_time_factor, 'load_average_1min': round(os.getloadavg()[0], 2),

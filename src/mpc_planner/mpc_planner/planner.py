@@ -253,10 +253,14 @@ class MpcPlanner:
         reach = 0.5 * c.costmap_size + OBSTACLE_MARGIN   # farther obstacles cannot reach the plan's cost map
         current = [o for o in obstacles_of(forecast) if np.hypot(*o.points.mean(axis=0)) <= reach]
         to_world, from_world = self.forecast_pose, relative_pose(np.zeros(3), self.forecast_pose)
-        if c.obstacle_extrapolation == 'tracked':   # before the memory takes them: it moves them on out of view
+        as_forecast = [o.moved(to_world) for o in current]   # moved as the forecast moves them
+        if c.obstacle_extrapolation == 'tracked':
             self._track(forecast, current, to_world)
+        # the memory believes the forecast's own motion of an obstacle it has to its last frame, the track (when
+        # tracked) of one its frames lost: that has no motion of its own
+        kept = [o.moved(to_world) if o.lost else mine for o, mine in zip(current, as_forecast, strict=True)]
         self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(
-            [o.moved(to_world) for o in current], forecast.stamp, self._sees_from(self.forecast_pose))
+            kept, forecast.stamp, self._sees_from(self.forecast_pose))
         remembered = [o.moved(from_world) for o in self.remembered]   # in the forecast's frame
         extrapolate = c.obstacle_extrapolation != 'hold'
         lost = [o for o in current if o.lost]   # the frames lost them: in the frames' own layers too

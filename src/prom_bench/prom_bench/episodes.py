@@ -71,6 +71,12 @@ class BenchConfig:
                 'min_obstacle_height': self.min_obstacle_height, 'detour_patience': self.detour_patience}
 
     @property
+    def is_ablation(self) -> bool:
+        """Whether the MPC policies run on anything but mpc_planner's defaults (and the node's fallback): such
+        episodes are logged apart (log_name) and kept out of the default results."""
+        return self.planner != BenchConfig().planner or bool(self.without_critics) or not self.fallback
+
+    @property
     def log_name(self) -> str:
         """The episode log's file name: `<environment>-<family>`, and what differs from LOG_REFERENCE (fixed, so a
         change of the planner's defaults does not change what a log holds)."""

@@ -30,7 +30,7 @@ def entry(config: BenchConfig, episodes: dict[str, list[Episode]], command: str,
     return {'family': config.family, 'environment': config.environment, 'episodes': most,
             'seeds': f'{config.seed}..{config.seed + most - 1}', 'max_steps': config.max_steps,
             'without_critics': list(config.without_critics), 'fallback': config.fallback,
-            'obstacle_extrapolation': config.extrapolation, 'planner': config.planner, 'command': command,
+            'planner': config.planner, 'command': command,
             'date': date, 'wall_s': wall_s,
             'model': model,
             'policies': {name: {'summary': summarise(rows),
@@ -72,9 +72,9 @@ def success_table(results: dict[str, Any], environment: str) -> list[str]:
 def settings(runs: list[dict[str, Any]]) -> str:
     """The mpc_planner settings the runs were made with (an entry written before they were recorded has only its
     obstacle_extrapolation)."""
-    seen = {json.dumps(r.get('planner', {'obstacle_extrapolation': r['obstacle_extrapolation'],
-                                         'the rest': 'not recorded'}), sort_keys=True) for r in runs}
-    return ' | '.join(', '.join(f'{k}: {v}' for k, v in json.loads(one).items()) for one in sorted(seen))
+    seen = {tuple(r.get('planner', {'obstacle_extrapolation': r.get('obstacle_extrapolation'),
+                                    'the rest': 'not recorded'}).items()) for r in runs}
+    return ' | '.join(', '.join(f'{k}: {v}' for k, v in one) for one in sorted(seen, key=str))
 
 
 def readme_table(results: dict[str, Any]) -> str:

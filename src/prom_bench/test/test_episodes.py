@@ -171,6 +171,8 @@ def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card)
     ablation = BenchConfig(family='ahead', extrapolation='tracked', compensation=True, fallback=False,
                            min_obstacle_height=0.1)
     assert ablation.log_name == 'sim_lab-ahead-no-fallback-tracked-compensated-min-height-0.1-patience-3.jsonl'
+    assert ablation.is_ablation and BenchConfig(without_critics=('area_growth',)).is_ablation
+    assert not BenchConfig(family='two', episodes=20).is_ablation   # the planner's defaults: the default results
     env_config = SimEnvConfig(width=64, height=48)
     for name in ('mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle'):
         policy = make_policy(name, card, None, env_config, planner=ablation.planner)
