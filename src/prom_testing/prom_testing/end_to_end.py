@@ -70,8 +70,7 @@ class Setup:
 @dataclass
 class Record:
     """What the probe saw: receive times in seconds since the epoch (the nodes' clock), stamps in ns."""
-    frames: list[int] = field(default_factory=list)                                  # camera_info stamps
-    frame_arrivals: dict[int, float] = field(default_factory=dict)                   # stamp → receive time
+    frames: dict[int, float] = field(default_factory=dict)                           # camera_info stamp → receive time
     predictions: list[tuple[float, int, tuple[int, ...], int]] = field(default_factory=list)
     # ^ (received, header.stamp, input_stamps, frame_period)
     commands: list[tuple[float, int]] = field(default_factory=list)                  # (received, header.stamp)
@@ -111,7 +110,7 @@ def account(record: Record) -> dict[str, Any]:
                             'nothing to measure')
     inputs = {s for _, _, stamps, _ in record.predictions for s in stamps}
     first, last = min(min(record.frames), min(inputs)), max(max(record.frames), max(inputs))
-    interval = float(np.median(np.diff(sorted(set(record.frames)))))   # the camera's frame interval
+    interval = float(np.median(np.diff(sorted(record.frames))))   # the camera's frame interval
     sent = round((last - first) / interval) + 1
     period = record.predictions[0][3]
     n_in = len(record.predictions[0][2])
@@ -128,14 +127,14 @@ def account(record: Record) -> dict[str, Any]:
     to_prediction = [(received - stamp * 1e-9) * 1e3 for stamp, received in by_stamp]
     to_command = [(first_command[s] - received) * 1e3 for s, received in by_stamp if s in first_command]
     total = [(first_command[s] - s * 1e-9) * 1e3 for s in stamps if s in first_command]
-    camera = [(received - stamp * 1e-9) * 1e3 for stamp, received in record.frame_arrivals.items()]
+    camera = [(received - stamp * 1e-9) * 1e3 for stamp, received in record.frames.items()]
     used = len(total)
     # the planner plans on nothing until its background has MIN_BACKGROUND_FRAMES predictions: those before the
     # first one used went into it and are not lost, up to that many (a planner that never plans loses them all)
     first_used = next((i for i, s in enumerate(stamps) if s in first_command), 0)
     warm_up = min(first_used, MIN_BACKGROUND_FRAMES - 1)
     return {
-        'frames': sent, 'frames_seen_by_probe': len(set(record.frames)),
+        'frames': sent, 'frames_seen_by_probe': len(record.frames),
         'camera_rate_hz': round(1e9 / interval, 2),
         'duration_s': round((last - first) / 1e9, 2),
         'latency_ms': {'camera': percentiles(camera),
@@ -169,9 +168,7 @@ def listen(probe: Probe) -> Record:
         record.plans[ns_of(msg.header.stamp)] = ns_of(msg.prediction_stamp)
 
     def on_frame(msg: Any) -> None:
-        received = time.time()
-        record.frames.append(ns_of(msg.header.stamp))
-        record.frame_arrivals[record.frames[-1]] = received
+        record.frames[ns_of(msg.header.stamp)] = time.time()
 
     record.subscriptions = [
         node.create_subscription(CameraInfo, '/camera/camera_info', on_frame, reliable),

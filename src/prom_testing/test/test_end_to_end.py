@@ -19,10 +19,9 @@ def stream(frames: int = 90, held: tuple[int, ...] = (), skipped: tuple[int, ...
     the ticks in `skipped` are not predicted and the predictions at the ticks in `unused` get no command. Each
     prediction arrives 20 ms after its newest frame's stamp, its first command 5 ms later; each camera_info 1 ms
     after its stamp."""
-    record = Record(frames=camera(frames))
-    record.frame_arrivals = {stamp: stamp * 1e-9 + 0.001 for stamp in record.frames}
+    record = Record(frames={stamp: stamp * 1e-9 + 0.001 for stamp in camera(frames)})
     ticks = []
-    for k in range(len(record.frames[::3])):
+    for k in range(len(list(record.frames)[::3])):
         ticks.append(ticks[-1] if k in held else T0 + k * PERIOD)
     for k in range(9, len(ticks)):
         if k in skipped or k in held:   # a window ending on a held tick is never made
@@ -74,7 +73,8 @@ def test_the_predictions_before_the_planner_first_plans_on_one_are_its_warm_up_n
 
 def test_frames_the_probe_missed_at_the_start_are_still_counted_as_sent():
     record = stream()
-    record.frames = record.frames[20:]   # the probe matched the camera late; the predictor had the first frames
+    # the probe matched the camera late; the predictor had the first frames
+    record.frames = dict(list(record.frames.items())[20:])
     result = account(record)
     assert result['frames'] == 90 and result['frames_seen_by_probe'] == 70 and result['camera_rate_hz'] == 30.0
     assert {hop: r['lost'] for hop, r in result['losses'].items()} == {
@@ -83,7 +83,7 @@ def test_frames_the_probe_missed_at_the_start_are_still_counted_as_sent():
 
 def test_nothing_to_measure_is_an_error_not_a_table_of_zeros():
     with pytest.raises(EndToEndError, match='nothing to measure'):
-        account(Record(frames=camera(30)))
+        account(Record(frames=dict.fromkeys(camera(30), 0.0)))
 
 
 @pytest.mark.parametrize('size, encoding', [('320', 'mono8'), ('0x240', 'mono8'), ('320x240', 'rgb16')])
