@@ -40,6 +40,7 @@ from std_msgs.msg import String
 REPO = Path(__file__).resolve().parents[2]
 INSTALL = REPO / 'ros2_ws' / 'install'
 SHIPPED_MODEL = REPO / DEFAULT_MODEL   # the node's default model
+DEFAULT_OUT = REPO / 'docs' / 'results' / 'closed_loop_ros.json'   # the planner's defaults only
 
 
 def start(package: str, params: dict, remaps: dict[str, str], log: Path) -> subprocess.Popen:
@@ -111,7 +112,7 @@ def main(argv: list[str]) -> int:
                         help="the planner node's detour_patience (s), and the in-process episodes'")
     parser.add_argument('--log', default=None, help='in-process episode log (default: the benchmark\'s, '
                         'docs/results/closed_loop/<environment>-<family>.jsonl)')
-    parser.add_argument('--out', default=str(REPO / 'docs' / 'results' / 'closed_loop_ros.json'))
+    parser.add_argument('--out', default=str(DEFAULT_OUT))
     args = parser.parse_args(argv)
     if args.seeds < 1:
         raise ConfigError('--seeds must be at least 1')
@@ -122,6 +123,8 @@ def main(argv: list[str]) -> int:
     config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps,
                          ego_model=args.model if ego else '', extrapolation=args.obstacle_extrapolation,
                          detour_patience=args.detour_patience)
+    if config.is_ablation and Path(args.out).resolve() == DEFAULT_OUT.resolve():
+        raise ConfigError(f'{DEFAULT_OUT.name} holds the planner\'s defaults: give this ablation its own --out')
     log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     log.parent.mkdir(parents=True, exist_ok=True)
     in_process = run(config, load_card(SHIPPED_MODEL) if ego else card, [policy], log=log)[policy]

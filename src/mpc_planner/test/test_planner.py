@@ -416,9 +416,9 @@ def test_a_crosser_that_leaves_the_view_is_remembered_moving_on_along_its_track(
 
 def test_an_obstacle_the_forecast_has_throughout_is_remembered_as_the_forecast_moves_it_not_along_its_track():
     """From one prediction to the next a box has come on at 0.3 m/s, and the newest predictions have it stop where it
-    is (all their frames hold it): past the forecast `tracked` moves it on along its track, but the memory, which
-    keeps it once it is out of view, believes what the forecast says of an obstacle it has to its last frame
-    (standing there); only one the frames lost gets its track (test above). A truth-fed planner does best so
+    is (all their frames hold it): past the forecast `tracked` moves it on along its track, but what the memory
+    takes of it (to keep once it is out of view) is what the forecast says of an obstacle it has to its last frame:
+    standing there; only one the frames lost gets its track (test above). A truth-fed planner does best so
     (docs/closed_loop.md: the in-view oracle on `maneuver`, 83 of 100 against 69 with the track)."""
     p = planner(time_steps=30, model_dt=0.1, camera_pitch=0.0)
     assert p.config.obstacle_extrapolation == 'tracked'
@@ -429,3 +429,9 @@ def test_an_obstacle_the_forecast_has_throughout_is_remembered_as_the_forecast_m
     remembered, = p.memory.obstacles   # in the odometry frame, the robot standing at its origin
     assert remembered.velocity == pytest.approx([0.0, 0.0], abs=1e-9)
     assert remembered.points.mean(axis=0) == pytest.approx([1.5, 0.6 - 0.03 * 5], abs=0.1)
+    assert p.cost_map is not None   # while the cost map moves it on along its track past the forecast
+
+    def centre(layer: int) -> float:
+        rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
+        return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
+    assert centre(9) - centre(29) == pytest.approx(0.3 * 2.9, abs=0.1)

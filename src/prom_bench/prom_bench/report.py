@@ -72,8 +72,8 @@ def success_table(results: dict[str, Any], environment: str) -> list[str]:
 def settings(runs: list[dict[str, Any]]) -> str:
     """The mpc_planner settings the runs were made with (an entry written before they were recorded has only its
     obstacle_extrapolation)."""
-    seen = {tuple(r.get('planner', {'obstacle_extrapolation': r.get('obstacle_extrapolation'),
-                                    'the rest': 'not recorded'}).items()) for r in runs}
+    seen = {tuple(sorted(r.get('planner', {'obstacle_extrapolation': r.get('obstacle_extrapolation'),
+                                           'the rest': 'not recorded'}).items())) for r in runs}
     return ' | '.join(', '.join(f'{k}: {v}' for k, v in one) for one in sorted(seen, key=str))
 
 
