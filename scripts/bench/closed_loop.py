@@ -24,7 +24,7 @@ import time
 from pathlib import Path
 
 from mpc_planner.config import ALL_CRITICS
-from prom_bench.episodes import BenchConfig, Episode, logged, models_of, run
+from prom_bench.episodes import EXTRAPOLATIONS, BenchConfig, Episode, logged, models_of, run
 from prom_bench.policies import POLICIES
 from prom_bench.report import entry, markdown, merge, plot, readme_table, update_doc
 from prom_common.cli import run_cli
@@ -69,7 +69,7 @@ def main(argv: list[str]) -> int:
                         help="the predicted-frame policies without the predictor node's fallback_to_copy_last (an "
                         'ablation; the node and the benchmark have it on)')
     parser.add_argument('--obstacle-extrapolation', default=BenchConfig.extrapolation,
-                        choices=('constant_velocity', 'tracked', 'hold'),
+                        choices=EXTRAPOLATIONS,
                         help="every MPC policy's mpc_planner obstacle_extrapolation (default: the planner's; "
                         'another is an ablation, logged apart)')
     parser.add_argument('--background-compensation', action='store_true',
@@ -103,9 +103,8 @@ def main(argv: list[str]) -> int:
                          fallback=not args.no_fallback, extrapolation=args.obstacle_extrapolation,
                          compensation=args.background_compensation, min_obstacle_height=args.min_obstacle_height,
                          detour_patience=args.detour_patience)
-    if config.is_ablation and not args.quick and Path(args.out).resolve() == DEFAULT_OUT.resolve():
-        raise ConfigError(f'{DEFAULT_OUT.name} and the README hold the planner\'s defaults: give this ablation its '
-                          'own --out (e.g. docs/results/closed_loop_<what it changes>.json)')
+    if not args.quick:
+        config.check_out(args.out, DEFAULT_OUT)   # it and the README hold the planner's defaults
     card = load_card(args.model)
     ego_card = load_card(args.ego_model) if args.ego_model and 'mpc_prom_net_ego' in policies else None
     log = None if args.quick else Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)

@@ -25,7 +25,7 @@ import sys
 import time
 from pathlib import Path
 
-from prom_bench.episodes import BenchConfig, run
+from prom_bench.episodes import EXTRAPOLATIONS, BenchConfig, run
 from prom_bench.policies import planner_config
 from prom_common.cli import run_cli
 from prom_common.errors import ConfigError
@@ -105,7 +105,7 @@ def main(argv: list[str]) -> int:
                         help='simulated seconds per wall second (below 1 leaves the nodes headroom on a busy CPU)')
     parser.add_argument('--max-steps', type=int, default=BenchConfig.max_steps)
     parser.add_argument('--obstacle-extrapolation', default=BenchConfig.extrapolation,
-                        choices=('constant_velocity', 'tracked', 'hold'),
+                        choices=EXTRAPOLATIONS,
                         help="the planner node's obstacle_extrapolation, and the in-process episodes' (their log is "
                         "then the benchmark's for that ablation)")
     parser.add_argument('--detour-patience', type=float, default=BenchConfig.detour_patience,
@@ -123,8 +123,7 @@ def main(argv: list[str]) -> int:
     config = BenchConfig(family=args.family, episodes=args.seeds, max_steps=args.max_steps,
                          ego_model=args.model if ego else '', extrapolation=args.obstacle_extrapolation,
                          detour_patience=args.detour_patience)
-    if config.is_ablation and Path(args.out).resolve() == DEFAULT_OUT.resolve():
-        raise ConfigError(f'{DEFAULT_OUT.name} holds the planner\'s defaults: give this ablation its own --out')
+    config.check_out(args.out, DEFAULT_OUT)
     log = Path(args.log or REPO / 'docs' / 'results' / 'closed_loop' / config.log_name)
     log.parent.mkdir(parents=True, exist_ok=True)
     in_process = run(config, load_card(SHIPPED_MODEL) if ego else card, [policy], log=log)[policy]

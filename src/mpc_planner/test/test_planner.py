@@ -23,6 +23,13 @@ def planner(**overrides) -> MpcPlanner:
     return p
 
 
+def centre(p: MpcPlanner, layer: int) -> float:
+    """Mean y (m) of the cost map's cells inside an obstacle in that layer."""
+    assert p.cost_map is not None
+    rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
+    return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
+
+
 def crossing_box(t: float) -> list[Box]:
     """A box 1.2 m ahead crossing the robot's path from the left at 0.5 m/s; it is on the path around t = 2 s."""
     return [Box(1.2, 1.0 - 0.5 * t)]
@@ -220,10 +227,8 @@ def test_the_plan_reaches_past_the_forecast_and_obstacles_move_on_in_it():
     plan = p.step(t)
     assert plan.controls.shape == (30, 2)
     assert p.cost_map is not None and p.cost_map.cost.shape[0] >= 35, '3 s of plan + the watchdog grace'
-    def centre(layer: int) -> float:   # mean y of the cells inside the obstacle in that layer
-        rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
-        return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
-    assert centre(9) - centre(29) == pytest.approx(0.3 * 2.0, abs=0.1), 'moved on at its velocity past the forecast'
+    assert centre(p, 9) - centre(p, 29) == pytest.approx(0.3 * 2.0, abs=0.1), \
+        'moved on at its velocity past the forecast'
 
 
 
@@ -251,12 +256,7 @@ def test_tracked_extrapolation_moves_on_an_obstacle_that_each_prediction_holds_s
     for i in range(6):
         t += 0.1
         p.on_prediction(prediction(CAMERA, [[Box(1.5, 0.6 - 0.03 * i)] for _ in range(10)], stamp=t), t)
-    assert p.cost_map is not None
-
-    def centre(layer: int) -> float:
-        rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
-        return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
-    assert centre(9) - centre(29) == pytest.approx(moved, abs=0.1)
+    assert centre(p, 9) - centre(p, 29) == pytest.approx(moved, abs=0.1)
 
 
 def drive_with_oracle(config: PlannerConfig, obstacle_at, radius=0.2, cycles=160, forecast_at=None
@@ -429,9 +429,5 @@ def test_an_obstacle_the_forecast_has_throughout_is_remembered_as_the_forecast_m
     remembered, = p.memory.obstacles   # in the odometry frame, the robot standing at its origin
     assert remembered.velocity == pytest.approx([0.0, 0.0], abs=1e-9)
     assert remembered.points.mean(axis=0) == pytest.approx([1.5, 0.6 - 0.03 * 5], abs=0.1)
-    assert p.cost_map is not None   # while the cost map moves it on along its track past the forecast
-
-    def centre(layer: int) -> float:
-        rows = np.nonzero(p.cost_map.cost[layer] >= 1.0)[0]
-        return float(p.cost_map.origin + (rows.mean() + 0.5) * p.cost_map.resolution)
-    assert centre(9) - centre(29) == pytest.approx(0.3 * 2.9, abs=0.1)
+    # while the cost map moves it on along its track past the forecast
+    assert centre(p, 9) - centre(p, 29) == pytest.approx(0.3 * 2.9, abs=0.1)

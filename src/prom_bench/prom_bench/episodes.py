@@ -11,7 +11,7 @@ import multiprocessing
 import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +20,7 @@ import numpy as np
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import ObstacleForecast
 from mpc_planner.optimizer import relative_pose
+from prom_common.errors import ConfigError
 from prom_predictor.inference import Backend, load_backend
 from prom_predictor.model_card import ModelCard, load_card
 from prom_sim.env import SimEnv, SimEnvConfig
@@ -42,6 +43,10 @@ OUT_OF_VIEW_DEG = math.degrees(HALF_FOV)   # a collision with the crosser's cent
 # The planner settings an episode log's name is relative to: mpc_planner's defaults when the logs were begun.
 # `sim_lab-ahead.jsonl` holds episodes on these; `sim_lab-ahead-tracked-patience-3.jsonl` on today's defaults
 # (obstacle_extrapolation: tracked, detour_patience: 3, since 2026-12-24).
+# mpc_planner's obstacle_extrapolation values, from its parameter's own declaration
+EXTRAPOLATIONS: tuple[str, ...] = next(f.metadata['param'].choices for f in fields(PlannerConfig)
+                                       if f.name == 'obstacle_extrapolation')
+
 LOG_REFERENCE: dict[str, Any] = {'obstacle_extrapolation': 'constant_velocity', 'background_compensation': False,
                                  'min_obstacle_height': 0.0, 'detour_patience': 0.0}
 
@@ -75,6 +80,12 @@ class BenchConfig:
         """Whether the MPC policies run on anything but mpc_planner's defaults (and the node's fallback): such
         episodes are logged apart (log_name) and kept out of the default results."""
         return self.planner != BenchConfig().planner or bool(self.without_critics) or not self.fallback
+
+    def check_out(self, out: str | Path, default: Path) -> None:
+        """ConfigError when this is an ablation and `out` is `default`, the results file of the defaults only."""
+        if self.is_ablation and Path(out).resolve() == default.resolve():
+            raise ConfigError(f"{default.name} holds the planner's defaults only: give this ablation its own --out "
+                              '(e.g. docs/results/<what it changes>.json)')
 
     @property
     def log_name(self) -> str:

@@ -24,6 +24,7 @@ from prom_bench.episodes import (
     wilson,
 )
 from prom_bench.policies import make_policy
+from prom_common.errors import ConfigError
 from prom_predictor.inference import load_backend
 from prom_predictor.model_card import ModelCard, load_card
 from prom_sim.env import SimEnv, SimEnvConfig
@@ -161,7 +162,7 @@ def test_a_log_keeps_each_models_episodes_apart(card, tmp_path):
     assert sorted(logged(log, config, {'mpc_prom_net': 'old-1'})) == [('mpc_prom_net', 0)]
 
 
-def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card):
+def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card, tmp_path):
     from mpc_planner.config import PlannerConfig
 
     # named against the planner's defaults when the logs were begun, not today's
@@ -173,6 +174,10 @@ def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card)
     assert ablation.log_name == 'sim_lab-ahead-no-fallback-tracked-compensated-min-height-0.1-patience-3.jsonl'
     assert ablation.is_ablation and BenchConfig(without_critics=('area_growth',)).is_ablation
     assert not BenchConfig(family='two', episodes=20).is_ablation   # the planner's defaults: the default results
+    with pytest.raises(ConfigError, match='give this ablation its own --out'):
+        ablation.check_out(tmp_path / 'closed_loop.json', tmp_path / 'closed_loop.json')
+    ablation.check_out(tmp_path / 'closed_loop_foreground.json', tmp_path / 'closed_loop.json')
+    BenchConfig().check_out(tmp_path / 'closed_loop.json', tmp_path / 'closed_loop.json')
     env_config = SimEnvConfig(width=64, height=48)
     for name in ('mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle'):
         policy = make_policy(name, card, None, env_config, planner=ablation.planner)

@@ -21,7 +21,7 @@ def stream(frames: int = 90, held: tuple[int, ...] = (), skipped: tuple[int, ...
     after its stamp."""
     record = Record(frames={stamp: stamp * 1e-9 + 0.001 for stamp in camera(frames)})
     ticks = []
-    for k in range(len(list(record.frames)[::3])):
+    for k in range((frames + 2) // 3):   # a model tick every third camera frame
         ticks.append(ticks[-1] if k in held else T0 + k * PERIOD)
     for k in range(9, len(ticks)):
         if k in skipped or k in held:   # a window ending on a held tick is never made
