@@ -74,9 +74,10 @@ class SelfEvaluator:
 
     def _score(self, matched: list[tuple[int, np.ndarray, np.ndarray, Blurred | None]], frame: np.ndarray) -> None:
         """The M predictions of `frame` (C, H, W) matched, the model's and copy-last's: the frame is filtered once
-        for all 2M SSIMs, and each newest input once for its n_out (float64 throughout, as `metrics` computes)."""
-        model = np.stack([p for _, p, _, _ in matched]).astype(np.float64)   # (M, C, H, W)
-        target = np.broadcast_to(np.asarray(frame, np.float64), model.shape)
+        for all 2M SSIMs, and each newest input once for its n_out (as `metrics` computes: SSIM in float32, PSNR in
+        float64)."""
+        model = np.stack([p for _, p, _, _ in matched])   # (M, C, H, W)
+        target = np.broadcast_to(np.asarray(frame), model.shape)
         if min(frame.shape[-2:]) >= 11:
             truth = blurred(target[0])
             last = [b for _, _, _, b in matched]
@@ -85,7 +86,7 @@ class SelfEvaluator:
             copy_pixels = copy_last.pixels
         else:
             ssims = [np.full(len(matched), np.nan)] * 2
-            copy_pixels = np.stack([n for _, _, n, _ in matched]).astype(np.float64)
+            copy_pixels = np.stack([n for _, _, n, _ in matched])
         psnrs = [np.minimum(psnr(x, target), PSNR_CAP).mean(axis=1) for x in (model, copy_pixels)]
         with self._lock:
             for name, s_of, p_of in zip(SCORED, ssims, psnrs, strict=True):
@@ -116,8 +117,9 @@ class SelfEvaluator:
         return worse & (np.array(counts) >= min_scores)
 
     def _means(self, of: str) -> tuple[list[float], list[float]]:
-        return ([float(np.mean(d)) if d else float('nan') for d in self._ssim[of]],
-                [float(np.mean(d)) if d else float('nan') for d in self._psnr[of]])
+        # sum() over the deques' floats: np.mean would first copy each into an array, forty times a prediction
+        return ([sum(d) / len(d) if d else float('nan') for d in self._ssim[of]],
+                [sum(d) / len(d) if d else float('nan') for d in self._psnr[of]])
 
 
 def hold_last(predicted: np.ndarray, held: np.ndarray, last: np.ndarray) -> np.ndarray:

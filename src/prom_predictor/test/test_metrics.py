@@ -16,7 +16,7 @@ def _pairs(seed=0):
     return target, [noisy, smooth, target * 0.5, np.roll(target, 3, axis=-1)]
 
 
-def test_ssim_matches_scikit_image_within_1e_3():
+def test_ssim_matches_scikit_image_within_1e_6():
     target, preds = _pairs()
     for pred in preds:
         ours = ssim(pred, target)
@@ -25,7 +25,7 @@ def test_ssim_matches_scikit_image_within_1e_3():
             for k in range(4):
                 ref = structural_similarity(pred[i, k], target[i, k], data_range=1.0, gaussian_weights=True,
                                             sigma=1.5, use_sample_covariance=False)
-                assert abs(ours[i, k] - ref) < 1e-3
+                assert abs(ours[i, k] - ref) < 1e-6   # float32 SSIM against float64
 
 
 def test_psnr_and_mse_match_scikit_image():
