@@ -20,7 +20,9 @@ def test_a_replay_that_ends_stops_the_stack_and_it_exits_zero():
         for name in ('camera_replay', 'prom_predictor', 'mpc_planner'):
             assert f'[{name}] ' in out, out
         assert 'camera_replay exited; stopping the others' in out, out
-        assert 'waiting for 1 subscriber(s)' in out, out   # the stack's replay waits for the predictor
+        # that the stack's replay waits for the predictor is prom_bringup's test_stack (wait_for_subscribers 1), and
+        # that such a wait loses no frame test_camera_replay's: here its "waiting for" line is there only when the
+        # predictor subscribes after the replay got to its first frame, which on a quiet machine it need not
 
 
 def test_ctrl_c_stops_every_node_and_it_exits_zero(probe):

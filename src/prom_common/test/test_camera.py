@@ -2,6 +2,8 @@
 intrinsics, and world points seen from a moving robot (what the simulator's ground truth is projected through)."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from prom_common.camera import CameraModel
@@ -57,6 +59,10 @@ def test_a_point_ahead_and_to_the_left_appears_left_of_centre_and_below_the_hori
 def test_uncalibrated_camera_info_is_refused_with_a_reason():
     with pytest.raises(CameraModelError, match='calibrated'):
         CameraModel.from_camera_info([0.0] * 9, 320, 240, position=(0.0, 0.0, 0.3))
+    good = [300.0, 0, 159.5, 0, 300.0, 119.5, 0, 0, 1]
+    for bad in ([math.nan, *good[1:]], [*good[:2], math.inf, *good[3:]], [*good[:8], 0.0], [*good[:6], 1.0, 0, 1]):
+        with pytest.raises(CameraModelError, match='last row 0 0 1'):   # no inverse: the floor warp would raise
+            CameraModel.from_camera_info(bad, 320, 240)
 
 
 def test_resized_intrinsics_follow_cv2_resize():
