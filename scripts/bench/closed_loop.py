@@ -74,9 +74,9 @@ def main(argv: list[str]) -> int:
                         'another is an ablation, logged apart)')
     parser.add_argument('--background-compensation', action=argparse.BooleanOptionalAction,
                         default=BenchConfig.compensation,
-                        help="every MPC policy's mpc_planner background_compensation (default: the planner's, on; "
-                        '--no-background-compensation, the plain median of the camera frames and of predictions '
-                        'without motion, is an ablation, logged apart)')
+                        help="every MPC policy's mpc_planner background_compensation (default: the planner's, off; "
+                        'on is an ablation, logged apart: the camera frames and predictions without motion get a '
+                        'background warped by the ego-motion)')
     parser.add_argument('--min-obstacle-height', type=float, default=BenchConfig.min_obstacle_height, metavar='M',
                         help="every MPC policy's mpc_planner min_obstacle_height (default: the planner's; another is "
                         'an ablation, logged apart)')

@@ -153,12 +153,12 @@ class PlannerConfig:
         'Grey-level difference from the background that counts as foreground', min=1, max=255))
     background_frames: int = field(default=30, metadata=param(
         'Frames in the background estimate (a per-pixel median over them)', min=1, max=500, read_only=True))
-    background_compensation: bool = field(default=True, metadata=param(
+    background_compensation: bool = field(default=False, metadata=param(
         'Warp the background frames by the robot\'s own motion (odometry, then the plan) through the ground plane '
         'before the median, and to each predicted frame\'s planned pose: a background for a moving camera. Always done '
         'for a prediction conditioned on the planned motion (non-empty Prediction.motion); this setting is for the '
         'others, and for the constant_velocity and reactive predictors\' camera frames (warped to the newest one\'s '
-        'view); false: the plain median of the frames as they come (the same on a still camera)'))
+        'view); it costs tens of ms of CPU a prediction (30 frames warped for the median; docs/mpc_planner.md)'))
     min_blob_pixels: int = field(default=3, metadata=param('Foreground blobs smaller than this are noise (pixels)',
                                                            min=1, max=10000))
     min_obstacle_height: float = field(default=0.1, metadata=param(

@@ -139,19 +139,18 @@ def drop_low(mask: np.ndarray, camera: CameraModel, min_height: float) -> np.nda
     H, W = mask.shape
     _, labels = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
     rows, columns = np.nonzero(labels)
-    key = labels[rows, columns] * W + columns                   # one (blob, column) pair per key
-    top = np.full(int(labels.max() + 1) * W, H, np.intp)
-    bottom = np.full_like(top, -1)
-    np.minimum.at(top, key, rows)
-    np.maximum.at(bottom, key, rows)
-    pairs = np.flatnonzero(bottom >= 0)
-    u = (pairs % W).astype(np.float64)
-    contact = camera.pixel_to_floor(np.column_stack([u, bottom[pairs] + 0.5]))
-    height = camera.height_above(np.column_stack([u, top[pairs] - 0.5]), contact)
-    tall = np.zeros(len(top), bool)
-    tall[pairs] = ~np.isfinite(height) | (height >= min_height)
+    # one key per (blob, column) pair, numbered densely: a noisy frame's many blobs times its width would not fit
+    keys, pair = np.unique(labels[rows, columns].astype(np.int64) * W + columns, return_inverse=True)
+    top = np.full(len(keys), H, np.intp)
+    bottom = np.full(len(keys), -1, np.intp)
+    np.minimum.at(top, pair, rows)
+    np.maximum.at(bottom, pair, rows)
+    u = (keys % W).astype(np.float64)
+    contact = camera.pixel_to_floor(np.column_stack([u, bottom + 0.5]))
+    height = camera.height_above(np.column_stack([u, top - 0.5]), contact)
+    tall = ~np.isfinite(height) | (height >= min_height)
     out = np.zeros_like(mask, dtype=bool)
-    out[rows, columns] = tall[key]
+    out[rows, columns] = tall[pair]
     return out
 
 

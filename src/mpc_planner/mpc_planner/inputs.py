@@ -15,6 +15,8 @@ from mpc_planner.config import PlannerConfig
 from mpc_planner.data import PredictedFrames
 from mpc_planner.errors import PredictionRejected
 
+MAX_SIDE = 32767   # pixels: OpenCV's remap (the floor warp of a compensated background) takes no more
+
 
 def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:
     """prom_msgs/Prediction → PredictedFrames; PredictionRejected (with the reason and the fix) when it does not
@@ -42,6 +44,9 @@ def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:
             frames.append(grey_image(image))
         except ValueError as e:
             raise PredictionRejected(f'frame {k}: {e}', 'image') from None
+        if max(frames[-1].shape) >= MAX_SIDE:
+            raise PredictionRejected(f'frame {k} is {frames[-1].shape[1]}×{frames[-1].shape[0]}: a predicted frame '
+                                     f'must be under {MAX_SIDE} pixels a side', 'image')
         if frames[-1].shape != frames[0].shape:
             raise PredictionRejected(f'frame {k} is {frames[-1].shape[1]}×{frames[-1].shape[0]}, frame 0 '
                                      f'{frames[0].shape[1]}×{frames[0].shape[0]}: all frames must have one size',

@@ -54,6 +54,14 @@ def test_bad_predictions_are_rejected_with_the_reason(bad, reason):
         decode_prediction(bad, CONFIG)
 
 
+def test_a_frame_too_wide_for_the_floor_warp_is_rejected():
+    wide = SimpleNamespace(encoding='mono8', height=1, width=40000, step=40000, data=bytes(40000))
+    msg = message()
+    msg.frames = [wide] * 10
+    with pytest.raises(PredictionRejected, match='under 32767 pixels a side'):   # cv2.remap would raise on it
+        decode_prediction(msg, CONFIG)
+
+
 def test_any_latent_shape_is_taken_unless_latent_shape_pins_one():
     # the default takes a half-width model's 16×8×8 as it takes 32×8×8; a pinned shape rejects the other
     for shape in ((32, 8, 8), (16, 8, 8)):

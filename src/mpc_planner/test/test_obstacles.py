@@ -56,8 +56,8 @@ def test_constant_velocity_extrapolates_the_tracked_blob_from_the_camera_frames(
 def test_constant_velocity_keeps_a_static_obstacle_still_in_the_world_while_the_camera_moves():
     predictor = make_predictor('constant_velocity', CONFIG)
     camera_320 = CAMERA.scaled_to(320, 240)
-    for i in range(-20, 0):   # the empty floor first, the robot standing at the start: the background
-        predictor.observe(CameraFrame(0.1 * i, render(camera_320, []), np.zeros(3)), CAMERA)
+    for i in range(-20, 0):   # the empty floor first (the same wherever the robot is): the background
+        predictor.observe(CameraFrame(0.1 * i, render(camera_320, [])), CAMERA)
     box = np.array([2.0, 0.3])                                      # still, in the start frame
     for i in range(8):        # the robot drives forward at 0.3 m/s, turning slightly left, toward the box
         pose = np.array([0.03 * i, 0.002 * i, 0.01 * i])
@@ -162,7 +162,7 @@ def test_a_moving_camera_needs_the_compensated_background_or_the_floor_texture_b
 
 def test_a_prediction_conditioned_on_the_plan_is_compensated_with_no_setting():
     camera = camera_64(pitch=0.14)
-    plain = replace(CONFIG, background_compensation=False)   # the setting off (on is the default)
+    plain = replace(CONFIG, background_compensation=False)   # the setting off, the default
     predictor = make_predictor('prom_net', plain)
     planned = np.tile([0.3, 0.0], (10, 1))          # what the frames were predicted for: Prediction.motion's rows
     setting = make_predictor('prom_net', replace(plain, background_compensation=True))

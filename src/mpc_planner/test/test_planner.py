@@ -18,10 +18,7 @@ CAMERA = camera_64()
 
 
 def planner(**overrides) -> MpcPlanner:
-    # drive() renders every predicted frame from the pose at the stamp (a still camera's forecast), not from the
-    # views along the plan that background_compensation (on by default) warps the background to
-    p = MpcPlanner(PlannerConfig(**{'goal_x': 3.0, 'goal_y': 0.0, 'samples': 1000, 'background_compensation': False,
-                                    **overrides}))
+    p = MpcPlanner(PlannerConfig(**{'goal_x': 3.0, 'goal_y': 0.0, 'samples': 1000, **overrides}))
     p.set_camera(CAMERA.K, CAMERA.width, CAMERA.height)
     return p
 

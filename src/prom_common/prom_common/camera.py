@@ -59,13 +59,14 @@ class CameraModel:
                          position: tuple[float, float, float] = (0.0, 0.0, 0.0), pitch: float = 0.0) -> CameraModel:
         """Intrinsics from a CameraInfo, for projecting: CameraModelError when they are unusable."""
         K = tuple(float(v) for v in np.asarray(k, dtype=np.float64).reshape(-1))
-        # a pinhole's K: finite, positive focal lengths, the last row 0 0 1 (else it cannot be inverted: the floor
-        # warp and every projection back from pixels need that)
-        pinhole = len(K) == 9 and all(map(math.isfinite, K)) and K[0] > 0 and K[4] > 0 and K[6:] == (0.0, 0.0, 1.0)
+        # a pinhole's K: finite, upper triangular with positive focal lengths and the last row 0 0 1 (else it cannot
+        # be inverted: the floor warp and every projection back from pixels need that)
+        pinhole = len(K) == 9 and all(map(math.isfinite, K)) and K[0] > 0 and K[4] > 0 and K[3] == 0.0 \
+            and K[6:] == (0.0, 0.0, 1.0)
         if not pinhole or width <= 0 or height <= 0:
             raise CameraModelError(f'camera_info has no usable intrinsics (width {width}, height {height}, '
-                                   f'K {list(K)}: finite, fx and fy > 0, the last row 0 0 1): is the camera '
-                                   'calibrated?')
+                                   f'K {list(K)}: finite, fx and fy > 0, upper triangular, the last row 0 0 1): '
+                                   'is the camera calibrated?')
         return cls(int(width), int(height), K, position=position, pitch=pitch)
 
     # ---- intrinsics -------------------------------------------------------------------------------------------

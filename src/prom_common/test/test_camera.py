@@ -60,7 +60,8 @@ def test_uncalibrated_camera_info_is_refused_with_a_reason():
     with pytest.raises(CameraModelError, match='calibrated'):
         CameraModel.from_camera_info([0.0] * 9, 320, 240, position=(0.0, 0.0, 0.3))
     good = [300.0, 0, 159.5, 0, 300.0, 119.5, 0, 0, 1]
-    for bad in ([math.nan, *good[1:]], [*good[:2], math.inf, *good[3:]], [*good[:8], 0.0], [*good[:6], 1.0, 0, 1]):
+    for bad in ([math.nan, *good[1:]], [*good[:2], math.inf, *good[3:]], [*good[:8], 0.0], [*good[:6], 1.0, 0, 1],
+                [2.0, 1.0, 0.0, 4.0, 2.0, 0.0, 0, 0, 1]):   # the last: fx, fy > 0 and singular
         with pytest.raises(CameraModelError, match='last row 0 0 1'):   # no inverse: the floor warp would raise
             CameraModel.from_camera_info(bad, 320, 240)
 

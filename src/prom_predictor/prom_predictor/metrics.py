@@ -8,7 +8,8 @@ SSIM is Wang et al. (2004) as scikit-image computes it with `gaussian_weights=Tr
 use_sample_covariance=False`: an 11×11 Gaussian window (σ 1.5, truncated at 3.5σ), K1 = 0.01, K2 = 0.03, statistics
 filtered with reflected borders and the map averaged after cropping the 5-pixel border the window cannot fill.
 SSIM is computed in float32 with OpenCV's separable filter (2.7 times faster than float64 scipy.ndimage, which
-matters to the node: it scores twenty SSIMs a tick), within 1e-7 of float64; MSE and PSNR in float64.
+matters to the node: it scores twenty SSIMs a tick): within 1e-8 of float64 on textured images, 5e-6 on flat bright
+ones (the worst case: E[x²] − E[x]² in float32); MSE and PSNR in float64.
 """
 from __future__ import annotations
 
@@ -81,9 +82,9 @@ def ssim_of(pred: Blurred, target: Blurred, data_range: float = 1.0) -> np.ndarr
 
 
 def _blur(x: np.ndarray) -> np.ndarray:
-    """The Gaussian window over the last two axes of float32 `x`, image by image; OpenCV's BORDER_REFLECT is
+    """The Gaussian window over the last two axes of `x` (in float32), image by image; OpenCV's BORDER_REFLECT is
     scipy.ndimage's (and scikit-image's) 'reflect'."""
-    images = np.ascontiguousarray(x).reshape(-1, *x.shape[-2:])
+    images = np.ascontiguousarray(x, np.float32).reshape(-1, *x.shape[-2:])
     out = np.empty_like(images)
     for image, filtered in zip(images, out, strict=True):
         cv2.sepFilter2D(image, cv2.CV_32F, _KERNEL, _KERNEL, dst=filtered, borderType=cv2.BORDER_REFLECT)

@@ -37,6 +37,17 @@ def test_psnr_and_mse_match_scikit_image():
         assert np.allclose(mse(pred, target), ((pred - target) ** 2).mean(axis=(-2, -1)))
 
 
+def test_ssim_of_flat_bright_images_stays_within_1e_5_of_float64():
+    """The worst case of SSIM in float32: variances as E[x²] − E[x]² of nearly constant bright images."""
+    rng = np.random.default_rng(4)
+    for level, other in ((0.9, 0.3), (0.95, 0.94), (1.0, 0.0)):
+        pred = np.clip(level + rng.normal(0, 0.002, (64, 64)), 0, 1)
+        target = np.clip(other + rng.normal(0, 0.002, (64, 64)), 0, 1)
+        ref = structural_similarity(pred, target, data_range=1.0, gaussian_weights=True, sigma=1.5,
+                                    use_sample_covariance=False)
+        assert abs(ssim(pred, target) - ref) < 1e-5
+
+
 def test_identical_images_score_perfectly():
     img = np.random.default_rng(2).random((64, 64))
     assert ssim(img, img) == pytest.approx(1.0)
