@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole closed-loop grid, breadth first and resumable: every family × policy up to 20 episodes, then 40, … 100,
 # so that a run stopped at any point has comparable counts everywhere. Each step resumes from the committed logs
-# (docs/results/closed_loop/<environment>-<family>-tracked-min-height-0.1-patience-3.jsonl on the planner's defaults)
-# and rewrites docs/results/closed_loop.{json,md,png}.
+# (docs/results/closed_loop/<environment>-<family>-tracked-patience-3.jsonl on the planner's defaults) and rewrites
+# docs/results/closed_loop.{json,md,png}.
 #   scripts/bench/closed_loop_grid.sh                       # every family, every policy (hours on 2 cores)
 #   FAMILIES="ahead maneuver" POLICIES=mpc_prom_net,mpc_constant_velocity scripts/bench/closed_loop_grid.sh
 #   ENVIRONMENTS="atrium_day pavement" FAMILIES=ahead STEPS=20 scripts/bench/closed_loop_grid.sh

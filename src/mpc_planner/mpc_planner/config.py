@@ -161,7 +161,7 @@ class PlannerConfig:
         'view); it costs tens of ms of CPU a prediction (30 frames warped for the median; docs/mpc_planner.md)'))
     min_blob_pixels: int = field(default=3, metadata=param('Foreground blobs smaller than this are noise (pixels)',
                                                            min=1, max=10000))
-    min_obstacle_height: float = field(default=0.1, metadata=param(
+    min_obstacle_height: float = field(default=0.0, metadata=param(
         'Foreground that reaches less than this high above the floor where it touches it (blob by blob, column by '
         'column) is not an obstacle: '
         'flat things (debris, markings, shadows) that the robot drives over (m, as Nav2\'s obstacle layer; 0: every '

@@ -41,9 +41,8 @@ OUT_OF_VIEW_DEG = math.degrees(HALF_FOV)   # a collision with the crosser's cent
 
 
 # The planner settings an episode log's name is relative to: mpc_planner's defaults when the logs were begun.
-# `sim_lab-ahead.jsonl` holds episodes on these; `sim_lab-ahead-tracked-min-height-0.1-patience-3.jsonl` on today's
-# defaults (obstacle_extrapolation: tracked, detour_patience: 3, since 2026-12-24; min_obstacle_height: 0.1 since
-# 2026-12-24 morning).
+# `sim_lab-ahead.jsonl` holds episodes on these; `sim_lab-ahead-tracked-patience-3.jsonl` on today's defaults
+# (obstacle_extrapolation: tracked, detour_patience: 3, since 2026-12-24).
 # mpc_planner's obstacle_extrapolation values, from its parameter's own declaration
 EXTRAPOLATIONS: tuple[str, ...] = next(f.metadata['param'].choices for f in fields(PlannerConfig)
                                        if f.name == 'obstacle_extrapolation')

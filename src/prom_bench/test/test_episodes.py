@@ -166,11 +166,12 @@ def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card,
     from mpc_planner.config import PlannerConfig
 
     # named against the planner's defaults when the logs were begun, not today's
-    assert BenchConfig(family='ahead').log_name == 'sim_lab-ahead-tracked-min-height-0.1-patience-3.jsonl'
-    assert BenchConfig(family='ahead', extrapolation='constant_velocity', detour_patience=0.0,
-                       min_obstacle_height=0.0).log_name == 'sim_lab-ahead.jsonl'
-    ablation = BenchConfig(family='ahead', compensation=True, fallback=False, min_obstacle_height=0.0)
-    assert ablation.log_name == 'sim_lab-ahead-no-fallback-tracked-compensated-patience-3.jsonl'
+    assert BenchConfig(family='ahead').log_name == 'sim_lab-ahead-tracked-patience-3.jsonl'
+    assert BenchConfig(family='ahead', extrapolation='constant_velocity', detour_patience=0.0).log_name \
+        == 'sim_lab-ahead.jsonl'
+    ablation = BenchConfig(family='ahead', extrapolation='tracked', compensation=True, fallback=False,
+                           min_obstacle_height=0.1)
+    assert ablation.log_name == 'sim_lab-ahead-no-fallback-tracked-compensated-min-height-0.1-patience-3.jsonl'
     assert ablation.is_ablation and BenchConfig(without_critics=('area_growth',)).is_ablation
     assert not BenchConfig(family='two', episodes=20).is_ablation   # the planner's defaults: the default results
     with pytest.raises(ConfigError, match='give this ablation its own --out'):
@@ -181,7 +182,7 @@ def test_an_ablation_reaches_every_mpc_policys_planner_and_is_logged_apart(card,
     for name in ('mpc_constant_velocity', 'mpc_reactive', 'mpc_oracle'):
         policy = make_policy(name, card, None, env_config, planner=ablation.planner)
         assert policy.settings.background_compensation   # type: ignore[attr-defined]
-        assert policy.settings.min_obstacle_height == 0.0   # type: ignore[attr-defined]
+        assert policy.settings.min_obstacle_height == 0.1   # type: ignore[attr-defined]
         held = name == 'mpc_reactive'   # reactive is held still whatever the extrapolation
         assert policy.settings.obstacle_extrapolation == ('hold' if held else 'tracked')  # type: ignore[attr-defined]
     default = make_policy('mpc_constant_velocity', card, None, env_config)
