@@ -8,14 +8,13 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from prom_common.floor_warp import MAX_SIDE
 from prom_common.image_encoding import grey_image
 from prom_common.stamps import seconds
 
 from mpc_planner.config import PlannerConfig
 from mpc_planner.data import PredictedFrames
 from mpc_planner.errors import PredictionRejected
-
-MAX_SIDE = 32767   # pixels: OpenCV's remap (the floor warp of a compensated background) takes no more
 
 
 def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:

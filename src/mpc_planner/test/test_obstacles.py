@@ -162,10 +162,10 @@ def test_a_moving_camera_needs_the_compensated_background_or_the_floor_texture_b
 
 def test_a_prediction_conditioned_on_the_plan_is_compensated_with_no_setting():
     camera = camera_64(pitch=0.14)
-    plain = replace(CONFIG, background_compensation=False)   # the setting off, the default
-    predictor = make_predictor('prom_net', plain)
+    predictor = make_predictor('prom_net', CONFIG)   # background_compensation: false, the default
+    assert not CONFIG.background_compensation
     planned = np.tile([0.3, 0.0], (10, 1))          # what the frames were predicted for: Prediction.motion's rows
-    setting = make_predictor('prom_net', replace(plain, background_compensation=True))
+    setting = make_predictor('prom_net', replace(CONFIG, background_compensation=True))
     for p, ego in driving_predictions(CONFIG, [Box(2.5, 0.0)]):
         conditioned, compensated = predictor.forecast(replace(p, planned=planned), camera, ego), \
             setting.forecast(p, camera, ego)

@@ -36,6 +36,9 @@ def _pixel_grid(width: int, height: int) -> np.ndarray:
     return pixels
 
 
+MAX_SIDE = 32767   # pixels: the most a side of an image cv2.remap (so `warp`) takes
+
+
 def warp_maps(camera: CameraModel, move: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray]:
     """cv2.remap maps (H, W) float32 for the image after `move`: each pixel's source in the image before it."""
     H, W = camera.height, camera.width
