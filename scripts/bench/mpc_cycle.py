@@ -3,7 +3,8 @@
     python scripts/bench/mpc_cycle.py            # writes docs/results/mpc_cycle.json
 
 A cycle is `MpcPlanner.step`: shift the warm start, sample, clip, roll out, score with every critic, weight,
-average. Forecast handling (foreground, projection, cost maps), done once per prediction, is timed separately.
+average. Forecast handling (foreground, projection, cost maps), done once per prediction, is timed separately, on
+the defaults and with background_compensation.
 """
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import os
 import platform
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from mpc_planner.config import ALL_CRITICS, PlannerConfig
@@ -25,9 +27,9 @@ from prom_testing.boxes import camera_64, crossing, prediction
 REPO = Path(__file__).resolve().parents[2]
 
 
-def ready_planner(samples: int) -> tuple[MpcPlanner, float]:
+def ready_planner(samples: int, **overrides: Any) -> tuple[MpcPlanner, float]:
     camera = camera_64()
-    planner = MpcPlanner(PlannerConfig(samples=samples, critics=list(ALL_CRITICS), goal_x=3.0))
+    planner = MpcPlanner(PlannerConfig(samples=samples, critics=list(ALL_CRITICS), goal_x=3.0, **overrides))
     planner.set_camera(camera.K, camera.width, camera.height)
     t = 0.0
     for i in range(6):   # warm the background up, then a box crossing 1.2 m ahead
@@ -54,9 +56,10 @@ def time_cycles(samples: int, repeats: int) -> dict[str, float]:
             'repeats': repeats}
 
 
-def time_forecast(repeats: int) -> dict[str, float]:
+def time_forecast(repeats: int, **overrides: Any) -> dict[str, float]:
+    """One prediction turned into obstacles and cost maps, on the defaults or on `overrides` of PlannerConfig."""
     camera = camera_64()
-    planner, t = ready_planner(2000)
+    planner, t = ready_planner(2000, **overrides)
     messages = [prediction(camera, crossing(1.2, 0.3 - 0.05 * i, -0.5, 10, 0.1), stamp=t + 0.1 * (i + 1))
                 for i in range(repeats)]
     times = []
@@ -99,6 +102,8 @@ def main(argv: list[str]) -> int:
               f"p99 {row['p99_ms']:.2f} ms")
     forecast = time_forecast(100)
     print(f"forecast (10 frames 64x64 → cost maps over the plan), once per prediction: p50 {forecast['p50_ms']:.2f} ms")
+    compensated = time_forecast(100, background_compensation=True)
+    print(f"the same, background_compensation on (30 frames warped): p50 {compensated['p50_ms']:.2f} ms")
     route = time_route(50)
     print(f"route round a parked obstacle, once per prediction while the path is blocked: p50 {route['p50_ms']:.2f} ms")
     result = {
@@ -110,6 +115,7 @@ def main(argv: list[str]) -> int:
         'load_average_1min': round(os.getloadavg()[0], 2),
         'scaling': scaling,
         'forecast_per_prediction': forecast,
+        'forecast_per_prediction_compensated': compensated,
         'route_per_prediction_while_blocked': route,
         'machine': {'cpu_count': os.cpu_count(), 'processor': platform.processor() or platform.machine(),
                     'python': platform.python_version(), 'numpy': np.__version__},
