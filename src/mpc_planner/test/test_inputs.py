@@ -58,7 +58,7 @@ def test_a_frame_too_wide_for_the_floor_warp_is_rejected():
     wide = SimpleNamespace(encoding='mono8', height=1, width=40000, step=40000, data=bytes(40000))
     msg = message()
     msg.frames = [wide] * 10
-    with pytest.raises(PredictionRejected, match='under 32767 pixels a side'):   # cv2.remap would raise on it
+    with pytest.raises(PredictionRejected, match='under 32767 pixels a side'):   # cv2's warps address 16 bits
         decode_prediction(msg, CONFIG)
 
 

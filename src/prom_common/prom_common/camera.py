@@ -7,6 +7,7 @@ with the centre of the top-left pixel at (0, 0). `K` all zeros means uncalibrate
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field, replace
 from typing import Any
@@ -166,24 +167,36 @@ class CameraModel:
             along = np.hypot(rays[0], rays[1])
             return np.where(along > 1e-9, pz + distance / along * rays[2], np.nan)
 
+    @functools.cached_property
+    def _floor_plane(self) -> tuple[np.ndarray, np.ndarray]:
+        """(3, 3) floor (x, y, 1) in the base frame → pixel, and its inverse: built once (the camera is frozen)."""
+        floor = self.matrix @ self.rotation_base_optical().T @ np.column_stack(
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], -np.asarray(self.position, dtype=np.float64)])
+        return floor, np.linalg.inv(floor)
+
+    @functools.cached_property
+    def _turn_basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """K·Rᵀ, R and K⁻¹ (R = `rotation_base_optical`) of `rotation_homography`, built once."""
+        optical = self.rotation_base_optical()
+        return self.matrix @ optical.T, optical, np.linalg.inv(self.matrix)
+
     def floor_homography(self, move: tuple[float, float, float]) -> np.ndarray:
         """(3, 3) pixels now → pixels of the same floor points after the robot moves by `move` = (x, y, yaw) in its
         frame now: the ground-plane homography. Exact for floor pixels (below the horizon); at the horizon it meets
         `rotation_homography`."""
-        floor = self.matrix @ self.rotation_base_optical().T @ np.column_stack(
-            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], -np.asarray(self.position, dtype=np.float64)])   # (x, y, 1) → pixel
+        floor, to_floor = self._floor_plane
         x, y, yaw = move
         c, s = math.cos(yaw), math.sin(yaw)
         to_after = np.array([[c, s, -(c * x + s * y)], [-s, c, s * x - c * y], [0.0, 0.0, 1.0]])   # floor, 2-D
-        return floor @ to_after @ np.linalg.inv(floor)
+        return floor @ to_after @ to_floor
 
     def rotation_homography(self, yaw: float) -> np.ndarray:
         """(3, 3) pixels now → pixels of the same distant points after the robot turns by `yaw` (the homography of
         the plane at infinity; translation does not move what is far away)."""
         c, s = math.cos(yaw), math.sin(yaw)
         turn = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])     # base vectors before → after the turn
-        optical = self.rotation_base_optical()
-        return self.matrix @ optical.T @ turn @ optical @ np.linalg.inv(self.matrix)
+        to_pixel, optical, from_pixel = self._turn_basis
+        return to_pixel @ turn @ optical @ from_pixel
 
     def horizon_row(self) -> float:
         """Image row (v) of the horizon: rows below it see the floor."""

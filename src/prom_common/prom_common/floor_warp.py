@@ -7,7 +7,6 @@ the planner (a background that moves with the camera).
 """
 from __future__ import annotations
 
-import functools
 import math
 
 import cv2
@@ -27,38 +26,29 @@ def future_poses(velocities: np.ndarray, dt: float) -> np.ndarray:
     return poses
 
 
-@functools.lru_cache(maxsize=8)
-def _pixel_grid(width: int, height: int) -> np.ndarray:
-    """(3, H·W) homogeneous pixel centres, row by row, built once per image size (read-only)."""
-    u, v = np.meshgrid(np.arange(width, dtype=np.float64), np.arange(height, dtype=np.float64))
-    pixels = np.stack([u.ravel(), v.ravel(), np.ones(width * height)])
-    pixels.setflags(write=False)
-    return pixels
-
-
-MAX_SIDE = 32767   # pixels: the most a side of an image cv2.remap (so `warp`) takes
-
-
-def warp_maps(camera: CameraModel, move: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray]:
-    """cv2.remap maps (H, W) float32 for the image after `move`: each pixel's source in the image before it."""
-    H, W = camera.height, camera.width
-    pixels = _pixel_grid(W, H)                                                             # (3, H·W) after
-    floor = np.linalg.inv(camera.floor_homography(move)) @ pixels
-    far = np.linalg.inv(camera.rotation_homography(move[2])) @ pixels
-    below = (pixels[1] > camera.horizon_row())[None]
-    with np.errstate(divide='ignore', invalid='ignore'):
-        source = np.where(below & (floor[2] > 1e-9), floor / floor[2], far / far[2])
-    source = np.nan_to_num(source, nan=-1.0, posinf=-1.0, neginf=-1.0)
-    return source[0].reshape(H, W).astype(np.float32), source[1].reshape(H, W).astype(np.float32)
+MAX_SIDE = 32767   # pixels: cv2's warps (so `warp`) address source pixels in 16 bits; larger images come out wrong
 
 
 def warp(image: np.ndarray, camera: CameraModel, move: tuple[float, float, float], outside: float | None = None
          ) -> np.ndarray:
     """(H, W[, C]) image as the camera would see the static scene after `move`. What the image did not see: its
-    edges replicated, or `outside` (NaN, for a float image, marks it unknown)."""
-    map_u, map_v = warp_maps(camera, move)
+    edges replicated, or `outside` (NaN, for a float image, marks it unknown). Two perspective warps, in OpenCV
+    (the floor's homography below the horizon, the rotation's above it, and where the floor point seen now was
+    behind the camera before), blended by that mask."""
+    x, y, yaw = move
+    c, s = math.cos(yaw), math.sin(yaw)
+    back = (-(c * x + s * y), s * x - c * y, -yaw)                           # where the robot was, seen after `move`
+    floor = camera.floor_homography(back)                                    # pixels after → before, on the floor
+    far = camera.rotation_homography(-yaw)                                   # ... at infinity
+    size = (camera.width, camera.height)
     border = cv2.BORDER_REPLICATE if outside is None else cv2.BORDER_CONSTANT
-    return cv2.remap(image, map_u, map_v, cv2.INTER_LINEAR, borderMode=border, borderValue=outside or 0.0)
+    flags, value = cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP, 0.0 if outside is None else outside
+    u, v = np.arange(camera.width, dtype=np.float64), np.arange(camera.height, dtype=np.float64)[:, None]
+    ahead_before = floor[2, 0] * u + floor[2, 1] * v + floor[2, 2] > 1e-9   # the floor point's depth before
+    on_floor = (v > camera.horizon_row()) & ahead_before                      # (H, W)
+    below, above = (cv2.warpPerspective(image, h, size, flags=flags, borderMode=border, borderValue=value)
+                    for h in (floor, far))                                     # (H, W[, C]), a C of 1 dropped
+    return np.where(on_floor if below.ndim == 2 else on_floor[..., None], below, above)
 
 
 def plan_velocities(controls: np.ndarray, model_dt: float, elapsed: float, frame_period: float, n_out: int
