@@ -42,3 +42,17 @@ def test_ego_warp_is_copy_last_without_motion_and_moves_with_it() -> None:
     truth = floor_view(camera, tuple(future_poses(np.tile([0.3, 0.5], (4, 1)), 0.1)[-1]))
     rows = slice(int(camera.horizon_row()) + 8, 64)
     assert np.abs(turning[0, -1, 0] - truth)[rows].mean() < 0.5 * np.abs(frames[0, -1, 0] - truth)[rows].mean()
+
+
+def test_driving_straight_leaves_the_sky_and_moves_the_floor_in_every_channel() -> None:
+    """Above the horizon only turning moves the view (what is there is far away), so driving straight leaves those
+    rows as they were, to the bit; below it the floor comes closer. A colour image warps as each of its channels."""
+    camera = CameraModel.from_fov(96, 64, 100.0, position=(0.0, 0.0, 0.3), pitch=0.14)
+    rng = np.random.default_rng(0)
+    image = rng.random((64, 96, 3), dtype=np.float32)
+    warped = warp(image, camera, (0.3, 0.0, 0.0))
+    sky = slice(0, int(np.floor(camera.horizon_row())) + 1)          # rows at or above the horizon
+    np.testing.assert_array_equal(warped[sky], image[sky])
+    assert np.abs(warped[-10:] - image[-10:]).mean() > 0.1               # the floor rows did move
+    for c in range(3):
+        np.testing.assert_array_equal(warped[..., c], warp(image[..., c].copy(), camera, (0.3, 0.0, 0.0)))
