@@ -29,26 +29,45 @@ def future_poses(velocities: np.ndarray, dt: float) -> np.ndarray:
 MAX_SIDE = 32767   # pixels: cv2's warps (so `warp`) address source pixels in 16 bits; larger images come out wrong
 
 
+FAR_OFF = 65536.0   # pixels: cv2.warpPerspective's fixed point returns NaN, or crashes, for sources this far off
+
+
 def warp(image: np.ndarray, camera: CameraModel, move: tuple[float, float, float], outside: float | None = None
          ) -> np.ndarray:
     """(H, W[, C]) image as the camera would see the static scene after `move`. What the image did not see: its
-    edges replicated, or `outside` (NaN, for a float image, marks it unknown). Two perspective warps, in OpenCV
-    (the floor's homography below the horizon, the rotation's above it, and where the floor point seen now was
-    behind the camera before), blended by that mask."""
+    edges replicated, or `outside` (NaN, for a float image, marks it unknown). Two perspective warps (the floor's
+    homography below the horizon, the rotation's above it and where the floor point seen now was behind the camera
+    before), blended by that mask."""
     x, y, yaw = move
     c, s = math.cos(yaw), math.sin(yaw)
     back = (-(c * x + s * y), s * x - c * y, -yaw)                           # where the robot was, seen after `move`
     floor = camera.floor_homography(back)                                    # pixels after → before, on the floor
     far = camera.rotation_homography(-yaw)                                   # ... at infinity
-    size = (camera.width, camera.height)
-    border = cv2.BORDER_REPLICATE if outside is None else cv2.BORDER_CONSTANT
-    flags, value = cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP, 0.0 if outside is None else outside
     u, v = np.arange(camera.width, dtype=np.float64), np.arange(camera.height, dtype=np.float64)[:, None]
     ahead_before = floor[2, 0] * u + floor[2, 1] * v + floor[2, 2] > 1e-9   # the floor point's depth before
     on_floor = (v > camera.horizon_row()) & ahead_before                      # (H, W)
-    below, above = (cv2.warpPerspective(image, h, size, flags=flags, borderMode=border, borderValue=value)
-                    for h in (floor, far))                                     # (H, W[, C]), a C of 1 dropped
+    below, above = (_perspective(image, h, u, v, outside) for h in (floor, far))   # (H, W[, C]), a C of 1 dropped
     return np.where(on_floor if below.ndim == 2 else on_floor[..., None], below, above)
+
+
+def _perspective(image: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarray, outside: float | None
+                 ) -> np.ndarray:
+    """`image` warped by `h` (pixels after → before) onto the grid of columns `u` (W,) and rows `v` (H, 1): OpenCV's
+    warpPerspective, unless `h` sends some pixel FAR_OFF or more off the image (a direction nearly square to the view
+    before, in sight): then cv2.remap of the source coordinates, each clipped to a pixel beyond the image's edge."""
+    size = (len(u), len(v))
+    border = cv2.BORDER_REPLICATE if outside is None else cv2.BORDER_CONSTANT
+    value = 0.0 if outside is None else outside
+    w = h[2, 0] * u + h[2, 1] * v + h[2, 2]
+    reach = max(abs(h[0, 0]) * u[-1] + abs(h[0, 1]) * v[-1, 0] + abs(h[0, 2]),
+                abs(h[1, 0]) * u[-1] + abs(h[1, 1]) * v[-1, 0] + abs(h[1, 2]))   # a bound on |numerator|
+    if np.abs(w).min() * FAR_OFF > reach:
+        return cv2.warpPerspective(image, h, size, flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP, borderMode=border,
+                                   borderValue=value)
+    with np.errstate(divide='ignore', invalid='ignore'):
+        maps = [np.nan_to_num((h[i, 0] * u + h[i, 1] * v + h[i, 2]) / w, nan=-1.0).clip(-1.0, n).astype(np.float32)
+                for i, n in ((0, size[0]), (1, size[1]))]
+    return cv2.remap(image, maps[0], maps[1], cv2.INTER_LINEAR, borderMode=border, borderValue=value)
 
 
 def plan_velocities(controls: np.ndarray, model_dt: float, elapsed: float, frame_period: float, n_out: int

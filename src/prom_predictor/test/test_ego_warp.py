@@ -56,3 +56,17 @@ def test_driving_straight_leaves_the_sky_and_moves_the_floor_in_every_channel() 
     assert np.abs(warped[-10:] - image[-10:]).mean() > 0.1               # the floor rows did move
     for c in range(3):
         np.testing.assert_array_equal(warped[..., c], warp(image[..., c].copy(), camera, (0.3, 0.0, 0.0)))
+
+
+def test_a_turn_that_puts_a_direction_square_to_the_old_view_in_sight_leaves_no_nan() -> None:
+    """Turned so far that the last column looks square to the view before: its source lies at infinity (given such a
+    homography, cv2.warpPerspective returned NaN and, here, crashed the process). Edges replicated, every pixel is a
+    value of the image; with `outside`, that column is unknown."""
+    camera = CameraModel.from_fov(64, 64, 100.0, position=(0.0, 0.0, 0.3), pitch=0.0)
+    square = np.pi / 2 - np.arctan((63 - camera.cx) / camera.fx)    # column 63 then looks 90° off the old axis
+    image = np.random.default_rng(0).random((64, 64), dtype=np.float32) + 1.0
+    for yaw in (square, -square):
+        warped = warp(image, camera, (0.0, 0.0, yaw))
+        assert np.isfinite(warped).all() and warped.min() >= image.min() and warped.max() <= image.max()
+        unknown = np.isnan(warp(image, camera, (0.0, 0.0, yaw), outside=np.nan))
+        assert unknown[:30, 63].all() or unknown[:30, 0].all()          # the sky of the column square to it
