@@ -62,14 +62,15 @@ def time_forecast(repeats: int, **overrides: Any) -> dict[str, float]:
     planner, t = ready_planner(2000, **overrides)
     messages = [prediction(camera, crossing(1.2, 0.3 - 0.05 * i, -0.5, 10, 0.1), stamp=t + 0.1 * (i + 1))
                 for i in range(repeats)]
-    times = []
+    times, cpu = [], []
     for msg in messages:
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         planner.on_prediction(msg, msg.stamp)
         times.append(time.perf_counter() - start)
-    ms = np.array(times) * 1e3
+        cpu.append(time.process_time() - start_cpu)
+    ms, cpu_ms = np.array(times) * 1e3, np.array(cpu) * 1e3
     return {'p50_ms': round(float(np.percentile(ms, 50)), 3), 'p99_ms': round(float(np.percentile(ms, 99)), 3),
-            'repeats': repeats}
+            'cpu_p50_ms': round(float(np.percentile(cpu_ms, 50)), 3), 'repeats': repeats}   # CPU: every thread's
 
 
 def time_route(repeats: int) -> dict[str, float]:
@@ -101,9 +102,11 @@ def main(argv: list[str]) -> int:
         print(f"{row['samples']:>6} samples x {row['time_steps']} steps: p50 {row['p50_ms']:.2f} ms, "
               f"p99 {row['p99_ms']:.2f} ms")
     forecast = time_forecast(100)
-    print(f"forecast (10 frames 64x64 → cost maps over the plan), once per prediction: p50 {forecast['p50_ms']:.2f} ms")
+    print(f"forecast (10 frames 64x64 → cost maps over the plan), once per prediction: p50 {forecast['p50_ms']:.2f} ms"
+          f" (CPU {forecast['cpu_p50_ms']:.2f} ms)")
     compensated = time_forecast(100, background_compensation=True)
-    print(f"the same, background_compensation on (30 frames warped): p50 {compensated['p50_ms']:.2f} ms")
+    print(f"the same, background_compensation on (30 frames warped): p50 {compensated['p50_ms']:.2f} ms"
+          f" (CPU {compensated['cpu_p50_ms']:.2f} ms)")
     route = time_route(50)
     print(f"route round a parked obstacle, once per prediction while the path is blocked: p50 {route['p50_ms']:.2f} ms")
     result = {

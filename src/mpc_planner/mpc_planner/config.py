@@ -158,7 +158,7 @@ class PlannerConfig:
         'before the median, and to each predicted frame\'s planned pose: a background for a moving camera. Always done '
         'for a prediction conditioned on the planned motion (non-empty Prediction.motion); this setting is for the '
         'others, and for the constant_velocity and reactive predictors\' camera frames (warped to the newest one\'s '
-        'view); it costs about 12 ms of CPU a prediction against 0.7 (30 frames warped for the median; '
+        'view); it costs about 10 ms of CPU a prediction against 1 (30 frames warped for the median; '
         'scripts/bench/mpc_cycle.py)'))
     min_blob_pixels: int = field(default=3, metadata=param('Foreground blobs smaller than this are noise (pixels)',
                                                            min=1, max=10000))

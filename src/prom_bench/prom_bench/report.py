@@ -149,12 +149,14 @@ def rate_table(runs: list[dict[str, Any]], key: str, title: str) -> list[str]:
 
 
 def plot(results: dict[str, Any], path: Path) -> None:
-    """Success rate with its 95 % interval, one group of bars per family (the first environment's runs)."""
+    """Success rate with its 95 % interval, one group of bars per family (of the environment with the most
+    families run, the first of those)."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
 
-    runs = [r for r in results['runs'] if r['environment'] == results['runs'][0]['environment']]
+    environments = [r['environment'] for r in results['runs']]
+    runs = [r for r in results['runs'] if r['environment'] == max(environments, key=environments.count)]
     policies = list(dict.fromkeys(p for r in runs for p in r['policies']))
     width = 0.8 / max(1, len(policies))
     fig, ax = plt.subplots(figsize=(max(6.0, 1.6 * len(runs)), 3.6))
