@@ -156,7 +156,8 @@ def plot(results: dict[str, Any], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     environments = [r['environment'] for r in results['runs']]
-    runs = [r for r in results['runs'] if r['environment'] == max(environments, key=environments.count)]
+    shown = max(environments, key=environments.count)
+    runs = [r for r in results['runs'] if r['environment'] == shown]
     policies = list(dict.fromkeys(p for r in runs for p in r['policies']))
     width = 0.8 / max(1, len(policies))
     fig, ax = plt.subplots(figsize=(max(6.0, 1.6 * len(runs)), 3.6))

@@ -44,28 +44,34 @@ def warp(image: np.ndarray, camera: CameraModel, move: tuple[float, float, float
     floor = camera.floor_homography(back)                                    # pixels after → before, on the floor
     far = camera.rotation_homography(-yaw)                                   # ... at infinity
     u, v = np.arange(camera.width, dtype=np.float64), np.arange(camera.height, dtype=np.float64)[:, None]
-    ahead_before = floor[2, 0] * u + floor[2, 1] * v + floor[2, 2] > 1e-9   # the floor point's depth before
-    on_floor = (v > camera.horizon_row()) & ahead_before                      # (H, W)
-    below, above = (_perspective(image, h, u, v, outside) for h in (floor, far))   # (H, W[, C]), a C of 1 dropped
+    floor_w = _row(floor, 2, u, v)                                           # the floor point's depth before
+    on_floor = (v > camera.horizon_row()) & (floor_w > 1e-9)                 # (H, W)
+    below = _perspective(image, floor, floor_w, u, v, outside)               # (H, W[, C]), a C of 1 dropped
+    above = _perspective(image, far, _row(far, 2, u, v), u, v, outside)
     return np.where(on_floor if below.ndim == 2 else on_floor[..., None], below, above)
 
 
-def _perspective(image: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarray, outside: float | None
-                 ) -> np.ndarray:
-    """`image` warped by `h` (pixels after → before) onto the grid of columns `u` (W,) and rows `v` (H, 1): OpenCV's
-    warpPerspective, unless `h` sends some pixel FAR_OFF or more off the image (a direction nearly square to the view
-    before, in sight): then cv2.remap of the source coordinates, each clipped to a pixel beyond the image's edge."""
+def _row(h: np.ndarray, i: int, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(H, W): row i of homography `h` applied to every pixel (u, v, 1) of the grid of columns `u` (W,) and rows
+    `v` (H, 1)."""
+    return h[i, 0] * u + h[i, 1] * v + h[i, 2]
+
+
+def _perspective(image: np.ndarray, h: np.ndarray, w: np.ndarray, u: np.ndarray, v: np.ndarray,
+                 outside: float | None) -> np.ndarray:
+    """`image` warped by `h` (pixels after → before; `w` its third row on the grid, `_row(h, 2, u, v)`) onto the
+    grid: OpenCV's warpPerspective, unless `h` sends some pixel FAR_OFF or more off the image (a direction nearly
+    square to the view before, in sight): then cv2.remap of the source coordinates, each clipped to a pixel beyond
+    the image's edge."""
     size = (len(u), len(v))
     border = cv2.BORDER_REPLICATE if outside is None else cv2.BORDER_CONSTANT
     value = 0.0 if outside is None else outside
-    w = h[2, 0] * u + h[2, 1] * v + h[2, 2]
-    reach = max(abs(h[0, 0]) * u[-1] + abs(h[0, 1]) * v[-1, 0] + abs(h[0, 2]),
-                abs(h[1, 0]) * u[-1] + abs(h[1, 1]) * v[-1, 0] + abs(h[1, 2]))   # a bound on |numerator|
+    reach = max(_row(np.abs(h), i, u[-1], v[-1, 0]) for i in (0, 1))       # a bound on |numerator|
     if np.abs(w).min() * FAR_OFF > reach:
         return cv2.warpPerspective(image, h, size, flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP, borderMode=border,
                                    borderValue=value)
     with np.errstate(divide='ignore', invalid='ignore'):
-        maps = [np.nan_to_num((h[i, 0] * u + h[i, 1] * v + h[i, 2]) / w, nan=-1.0).clip(-1.0, n).astype(np.float32)
+        maps = [np.nan_to_num(_row(h, i, u, v) / w, nan=-1.0).clip(-1.0, n).astype(np.float32)
                 for i, n in ((0, size[0]), (1, size[1]))]
     return cv2.remap(image, maps[0], maps[1], cv2.INTER_LINEAR, borderMode=border, borderValue=value)
 
