@@ -108,7 +108,8 @@ def make_cases(card: ModelCard, scratch: Path, threads: tuple[int, ...], torch_c
     for name in BACKENDS:
         for t in threads:
             try:
-                cases[f'{name} {t}t'] = Case(load_backend(name, card, t), name, t)
+                note = 'its second part timed, the first run ahead (CPU: both)' if name == 'onnxruntime_ahead' else ''
+                cases[f'{name} {t}t'] = Case(load_backend(name, card, t), name, t, note)
             except ModelCardError as e:
                 print(f'{name}: not timed ({e})', file=sys.stderr)
     top = max(threads)
@@ -171,12 +172,21 @@ def time_cases(cases: dict[str, Case], frames: np.ndarray, seconds: float,
             torch.set_num_threads(case.threads)  # torch's pool is global; the other engines have their own
             start_block, start_cpu = time.perf_counter(), time.process_time()
             for _ in range(block):
+                encode_ahead(case.backend, frames)
                 start = time.perf_counter()
                 case.backend.predict(frames)
                 times[name].append(time.perf_counter() - start)
             cpu[name] += time.process_time() - start_cpu
             spent[name] += time.perf_counter() - start_block
     return times, {name: cpu[name] / len(times[name]) for name in cases}
+
+
+def encode_ahead(backend: Any, frames: np.ndarray) -> None:
+    """For onnxruntime_ahead, what the node does after the prediction before `frames`: encode its first frames
+    (the window one tick before, whose newest n_in - 1 frames they are), so that `predict(frames)` runs the rest."""
+    ahead = getattr(backend, 'encode_ahead', None)
+    if ahead is not None:
+        ahead(np.concatenate([frames[:, :1], frames[:, :-1]], axis=1))
 
 
 def waiting_cpu(cases: dict[str, Case], frames: np.ndarray, idle_s: float = 1.0,
@@ -195,10 +205,12 @@ def waiting_cpu(cases: dict[str, Case], frames: np.ndarray, idle_s: float = 1.0,
         idle = (time.process_time() - start_cpu) / (time.perf_counter() - start_wall)
         start_wall, start_cpu = time.perf_counter(), time.process_time()
         paced = []
+        encode_ahead(case.backend, frames)
         for k in range(round(duty_s * rate)):
             start = time.perf_counter()
             case.backend.predict(frames)
             paced.append(time.perf_counter() - start)
+            encode_ahead(case.backend, frames)   # after each prediction, as the node does
             time.sleep(max(0.0, start_wall + (k + 1) / rate - time.perf_counter()))
         duty = (time.process_time() - start_cpu) / (time.perf_counter() - start_wall)
         out[name] = {'idle_cpu_percent': round(100 * idle, 1), f'cpu_percent_at_{rate:g}_hz': round(100 * duty, 1),

@@ -23,6 +23,7 @@ import onnxruntime as ort
 from prom_common.cli import run_cli
 from prom_predictor.config import resolve_model_path
 from prom_predictor.errors import ModelCardError
+from prom_predictor.inference import blank_conditions, model_inputs
 from prom_predictor.model_card import load_card
 
 REPO = Path(__file__).resolve().parents[2]
@@ -38,10 +39,10 @@ def session(path: Path, threads: int, profile: bool = False) -> ort.InferenceSes
     return ort.InferenceSession(str(path), options, providers=['CPUExecutionProvider'])
 
 
-def op_profile(path: Path, frames: np.ndarray, runs: int) -> dict[str, Any]:
+def op_profile(path: Path, feed: dict[str, np.ndarray], runs: int) -> dict[str, Any]:
     s = session(path, 1, profile=True)
     for _ in range(runs):
-        s.run(None, {'frames': frames})
+        s.run(None, feed)
     trace = Path(s.end_profiling())  # ONNX Runtime writes it into the working directory
     events = json.loads(trace.read_text())
     trace.unlink()
@@ -64,14 +65,14 @@ def op_profile(path: Path, frames: np.ndarray, runs: int) -> dict[str, Any]:
     return {'kernel_ms_per_prediction': round(total, 3), 'by_operator': ops, 'convolutions_by_input_shape': convs}
 
 
-def timed(paths: dict[str, Path], frames: np.ndarray, threads: int, rounds: int) -> dict[str, float]:
+def timed(paths: dict[str, Path], feed: dict[str, np.ndarray], threads: int, rounds: int) -> dict[str, float]:
     sessions = {k: session(p, threads) for k, p in paths.items()}
     times: dict[str, list[float]] = {k: [] for k in paths}
     for _ in range(rounds):  # interleaved, so the machine's load falls on every case alike
         for k, s in sessions.items():
             for _ in range(3):
                 start = time.perf_counter()
-                s.run(None, {'frames': frames})
+                s.run(None, feed)
                 times[k].append(time.perf_counter() - start)
     return {k: round(float(np.median(v)) * 1000, 2) for k, v in times.items()}
 
@@ -88,7 +89,8 @@ def _main(argv: list[str]) -> int:
     p.add_argument('--out', default=str(OUT))
     args = p.parse_args(argv)
     card = load_card(resolve_model_path(args.model))
-    one = np.random.default_rng(0).random((1, card.n_in, card.channels, card.height, card.width), np.float32)
+    frames = np.random.default_rng(0).random((1, card.n_in, card.channels, card.height, card.width), np.float32)
+    one = model_inputs(card, frames, **blank_conditions(card))   # and a flow base from the frames, as the node's
     int8_files = card.backend_files('onnxruntime_int8')
     if not int8_files:
         raise ModelCardError(f'{card.root / "card.json"} has no int8 model: export it with --data first')

@@ -1,5 +1,6 @@
 """`export`: turn a training checkpoint into a shipped model folder — safetensors weights, ONNX, what the other
-inference backends run (OpenVINO IR; with --data an int8 ONNX), and the model card.
+inference backends run (OpenVINO IR, the graph cut in two for `onnxruntime_ahead`; with --data an int8 ONNX), and
+the model card.
 
     export --checkpoint /work/runs/prom_net_traj --out models/prom_net_paper \
            --evaluation docs/results/prom_net_trajectory.json --data /work/data/paper
@@ -40,7 +41,8 @@ from prom_common.cli import run_cli
 from safetensors.torch import save_file
 
 from prom_predictor.errors import ConfigError
-from prom_predictor.inference_graph import inference_graph
+from prom_predictor.inference import AHEAD_ONNX, STATES
+from prom_predictor.inference_graph import EncodeAhead, Finish, PromNetInference, inference_graph
 from prom_predictor.model import (
     MOTION_SCALE,
     PromNetConfig,
@@ -96,6 +98,37 @@ def export_onnx(model: torch.nn.Module, path: Path, n_in: int, channels: int, he
                           dynamic_axes={**{n: {0: 'batch'} for n in names}, 'predicted': {0: 'batch'},
                                         'latent': {0: 'batch'}},
                           opset_version=OPSET, dynamo=False)
+
+
+def export_ahead(model: torch.nn.Module, folder: Path, cfg: Any) -> bool:
+    """The rearranged graph cut in two (PromNetInference.encode_ahead, .finish), as AHEAD_ONNX in `folder`: the
+    encoder over a window's first n_in − 1 frames (`frames`, and `motion`'s rows for them) → STATES, and from
+    STATES, the last frame (`frames` (batch, 1, C, H, W)), `motion`'s other rows and `base` → `predicted`, `latent`.
+    False (nothing written) for a model that has no such graph."""
+    graph = inference_graph(model.eval())
+    if not isinstance(graph, PromNetInference) or cfg.n_in < 2:
+        return False
+    names = input_names(cfg)
+    n_in, n_out, c, h, w = cfg.n_in, cfg.n_out, cfg.channels, cfg.height, cfg.width
+    frames, motion = torch.rand(1, n_in, c, h, w), torch.rand(1, n_in + n_out, 2) - 0.5
+    first = {'frames': frames[:, :-1], 'motion': motion[:, :n_in - 1]}
+    second = {'frames': frames[:, -1:], 'motion': motion[:, n_in - 1:], 'base': torch.rand(1, n_out, c, h, w)}
+    ahead_names = [n for n in names if n != 'base']
+    with torch.no_grad():
+        states = graph.encode_ahead(*(first[n] for n in ahead_names))
+    batch = {0: 'batch'}
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore', DeprecationWarning)
+        warnings.simplefilter('ignore', torch.jit.TracerWarning)
+        torch.onnx.export(EncodeAhead(graph), tuple(first[n] for n in ahead_names), str(folder / AHEAD_ONNX[0]),
+                          input_names=ahead_names, output_names=list(STATES),
+                          dynamic_axes={n: batch for n in [*ahead_names, *STATES]}, opset_version=OPSET, dynamo=False)
+        torch.onnx.export(Finish(graph), (*states, second['frames'], {n: second[n] for n in names[1:]}),
+                          str(folder / AHEAD_ONNX[1]), input_names=[*STATES, *names],
+                          output_names=['predicted', 'latent'],
+                          dynamic_axes={n: batch for n in [*STATES, *names, 'predicted', 'latent']},
+                          opset_version=OPSET, dynamo=False)
+    return True
 
 
 def export_openvino(onnx_path: Path, xml_path: Path) -> None:
@@ -372,6 +405,8 @@ def export(checkpoint: Path, out: Path, name: str, evaluation: dict[str, Any], d
         export_openvino(staging / ONNX, staging / OPENVINO_IR[0])
         card.backends['openvino'] = {'files': list(OPENVINO_IR), 'precision': 'f32'}
         card.backends['torch'] = {'files': [WEIGHTS]}  # eager PromNet: its accuracy is recorded with the others
+        if export_ahead(model, staging, cfg):
+            card.backends['onnxruntime_ahead'] = {'files': list(AHEAD_ONNX)}
         if spec is not None:
             export_int8(staging / ONNX, staging / INT8_ONNX, calibration_windows(spec, cfg))
             card.backends['onnxruntime_int8'] = {'files': [INT8_ONNX], 'quantisation': INT8_SETTINGS}

@@ -32,6 +32,8 @@ from prom_predictor.errors import ConditioningError, ModelCardError
 from prom_predictor.model_card import ModelCard
 
 OUTPUTS = ('predicted', 'latent')
+AHEAD_ONNX = ('encode_ahead.onnx', 'finish.onnx')   # onnxruntime_ahead: the graph cut after n_in - 1 encoder steps
+STATES = ('enc1_h', 'enc1_c', 'enc2_h', 'enc2_c')   # what its first part hands the second
 DEFAULT_LOADER = 'prom_predictor.model:load_model'
 # A card is data: its loader may only name code of these packages (the test fixture model lives in prom_testing).
 LOADER_PACKAGES = ('prom_predictor', 'prom_testing')
@@ -103,7 +105,60 @@ class OnnxRuntimeInt8Backend(OnnxRuntimeBackend):
                                      card.input_names, spinning)
 
 
-def _ort_session(path: Any, threads: int, inputs: list[str], spinning: bool = False) -> Any:
+class OnnxRuntimeAheadBackend:
+    """float32 ONNX Runtime on the graph cut after the encoder's first n_in − 1 steps (export's AHEAD_ONNX; the
+    same function to float32 rounding). `encode_ahead`, called with the window just predicted, runs the first part
+    on its newest n_in − 1 frames, with which the next window starts, while the node waits for that window's last
+    frame; `predict` then runs only the second part when its first frames (and motion rows) are those, else both.
+    The latency from a window's last frame to its prediction is the second part's."""
+    name = 'onnxruntime_ahead'
+
+    def __init__(self, card: ModelCard, threads: int, spinning: bool = False, path: Any = None) -> None:
+        self._card, self._states = card, list(STATES)
+        if len(card.backend_files(self.name)) != len(AHEAD_ONNX):
+            raise ModelCardError(f'model card {card.root / "card.json"} has no graph cut for {self.name} (only a '
+                                 'PROM-Net has one, written by `export` since 2026-12-24): re-export the model, or '
+                                 'choose another backend')
+        files = [card.path(_backend_file(card, self.name, suffix)) for suffix in AHEAD_ONNX]
+        self._first = _ort_session(files[0], threads, [n for n in card.input_names if n != 'base'], spinning,
+                                   outputs=STATES)
+        self._second = _ort_session(files[1], threads, [*STATES, *card.input_names], spinning)
+        self._ahead: tuple[dict[str, np.ndarray], list[np.ndarray]] | None = None   # (first inputs, their states)
+        self.hits = 0   # predictions that ran only the second part
+
+    def encode_ahead(self, frames: np.ndarray, motion: np.ndarray | None = None) -> None:
+        """Run the first part for the window after `frames` (1, n_in, C, H, W) (and its `motion`): on frames[:, 1:]."""
+        first = self._first_inputs(frames[:, 1:], None if motion is None else motion[:, 1:self._card.n_in])
+        self._ahead = first, self._first.run(self._states, first)
+
+    def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+        feed = model_inputs(self._card, frames, motion, base)
+        n = self._card.n_in - 1
+        first = self._first_inputs(feed['frames'][:, :n], feed['motion'][:, :n] if 'motion' in feed else None)
+        if self._ahead is not None and first.keys() == self._ahead[0].keys() and all(
+                np.array_equal(v, self._ahead[0][k]) for k, v in first.items()):
+            states = self._ahead[1]
+            self.hits += 1
+        else:
+            states = self._first.run(self._states, first)
+        second = {**dict(zip(self._states, states, strict=True)), **feed, 'frames': feed['frames'][:, n:]}
+        if 'motion' in feed:
+            second['motion'] = feed['motion'][:, n:]
+        predicted, latent = self._second.run(list(OUTPUTS), second)
+        return predicted, latent
+
+    def _first_inputs(self, frames: np.ndarray, motion: np.ndarray | None) -> dict[str, np.ndarray]:
+        first = {'frames': np.ascontiguousarray(frames, np.float32)}
+        if 'motion' in self._card.input_names:
+            if motion is None:
+                raise ConditioningError(f'model {self._card.id} is conditioned on motion: pass it to encode_ahead')
+            first['motion'] = np.ascontiguousarray(motion, np.float32)
+        return first
+
+
+def _ort_session(path: Any, threads: int, inputs: list[str], spinning: bool = False,
+                 outputs: tuple[str, ...] = OUTPUTS) -> Any:
     import onnxruntime as ort
 
     options = ort.SessionOptions()
@@ -118,16 +173,18 @@ def _ort_session(path: Any, threads: int, inputs: list[str], spinning: bool = Fa
         session = ort.InferenceSession(str(path), options, providers=['CPUExecutionProvider'])
     except Exception as e:  # noqa: BLE001 - onnxruntime raises its own untyped errors for a bad file
         raise ModelCardError(f'ONNX Runtime cannot load {path}: {e}') from None
-    _check_names(path, inputs, [i.name for i in session.get_inputs()], [o.name for o in session.get_outputs()])
+    _check_names(path, inputs, [i.name for i in session.get_inputs()], [o.name for o in session.get_outputs()],
+                 outputs)
     return session
 
 
-def _check_names(path: Any, wanted: list[str], inputs: list[str], outputs: list[str]) -> None:
+def _check_names(path: Any, wanted: list[str], inputs: list[str], outputs: list[str],
+                 needed: tuple[str, ...] = OUTPUTS) -> None:
     """The file takes the inputs its card names (frames, then what the model is conditioned on) and returns the
     outputs the node reads."""
-    if inputs != wanted or not set(OUTPUTS) <= set(outputs):
+    if inputs != wanted or not set(needed) <= set(outputs):
         raise ModelCardError(f'{path} takes {inputs} and returns {outputs}; its card needs inputs {wanted} and '
-                             f'outputs {list(OUTPUTS)} (re-export the model)')
+                             f'outputs {list(needed)} (re-export the model)')
 
 
 def _backend_file(card: ModelCard, backend: str, suffix: str) -> str:
@@ -221,6 +278,7 @@ class OpticalFlowBackend:
 BACKENDS: dict[str, Callable[[ModelCard, int], Backend]] = {
     OnnxRuntimeBackend.name: OnnxRuntimeBackend,
     OnnxRuntimeInt8Backend.name: OnnxRuntimeInt8Backend,
+    OnnxRuntimeAheadBackend.name: OnnxRuntimeAheadBackend,
     OpenVinoBackend.name: OpenVinoBackend,
     TorchBackend.name: TorchBackend,
     OpticalFlowBackend.name: OpticalFlowBackend,
@@ -229,7 +287,8 @@ BACKENDS: dict[str, Callable[[ModelCard, int], Backend]] = {
 MODEL_FREE = (OpticalFlowBackend.name,)
 # What `auto` may time: not torch, which runs the same float32 graph as the reference, eagerly, about twice as slowly
 # wherever it was measured, and whose import alone costs seconds and hundreds of MB.
-AUTO_CANDIDATES = (OnnxRuntimeBackend.name, OnnxRuntimeInt8Backend.name, OpenVinoBackend.name)
+AUTO_CANDIDATES = (OnnxRuntimeBackend.name, OnnxRuntimeAheadBackend.name, OnnxRuntimeInt8Backend.name,
+                   OpenVinoBackend.name)
 
 
 def window_shape(card: ModelCard) -> tuple[int, int, int, int, int]:
@@ -326,8 +385,10 @@ def open_backend(name: str, card: ModelCard, threads: int) -> tuple[Backend, str
 def choose_backend(card: ModelCard, threads: int, rounds: int = 15, warmup: int = 3,
                    candidates: tuple[str, ...] = AUTO_CANDIDATES) -> Selection:
     """`backend:=auto`: load every candidate the card vouches for, time them on this CPU (interleaved, one run each
-    per round, so a burst of load falls on all alike) and keep the fastest by median. The reference always loads, so
-    there is always a choice; about rounds × candidates predictions, 1-2 s for the shipped model."""
+    per round, so a burst of load falls on all alike) and keep the fastest by median: the time from a window's last
+    frame to its prediction, so onnxruntime_ahead's second part, its first having run on the window before. The
+    reference always loads, so there is always a choice; about rounds × candidates predictions, 1-2 s for the shipped
+    model."""
     loaded: dict[str, Backend] = {}
     skipped: dict[str, str] = {}
     for name in candidates:
@@ -342,10 +403,13 @@ def choose_backend(card: ModelCard, threads: int, rounds: int = 15, warmup: int 
                 raise
             skipped[name] = str(e)
     frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
+    previous = np.concatenate([frames[:, :1], frames[:, :-1]], axis=1)   # the window before, one tick back
     conditions = blank_conditions(card)
     times: dict[str, list[float]] = {name: [] for name in loaded}
     for round_ in range(warmup + rounds):
         for name, backend in loaded.items():
+            if isinstance(backend, OnnxRuntimeAheadBackend):   # as in the node: the first part ran ahead
+                backend.encode_ahead(previous, conditions.get('motion'))
             start = time.perf_counter()
             backend.predict(frames, **conditions)
             if round_ >= warmup:

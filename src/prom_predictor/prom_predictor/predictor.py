@@ -157,6 +157,19 @@ class OnlinePredictor:
             self.evaluator.add_prediction(window.epoch, window.index, predicted[0], window.frames[0, -1])
             self.evaluator.score()
 
+    def encode_ahead(self, window: Window, conditions: Conditions) -> Problem | None:
+        """After a window's prediction went out, a backend that can (onnxruntime_ahead) encodes the frames that the
+        next window starts with, so that only the rest is left when its last frame comes."""
+        ahead = getattr(self.backend, 'encode_ahead', None)
+        if ahead is None:
+            return None
+        try:
+            ahead(window.frames, conditions.motion)
+        except Exception as e:  # noqa: BLE001 - as a failed inference: reported, and the next window runs whole
+            self.backend_error = f'{type(e).__name__}: {e}'
+            return Problem('inference', f'encoding ahead failed: {self.backend_error}')
+        return None
+
     def publish_failed(self, error: Exception | None) -> Problem | None:
         """After each publication attempt: None when it went out, else the error, reported in diagnostics."""
         if error is None:

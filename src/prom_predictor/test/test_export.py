@@ -42,13 +42,13 @@ def test_card_describes_the_files(exported):
 
 def test_every_backend_file_is_hashed_and_scored_on_the_held_out_split(exported):
     card = load_card(exported)
-    assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
+    assert set(card.backends) == {'onnxruntime_int8', 'onnxruntime_ahead', 'openvino', 'torch'}
     for name, entry in card.backends.items():
         assert entry['files'] and all(card.files[rel] for rel in entry['files'])  # every file has its sha256
         verdict = entry['accuracy']
         assert len(verdict['ssim_delta']) == len(verdict['psnr_delta_db']) == card.n_out, name
         assert isinstance(verdict['passed'], bool) and verdict['split'] == 'trajectory'
-    for name in ('openvino', 'torch'):  # float32, the same function: equal to the reference to rounding
+    for name in ('openvino', 'torch', 'onnxruntime_ahead'):  # float32, the same function: equal to rounding
         assert card.backends[name]['accuracy']['passed'], name
         assert abs(card.backends[name]['accuracy']['worst_ssim_delta']) <= 1e-4
     report = json.loads((exported.parent / 'backends.json').read_text())
@@ -62,9 +62,9 @@ def test_evaluate_scores_every_backend_of_a_card(exported, tmp_path):
     assert evaluate_main(['--synthetic', '8', '--model', f'prom_net={exported}', '--backend', 'all', '--threads', '1',
                           '--out', str(out)]) == 0
     result = json.loads(out.with_suffix('.json').read_text())
-    assert set(result['models']) == {'prom_net@onnxruntime', 'prom_net@onnxruntime_int8', 'prom_net@openvino',
-                                     'prom_net@torch', 'copy_last', 'optical_flow'}
-    assert set(result['backends']['prom_net']) == {'onnxruntime_int8', 'openvino', 'torch'}
+    assert set(result['models']) == {'prom_net@onnxruntime', 'prom_net@onnxruntime_int8', 'prom_net@onnxruntime_ahead',
+                                     'prom_net@openvino', 'prom_net@torch', 'copy_last', 'optical_flow'}
+    assert set(result['backends']['prom_net']) == {'onnxruntime_int8', 'onnxruntime_ahead', 'openvino', 'torch'}
     assert result['backends']['prom_net']['openvino']['passed']
 
 
@@ -98,9 +98,9 @@ def test_exporting_again_replaces_the_folder_whole_and_leaves_nothing_behind(exp
     root = exported.parent
     (exported / 'stale.txt').write_text('from an older export')
     assert export_main(['--checkpoint', str(root / 'run' / 'checkpoint.pt'), '--out', str(exported)]) == 0
-    # without --data: the OpenVINO IR (no data needed) but no int8 model, and no accuracy verdicts
-    assert sorted(p.name for p in exported.iterdir()) == ['card.json', 'model.bin', 'model.onnx', 'model.xml',
-                                                          'weights.safetensors']
+    # without --data: the OpenVINO IR and the cut graph (no data needed) but no int8 model, and no accuracy verdicts
+    assert sorted(p.name for p in exported.iterdir()) == ['card.json', 'encode_ahead.onnx', 'finish.onnx', 'model.bin',
+                                                          'model.onnx', 'model.xml', 'weights.safetensors']
     assert load_card(exported).evaluation == {}  # the new card, not the old one
     assert not [p for p in root.iterdir() if p.name.startswith('.model.')], 'staging folders left behind'
 
@@ -215,7 +215,7 @@ def test_onnx_runtime_matches_torch_with_motion_and_base(ego_exported, batch):
 
 def test_the_backends_of_a_conditioned_model_are_gated_on_moving_camera_windows(ego_exported):
     card = load_card(ego_exported)
-    assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
+    assert set(card.backends) == {'onnxruntime_int8', 'onnxruntime_ahead', 'openvino', 'torch'}
     for name in ('openvino', 'torch'):
         assert card.backends[name]['accuracy']['passed'], name
     report = json.loads((ego_exported.parent / 'backends.json').read_text())

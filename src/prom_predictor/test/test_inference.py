@@ -36,7 +36,7 @@ def _window(card, seed=0):
     return np.random.default_rng(seed).random(window_shape(card), dtype=np.float32)
 
 
-@pytest.mark.parametrize('name', sorted(set(BACKENDS) - set(MODEL_FREE)))
+@pytest.mark.parametrize('name', sorted(set(BACKENDS) - set(MODEL_FREE) - {'onnxruntime_ahead'}))  # test_ahead.py
 @pytest.mark.parametrize('threads', [1, 2])
 def test_backend_returns_the_cards_shapes(card, name, threads):
     backend = load_backend(name, card, threads)
@@ -148,7 +148,7 @@ def test_an_onnx_file_with_other_tensor_names_is_refused(card, tmp_path):
 
 def test_unknown_backend_is_named(card):
     with pytest.raises(ModelCardError, match="unknown backend 'tensorrt'; choose one of onnxruntime, "
-                       r'onnxruntime_int8, openvino, torch, optical_flow \(or auto\)'):
+                       r'onnxruntime_int8, onnxruntime_ahead, openvino, torch, optical_flow \(or auto\)'):
         load_backend('tensorrt', card, 1)
 
 
@@ -187,7 +187,7 @@ def test_auto_times_only_the_backends_the_card_vouches_for(card, tmp_path):
 
 def test_auto_keeps_the_fastest_of_the_checked_backends(card, tmp_path):
     selection = choose_backend(_gated(card, tmp_path, openvino=True, onnxruntime_int8=True), 1, rounds=3)
-    assert set(selection.timings_ms) == set(AUTO_CANDIDATES)
+    assert set(selection.timings_ms) == set(AUTO_CANDIDATES) - {'onnxruntime_ahead'}   # a PROM-Net's: test_ahead
     assert selection.backend.name == min(selection.timings_ms, key=selection.timings_ms.__getitem__)
     assert selection.summary().startswith(f'auto chose {selection.backend.name} (p50 ')
 

@@ -37,8 +37,34 @@ def test_the_rearranged_graph_computes_what_promnet_computes(cfg):
             assert (want - got).abs().max() < 1e-5
     flops = count_flops(graph, cfg.n_in, cfg.channels, cfg.height, cfg.width)
     assert flops < 0.85 * count_flops(model, cfg.n_in, cfg.channels, cfg.height, cfg.width)
+    # cut after the encoder's first n_in - 1 steps, it is still the same function
+    motion = conditions.get('motion')
+    with torch.no_grad():
+        state = graph.encode_ahead(frames[:, :-1], None if motion is None else motion[:, :cfg.n_in - 1])
+        finished = graph.finish(*state, frames[:, -1:], None if motion is None else motion[:, cfg.n_in - 1:],
+                                conditions.get('base'))
+        for want, got in zip(model(frames, **conditions), finished, strict=True):
+            assert want.shape == got.shape
+            assert (want - got).abs().max() < 1e-5
 
 
 def test_the_paper_variant_is_exported_as_it_is():
     model = build_model(PromNetConfig(skip64=False, output='frame'))
     assert inference_graph(model) is model
+
+
+def test_exporting_leaves_the_model_in_eval_mode(tmp_path):
+    """torch.onnx.export puts back the mode it found on the module it exports: the wrapper's, not the model's. A
+    model left in training mode moves its batch norms' statistics on every later forward (export's latent shape and
+    FLOP count run one), and the graphs exported after that predicted other frames."""
+    from prom_predictor.export import export_ahead, export_onnx
+
+    cfg = PromNetConfig(n_in=3, n_out=2, width_mult=0.25, height=32, width=32)
+    model = build_model(cfg).eval()
+    model.bn1.running_mean.fill_(0.3)
+    export_onnx(model, tmp_path / 'model.onnx', cfg.n_in, cfg.channels, cfg.height, cfg.width)
+    assert export_ahead(model, tmp_path, cfg)
+    assert not model.training
+    with torch.no_grad():
+        model(torch.zeros(1, cfg.n_in, 1, 32, 32))
+    assert torch.all(model.bn1.running_mean == 0.3)

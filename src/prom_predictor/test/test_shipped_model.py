@@ -118,12 +118,18 @@ def test_the_flow_base_models_name_their_data_and_make_their_base_from_the_frame
         base = torch.from_numpy(flow_extrapolation(frames, 10, card.flow_pairs))
         want, _ = load_model(card)(torch.from_numpy(frames), base=base)
     assert np.abs(predicted - want.numpy()).max() < 1e-4
+    if 'onnxruntime_ahead' in card.backends:   # the shipped card (checked below); its first part run ahead
+        ahead = load_backend('onnxruntime_ahead', card, 1)
+        ahead.encode_ahead(np.concatenate([frames[:, :1], frames[:, :-1]], axis=1))
+        assert np.abs(ahead.predict(frames)[0] - predicted).max() < 1e-5 and ahead.hits == 1
 
 
 @pytest.mark.parametrize('folder', [SHIPPED, PAPER, ARM, ARM_FLOW, FLOW, SMALL], ids=lambda f: f.name)
 def test_every_shipped_backend_passed_the_accuracy_gate_on_the_held_out_split(folder):
     card = load_card(folder)
-    assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'}
+    # the cut graph since 2026-12-24: the shipped card was exported again for it, the others predate it
+    assert set(card.backends) == {'onnxruntime_int8', 'openvino', 'torch'} | (
+        {'onnxruntime_ahead'} if folder == SHIPPED else set())
     for name, entry in card.backends.items():
         verdict = entry['accuracy']
         assert verdict['passed'] and verdict['split'] == 'trajectory', name

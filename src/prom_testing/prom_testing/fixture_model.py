@@ -97,14 +97,16 @@ def write_ego_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n
                             width_mult: float = 0.25, name: str = 'fixture_ego_warp', backends: bool = False,
                             flow_base: bool = False) -> Path:
     """An untrained ego-warp PROM-Net (conditioned on motion and the ego-warped frame) exported into `folder` as
-    `export` writes a trained one (with `backends`, also the OpenVINO IR and the torch weights as backends; never the
-    int8 model, which needs data): its mask starts at ≈ 0.98 on the warped frame, so it predicts about what the ego
-    warp does. With `flow_base`, a flow-base PROM-Net instead (no motion; its base is the frames extrapolated by
-    optical flow), which predicts about what optical flow does. The card's path."""
+    `export` writes a trained one (with `backends`, also the OpenVINO IR, the graph cut for onnxruntime_ahead and the
+    torch weights as backends; never the int8 model, which needs data): its mask starts at ≈ 0.98 on the warped
+    frame, so it predicts about what the ego warp does. With `flow_base`, a flow-base PROM-Net instead (no motion;
+    its base is the frames extrapolated by optical flow), which predicts about what optical flow does. The card's
+    path."""
     import json
 
     import torch
-    from prom_predictor.export import ONNX, OPENVINO_IR, WEIGHTS, build_card, export_onnx, export_openvino
+    from prom_predictor.export import ONNX, OPENVINO_IR, WEIGHTS, build_card, export_ahead, export_onnx, export_openvino
+    from prom_predictor.inference import AHEAD_ONNX
     from prom_predictor.model import PromNetConfig, build_model, config_to_dict
     from safetensors.torch import save_file
 
@@ -124,6 +126,8 @@ def write_ego_fixture_model(folder: str | os.PathLike[str], *, n_in: int = 10, n
     if backends:
         export_openvino(folder / ONNX, folder / OPENVINO_IR[0])
         card.backends = {'openvino': {'files': list(OPENVINO_IR)}, 'torch': {'files': [WEIGHTS]}}
+        if export_ahead(model, folder, cfg):
+            card.backends['onnxruntime_ahead'] = {'files': list(AHEAD_ONNX)}
     card.root = folder
     card.record_files()
     card.save(folder / 'card.json')
