@@ -386,7 +386,9 @@ def _measure(args: argparse.Namespace, argv: list[str], threads: tuple[int, ...]
         results: dict[str, Any] = {}
         for name, case in cases.items():
             r = summary(times[name])
-            case_flops = 0 if case.name == OpticalFlowBackend.name else flops['plain graph' not in name]
+            # no figure for the flow alone, nor for onnxruntime_ahead, whose timed part is a share of the work
+            case_flops = 0 if case.name in (OpticalFlowBackend.name, 'onnxruntime_ahead') \
+                else flops['plain graph' not in name]
             results[name] = {'backend': case.name, 'threads': case.threads, 'note': case.note, **r,
                              'gflops_at_p50': round(case_flops / (r['p50_ms'] / 1000) / 1e9, 1) or None,
                              'cpu_ms_per_prediction': round(cpu[name] * 1000, 2), **waiting[name],
@@ -494,6 +496,10 @@ def write_docs(result: dict[str, Any], table: str) -> None:
     reference = cases.get(f"onnxruntime {auto['threads']}t plain graph")
     before = f"; the model's graph as trained on float32 ONNX Runtime: p50 {reference['p50_ms']:.1f} ms" \
         if reference else ''
+    whole = cases.get(f"onnxruntime {auto['threads']}t")
+    if auto['chose'] == 'onnxruntime_ahead' and whole:   # its figure is the second part: say what the whole costs
+        before = (f" (its second part: the first ran while the node waited for the frame); the whole graph on "
+                  f"onnxruntime: p50 {whole['p50_ms']:.1f}, p99 {whole['p99_ms']:.1f} ms{before}")
     met = chosen['p50_ms'] <= 10 and chosen['p99_ms'] <= 15
     paced = chosen.get('at_10_hz')   # results before it was measured lack it
     at_pace = '' if paced is None else (f"; at the node's 10 Hz pace, the CPU idle between predictions: p50 "
