@@ -64,9 +64,9 @@ def stop(process: subprocess.Popen) -> int:
 
 
 def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float, max_steps: int,
-                timeout: float, logs: Path, settings: dict | None = None) -> dict:
+                timeout: float, logs: Path, settings: dict | None = None, backend: str = 'auto') -> dict:
     """One episode through the three nodes (the planner node with `settings`, BenchConfig.planner's fields, on top
-    of its defaults); prom_sim's episode report (outcome, time), or a timeout."""
+    of its defaults; the predictor on `backend`); prom_sim's episode report (outcome, time), or a timeout."""
     card = load_card(card_path)
     planner = planner_config(card, SimEnvConfig())
     probe = Probe('closed_loop_ros_bench')   # spun in its own thread, joined by close()
@@ -79,7 +79,7 @@ def ros_episode(family: str, seed: int, card_path: Path, real_time_factor: float
                               'goal_x': 0.0, 'goal_y': 0.0, 'goal_tolerance': planner.goal_tolerance,
                               **(settings or {})},
               {'goal_pose': '/prom_sim/goal'}, logs / f'{seed}-mpc_planner.log'),
-        start('prom_predictor', {'use_sim_time': True, 'model': str(card_path), 'threads': 1,
+        start('prom_predictor', {'use_sim_time': True, 'model': str(card_path), 'threads': 1, 'backend': backend,
                                  'publish_filmstrip': False}, {}, logs / f'{seed}-prom_predictor.log'),
     ]
     time.sleep(3.0)   # both up and subscribed before the episode's clock starts
@@ -112,6 +112,8 @@ def main(argv: list[str]) -> int:
                         help="the planner node's detour_patience (s), and the in-process episodes'")
     parser.add_argument('--log', default=None, help='in-process episode log (default: the benchmark\'s, '
                         'docs/results/closed_loop/<environment>-<family>.jsonl)')
+    parser.add_argument('--backend', default='auto', help="the predictor node's backend (auto, as on a robot; the "
+                        'in-process episodes run on onnxruntime)')
     parser.add_argument('--out', default=str(DEFAULT_OUT))
     args = parser.parse_args(argv)
     if args.seeds < 1:
@@ -133,7 +135,7 @@ def main(argv: list[str]) -> int:
     for seed in range(args.seeds):
         timeout = args.max_steps * 0.1 / args.real_time_factor + 60.0
         ros = ros_episode(args.family, seed, Path(args.model), args.real_time_factor, args.max_steps, timeout,
-                          logs, config.planner)
+                          logs, config.planner, args.backend)
         local = in_process[seed]
         rows.append({'seed': seed, 'ros': ros, 'in_process': {'outcome': local.outcome, 'time': local.time_s},
                      'same_end': ros['outcome'] == local.outcome})
@@ -141,7 +143,7 @@ def main(argv: list[str]) -> int:
               f'({local.time_s} s)', flush=True)
     same = sum(r['same_end'] for r in rows)
     result = {'benchmark': 'closed_loop_ros', 'family': args.family, 'model': card.id, 'in_process_policy': policy,
-              'planner': config.planner,
+              'planner': config.planner, 'predictor_backend': args.backend,
               'command': ' '.join(['python', 'scripts/bench/closed_loop_ros.py', *argv]),
               'date': datetime.datetime.now(datetime.UTC).strftime('%Y-%m-%d %H:%M UTC'),
               'real_time_factor': args.real_time_factor, 'load_average_1min': round(os.getloadavg()[0], 2),

@@ -141,7 +141,11 @@ def account(record: Record) -> dict[str, Any]:
                        'image_to_prediction': percentiles(to_prediction),
                        'prediction_to_command': percentiles(to_command),
                        'image_to_command': percentiles(total)},
-        'losses': {'ticks_not_filled': {'expected': ticks, 'filled': filled, 'lost': ticks - filled},
+        # where the stream's edges are: frames sent before the predictor's first input frame, and after its last (the
+        # latter is up to a frame period's worth of frames when nothing is lost); a loss at an edge shows here
+        'losses': {'ticks_not_filled': {'expected': ticks, 'filled': filled, 'lost': ticks - filled,
+                                        'frames_before_first_input': round((min(inputs) - first) / interval),
+                                        'frames_after_last_input': round((last - max(inputs)) / interval)},
                    'windows_not_predicted': {'expected': windows, 'predicted': len(stamps),
                                              'lost': windows - len(stamps)},
                    'predictions_not_used': {'predicted': len(stamps), 'used': used, 'warm_up': warm_up,

@@ -71,6 +71,16 @@ def test_the_predictions_before_the_planner_first_plans_on_one_are_its_warm_up_n
     assert result['losses']['predictions_not_used'] == {'predicted': 21, 'used': 0, 'warm_up': 0, 'lost': 21}
 
 
+def test_frames_lost_at_an_edge_of_the_stream_say_which_edge():
+    ticks = account(stream())['losses']['ticks_not_filled']
+    assert (ticks['frames_before_first_input'], ticks['frames_after_last_input']) == (0, 2)   # 90 frames, 30 ticks
+    record = stream()   # the stream's first frame never reached the predictor: its grid starts a tick later
+    record.predictions = [(r, stamp, (inputs[1], *inputs[1:]) if inputs[0] == T0 else inputs, p)
+                          for r, stamp, inputs, p in record.predictions]
+    ticks = account(record)['losses']['ticks_not_filled']
+    assert ticks['frames_before_first_input'] == 3 and ticks['lost'] == 1
+
+
 def test_frames_the_probe_missed_at_the_start_are_still_counted_as_sent():
     record = stream()
     # the probe matched the camera late; the predictor had the first frames
