@@ -129,6 +129,7 @@ class OnnxRuntimeAheadBackend:
     def encode_ahead(self, frames: np.ndarray, motion: np.ndarray | None = None) -> None:
         """Run the first part for the window after `frames` (1, n_in, C, H, W) (and its `motion`): on frames[:, 1:]."""
         first = self._first_inputs(frames[:, 1:], None if motion is None else motion[:, 1:self._card.n_in])
+        first = {k: v.copy() for k, v in first.items()}   # the key is ours: a caller reusing its buffers cannot move it
         self._ahead = first, self._first.run(self._states, first)
 
     def predict(self, frames: np.ndarray, motion: np.ndarray | None = None, base: np.ndarray | None = None

@@ -159,15 +159,16 @@ class OnlinePredictor:
 
     def encode_ahead(self, window: Window, conditions: Conditions) -> Problem | None:
         """After a window's prediction went out, a backend that can (onnxruntime_ahead) encodes the frames that the
-        next window starts with, so that only the rest is left when its last frame comes."""
+        next window starts with, so that only the rest is left when its last frame comes. Only when each window is
+        predicted as it completes (`predict_rate` 0): on a timer, the next window predicted is not the next one."""
         ahead = getattr(self.backend, 'encode_ahead', None)
-        if ahead is None:
+        if ahead is None or self.config.predict_rate > 0:
             return None
         try:
             ahead(window.frames, conditions.motion)
-        except Exception as e:  # noqa: BLE001 - as a failed inference: reported, and the next window runs whole
-            self.backend_error = f'{type(e).__name__}: {e}'
-            return Problem('inference', f'encoding ahead failed: {self.backend_error}')
+        except Exception as e:  # noqa: BLE001 - the next window then runs both parts, where a real fault shows
+            return Problem('encode_ahead', f'encoding ahead failed (the next window runs whole): '
+                           f'{type(e).__name__}: {e}')
         return None
 
     def publish_failed(self, error: Exception | None) -> Problem | None:
@@ -219,6 +220,9 @@ class OnlinePredictor:
             fallback=[bool(f) for f in self.held_last] if cfg.fallback_to_copy_last and cfg.self_evaluation else None))
         self._dropped_before, self._held_before = dropped, c.held
         level, message, values = status
+        hits = getattr(self.backend, 'hits', None)   # onnxruntime_ahead: predictions that found their first part done
+        if hits is not None:
+            values = [*values, ('windows_encoded_ahead', str(hits))]
         warning, conditioning = self.conditioning.health()
         if warning and level == OK:
             level, message = WARN, warning

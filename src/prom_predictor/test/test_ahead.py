@@ -5,10 +5,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from prom_predictor.conditioning import Conditions
 from prom_predictor.config import PredictorConfig
 from prom_predictor.inference import REFERENCE, OnnxRuntimeAheadBackend, choose_backend, load_backend
 from prom_predictor.model_card import load_card
 from prom_predictor.predictor import OnlinePredictor
+from prom_predictor.stream import Window
 from prom_testing.fixture_model import write_ego_fixture_model
 
 AHEAD = OnnxRuntimeAheadBackend.name
@@ -91,6 +93,20 @@ def test_the_core_encodes_ahead_after_each_prediction(card):
         assert core.encode_ahead(window, result[2]) is None
         predictions += 1
     assert predictions == 4 and backend.hits == 3
+    assert dict(core.health(10.0)[2])['windows_encoded_ahead'] == '3'   # in /diagnostics
+
+
+def test_on_a_prediction_timer_the_core_does_not_encode_ahead(card):
+    """With predict_rate > 0 the next window predicted is the newest at the timer's tick, not the next one: the
+    first part would be wasted work."""
+    if card.ego_warped:
+        pytest.skip('the core needs camera_info for an ego-warp model')
+    backend = load_backend(AHEAD, card, 1)
+    core = OnlinePredictor(PredictorConfig(self_evaluation=False, predict_rate=5.0), card, backend)
+    (frames, _), (following, _) = _stream(card, 2)
+    assert core.encode_ahead(Window(frames, list(range(card.n_in)), 0, card.n_in - 1), Conditions()) is None
+    backend.predict(following)   # the window after it: its first part was not run ahead, so both parts run now
+    assert backend.hits == 0
 
 
 def test_auto_times_the_second_part_when_the_card_vouches_for_it(card, tmp_path):
