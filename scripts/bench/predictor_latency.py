@@ -45,6 +45,7 @@ from prom_predictor.inference import (  # noqa: E402
     OpticalFlowBackend,
     choose_backend,
     load_backend,
+    window_before,
     window_shape,
 )
 from prom_predictor.model_card import ModelCard, TensorSpec, load_card  # noqa: E402
@@ -186,7 +187,7 @@ def encode_ahead(backend: Any, frames: np.ndarray) -> None:
     (the window one tick before, whose newest n_in - 1 frames they are), so that `predict(frames)` runs the rest."""
     ahead = getattr(backend, 'encode_ahead', None)
     if ahead is not None:
-        ahead(np.concatenate([frames[:, :1], frames[:, :-1]], axis=1))
+        ahead(window_before(frames))
 
 
 def waiting_cpu(cases: dict[str, Case], frames: np.ndarray, idle_s: float = 1.0,

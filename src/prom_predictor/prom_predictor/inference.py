@@ -115,10 +115,6 @@ class OnnxRuntimeAheadBackend:
 
     def __init__(self, card: ModelCard, threads: int, spinning: bool = False, path: Any = None) -> None:
         self._card, self._states = card, list(STATES)
-        if len(card.backend_files(self.name)) != len(AHEAD_ONNX):
-            raise ModelCardError(f'model card {card.root / "card.json"} has no graph cut for {self.name} (only a '
-                                 'PROM-Net has one, written by `export` since 2026-12-24): re-export the model, or '
-                                 'choose another backend')
         files = [card.path(_backend_file(card, self.name, suffix)) for suffix in AHEAD_ONNX]
         self._first = _ort_session(files[0], threads, [n for n in card.input_names if n != 'base'], spinning,
                                    outputs=STATES)
@@ -194,7 +190,9 @@ def _backend_file(card: ModelCard, backend: str, suffix: str) -> str:
         if rel.endswith(suffix):
             return rel
     raise ModelCardError(f'model card {card.root / "card.json"} has no {suffix} file for backend {backend}: '
-                         'run `ros2 run prom_predictor export` with --data, or choose another backend')
+                         're-export the model with `ros2 run prom_predictor export` (the int8 model needs --data; '
+                         "onnxruntime_ahead's cut graph, a PROM-Net's, is written since 2026-12-24), or choose "
+                         'another backend')
 
 
 class OpenVinoBackend:
@@ -290,6 +288,12 @@ MODEL_FREE = (OpticalFlowBackend.name,)
 # wherever it was measured, and whose import alone costs seconds and hundreds of MB.
 AUTO_CANDIDATES = (OnnxRuntimeBackend.name, OnnxRuntimeAheadBackend.name, OnnxRuntimeInt8Backend.name,
                    OpenVinoBackend.name)
+
+
+def window_before(frames: np.ndarray) -> np.ndarray:
+    """A window one tick before `frames` (B, n_in, ...): its newest n_in − 1 frames are their first (the oldest
+    stands in twice). `OnnxRuntimeAheadBackend.encode_ahead` of it readies `predict(frames)`, as in the node."""
+    return np.concatenate([frames[:, :1], frames[:, :-1]], axis=1)
 
 
 def window_shape(card: ModelCard) -> tuple[int, int, int, int, int]:
@@ -404,7 +408,7 @@ def choose_backend(card: ModelCard, threads: int, rounds: int = 15, warmup: int 
                 raise
             skipped[name] = str(e)
     frames = np.random.default_rng(0).random(window_shape(card), dtype=np.float32)
-    previous = np.concatenate([frames[:, :1], frames[:, :-1]], axis=1)   # the window before, one tick back
+    previous = window_before(frames)
     conditions = blank_conditions(card)
     times: dict[str, list[float]] = {name: [] for name in loaded}
     for round_ in range(warmup + rounds):

@@ -20,7 +20,7 @@ import torch
 from torch import Tensor, nn
 from torch.nn import functional as F  # noqa: N812 - torch's own convention
 
-from prom_predictor.model import MOTION_SCALE, ConvLSTMCell, PromNet
+from prom_predictor.model import ConvLSTMCell, PromNet
 
 
 def _gates(z: Tensor, c: Tensor, hidden: int) -> tuple[Tensor, Tensor]:
@@ -59,19 +59,15 @@ class PromNetInference(nn.Module):
         """The encoder's states (E1's h, c, E2's h, c) after frames (B, T, C, H, W), T < n_in, the first frames of a
         window (and motion (B, T, 2), their rows of it, for a model conditioned on motion): what `finish` goes on
         from. Together the two are `forward`, to float32 rounding."""
-        return self._encode(frames, None if motion is None else self._tile(motion, frames))[0]
+        return self._encode(frames, None if motion is None else PromNet.tile_motion(motion, *frames.shape[-2:]))[0]
 
     def finish(self, h1: Tensor, c1: Tensor, h2: Tensor, c2: Tensor, frame: Tensor, motion: Tensor | None = None,
                base: Tensor | None = None) -> tuple[Tensor, Tensor]:
         """`forward` of a window from `encode_ahead`'s states over its first n_in − 1 frames and its last frame
         (B, 1, C, H, W); motion (B, 1 + n_out, 2): the window's rows from that frame's on; base as forward's."""
-        tiled = None if motion is None else self._tile(motion, frame)
+        tiled = None if motion is None else PromNet.tile_motion(motion, *frame.shape[-2:])
         state, full, pooled = self._encode(frame, tiled, (h1, c1, h2, c2))
         return self._decode(state, full, pooled, frame, tiled, base)
-
-    def _tile(self, motion: Tensor, frames: Tensor) -> Tensor:
-        H, W = frames.shape[-2:]
-        return (motion / motion.new_tensor(MOTION_SCALE))[..., None, None].expand(-1, -1, -1, H // 8, W // 8)
 
     def _encode(self, frames: Tensor, tiled: Tensor | None, state: tuple[Tensor, ...] | None = None
                 ) -> tuple[tuple[Tensor, ...], Tensor, Tensor]:

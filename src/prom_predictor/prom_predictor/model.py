@@ -243,7 +243,12 @@ class PromNet(nn.Module):
             return None
         if motion is None or motion.shape != (B, T + self.cfg.n_out, 2):
             raise ValueError(f'this model is conditioned on motion: pass (B, {T + self.cfg.n_out}, 2) (v, w)')
-        return (motion / motion.new_tensor(MOTION_SCALE))[..., None, None].expand(-1, -1, -1, H // 8, W // 8)
+        return self.tile_motion(motion, H, W)
+
+    @staticmethod
+    def tile_motion(motion: Tensor, height: int, width: int) -> Tensor:
+        """motion (B, T, 2) → (B, T, 2, H/8, W/8): each row scaled to about ±1 and spread over the 8×8 bottleneck."""
+        return (motion / motion.new_tensor(MOTION_SCALE))[..., None, None].expand(-1, -1, -1, height // 8, width // 8)
 
     @staticmethod
     def _zeros(like: Tensor, ch: int, h: int, w: int) -> tuple[Tensor, Tensor]:

@@ -137,7 +137,7 @@ class PredictorNode(Node):
                     return  # publishing raced the shutdown of the context on Ctrl-C
                 error = e
             self._warn(self.core.publish_failed(error))
-            self._warn(self.core.encode_ahead(window, result[2]))
+            self._warn(self.core.encode_ahead(window, conditions=result[2]))
 
     def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, conditions: Conditions) -> None:
         frame_id = self.core.frame_id

@@ -91,7 +91,7 @@ def test_onnx_runtime_matches_torch_on_the_models_of_frames_alone(folder):
                          ids=['flow', 'arm_flow', 'small', 'shipped'])
 def test_the_flow_base_models_name_their_data_and_make_their_base_from_the_frames(folder, preset, fine_tuned_from):
     from prom_predictor.baselines import flow_extrapolation
-    from prom_predictor.inference import load_backend
+    from prom_predictor.inference import load_backend, window_before
 
     card = load_card(folder)  # every file's sha256 checked
     assert card.input_names == ['frames', 'base'] and card.base_from_frames and card.arch['flow_base']
@@ -120,7 +120,7 @@ def test_the_flow_base_models_name_their_data_and_make_their_base_from_the_frame
     assert np.abs(predicted - want.numpy()).max() < 1e-4
     if 'onnxruntime_ahead' in card.backends:   # the shipped card (checked below); its first part run ahead
         ahead = load_backend('onnxruntime_ahead', card, 1)
-        ahead.encode_ahead(np.concatenate([frames[:, :1], frames[:, :-1]], axis=1))
+        ahead.encode_ahead(window_before(frames))
         assert np.abs(ahead.predict(frames)[0] - predicted).max() < 1e-5 and ahead.hits == 1
 
 
