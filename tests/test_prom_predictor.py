@@ -102,6 +102,34 @@ def last_status(diagnostics) -> dict[str, str]:
                                                                 '_level': str(statuses[-1].level[0])}
 
 
+def test_a_camera_at_the_model_pace_finds_each_next_window_encoded_ahead_on_onnxruntime_ahead(probe):
+    """After each prediction the node encodes the next window's first n_in - 1 frames (once its subscribers have had
+    the CPU); when that window completes, only the rest runs, counted in /diagnostics as windows_encoded_ahead."""
+    shipped = REPO / DEFAULT_MODEL
+    if not shipped.is_file():
+        pytest.skip(f'{shipped.relative_to(REPO)} is not shipped yet')
+    model = load_card(shipped)
+    assert 'onnxruntime_ahead' in model.backends, 'the shipped card is exported with the cut graph'
+    diagnostics = probe.collect(DiagnosticArray, '/diagnostics', DEPTH)
+    node = NodeProcess('prom_predictor', params={'backend': 'onnxruntime_ahead', **RELIABLE})
+    publisher = probe.publisher(Image, '/camera/image_raw', DEPTH)
+    windows = 21
+    with node:
+        assert probe.wait_until(lambda: publisher.get_subscription_count() > 0 or not node.running(), 60)
+        assert probe.wait_until(lambda: bool(diagnostics) or not node.running(), 30) and node.running(), node.output()
+        period = round(model.frame_period * NS)
+        for i in range(model.n_in + windows - 1):   # one frame per tick, at the tick's pace
+            publisher.publish(image(i, BASE_NS + i * period))
+            time.sleep(model.frame_period)
+        assert probe.wait_until(lambda: last_status(diagnostics).get('predictions') == str(windows), 20), \
+            node.output() + str(last_status(diagnostics))
+        assert node.interrupt() == 0, node.output()
+    status = last_status(diagnostics)
+    assert status['backend'] == 'onnxruntime_ahead' and status['images_dropped'] == '0'
+    # each window but the first can find its first part done; a slow moment on a loaded machine may miss a few
+    assert windows // 2 <= int(status['windows_encoded_ahead']) <= windows - 1, status
+
+
 def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, probe):
     predictions = probe.collect(Prediction, '/prom/prediction', DEPTH)
     strips = probe.collect(Image, '/prom/prediction_image', DEPTH)

@@ -79,9 +79,19 @@ class ObstacleCostMap:
     """
     stamp: float
     frame_period: float
-    cost: np.ndarray              # (K, G, G) float32, C-contiguous
+    cost: np.ndarray              # (K, G, G) float32
     origin: float                 # m, lower corner of the grid in x and in y
     resolution: float             # m per cell
+
+    @classmethod
+    def zeros(cls, stamp: float, frame_period: float, layers: int, cells: int, origin: float, resolution: float
+              ) -> ObstacleCostMap:
+        """A free map (layers × cells × cells) to fill in: its `cost` is a view into the zero-bordered grid that
+        `lookup` reads, so the map is not copied into one (a 2 MB copy per prediction at the defaults)."""
+        bordered = np.zeros((layers, cells + 2, cells + 2), dtype=np.float32)
+        cost_map = cls(stamp, frame_period, bordered[:, 1:-1, 1:-1], origin, resolution)
+        cost_map.__dict__['_bordered'] = bordered.reshape(-1)   # what the cached property would have built
+        return cost_map
 
     def lookup(self, x: np.ndarray, y: np.ndarray, steps: np.ndarray) -> np.ndarray:
         """(K, N) positions and the (K,) cost-map step of each horizon step → (K, N) cost. Indices are clipped onto

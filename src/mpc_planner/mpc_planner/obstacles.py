@@ -311,7 +311,7 @@ def build_cost_map(points: list[np.ndarray], stamp: float, frame_period: float,
     G = int(round(config.costmap_size / resolution))
     origin = -0.5 * G * resolution
     reach = int(np.ceil((config.robot_radius + config.inflation_radius) / resolution))   # cells: farther, the cost is 0
-    cost = np.zeros((len(points), G, G), dtype=np.float32)
+    cost_map = ObstacleCostMap.zeros(stamp, frame_period, len(points), G, origin, resolution)
     boxes = []   # (layer, lower corner, upper corner, cells (j, i), first row in the stack)
     rows = 0
     for k, layer in enumerate(points):
@@ -325,7 +325,7 @@ def build_cost_map(points: list[np.ndarray], stamp: float, frame_period: float,
         boxes.append((k, lo, hi, ij, rows))
         rows += hi[1] - lo[1] + reach + 1
     if not boxes:
-        return ObstacleCostMap(stamp, frame_period, cost, origin, resolution)
+        return cost_map
     free = np.ones((rows, max(hi[0] - lo[0] for _, lo, hi, _, _ in boxes)), dtype=np.uint8)
     for _, lo, _, ij, row in boxes:
         free[row + ij[:, 1] - lo[1], ij[:, 0] - lo[0]] = 0
@@ -334,5 +334,5 @@ def build_cost_map(points: list[np.ndarray], stamp: float, frame_period: float,
     inflation = 0.8 * np.clip(1.0 - beyond, 0.0, 1.0) ** 2
     stacked = np.where(distance <= config.robot_radius, 1.0, inflation)
     for k, lo, hi, _, row in boxes:
-        cost[k, lo[1]:hi[1], lo[0]:hi[0]] = stacked[row:row + hi[1] - lo[1], :hi[0] - lo[0]]
-    return ObstacleCostMap(stamp, frame_period, cost, origin, resolution)
+        cost_map.cost[k, lo[1]:hi[1], lo[0]:hi[0]] = stacked[row:row + hi[1] - lo[1], :hi[0] - lo[0]]
+    return cost_map

@@ -37,6 +37,10 @@ from prom_predictor.predictor import OnlinePredictor, Problem, gap_problem, swit
 from prom_predictor.stream import Window
 
 WARN_EVERY = 5.0  # seconds between two warnings of the same kind
+# onnxruntime_ahead: the next window's first part starts this many frame periods after a prediction went out, so that
+# its subscribers (mpc_planner plans on it at once) have the CPU first; measured in the stack (end_to_end.py), 0.3
+# cut prediction → command by ~1.3 ms p50 against 0 and leaves the part ~60 ms to finish before the next frame.
+AHEAD_DELAY = 0.3
 
 
 class PredictorNode(Node):
@@ -124,10 +128,13 @@ class PredictorNode(Node):
 
     # --- inference thread ------------------------------------------------------------------------------------------
     def _predict_loop(self) -> None:
-        while (window := self.core.mailbox.take()) is not None:
+        mailbox = self.core.mailbox
+        window = mailbox.take()
+        while window is not None:
             result = self.core.infer(window)
             if isinstance(result, Problem):
                 self._warn(result)
+                window = mailbox.take()
                 continue
             try:
                 self._publish(window, *result)
@@ -137,7 +144,12 @@ class PredictorNode(Node):
                     return  # publishing raced the shutdown of the context on Ctrl-C
                 error = e
             self._warn(self.core.publish_failed(error))
-            self._warn(self.core.encode_ahead(window, conditions=result[2]))
+            # The next window's first part waits a while (the planner gets the CPU for this prediction first); a
+            # window that comes before then is predicted whole.
+            if (following := mailbox.take(AHEAD_DELAY * self.period_ns * 1e-9)) is None and not mailbox.closed:
+                self._warn(self.core.encode_ahead(window, conditions=result[2]))
+                following = mailbox.take()
+            window = following
 
     def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, conditions: Conditions) -> None:
         frame_id = self.core.frame_id

@@ -267,6 +267,10 @@ class LatestWindowMailbox:
             self._closed = True
             self._cond.notify_all()
 
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
 
 class PredictionScheduler:
     """When windows go to the mailbox: each new window at once (rate 0), or the newest one at each tick of a
