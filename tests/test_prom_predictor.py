@@ -167,6 +167,7 @@ def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, prob
     status = last_status(diagnostics)
     assert status['model_id'] == card.id and int(status['predictions']) == len(predictions)
     assert int(status['images_received']) == 75 and status['images_dropped'] == '0'
+    assert status['images_lost_in_transport'] == '0'   # DDS's own count: reliable, nothing it failed to deliver
     assert float(status['end_to_end_p50_ms']) > 0 and status['ssim_h1'] != 'nan'
     # backend:=auto (the default) timed what the fixture's card vouches for: float32 ONNX Runtime alone
     assert status['backend'] == 'onnxruntime' and status['backend_choice'].startswith('auto chose onnxruntime (p50 ')

@@ -60,7 +60,8 @@ class PredictorNode(Node):
         self.image_topic = 'camera/image_raw/compressed' if compressed else 'camera/image_raw'
         self.create_subscription(CompressedImage if compressed else Image, self.image_topic,
                                  self._on_compressed if compressed else self._on_image, qos,
-                                 event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_incompatible_qos))
+                                 event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_incompatible_qos,
+                                                                            message_lost=self._on_lost))
         self.prediction_pub = self.create_publisher(Prediction, 'prom/prediction', 10)
         self.filmstrip_pub = self.create_publisher(Image, 'prom/prediction_image', 10)
         self.diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
@@ -111,6 +112,11 @@ class PredictorNode(Node):
 
     def _on_camera_info(self, msg: CameraInfo) -> None:
         self._warn_if('camera_info', self.core.conditioning.on_camera_info(list(msg.k), msg.width, msg.height))
+
+    def _on_lost(self, info: Any) -> None:
+        """Images a publisher sent that DDS never delivered (a gap in its sequence numbers: the network, a full
+        transport queue); counted in /diagnostics beside those received."""
+        self.core.counters.lost_in_transport = info.total_count
 
     def _on_incompatible_qos(self, info: Any) -> None:
         """A camera publisher that can never be matched: say once what to change (usually `reliability`)."""

@@ -65,7 +65,7 @@ class OnlinePredictor:
         self.publish_error, self.publish_errors = '', 0
         self.last_image = float('-inf')         # node time of the newest image
         self.frame_id = ''                       # of the newest accepted image
-        self._dropped_before = self._held_before = 0
+        self._dropped_before = self._held_before = self._lost_before = 0
 
     # --- images in (the subscription's thread) ---------------------------------------------------------------------
     def on_image(self, encoding: str, height: int, width: int, step: int, data: bytes | bytearray | memoryview,
@@ -210,15 +210,17 @@ class OnlinePredictor:
             input_rate=self.input_rate.rate(now), prediction_rate=self.prediction_rate.rate(now),
             since_last_image=now - self.last_image,
             input_timeout=cfg.input_timeout, buffered=len(self.stream.ring_buffer), n_in=self.card.n_in,
-            received=c.received, accepted=c.accepted, dropped=dict(c.dropped), resets=c.resets, held=c.held,
+            received=c.received, lost_in_transport=c.lost_in_transport, accepted=c.accepted, dropped=dict(c.dropped),
+            resets=c.resets, held=c.held,
             skipped=self.mailbox.skipped, predictions=self.predictions,
             inference_p50=inf.percentile(50), inference_p99=inf.percentile(99),
             end_to_end_p50=e2e.percentile(50), end_to_end_p99=e2e.percentile(99), ssim=ssim, psnr=psnr,
             copy_last_ssim=copy_ssim, copy_last_psnr=copy_psnr,
             backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
             dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before,
+            lost_recently=c.lost_in_transport - self._lost_before,
             fallback=[bool(f) for f in self.held_last] if cfg.fallback_to_copy_last and cfg.self_evaluation else None))
-        self._dropped_before, self._held_before = dropped, c.held
+        self._dropped_before, self._held_before, self._lost_before = dropped, c.held, c.lost_in_transport
         level, message, values = status
         hits = getattr(self.backend, 'hits', None)   # onnxruntime_ahead: predictions that found their first part done
         if hits is not None:

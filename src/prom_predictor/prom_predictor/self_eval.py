@@ -172,6 +172,8 @@ class HealthInputs:
     held_recently: int = 0  # ticks filled by repeating a frame since the previous status
     backend_choice: str = ''  # how the backend was chosen (auto: every candidate's start-up timing)
     fallback: list[bool] | None = None  # per horizon, copy-last published instead of the model; None: fallback off
+    lost_in_transport: int = 0  # images a publisher sent that never arrived (DDS sample lost)
+    lost_recently: int = 0  # of those, since the previous status
 
 
 def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
@@ -186,6 +188,9 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
                    else f'no image for {h.since_last_image:.1f} s')
     elif h.dropped_recently:
         level, message = WARN, f'{h.dropped_recently} bad image(s) dropped in the last period'
+    elif h.lost_recently:
+        level, message = WARN, (f'{h.lost_recently} image(s) lost in transport in the last period (sent, never '
+                                'delivered: the network, or a transport queue full)')
     elif h.held_recently:
         level = WARN
         message = (f'{h.held_recently} tick(s) had no new frame and repeated the last one (images lost, or the camera '
@@ -198,7 +203,8 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
     values = [
         ('model_id', h.model_id), ('backend', h.backend), ('backend_choice', h.backend_choice),
         ('input_rate_hz', f'{h.input_rate:.2f}'), ('prediction_rate_hz', f'{h.prediction_rate:.2f}'),
-        ('images_received', str(h.received)), ('images_accepted', str(h.accepted)),
+        ('images_received', str(h.received)), ('images_lost_in_transport', str(h.lost_in_transport)),
+        ('images_accepted', str(h.accepted)),
         ('images_dropped', str(sum(h.dropped.values()))),
         *[(f'dropped_{kind}', str(n)) for kind, n in sorted(h.dropped.items())],
         ('buffer_resets', str(h.resets)), ('held_ticks', str(h.held)), ('buffered_frames', str(h.buffered)),

@@ -297,6 +297,7 @@ class PredictionScheduler:
 class InputCounters:
     """What happened to the images received, for /diagnostics."""
     received: int = 0
+    lost_in_transport: int = 0   # sent by a publisher and never delivered (DDS sample lost: a gap in its sequence)
     accepted: int = 0
     dropped: Counter[str] = field(default_factory=Counter)  # kind → count (encoding, step, size, nonfinite, ...)
     resets: int = 0

@@ -135,6 +135,8 @@ def _inputs(**changes) -> HealthInputs:
     ({'since_last_image': float('inf')}, WARN, 'no image received yet'),
     ({'dropped_recently': 2}, WARN, '2 bad image(s) dropped'),
     ({'held_recently': 3}, WARN, '3 tick(s) had no new frame'),
+    ({'lost_in_transport': 9, 'lost_recently': 4}, WARN, '4 image(s) lost in transport in the last period'),
+    ({'lost_in_transport': 9}, OK, 'predicting'),   # lost before the last period: counted, no longer a warning
     ({'backend_error': 'RuntimeError: boom'}, ERROR, 'inference failing: RuntimeError: boom'),
     ({'publish_error': 'ValueError: no strip', 'publish_errors': 4}, ERROR, 'publishing failing: ValueError: no strip'),
 ])
@@ -149,6 +151,8 @@ def test_health_values_carry_counts_latencies_and_per_horizon_scores():
     assert values['inference_p50_ms'] == '4.00' and values['end_to_end_p99_ms'] == '12.00'
     assert values['ssim_h2'] == '0.8000' and values['psnr_h1_db'] == '30.00' and values['skipped_windows'] == '3'
     assert values['publish_errors'] == '0' and dict(health(_inputs(publish_errors=4))[2])['publish_errors'] == '4'
+    assert values['images_lost_in_transport'] == '0'
+    assert dict(health(_inputs(lost_in_transport=7))[2])['images_lost_in_transport'] == '7'
 
 
 def test_copy_last_takes_over_the_horizons_where_it_has_scored_better_once_enough_are_scored():

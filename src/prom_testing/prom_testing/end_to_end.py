@@ -322,7 +322,8 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
         'camera_replay': {'frames_sent': int(sent[1]) if sent else None,
                           'late_frames': final['camera_replay'].get('late_frames')},
         'prom_predictor': {k: predictor.get(k) for k in (
-            'images_received', 'images_accepted', 'images_dropped', 'buffer_resets', 'held_ticks', 'predictions',
+            'images_received', 'images_lost_in_transport', 'images_accepted', 'images_dropped', 'buffer_resets',
+            'held_ticks', 'predictions',
             'skipped_windows', 'inference_p50_ms', 'inference_p99_ms', 'end_to_end_p50_ms', 'end_to_end_p99_ms')},
         'mpc_planner': {k: planner_status.get(k) for k in (
             'predictions_accepted', 'predictions_rejected', 'prediction_p50_ms', 'prediction_p99_ms', 'cycle_p50_ms',
@@ -333,6 +334,9 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
         # sent after the last frame the probe saw: the camera stopping (Ctrl-C) may have cut their delivery
         result['losses'] = {'images_not_received': {
             'sent': int(sent[1]), 'received': received, 'lost': int(sent[1]) - received,
+            # of those, the ones DDS knows it never delivered (the rest: overwritten in the subscription's queue,
+            # or sent before the predictor's side of discovery matched the camera)
+            'lost_in_transport': int(predictor.get('images_lost_in_transport', 0)),
             'sent_while_stopping': int(sent[1]) - result['frames']}, **result['losses']}
     return {'configuration': setup.name, 'width': setup.width, 'height': setup.height, 'encoding': setup.encoding,
             **result, 'cpu_percent': {k: round(v, 1) for k, v in cpu.items()},
