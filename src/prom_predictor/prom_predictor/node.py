@@ -37,9 +37,9 @@ from prom_predictor.predictor import OnlinePredictor, Problem, gap_problem, swit
 from prom_predictor.stream import Window
 
 WARN_EVERY = 5.0  # seconds between two warnings of the same kind
-# onnxruntime_ahead: the next window's first part starts this many frame periods after a prediction went out, so that
-# its subscribers (mpc_planner plans on it at once) have the CPU first; measured in the stack (end_to_end.py), 0.3
-# cut prediction → command by ~1.3 ms p50 against 0 and leaves the part ~60 ms to finish before the next frame.
+# Self-evaluation and onnxruntime_ahead's first part of the next window start this many frame periods after a
+# prediction went out, so that its subscribers (mpc_planner plans on it at once) have the CPU first; in the stack
+# (end_to_end.py) 0.3 cut prediction → command by ~1 ms p50 against 0, and leaves ~60 ms before the next frame.
 AHEAD_DELAY = 0.3
 
 
@@ -150,11 +150,12 @@ class PredictorNode(Node):
                     return  # publishing raced the shutdown of the context on Ctrl-C
                 error = e
             self._warn(self.core.publish_failed(error))
-            # The next window's first part waits a while (the planner gets the CPU for this prediction first); a
-            # window that comes before then is predicted whole.
+            # What no prediction waits for waits a while, so that the planner gets the CPU for this one first
             if (following := mailbox.take(AHEAD_DELAY * self.period_ns * 1e-9)) is None and not mailbox.closed:
-                self._warn(self.core.encode_ahead(window, conditions=result[2]))
+                self._warn(self.core.between_windows(window, conditions=result[2]))
                 following = mailbox.take()
+            else:   # the next window came first (a loaded CPU): scored all the same, nothing encoded ahead
+                self._warn(self.core.self_evaluate())
             window = following
 
     def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, conditions: Conditions) -> None:

@@ -148,14 +148,32 @@ class OnlinePredictor:
         return hold_last(predicted[0], held, last)[None], held
 
     def published(self, window: Window, predicted: np.ndarray, now: float) -> None:
-        """A prediction went out: counted, timed from its newest image's arrival, queued for self-evaluation."""
+        """A prediction went out: counted, timed from its newest image's arrival, queued for self-evaluation (scored
+        in `between_windows`)."""
         self.end_to_end_latency.add(time.monotonic() - window.received)
         self.backend_error = ''
         self.predictions += 1
         self.prediction_rate.tick(now)
         if self.config.self_evaluation:
             self.evaluator.add_prediction(window.epoch, window.index, predicted[0], window.frames[0, -1])
+
+    def between_windows(self, window: Window, conditions: Conditions) -> Problem | None:
+        """The work no prediction waits for, done while the node waits for the next window (the inference thread,
+        once the last prediction's subscribers have had the CPU): the frames that came since scored against the
+        earlier predictions (self-evaluation; frames not scored yet wait for the next call), then the next window's
+        first part (`encode_ahead`)."""
+        problem = self.self_evaluate()
+        return self.encode_ahead(window, conditions) or problem
+
+    def self_evaluate(self) -> Problem | None:
+        """The frames that came since the last call, scored against the predictions they were predicted by."""
+        if not self.config.self_evaluation:
+            return None
+        try:
             self.evaluator.score()
+        except Exception as e:  # noqa: BLE001 - reported in diagnostics; predicting goes on
+            return Problem('self_evaluation', f'self-evaluation failed: {type(e).__name__}: {e}')
+        return None
 
     def encode_ahead(self, window: Window, conditions: Conditions) -> Problem | None:
         """After a window's prediction went out, a backend that can (onnxruntime_ahead) encodes the frames that the

@@ -28,7 +28,7 @@ class SelfEvaluator:
     predicted.
 
     `observe` only queues the frame (the subscription calls it and must stay fast); `score` does the work, on the
-    inference thread right after a prediction is published, so scoring never delays a prediction."""
+    inference thread while it waits for the next window, so scoring never delays a prediction."""
 
     def __init__(self, n_out: int, window: int) -> None:
         self.n_out = n_out

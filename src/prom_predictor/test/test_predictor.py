@@ -81,6 +81,22 @@ def test_a_failing_model_and_a_failing_publication_are_errors_in_health(card):
     assert core.health(now=0.3)[1] == 'publishing failing: ValueError: bad frame_id'
 
 
+def test_self_evaluation_that_fails_between_windows_is_a_problem_and_the_next_prediction_still_runs(card):
+    core = _core(card)
+    _feed(core, 4)
+    window = core.mailbox.take(timeout=0)
+    predicted, _, conditions = core.infer(window)
+    core.published(window, predicted, now=0.35)
+
+    def broken() -> None:
+        raise ValueError('frame of another size')
+
+    core.evaluator.score = broken   # type: ignore[method-assign]
+    problem = core.between_windows(window, conditions)
+    assert problem is not None and problem.kind == 'self_evaluation' and 'frame of another size' in problem.text
+    assert not isinstance(core.infer(window), Problem)
+
+
 def test_a_gap_shorter_than_the_models_frame_period_is_refused(card):
     with pytest.raises(ConfigError, match='max_gap'):
         _core(card, max_gap=0.05)
@@ -130,6 +146,7 @@ def _run(core: OnlinePredictor, count: int) -> tuple[dict[str, str], tuple[np.nd
             result = core.infer(window)
             assert not isinstance(result, Problem), result
             core.published(window, result[0], now=i * 0.1)
+            assert core.between_windows(window, result[2]) is None
     return dict(core.health(now=count * 0.1)[2]), result
 
 
@@ -244,6 +261,7 @@ def _published(core: OnlinePredictor, count: int) -> list[tuple[np.ndarray, np.n
             predicted, _, conditions = core.infer(window)
             sent, held = core.fallback(window, predicted, conditions)
             core.published(window, predicted, now=i * 0.1)
+            assert core.between_windows(window, conditions) is None
             out.append((window.frames[0, -1], sent, held))
     return out
 
