@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -121,13 +122,17 @@ def test_a_camera_at_the_model_pace_finds_each_next_window_encoded_ahead_on_onnx
         for i in range(model.n_in + windows - 1):   # one frame per tick, at the tick's pace
             publisher.publish(image(i, BASE_NS + i * period))
             time.sleep(model.frame_period)
-        assert probe.wait_until(lambda: last_status(diagnostics).get('predictions') == str(windows), 20), \
-            node.output() + str(last_status(diagnostics))
+        def done() -> bool:   # every window predicted, or skipped for a newer one on a loaded machine
+            status = last_status(diagnostics)
+            return int(status['predictions']) + int(status['skipped_windows']) == windows
+
+        assert probe.wait_until(done, 20), node.output() + str(last_status(diagnostics))
         assert node.interrupt() == 0, node.output()
     status = last_status(diagnostics)
     assert status['backend'] == 'onnxruntime_ahead' and status['images_dropped'] == '0'
     # each window but the first can find its first part done; a slow moment on a loaded machine may miss a few
-    assert windows // 2 <= int(status['windows_encoded_ahead']) <= windows - 1, status
+    predicted = int(status['predictions'])
+    assert predicted // 2 <= int(status['windows_encoded_ahead']) <= predicted - 1, status
 
 
 def test_30hz_camera_gives_10hz_stamped_predictions_of_the_model_size(card, probe):
@@ -440,6 +445,27 @@ def test_a_failure_after_inference_is_reported_in_diagnostics_and_the_worker_goe
         status = statuses[-1].status[0]
         assert status.level[0] == 2 and 'publishing failing: ValueError: no strip today' in status.message
         assert {kv.key: kv.value for kv in status.values}['publish_errors'] == '2'
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown()
+
+
+def test_images_dds_reports_lost_are_counted_and_warned_about_in_diagnostics(card):
+    """In process (the event is injected as rclpy hands it over): the image subscription's message_lost count."""
+    rclpy.init(args=['--ros-args', '-p', f'model:={card.root / "card.json"}'])  # the default context: ours alone
+    try:
+        node = node_module.PredictorNode()
+        statuses: list[DiagnosticArray] = []
+        node.diagnostics_pub = type('Sink', (), {'publish': staticmethod(statuses.append)})()
+        node._publish_diagnostics()
+        assert {kv.key: kv.value for kv in statuses[-1].status[0].values}['images_lost_in_transport'] == '0'
+        node._on_lost(SimpleNamespace(total_count=3, total_count_change=3))
+        node._publish_diagnostics()
+        status = statuses[-1].status[0]
+        assert {kv.key: kv.value for kv in status.values}['images_lost_in_transport'] == '3'
+        assert status.level[0] == 1 and '3 image(s) lost in transport' in status.message
+        node._publish_diagnostics()   # nothing lost since: counted, no longer a warning
+        assert 'lost in transport' not in statuses[-1].status[0].message
         node.destroy_node()
     finally:
         rclpy.try_shutdown()

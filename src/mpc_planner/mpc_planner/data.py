@@ -90,7 +90,8 @@ class ObstacleCostMap:
         `lookup` reads, so the map is not copied into one (a 2 MB copy per prediction at the defaults)."""
         bordered = np.zeros((layers, cells + 2, cells + 2), dtype=np.float32)
         cost_map = cls(stamp, frame_period, bordered[:, 1:-1, 1:-1], origin, resolution)
-        cost_map.__dict__['_bordered'] = bordered.reshape(-1)   # what the cached property would have built
+        # what the cached property would have built (a copy or pickle of the map rebuilds it, equal but apart)
+        cost_map.__dict__['_bordered'] = bordered.reshape(-1)
         return cost_map
 
     def lookup(self, x: np.ndarray, y: np.ndarray, steps: np.ndarray) -> np.ndarray:

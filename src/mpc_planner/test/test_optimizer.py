@@ -72,5 +72,6 @@ def test_cost_map_lookup_reads_the_cell_under_each_point_and_zero_off_the_grid()
             inside = 0 <= col < 20 and 0 <= row < 20
             assert looked_up[k, n] == (cost[steps[k], row, col] if inside else 0.0)
     filled = ObstacleCostMap.zeros(0.0, 0.1, 4, 20, origin=-1.0, resolution=0.1)
-    filled.cost[...] = cost   # filled in place, as build_cost_map fills it: the bordered grid lookup reads is live
+    filled.cost[...] = cost   # filled in place, as build_cost_map fills it
     np.testing.assert_array_equal(filled.lookup(x, y, steps), looked_up)
+    assert np.shares_memory(filled.cost, filled._bordered)   # read where it was written: no copy of the map

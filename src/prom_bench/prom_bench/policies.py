@@ -169,6 +169,8 @@ class MpcPolicy:
                 sent, held = self.online.fallback(window, predicted, conditions)
                 self.held_last.append(held)
                 self.online.published(window, predicted, now)
+                if problem := self.online.self_evaluate():   # as the node scores between windows (the fallback's data)
+                    raise RuntimeError(problem.text)
                 frames, latent_state = to_mono8(sent[0]), latent[0] if latent.size else self.latent
                 # the planned rows of the motion it was conditioned on, as the planner reads Prediction.motion
                 planned = None if conditions.motion is None else \

@@ -20,7 +20,7 @@ from prom_common.node import run_node
 from prom_common.params import bind_parameters
 from prom_common.stamps import ns_from_seconds, ns_of, seconds, to_time
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.event_handler import SubscriptionEventCallbacks
+from rclpy.event_handler import SubscriptionEventCallbacks, UnsupportedEventTypeError
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSPolicyKind, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, CompressedImage, Image
@@ -58,10 +58,13 @@ class PredictorNode(Node):
         # /diagnostics stays absolute (ROS convention: one aggregated topic)
         compressed = cfg.image_transport == 'compressed'   # image_transport's name for it: <topic>/compressed
         self.image_topic = 'camera/image_raw/compressed' if compressed else 'camera/image_raw'
-        self.create_subscription(CompressedImage if compressed else Image, self.image_topic,
-                                 self._on_compressed if compressed else self._on_image, qos,
-                                 event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_incompatible_qos,
-                                                                            message_lost=self._on_lost))
+        events = {'incompatible_qos': self._on_incompatible_qos, 'message_lost': self._on_lost}
+        try:
+            self._subscribe_images(compressed, qos, events)
+        except UnsupportedEventTypeError:   # an RMW that does not report lost messages: the count is 'unknown'
+            del events['message_lost']
+            self._subscribe_images(compressed, qos, events)
+        lost_reported = 'message_lost' in events
         self.prediction_pub = self.create_publisher(Prediction, 'prom/prediction', 10)
         self.filmstrip_pub = self.create_publisher(Image, 'prom/prediction_image', 10)
         self.diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
@@ -74,6 +77,8 @@ class PredictorNode(Node):
         backend, choice = open_backend(cfg.backend, self.card, cfg.threads)
         self._log_choice(choice)
         self.core = OnlinePredictor(cfg, self.card, backend, choice)
+        if not lost_reported:
+            self.core.counters.lost_in_transport = None
         self.period_ns = self.core.stream.period_ns
         conditioning = self.core.conditioning
         if conditioning.needs_motion:   # sensor-data QoS (REP-2003), as mpc_planner subscribes to odom
@@ -92,6 +97,11 @@ class PredictorNode(Node):
                                f'{self.card.frame_period:g} s{given}) on {backend.name} with {cfg.threads} thread(s)')
 
     # --- images in -------------------------------------------------------------------------------------------------
+    def _subscribe_images(self, compressed: bool, qos: QoSProfile, events: dict[str, Any]) -> None:
+        self.create_subscription(CompressedImage if compressed else Image, self.image_topic,
+                                 self._on_compressed if compressed else self._on_image, qos,
+                                 event_callbacks=SubscriptionEventCallbacks(**events))
+
     def _on_image(self, msg: Image) -> None:
         self._warn(self.core.on_image(msg.encoding, msg.height, msg.width, msg.step, msg.data, bool(msg.is_bigendian),
                                       ns_of(msg.header.stamp), msg.header.frame_id, self._now()))
@@ -150,11 +160,14 @@ class PredictorNode(Node):
                     return  # publishing raced the shutdown of the context on Ctrl-C
                 error = e
             self._warn(self.core.publish_failed(error))
-            # What no prediction waits for waits a while, so that the planner gets the CPU for this one first
-            if (following := mailbox.take(AHEAD_DELAY * self.period_ns * 1e-9)) is None and not mailbox.closed:
-                self._warn(self.core.between_windows(window, conditions=result[2]))
+            # The work no prediction waits for waits a while, so that the planner has the CPU for this one first
+            if (following := mailbox.take(AHEAD_DELAY * self.period_ns * 1e-9)) is None:
+                if mailbox.closed:
+                    return
+                self._warn(self.core.self_evaluate())
+                self._warn(self.core.encode_ahead(window, conditions=result[2]))
                 following = mailbox.take()
-            else:   # the next window came first (a loaded CPU): scored all the same, nothing encoded ahead
+            else:   # the next window came first (a CPU too loaded to wait): scored before it, nothing encoded ahead
                 self._warn(self.core.self_evaluate())
             window = following
 

@@ -149,7 +149,7 @@ class OnlinePredictor:
 
     def published(self, window: Window, predicted: np.ndarray, now: float) -> None:
         """A prediction went out: counted, timed from its newest image's arrival, queued for self-evaluation (scored
-        in `between_windows`)."""
+        by `self_evaluate`)."""
         self.end_to_end_latency.add(time.monotonic() - window.received)
         self.backend_error = ''
         self.predictions += 1
@@ -157,16 +157,9 @@ class OnlinePredictor:
         if self.config.self_evaluation:
             self.evaluator.add_prediction(window.epoch, window.index, predicted[0], window.frames[0, -1])
 
-    def between_windows(self, window: Window, conditions: Conditions) -> Problem | None:
-        """The work no prediction waits for, done while the node waits for the next window (the inference thread,
-        once the last prediction's subscribers have had the CPU): the frames that came since scored against the
-        earlier predictions (self-evaluation; frames not scored yet wait for the next call), then the next window's
-        first part (`encode_ahead`)."""
-        problem = self.self_evaluate()
-        return self.encode_ahead(window, conditions) or problem
-
     def self_evaluate(self) -> Problem | None:
-        """The frames that came since the last call, scored against the predictions they were predicted by."""
+        """The frames that came since the last call scored against the predictions of their ticks (the node calls it
+        while it waits for the next window; frames not scored yet wait for the next call, up to 4 · n_out of them)."""
         if not self.config.self_evaluation:
             return None
         try:
@@ -236,9 +229,9 @@ class OnlinePredictor:
             copy_last_ssim=copy_ssim, copy_last_psnr=copy_psnr,
             backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
             dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before,
-            lost_recently=c.lost_in_transport - self._lost_before,
+            lost_recently=(c.lost_in_transport or 0) - self._lost_before,
             fallback=[bool(f) for f in self.held_last] if cfg.fallback_to_copy_last and cfg.self_evaluation else None))
-        self._dropped_before, self._held_before, self._lost_before = dropped, c.held, c.lost_in_transport
+        self._dropped_before, self._held_before, self._lost_before = dropped, c.held, c.lost_in_transport or 0
         level, message, values = status
         hits = getattr(self.backend, 'hits', None)   # onnxruntime_ahead: predictions that found their first part done
         if hits is not None:

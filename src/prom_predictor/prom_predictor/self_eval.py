@@ -28,7 +28,8 @@ class SelfEvaluator:
     predicted.
 
     `observe` only queues the frame (the subscription calls it and must stay fast); `score` does the work, on the
-    inference thread while it waits for the next window, so scoring never delays a prediction."""
+    inference thread while it waits for the next window, so that scoring holds up no prediction nor its subscribers
+    (on a CPU too loaded to wait, just before the next window)."""
 
     def __init__(self, n_out: int, window: int) -> None:
         self.n_out = n_out
@@ -172,7 +173,7 @@ class HealthInputs:
     held_recently: int = 0  # ticks filled by repeating a frame since the previous status
     backend_choice: str = ''  # how the backend was chosen (auto: every candidate's start-up timing)
     fallback: list[bool] | None = None  # per horizon, copy-last published instead of the model; None: fallback off
-    lost_in_transport: int = 0  # images a publisher sent that never arrived (DDS sample lost)
+    lost_in_transport: int | None = 0  # images a publisher sent that never arrived (DDS sample lost); None: not known
     lost_recently: int = 0  # of those, since the previous status
 
 
@@ -203,7 +204,8 @@ def health(h: HealthInputs) -> tuple[int, str, list[tuple[str, str]]]:
     values = [
         ('model_id', h.model_id), ('backend', h.backend), ('backend_choice', h.backend_choice),
         ('input_rate_hz', f'{h.input_rate:.2f}'), ('prediction_rate_hz', f'{h.prediction_rate:.2f}'),
-        ('images_received', str(h.received)), ('images_lost_in_transport', str(h.lost_in_transport)),
+        ('images_received', str(h.received)),
+        ('images_lost_in_transport', 'unknown' if h.lost_in_transport is None else str(h.lost_in_transport)),
         ('images_accepted', str(h.accepted)),
         ('images_dropped', str(sum(h.dropped.values()))),
         *[(f'dropped_{kind}', str(n)) for kind, n in sorted(h.dropped.items())],

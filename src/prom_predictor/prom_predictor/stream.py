@@ -297,7 +297,7 @@ class PredictionScheduler:
 class InputCounters:
     """What happened to the images received, for /diagnostics."""
     received: int = 0
-    lost_in_transport: int = 0   # sent by a publisher and never delivered (DDS sample lost: a gap in its sequence)
+    lost_in_transport: int | None = 0   # sent, never delivered (DDS sample lost); None: the RMW does not report it
     accepted: int = 0
     dropped: Counter[str] = field(default_factory=Counter)  # kind → count (encoding, step, size, nonfinite, ...)
     resets: int = 0

@@ -81,7 +81,7 @@ def test_a_failing_model_and_a_failing_publication_are_errors_in_health(card):
     assert core.health(now=0.3)[1] == 'publishing failing: ValueError: bad frame_id'
 
 
-def test_self_evaluation_that_fails_between_windows_is_a_problem_and_the_next_prediction_still_runs(card):
+def test_self_evaluation_that_fails_is_a_problem_of_its_own_kind_not_an_exception(card):
     core = _core(card)
     _feed(core, 4)
     window = core.mailbox.take(timeout=0)
@@ -92,9 +92,8 @@ def test_self_evaluation_that_fails_between_windows_is_a_problem_and_the_next_pr
         raise ValueError('frame of another size')
 
     core.evaluator.score = broken   # type: ignore[method-assign]
-    problem = core.between_windows(window, conditions)
+    problem = core.self_evaluate()
     assert problem is not None and problem.kind == 'self_evaluation' and 'frame of another size' in problem.text
-    assert not isinstance(core.infer(window), Problem)
 
 
 def test_a_gap_shorter_than_the_models_frame_period_is_refused(card):
@@ -146,7 +145,7 @@ def _run(core: OnlinePredictor, count: int) -> tuple[dict[str, str], tuple[np.nd
             result = core.infer(window)
             assert not isinstance(result, Problem), result
             core.published(window, result[0], now=i * 0.1)
-            assert core.between_windows(window, result[2]) is None
+            assert core.self_evaluate() is None   # as the node, while it waits for the next window
     return dict(core.health(now=count * 0.1)[2]), result
 
 
@@ -261,7 +260,7 @@ def _published(core: OnlinePredictor, count: int) -> list[tuple[np.ndarray, np.n
             predicted, _, conditions = core.infer(window)
             sent, held = core.fallback(window, predicted, conditions)
             core.published(window, predicted, now=i * 0.1)
-            assert core.between_windows(window, conditions) is None
+            assert core.self_evaluate() is None
             out.append((window.frames[0, -1], sent, held))
     return out
 

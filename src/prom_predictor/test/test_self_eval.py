@@ -153,6 +153,7 @@ def test_health_values_carry_counts_latencies_and_per_horizon_scores():
     assert values['publish_errors'] == '0' and dict(health(_inputs(publish_errors=4))[2])['publish_errors'] == '4'
     assert values['images_lost_in_transport'] == '0'
     assert dict(health(_inputs(lost_in_transport=7))[2])['images_lost_in_transport'] == '7'
+    assert dict(health(_inputs(lost_in_transport=None))[2])['images_lost_in_transport'] == 'unknown'   # not reported
 
 
 def test_copy_last_takes_over_the_horizons_where_it_has_scored_better_once_enough_are_scored():
