@@ -103,6 +103,7 @@ def test_an_ego_model_is_told_the_odometry_camera_and_plan_as_the_node_tells_it(
     assert told.received['camera_info'] == 1 and told.received['odometry'] > 0 and told.received['plan'] > 0
     assert told.without['plan'] <= 1, 'after the first plan, every prediction was made along the planned motion'
     assert told.without['odometry'] == 0 and told.waiting == 0
+    assert online.evaluator.scored > 0, 'scored as the node scores them: what the copy-last fallback decides on'
     # and the planner read its frames as the node's Prediction.motion tells it: seen from the planned poses
     assert policy.planner.conditioned == online.predictions
 
