@@ -450,13 +450,14 @@ def test_a_failure_after_inference_is_reported_in_diagnostics_and_the_worker_goe
         rclpy.try_shutdown()
 
 
-def test_images_dds_reports_lost_are_counted_and_warned_about_in_diagnostics(card):
+def test_images_dds_reports_lost_in_transport_are_counted_and_warned_about_in_diagnostics(card):
     """In process (the event is injected as rclpy hands it over): the image subscription's message_lost count."""
     rclpy.init(args=['--ros-args', '-p', f'model:={card.root / "card.json"}'])  # the default context: ours alone
     try:
         node = node_module.PredictorNode()
         statuses: list[DiagnosticArray] = []
         node.diagnostics_pub = type('Sink', (), {'publish': staticmethod(statuses.append)})()
+        node._on_image(image(0, BASE_NS))   # an image came: the status speaks of the stream, not of waiting for one
         node._publish_diagnostics()
         assert {kv.key: kv.value for kv in statuses[-1].status[0].values}['images_lost_in_transport'] == '0'
         node._on_lost(SimpleNamespace(total_count=3, total_count_change=3))
