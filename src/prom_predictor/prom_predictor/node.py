@@ -160,15 +160,15 @@ class PredictorNode(Node):
                     return  # publishing raced the shutdown of the context on Ctrl-C
                 error = e
             self._warn(self.core.publish_failed(error))
-            # The work no prediction waits for waits a while, so that the planner has the CPU for this one first
-            if (following := mailbox.take(AHEAD_DELAY * self.period_ns * 1e-9)) is None:
-                if mailbox.closed:
-                    return
-                self._warn(self.core.self_evaluate())
+            # The work no prediction waits for waits a while, so that the planner has the CPU for this one first; a
+            # window that comes first (a CPU too loaded to wait) is predicted right after the scoring, nothing ahead
+            following = mailbox.take(AHEAD_DELAY * self.period_ns * 1e-9)
+            if following is None and mailbox.closed:
+                return
+            self._warn(self.core.self_evaluate())
+            if following is None:
                 self._warn(self.core.encode_ahead(window, conditions=result[2]))
                 following = mailbox.take()
-            else:   # the next window came first (a CPU too loaded to wait): scored before it, nothing encoded ahead
-                self._warn(self.core.self_evaluate())
             window = following
 
     def _publish(self, window: Window, predicted: np.ndarray, latent: np.ndarray, conditions: Conditions) -> None:

@@ -212,7 +212,7 @@ class OnlinePredictor:
     def health(self, now: float) -> tuple[int, str, list[tuple[str, str]]]:
         """(level, message, key/values) of the diagnostic status; 'recently' counts run from the previous call."""
         cfg, c = self.config, self.counters
-        dropped = sum(c.dropped.values())
+        dropped, lost = sum(c.dropped.values()), c.lost_in_transport or 0   # lost: None where the RMW cannot tell
         scores = self.evaluator.all_means() if cfg.self_evaluation else {}
         (ssim, psnr), (copy_ssim, copy_psnr) = scores.get('model', ([], [])), scores.get('copy_last', ([], []))
         inf, e2e = self.inference_latency, self.end_to_end_latency
@@ -229,9 +229,9 @@ class OnlinePredictor:
             copy_last_ssim=copy_ssim, copy_last_psnr=copy_psnr,
             backend_error=self.backend_error, publish_error=self.publish_error, publish_errors=self.publish_errors,
             dropped_recently=dropped - self._dropped_before, held_recently=c.held - self._held_before,
-            lost_recently=(c.lost_in_transport or 0) - self._lost_before,
+            lost_recently=lost - self._lost_before,
             fallback=[bool(f) for f in self.held_last] if cfg.fallback_to_copy_last and cfg.self_evaluation else None))
-        self._dropped_before, self._held_before, self._lost_before = dropped, c.held, c.lost_in_transport or 0
+        self._dropped_before, self._held_before, self._lost_before = dropped, c.held, lost
         level, message, values = status
         hits = getattr(self.backend, 'hits', None)   # onnxruntime_ahead: predictions that found their first part done
         if hits is not None:
