@@ -336,13 +336,18 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
             'sent': int(sent[1]), 'received': received, 'lost': int(sent[1]) - received,
             # of those, the ones DDS knows it never delivered (the rest: overwritten in the subscription's queue,
             # or sent before the predictor's side of discovery matched the camera)
-            'lost_in_transport': int(predictor.get('images_lost_in_transport', 0)),
+            'lost_in_transport': _count(predictor.get('images_lost_in_transport', '0')),
             'sent_while_stopping': int(sent[1]) - result['frames']}, **result['losses']}
     return {'configuration': setup.name, 'width': setup.width, 'height': setup.height, 'encoding': setup.encoding,
             **result, 'cpu_percent': {k: round(v, 1) for k, v in cpu.items()},
             'load_average_start': load_start, 'load_average_end': load_end,
             'backend': predictor.get('backend'), 'backend_choice': predictor.get('backend_choice'),
             'overrides': overrides, 'node_counters': counters, 'exit_codes': codes, 'tracebacks': tracebacks}
+
+
+def _count(value: str) -> int | str:
+    """A counter from /diagnostics: its number, or the word it says instead ('unknown': the RMW cannot count it)."""
+    return int(value) if value.isdigit() else value
 
 
 def _ahead(distance: float) -> Any:
