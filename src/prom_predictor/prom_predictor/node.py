@@ -38,8 +38,8 @@ from prom_predictor.stream import Window
 
 WARN_EVERY = 5.0  # seconds between two warnings of the same kind
 # Self-evaluation and onnxruntime_ahead's first part of the next window start this many frame periods after a
-# prediction went out, so that its subscribers (mpc_planner plans on it at once) have the CPU first; in the stack
-# (end_to_end.py) 0.3 cut prediction → command by ~1 ms p50 against 0, and leaves ~60 ms before the next frame.
+# prediction went out, so that its subscribers (mpc_planner plans on it at once) have the CPU first, and ~60 ms are
+# left before the next frame (measured in the stack: docs/prom_predictor.md, "End to end").
 AHEAD_DELAY = 0.3
 
 
