@@ -29,7 +29,7 @@ from typing import Any
 
 from prom_bringup.stack import nodes
 from prom_common.cli import run_cli
-from prom_common.machine import busy_cores, cpu_model
+from prom_common.machine import busy_cores, cpu_model, vector_extensions
 from prom_testing.end_to_end import EndToEndError, Setup, markdown, run, video
 from prom_testing.harness import Probe
 
@@ -101,7 +101,8 @@ def main(argv: list[str]) -> int:
     finally:
         probe.close()
     out = {'command': command.strip(), 'date': datetime.datetime.now().astimezone().isoformat(timespec='seconds'),
-           'host': platform.node(), 'cpu_model': cpu_model(), 'cpus': os.cpu_count(), 'busy_cores': args.busy_cores,
+           'host': platform.node(), 'cpu_model': cpu_model(), 'vector_extensions': vector_extensions(),
+           'cpus': os.cpu_count(), 'busy_cores': args.busy_cores,
            'pinned': cpus,
            'configurations': results, 'failed': failed}
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -35,7 +35,7 @@ os.environ.setdefault('ROS_DOMAIN_ID', str(random.Random(os.getpid()).randint(10
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 from prom_common.cli import run_cli  # noqa: E402
-from prom_common.machine import busy_cores, cpu_model  # noqa: E402
+from prom_common.machine import busy_cores, cpu_model, vector_extensions  # noqa: E402
 from prom_predictor.config import resolve_model_path  # noqa: E402
 from prom_predictor.errors import ModelCardError  # noqa: E402
 from prom_predictor.inference import (  # noqa: E402
@@ -416,7 +416,7 @@ def _measure(args: argparse.Namespace, argv: list[str], threads: tuple[int, ...]
                   f'p99 {e2e["p99"]:.2f} ms; {node["predictions"]} predictions, {node["skipped_windows"]} skipped')
     result = {
         'command': shlex.join(['python', 'scripts/bench/predictor_latency.py', *argv]),
-        'machine': {'cpu': cpu_model(), 'cores': os.cpu_count(), 'vector_extensions': _vector_extensions(),
+        'machine': {'cpu': cpu_model(), 'cores': os.cpu_count(), 'vector_extensions': vector_extensions(),
                     'load_average_at_start': load_at_start, 'load_average_at_end': os.getloadavg(),
                     'python': platform.python_version()},
         'model': {'id': card.id, 'origin': origin, 'params': card.params, 'flops_per_prediction': card.flops,
@@ -525,18 +525,6 @@ def write_docs(result: dict[str, Any], table: str) -> None:
         elif line.startswith(README_ROWS[1]) and node_row:
             lines[i] = node_row
     readme.write_text('\n'.join(lines) + '\n')
-
-
-def _vector_extensions() -> list[str]:
-    """The CPU's SIMD extensions that decide which backend wins (Linux /proc/cpuinfo flags)."""
-    try:
-        flags = next(line for line in Path('/proc/cpuinfo').read_text().splitlines()
-                     if line.startswith(('flags', 'Features'))).split(':', 1)[1].split()
-    except (OSError, StopIteration):
-        return []
-    wanted = ('avx2', 'fma', 'avx512f', 'avx512_vnni', 'avx512_bf16', 'avx_vnni', 'amx_tile', 'amx_bf16', 'amx_int8',
-              'asimd', 'asimddp', 'sve', 'i8mm', 'bf16')
-    return [f for f in wanted if f in flags] or ['none of ' + ', '.join(wanted[:3])]
 
 
 if __name__ == '__main__':

@@ -10,14 +10,34 @@ from pathlib import Path
 
 
 def cpu_model() -> str:
-    """The CPU's name as Linux reports it (/proc/cpuinfo), else what platform knows."""
+    """The CPU's name as Linux reports it (/proc/cpuinfo) with its family and model numbers, which tell apart the
+    generations a cloud names alike ("AMD EPYC (family 26, model 2)"), else what platform knows."""
+    fields = _cpuinfo()
+    name = fields.get('model name') or platform.processor() or platform.machine()
+    numbers = [f'{key} {fields[key]}' for key in ('cpu family', 'model') if key in fields]
+    return f"{name} ({', '.join(numbers).replace('cpu family', 'family')})" if numbers else name
+
+
+def vector_extensions() -> list[str]:
+    """The CPU's SIMD extensions that decide which inference backend wins (Linux /proc/cpuinfo flags)."""
+    flags = set((_cpuinfo().get('flags') or _cpuinfo().get('Features') or '').split())
+    wanted = ('avx2', 'fma', 'avx512f', 'avx512_vnni', 'avx512_bf16', 'avx_vnni', 'amx_tile', 'amx_bf16', 'amx_int8',
+              'asimd', 'asimddp', 'sve', 'i8mm', 'bf16')
+    return [f for f in wanted if f in flags] or ['none of ' + ', '.join(wanted[:3])]
+
+
+def _cpuinfo() -> dict[str, str]:
+    """The first processor's fields in /proc/cpuinfo ({} where there is none)."""
+    fields: dict[str, str] = {}
     try:
         for line in Path('/proc/cpuinfo').read_text().splitlines():
-            if line.startswith('model name'):
-                return line.split(':', 1)[1].strip()
+            if not line.strip():
+                break
+            key, _, value = line.partition(':')
+            fields.setdefault(key.strip(), value.strip())
     except OSError:
         pass
-    return platform.processor() or platform.machine()
+    return fields
 
 
 @contextmanager
