@@ -22,6 +22,7 @@ from mpc_planner.obstacles import build_cost_map
 from mpc_planner.planner import MpcPlanner
 from mpc_planner.route import RoutePlanner
 from prom_common.cli import run_cli
+from prom_common.machine import cpu_model, vector_extensions
 from prom_testing.boxes import camera_64, crossing, prediction
 
 REPO = Path(__file__).resolve().parents[2]
@@ -120,7 +121,7 @@ def main(argv: list[str]) -> int:
         'forecast_per_prediction': forecast,
         'forecast_per_prediction_compensated': compensated,
         'route_per_prediction_while_blocked': route,
-        'machine': {'cpu_count': os.cpu_count(), 'processor': platform.processor() or platform.machine(),
+        'machine': {'cpu': cpu_model(), 'vector_extensions': vector_extensions(), 'cpu_count': os.cpu_count(),
                     'python': platform.python_version(), 'numpy': np.__version__},
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -6,8 +6,12 @@
 
   Fast DDS's default shared-memory segment is 512 KB per participant. A 1280×720 bgr8 image is 2.7 MB, so it cannot
   sit whole in the writer's segment, and a best-effort (sensor-data) subscriber loses many frames: 188 of 300
-  arrived at 30 Hz with nothing else running (scripts/bench/large_images.py, docs/results/large_images.json). With
-  a 16 MB segment (five such frames) 300 of 300 did. The segment belongs to the publishing process: on a robot, the camera driver is the one that needs this
+  arrived at 30 Hz with nothing else running (scripts/bench/large_images.py, docs/results/large_images.json). A
+  segment of 16 MB holds five such frames, and 300 of 300 arrived there. But a subscriber that falls more than five
+  frames behind has frames it has not taken yet overwritten by the writer, unseen and uncounted: 4 of 12 short runs
+  of scripts/bench/end_to_end.py at 1280×720 bgr8 (150 and 300 frames each) lost the stream's first 2 images,
+  which reached the predictor ~200 ms late. 64 MB holds 24 (0.8 s at 30 Hz): 0 of 8 such runs lost any.
+  The segment belongs to the publishing process: on a robot, the camera driver is the one that needs this
   profile. UDPv4 stays for peers on other machines.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -16,7 +20,7 @@
       <transport_descriptor>
         <transport_id>prom_shm</transport_id>
         <type>SHM</type>
-        <segment_size>16777216</segment_size>
+        <segment_size>67108864</segment_size>   <!-- 64 MB -->
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>prom_udp</transport_id>

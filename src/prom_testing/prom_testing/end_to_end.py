@@ -135,6 +135,9 @@ def account(record: Record) -> dict[str, Any]:
     warm_up = min(first_used, MIN_BACKGROUND_FRAMES - 1)
     return {
         'frames': sent, 'frames_seen_by_probe': len(record.frames),
+        # when the frames the probe missed were due (s after the first): a start-up loss, or one in the stream
+        'probe_missed_at_s': [round(k * interval / 1e9, 2) for k in sorted(
+            set(range(sent)) - {round((s - first) / interval) for s in record.frames})][:20],
         'camera_rate_hz': round(1e9 / interval, 2),
         'duration_s': round((last - first) / 1e9, 2),
         'latency_ms': {'camera': percentiles(camera),

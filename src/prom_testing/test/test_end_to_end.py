@@ -87,8 +87,16 @@ def test_frames_the_probe_missed_at_the_start_are_still_counted_as_sent():
     record.frames = dict(list(record.frames.items())[20:])
     result = account(record)
     assert result['frames'] == 90 and result['frames_seen_by_probe'] == 70 and result['camera_rate_hz'] == 30.0
+    assert result['probe_missed_at_s'] == [round(k / 30, 2) for k in range(20)]   # when they were due
     assert {hop: r['lost'] for hop, r in result['losses'].items()} == {
         'ticks_not_filled': 0, 'windows_not_predicted': 0, 'predictions_not_used': 0}
+
+
+def test_a_frame_the_probe_missed_in_the_stream_says_when_it_was_due():
+    record = stream()
+    del record.frames[sorted(record.frames)[45]]   # 1.5 s into the stream
+    assert account(record)['probe_missed_at_s'] == [1.5]
+    assert account(stream())['probe_missed_at_s'] == []
 
 
 def test_nothing_to_measure_is_an_error_not_a_table_of_zeros():
