@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Large camera images over Fast DDS: camera_replay at 30 Hz → a best-effort (sensor-data QoS, REP-2003) subscriber
 that does nothing else, once with Fast DDS's default transports (a 512 KB shared-memory segment per process) and
-once with src/prom_bringup/config/fastdds.xml (16 MB): how many of the frames sent arrive. Frames sent are counted
-by a reliable subscription to camera/camera_info, which camera_replay publishes with every image.
+once with src/prom_bringup/config/fastdds_camera.xml (64 MB, the stack's camera profile): how many of the frames
+sent arrive. Frames sent are counted by a reliable subscription to camera/camera_info, which camera_replay
+publishes with every image.
 
     source scripts/env.sh && python scripts/bench/large_images.py             # 1280x720 bgr8, 300 frames each
     python scripts/bench/large_images.py --size 640x480 --encoding rgb8 --frames 600 --out /tmp/large.json
@@ -20,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 REPO = Path(__file__).resolve().parents[2]
-PROFILE = REPO / 'src' / 'prom_bringup' / 'config' / 'fastdds.xml'
+PROFILE = REPO / 'src' / 'prom_bringup' / 'config' / 'fastdds_camera.xml'
 # a default participant profile that changes nothing: Fast DDS's own transports, whatever the shell exports
 DEFAULTS = ('<?xml version="1.0" encoding="UTF-8" ?><dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">'
             '<profiles><participant profile_name="fast_dds_defaults" is_default_profile="true"><rtps/></participant>'
@@ -80,7 +81,7 @@ def main(argv: list[str]) -> int:
             defaults = Path(tmp) / 'fast_dds_defaults.xml'
             defaults.write_text(DEFAULTS)
             clip = video(Path(tmp))
-            for name, profile in (('fast_dds_defaults', defaults), ('prom_bringup/config/fastdds.xml', PROFILE)):
+            for name, profile in (('fast_dds_defaults', defaults), ('prom_bringup/config/fastdds_camera.xml', PROFILE)):
                 results[name] = stream(probe, clip, size, args.encoding, args.frames, profile)
                 print(f'{name}: {results[name]["received"]} of {results[name]["sent"]} frames arrived', flush=True)
     finally:

@@ -1,18 +1,14 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Fast DDS transports for camera images on one machine (scripts/env.sh exports this file as
+  Fast DDS transports for the stack's nodes on one machine (scripts/env.sh exports this file as
   FASTRTPS_DEFAULT_PROFILES_FILE for Fast DDS 2.x, Jazzy's, and FASTDDS_DEFAULT_PROFILES_FILE for 3.x, unless they
   are set already).
 
-  Fast DDS's default shared-memory segment is 512 KB per participant. A 1280×720 bgr8 image is 2.7 MB, so it cannot
-  sit whole in the writer's segment, and a best-effort (sensor-data) subscriber loses many frames: 188 of 300
-  arrived at 30 Hz with nothing else running (scripts/bench/large_images.py, docs/results/large_images.json). A
-  segment of 16 MB holds five such frames, and 300 of 300 arrived there. But a subscriber that falls more than five
-  frames behind has frames it has not taken yet overwritten by the writer, unseen and uncounted: 4 of 12 short runs
-  of scripts/bench/end_to_end.py at 1280×720 bgr8 (150 and 300 frames each) lost the stream's first 2 images,
-  which reached the predictor ~200 ms late. 64 MB holds 24 (0.8 s at 30 Hz): 0 of 8 such runs lost any.
-  The segment belongs to the publishing process: on a robot, the camera driver is the one that needs this
-  profile. UDPv4 stays for peers on other machines.
+  Fast DDS's default shared-memory segment is 512 KB per participant, too small for a camera image. Every
+  participant fills its whole segment in /dev/shm, so this profile's 16 MB is what the nodes that publish no large
+  images get (prom_predictor, mpc_planner, prom_sim's 320×240 frames). A camera that publishes 1280×720 frames needs
+  fastdds_camera.xml (64 MB): the stack gives it to camera_replay where this file is exported, and on a robot it goes
+  into the camera driver's shell. UDPv4 stays for peers on other machines.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -20,14 +16,14 @@
       <transport_descriptor>
         <transport_id>prom_shm</transport_id>
         <type>SHM</type>
-        <segment_size>67108864</segment_size>   <!-- 64 MB -->
+        <segment_size>16777216</segment_size>   <!-- 16 MB -->
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>prom_udp</transport_id>
         <type>UDPv4</type>
       </transport_descriptor>
     </transport_descriptors>
-    <participant profile_name="prom_large_images" is_default_profile="true">
+    <participant profile_name="prom_nodes" is_default_profile="true">
       <rtps>
         <userTransports>
           <transport_id>prom_shm</transport_id>

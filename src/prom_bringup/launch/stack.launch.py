@@ -13,7 +13,7 @@ def _nodes(context, *args, **kwargs):
     values = {name: LaunchConfiguration(name).perform(context) for name in ARGUMENTS}
     return [Node(package=n.package, executable=n.executable, name=n.name, output='screen',
                  parameters=[str(n.params_file), n.overrides],
-                 remappings=list(n.remaps.items())) for n in nodes(values)]
+                 remappings=list(n.remaps.items()), additional_env=n.env) for n in nodes(values)]
 
 
 def generate_launch_description() -> LaunchDescription:

@@ -78,7 +78,8 @@ class Stack:
         for spec in self.specs:
             with held():   # a node stopped at once, still in its interpreter's start-up, still exits 0
                 proc = subprocess.Popen(command(spec), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                        stdin=subprocess.DEVNULL, text=True, env=env, start_new_session=True)
+                                        stdin=subprocess.DEVNULL, text=True, env={**env, **spec.env},
+                                        start_new_session=True)
             self.procs.append(proc)
             assert proc.stdout is not None
             thread = threading.Thread(target=_pipe, args=(spec.name, proc.stdout, self.lock), daemon=True)

@@ -3,10 +3,14 @@
 camera_replay (or a camera driver, with use_camera:=false) → prom_predictor → mpc_planner, each with its parameter
 file from this package's config/. `sim:=true` replaces the replay by the prom_sim closed loop (camera, /clock, takes
 /cmd_vel); the planner then follows simulated time, gets the simulator's speed limit and goal distance, and takes
-each episode's goal from prom_sim/goal (in the odometry frame) on its goal_pose.
+each episode's goal from prom_sim/goal (in the odometry frame) on its goal_pose. Where the shell exports this
+package's Fast DDS profile (config/fastdds.xml, as scripts/env.sh does), camera_replay gets the camera's
+(config/fastdds_camera.xml: a shared-memory segment that holds 24 whole 1280×720 frames; fastdds_camera.xml says
+why), and a profile of the user's own is left alone.
 """
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -39,7 +43,7 @@ ARGUMENTS: dict[str, Argument] = {
 @dataclass(frozen=True)
 class NodeSpec:
     """One node of the stack: `ros2 run <package> <executable>` named `name`, its YAML, then `overrides` on top,
-    and topic remappings (from → to)."""
+    topic remappings (from → to), and environment variables its process gets on top of the shell's."""
 
     package: str
     executable: str
@@ -47,6 +51,7 @@ class NodeSpec:
     params_file: Path
     overrides: dict[str, Any] = field(default_factory=dict)
     remaps: dict[str, str] = field(default_factory=dict)
+    env: dict[str, str] = field(default_factory=dict)
 
 
 def config_dir() -> Path:
@@ -54,6 +59,19 @@ def config_dir() -> Path:
     from ament_index_python.packages import get_package_share_directory
 
     return Path(get_package_share_directory(PACKAGE)) / 'config'
+
+
+PROFILE_VARIABLES = ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_DEFAULT_PROFILES_FILE')   # Fast DDS 2.x, 3.x
+
+
+def camera_profile(config: Path, environ: Mapping[str, str] = os.environ) -> dict[str, str]:
+    """The environment that gives the camera's process config/fastdds_camera.xml where `environ` exports this
+    package's config/fastdds.xml (a segment belongs to its publisher: only the camera's needs to be large); {} where
+    it exports none, or a profile of the user's own."""
+    exported = {Path(environ[name]).resolve() for name in PROFILE_VARIABLES if environ.get(name)}
+    if not exported or exported != {(config / 'fastdds.xml').resolve()}:
+        return {}
+    return dict.fromkeys(PROFILE_VARIABLES, str(config / 'fastdds_camera.xml'))
 
 
 def resolve(values: Mapping[str, str]) -> dict[str, str]:
@@ -93,16 +111,18 @@ def nodes(values: Mapping[str, str], config: Path | None = None) -> list[NodeSpe
     config = config or config_dir()
     sim = args['sim'] == 'true'
 
-    def spec(package: str, overrides: dict[str, Any] | None = None, remaps: dict[str, str] | None = None
-             ) -> NodeSpec:
-        return NodeSpec(package, 'node', package, config / f'{package}.yaml', overrides or {}, remaps or {})
+    def spec(package: str, overrides: dict[str, Any] | None = None, remaps: dict[str, str] | None = None,
+             env: dict[str, str] | None = None) -> NodeSpec:
+        return NodeSpec(package, 'node', package, config / f'{package}.yaml', overrides or {}, remaps or {},
+                        env or {})
 
     out = []
     if sim:
         out.append(spec('prom_sim'))
     elif args['use_camera'] == 'true':
         replay: dict[str, Any] = {'source': args['source']} if args['source'] else {}
-        out.append(spec('camera_replay', {**replay, 'wait_for_subscribers': int(args['wait_for_subscribers'])}))
+        out.append(spec('camera_replay', {**replay, 'wait_for_subscribers': int(args['wait_for_subscribers'])},
+                        env=camera_profile(config)))
     predictor: dict[str, Any] = {'model': args['model']} if args['model'] else {}
     out.append(spec('prom_predictor', {**predictor, **({'use_sim_time': True} if sim else {})}))
     if sim:   # each episode's goal, in the odometry frame, as prom_sim sets it

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 from prom_bringup.runner import command, parse
-from prom_bringup.stack import ARGUMENTS, nodes, resolve
+from prom_bringup.stack import ARGUMENTS, PROFILE_VARIABLES, camera_profile, nodes, resolve
 from prom_common.errors import ConfigError
 from prom_common.params import flatten, from_values, param_fields
 
@@ -38,6 +38,24 @@ def test_replay_predictor_planner_by_default_the_sim_in_place_of_the_replay_with
     assert replay.overrides == {'source': 'data/x', 'wait_for_subscribers': 1}   # prom_predictor misses no frame
     assert predictor.overrides == {'model': 'm/card.json'}
     assert planner.overrides == {} and planner.params_file == CONFIG / 'mpc_planner.yaml'
+
+
+def test_the_camera_gets_the_camera_profile_where_the_stacks_own_profile_is_exported(monkeypatch):
+    ours = {name: str(CONFIG / 'fastdds.xml') for name in PROFILE_VARIABLES}
+    camera = dict.fromkeys(PROFILE_VARIABLES, str(CONFIG / 'fastdds_camera.xml'))
+    assert (CONFIG / 'fastdds_camera.xml').is_file()
+    assert camera_profile(CONFIG, ours) == camera
+    assert camera_profile(CONFIG, {'FASTRTPS_DEFAULT_PROFILES_FILE': str(CONFIG / 'fastdds.xml')}) == camera
+    assert camera_profile(CONFIG, {}) == {}, 'Fast DDS defaults stay the defaults'
+    mine = {**ours, 'FASTRTPS_DEFAULT_PROFILES_FILE': '/etc/my_fastdds.xml'}
+    assert camera_profile(CONFIG, mine) == {}, "a profile of the user's own is left alone"
+    # only the camera's process: a segment holds what its publisher sends, the other nodes send small messages
+    for name, path in ours.items():
+        monkeypatch.setenv(name, path)
+    replay, predictor, planner = nodes({'source': 'data/x'}, CONFIG)
+    assert replay.env == camera and predictor.env == {} and planner.env == {}
+    monkeypatch.setenv('FASTRTPS_DEFAULT_PROFILES_FILE', '/etc/my_fastdds.xml')
+    assert nodes({'source': 'data/x'}, CONFIG)[0].env == {}
 
 
 def test_sim_planner_follows_sim_time_and_drives_no_faster_than_the_simulated_robot():

@@ -268,7 +268,7 @@ def run(probe: Probe, specs: Sequence[Any], setup: Setup, frames: int, planner_p
         return stack.enter_context(NodeProcess(spec.package, spec.executable,
                                                args=['--ros-args', '--params-file', str(spec.params_file)],
                                                params={**spec.overrides, **overrides[name]},
-                                               cpus=(cpus or {}).get(name, '')))
+                                               env=spec.env, cpus=(cpus or {}).get(name, '')))
 
     record = listen(probe)
     with ExitStack() as stack:   # each NodeProcess kills its process on the way out if it still runs
