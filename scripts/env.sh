@@ -7,8 +7,9 @@ export PATH=$VIRTUAL_ENV/bin:$PATH
 export RMW_IMPLEMENTATION=${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}
 export MUJOCO_GL=${MUJOCO_GL:-egl}
 # Fast DDS: a 16 MB shared-memory segment per process, and the stack gives camera_replay fastdds_camera.xml's 64 MB,
-# which holds 24 whole 1280×720 images (src/prom_bringup/config/ says why); 2.x (Jazzy) reads the FASTRTPS_ name, 3.x
-# the FASTDDS_ one. A profile of your own wins. Not where /dev/shm is small (a container's 64 MB): a full segment there is a crash.
+# which holds 24 whole 1280×720 images (src/prom_bringup/config/ says why); 2.x (Jazzy) reads the FASTRTPS_ name,
+# 3.x the FASTDDS_ one. A profile of your own wins. Not where /dev/shm is small (a container's 64 MB): a full
+# segment there is a crash.
 if [ -z "${FASTRTPS_DEFAULT_PROFILES_FILE:-}" ] && \
    [ "$(df --output=avail -k /dev/shm 2>/dev/null | tail -n 1 | tr -d ' ')" -ge 1048576 ] 2>/dev/null; then
   export FASTRTPS_DEFAULT_PROFILES_FILE=$_prom_root/src/prom_bringup/config/fastdds.xml

@@ -69,7 +69,7 @@ def camera_profile(config: Path, environ: Mapping[str, str] = os.environ) -> dic
     package's config/fastdds.xml (a segment belongs to its publisher: only the camera's needs to be large); {} where
     it exports none, or a profile of the user's own."""
     exported = {Path(environ[name]).resolve() for name in PROFILE_VARIABLES if environ.get(name)}
-    if not exported or exported != {(config / 'fastdds.xml').resolve()}:
+    if exported != {(config / 'fastdds.xml').resolve()}:
         return {}
     return dict.fromkeys(PROFILE_VARIABLES, str(config / 'fastdds_camera.xml'))
 

@@ -14,13 +14,15 @@ def cpu_model() -> str:
     generations a cloud names alike ("AMD EPYC (family 26, model 2)"), else what platform knows."""
     fields = _cpuinfo()
     name = fields.get('model name') or platform.processor() or platform.machine()
-    numbers = [f'{key} {fields[key]}' for key in ('cpu family', 'model') if key in fields]
-    return f"{name} ({', '.join(numbers).replace('cpu family', 'family')})" if numbers else name
+    labels = {'cpu family': 'family', 'model': 'model'}
+    numbers = [f'{label} {fields[key]}' for key, label in labels.items() if key in fields]
+    return f"{name} ({', '.join(numbers)})" if numbers else name
 
 
 def vector_extensions() -> list[str]:
     """The CPU's SIMD extensions that decide which inference backend wins (Linux /proc/cpuinfo flags)."""
-    flags = set((_cpuinfo().get('flags') or _cpuinfo().get('Features') or '').split())
+    fields = _cpuinfo()
+    flags = set((fields.get('flags') or fields.get('Features') or '').split())   # x86, Arm
     wanted = ('avx2', 'fma', 'avx512f', 'avx512_vnni', 'avx512_bf16', 'avx_vnni', 'amx_tile', 'amx_bf16', 'amx_int8',
               'asimd', 'asimddp', 'sve', 'i8mm', 'bf16')
     return [f for f in wanted if f in flags] or ['none of ' + ', '.join(wanted[:3])]
