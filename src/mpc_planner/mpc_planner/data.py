@@ -28,6 +28,9 @@ class PredictedFrames:
     # (K, 2) v, w the robot was planned to drive on the way to each frame, which the predictor was conditioned on
     # (Prediction.motion's planned rows): the frames are seen from the poses they reach. None: not conditioned
     planned: np.ndarray | None = None
+    # (K,) bool, the frames that are not the model's but the predictor's fallback holding its newest input there
+    # (Prediction.held_last): they show the scene as it is now, so no motion is read from them. None: none held
+    held: np.ndarray | None = None
 
 
 @dataclass

@@ -10,7 +10,8 @@ class MpcError(PromError):
 
 class PredictionRejected(MpcError):
     """A prediction message does not match what the planner was configured for; it is treated as no prediction.
-    `kind` names the check that failed (frames, latent, encoding, image, period, stamp), for per-kind counts."""
+    `kind` names the check that failed (frames, latent, encoding, image, period, stamp, motion, held), for
+    per-kind counts."""
 
     def __init__(self, message: str, kind: str) -> None:
         super().__init__(message)

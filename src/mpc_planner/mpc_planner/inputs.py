@@ -52,7 +52,7 @@ def decode_prediction(msg: Any, config: PlannerConfig) -> PredictedFrames:
                                      'image')
     latent = np.asarray(msg.latent, dtype=np.float32).reshape(shape or (0,))
     return PredictedFrames(seconds(msg.header.stamp), period, np.stack(frames), latent, str(msg.model_id),
-                           planned_motion(msg, len(frames)))
+                           planned_motion(msg, len(frames)), held_frames(msg, len(frames)))
 
 
 def planned_motion(msg: Any, horizon: int) -> np.ndarray | None:
@@ -65,3 +65,13 @@ def planned_motion(msg: Any, horizon: int) -> np.ndarray | None:
         raise PredictionRejected(f'motion of {motion.size} values is not (input frames + {horizon}) finite rows of '
                                  '(v, w): see prom_msgs/Prediction.msg', 'motion')
     return motion.reshape(-1, 2)[-horizon:]
+
+
+def held_frames(msg: Any, horizon: int) -> np.ndarray | None:
+    """(K,) bool from a Prediction's `held_last`; None when no frame is held (or the field is empty: a predictor
+    from before the field)."""
+    held = np.asarray(getattr(msg, 'held_last', ()), dtype=bool)
+    if held.size and held.size != horizon:
+        raise PredictionRejected(f'held_last has {held.size} values for {horizon} frames: see '
+                                 'prom_msgs/Prediction.msg', 'held')
+    return held if held.any() else None

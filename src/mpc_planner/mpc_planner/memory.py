@@ -65,7 +65,8 @@ def clusters(points: np.ndarray, link: float = CLUSTER_LINK) -> list[np.ndarray]
 
 def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
     """The obstacles of a forecast at its last frame, in its frame, each with the velocity of its cluster between
-    the first and the last frame (zero for a single-frame forecast or a cluster with no first-frame match); and, in
+    the first and the last frame (zero for a single-frame forecast, whose first frame is its last, or a cluster with
+    no first-frame match); and, in
     a forecast from predicted frames, those of its first frame that no cluster of the last frame is near enough to
     be (the prediction lost them, or they leave the view), held at the first frame's time where it had them: a
     crosser that the prediction loses as it comes alongside must not drop out of the cost and the memory."""
@@ -73,9 +74,9 @@ def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
     last_time = forecast.stamp + K * forecast.frame_period
     span = (K - 1) * forecast.frame_period
     reach = MAX_OBSTACLE_SPEED * span + CLUSTER_LINK   # the farthest a cluster can have moved over the forecast
-    first = [forecast.points[0][i] for i in clusters(forecast.points[0])] if K > 1 else []
+    first = [forecast.points[0][i] for i in clusters(forecast.points[0])]
     centres = np.array([f.mean(axis=0) for f in first]).reshape(-1, 2)
-    last = [forecast.points[-1][i] for i in clusters(forecast.points[-1])]
+    last = first if K == 1 else [forecast.points[-1][i] for i in clusters(forecast.points[-1])]
     out, continued = [], np.zeros(len(first), bool)
     for points in last:
         velocity, origin = np.zeros(2), None
@@ -85,7 +86,8 @@ def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
             continued |= gaps <= reach
             nearest = int(np.argmin(gaps))
             if gaps[nearest] <= reach:
-                velocity, origin = (centre - centres[nearest]) / span, centres[nearest]
+                velocity = (centre - centres[nearest]) / span if span > 0 else np.zeros(2)
+                origin = centres[nearest]
         out.append(Obstacle(points, velocity, last_time, forecast.stamp, origin))
     if not forecast.from_frames:
         return out

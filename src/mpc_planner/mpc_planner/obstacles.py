@@ -91,6 +91,17 @@ def area_growth_from_distance(points: list[np.ndarray], now_points: np.ndarray) 
     return np.asarray(growth)
 
 
+def own_frames(prediction: PredictedFrames) -> int:
+    """How many of a prediction's frames, from the first, the model made: up to the first one the predictor's
+    fallback held (at least one). A held frame is the newest camera frame, so an obstacle stands still in it where
+    it is now; a forecast through it would read a crosser as stopping, and its motion from the first to the last
+    frame as too slow. Cut there, the forecast ends at the model's last frame and the planner moves its obstacles
+    on from it (obstacle_extrapolation), as it does past any forecast's end."""
+    if prediction.held is None:
+        return len(prediction.frames)
+    return max(1, int(np.argmax(prediction.held)) if prediction.held.any() else len(prediction.frames))
+
+
 class PromNetPredictor:
     """Obstacles from the predicted frames. The background is estimated from the prediction stream itself (the
     first predicted frame of each recent prediction), not from the camera: the predicted frames are blurred and
@@ -98,7 +109,8 @@ class PromNetPredictor:
     no second image subscription and no resize or time alignment. With `background_compensation` (and `ego`), the
     remembered frames are warped by the robot's own motion: to the view of the first predicted frame for the median,
     and that background to each predicted frame's planned view. A prediction conditioned on the planned motion (its
-    `planned`) is compensated so whatever the setting: its frames are seen from those views."""
+    `planned`) is compensated so whatever the setting: its frames are seen from those views. The forecast is of
+    the model's own frames only (`own_frames`): it ends before the first one the predictor's fallback held."""
 
     name = 'prom_net'
 
@@ -112,7 +124,7 @@ class PromNetPredictor:
 
     def forecast(self, prediction: PredictedFrames, camera: CameraModel, ego: EgoMotion | None = None
                  ) -> ObstacleForecast | None:
-        frames = prediction.frames                                   # (K, H, W)
+        frames = prediction.frames[:own_frames(prediction)]          # (K, H, W): the model's, up to a held one
         K, H, W = frames.shape
         cam = camera.scaled_to(W, H)
         compensated = (self.config.background_compensation or prediction.planned is not None) and ego is not None

@@ -99,6 +99,9 @@ class MpcPlanner:
         self.last_step: float | None = None
         self.prediction_stamp = -np.inf       # stamp of the newest accepted prediction
         self.forecast: ObstacleForecast | None = None
+        # the forecast over the prediction's whole horizon as the cost map has it: the forecast's own frames, then
+        # its obstacles moved on (for one that ends early: the model's frames up to one the predictor held)
+        self.believed: ObstacleForecast | None = None
         self.remembered: list[Obstacle] = []  # out-of-view obstacles added to the newest forecast (world frame)
         self.memory = ObstacleMemory(config.memory_timeout)
         self.tracks = ObstacleTracks(TRACK_FORECASTS)
@@ -230,7 +233,7 @@ class MpcPlanner:
         ego = EgoMotion(self.pose_at(prediction.stamp), future)
         self.forecast = self.predictor.forecast(prediction, self.camera, ego)
         if self.forecast is None:
-            self.cost_map = None
+            self.believed, self.cost_map = None, None
             return
         self.forecast_pose = self.pose_at(prediction.stamp) if self.forecast.pose is None \
             else self.forecast.pose.copy()
@@ -264,12 +267,16 @@ class MpcPlanner:
         remembered = [o.moved(from_world) for o in self.remembered]   # in the forecast's frame
         extrapolate = c.obstacle_extrapolation != 'hold'
         lost = [o for o in current if o.lost]   # the frames lost them: in the frames' own layers too
-        points = []
-        for k in range(max(layers, forecast.horizon)):
+        points, believed = [], []
+        for k in range(max(layers, forecast.horizon, c.horizon)):
             t = forecast.stamp + (k + 1) * forecast.frame_period
-            own = [forecast.points[k], *(o.at(t, extrapolate) for o in lost)] if k < forecast.horizon \
-                else [o.at(t, extrapolate) for o in current]
+            moved_on = np.concatenate([np.zeros((0, 2)), *(o.at(t, extrapolate) for o in current)])
+            own = [forecast.points[k], *(o.at(t, extrapolate) for o in lost)] if k < forecast.horizon else [moved_on]
             points.append(np.concatenate([np.zeros((0, 2)), *own, *(o.at(t, extrapolate) for o in remembered)]))
+            believed.append(forecast.points[k] if k < forecast.horizon else moved_on)
+        self.believed = replace(forecast, points=believed[:max(forecast.horizon, c.horizon)],
+                                area_growth=_padded(forecast.area_growth, c.horizon),
+                                bearing=_padded(forecast.bearing, c.horizon))
         return build_cost_map(points, forecast.stamp, forecast.frame_period, c)
 
     def _track(self, forecast: ObstacleForecast, current: list[Obstacle], to_world: np.ndarray) -> None:
@@ -382,7 +389,7 @@ class MpcPlanner:
         self.restarts += 1
         self.restart_reason = reason
         self.prediction_stamp = -np.inf
-        self.forecast, self.cost_map = None, None
+        self.forecast, self.believed, self.cost_map = None, None, None
         self.blocked_since = None
         self.memory.clear()
         self.tracks.clear()
@@ -429,6 +436,11 @@ class MpcPlanner:
     def _world(self, xy: np.ndarray) -> np.ndarray:
         c, s = np.cos(self.pose[2]), np.sin(self.pose[2])
         return self.pose[:2] + np.array([c * xy[0] - s * xy[1], s * xy[0] + c * xy[1]])
+
+
+def _padded(values: np.ndarray, n: int) -> np.ndarray:
+    """Per-frame values continued to n frames with the last one (past a forecast's end the critics read its last)."""
+    return np.pad(values, (0, max(0, n - len(values))), mode='edge') if len(values) else np.zeros(n)
 
 
 def _check_position(x: float, y: float, what: str) -> None:

@@ -86,6 +86,16 @@ def test_motion_that_is_not_input_plus_planned_rows_of_v_w_is_rejected(motion):
     assert e.value.kind == 'motion'
 
 
+def test_the_frames_the_predictors_fallback_held_are_decoded_with_it():
+    assert decode_prediction(message(), CONFIG).held is None                      # no held_last: none held
+    assert decode_prediction(message(held_last=[False] * 10), CONFIG).held is None
+    held = [False] * 4 + [True] * 6
+    np.testing.assert_array_equal(decode_prediction(message(held_last=held), CONFIG).held, held)
+    with pytest.raises(PredictionRejected, match='held_last has 9 values for 10 frames') as e:
+        decode_prediction(message(held_last=held[:9]), CONFIG)
+    assert e.value.kind == 'held'
+
+
 def test_truncated_image_data_is_rejected():
     msg = message()
     msg.frames[3].data = msg.frames[3].data[:100]

@@ -259,6 +259,27 @@ def test_tracked_extrapolation_moves_on_an_obstacle_that_each_prediction_holds_s
     assert centre(p, 9) - centre(p, 29) == pytest.approx(moved, abs=0.1)
 
 
+@pytest.mark.parametrize('first_held', [4, 0])
+def test_frames_the_predictors_fallback_held_are_no_forecast_the_crosser_moves_on_through_them(first_held):
+    # a box crossing at 0.3 m/s; the predictor's fallback held the newest camera frame from frame `first_held` on
+    # (there the box stands where it is now). Those frames are not the model's: the forecast ends before them and
+    # the cost map moves the box on through their layers, from the model's frames (4) or along its track over the
+    # predictions' first frames (0: even the first frame was held), not back to where it is now
+    p = planner(time_steps=30, model_dt=0.1, camera_pitch=0.0)
+    t = ready(p)
+    held = np.arange(10) >= first_held
+    for i in range(6):
+        t += 0.1
+        now = 0.6 - 0.03 * i
+        frames = [[Box(1.5, now if held[k] else now - 0.03 * (k + 1))] for k in range(10)]
+        p.on_prediction(replace(prediction(CAMERA, frames, stamp=t), held=held), t)
+    assert p.forecast is not None and p.forecast.horizon == max(1, first_held)
+    assert p.believed is not None and p.believed.horizon == 10
+    assert centre(p, 0) - centre(p, 9) == pytest.approx(0.3 * 0.9, abs=0.08), 'moving on through the held layers'
+    assert np.median(p.believed.points[9][:, 1]) == pytest.approx(0.6 - 0.03 * 5 - 0.3, abs=0.08), \
+        'the forecast as the planner has it, at its tenth frame'
+
+
 def drive_with_oracle(config: PlannerConfig, obstacle_at, radius=0.2, cycles=160, forecast_at=None
                       ) -> tuple[np.ndarray, float, str]:
     """The planner with a perfect forecast of one round obstacle at obstacle_at(t) (world frame), or the forecast

@@ -176,16 +176,16 @@ class MpcPolicy:
                 planned = None if conditions.motion is None else \
                     np.asarray(conditions.motion[0, -card.n_out:], dtype=np.float64)
             else:
-                frames, latent_state, planned = self.blank, self.latent, None
+                frames, latent_state, planned, held = self.blank, self.latent, None, None
                 if self.obstacles in ORACLES:
                     self._set_oracle_future(env, info, in_view_only=self.obstacles == 'oracle_in_view')
             model_id = card.id if self.frame_backend is None else self.frame_backend[0].id
             self.planner.on_prediction(PredictedFrames(stamp, card.frame_period, frames, latent_state, model_id,
-                                                       planned), now)
-            if self.planner.forecast is not None and self.obstacles != 'blind':
+                                                       planned, held), now)
+            if self.planner.believed is not None and self.obstacles != 'blind':
                 # the points are in the robot frame at forecast_pose (odometry frame); put that pose in the world
                 to_world = transform_between(np.asarray(info['ego_pose'], dtype=np.float64), self.planner.pose_at(now))
-                self.forecast_log.append((stamp, apply(to_world, self.planner.forecast_pose), self.planner.forecast))
+                self.forecast_log.append((stamp, apply(to_world, self.planner.forecast_pose), self.planner.believed))
         plan = self.planner.step(now)
         if self.online is not None:   # the planner node's mpc/velocity_plan, stamped with the cycle's time
             v, w = plan.controls.T.tolist()
