@@ -260,8 +260,10 @@ class MpcPlanner:
         if c.obstacle_extrapolation == 'tracked':
             self._track(forecast, current, to_world)
         # the memory believes the forecast's own motion of an obstacle it has to its last frame, the track (when
-        # tracked) of one its frames lost: that has no motion of its own
-        kept = [o.moved(to_world) if o.lost else mine for o, mine in zip(current, as_forecast, strict=True)]
+        # tracked) of one its frames lost and of every one in a forecast of one frame: those have no motion of their own
+        own_motion = forecast.horizon > 1
+        kept = [mine if own_motion and not o.lost else o.moved(to_world)
+                for o, mine in zip(current, as_forecast, strict=True)]
         self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(
             kept, forecast.stamp, self._sees_from(self.forecast_pose))
         remembered = [o.moved(from_world) for o in self.remembered]   # in the forecast's frame

@@ -435,6 +435,23 @@ def test_a_crosser_that_leaves_the_view_is_remembered_moving_on_along_its_track(
     assert (vy < -0.1).all() if extrapolation == 'tracked' else (vy == 0.0).all()
 
 
+def test_a_crosser_whose_every_frame_was_held_is_remembered_moving_on_along_its_track():
+    """The predictor's fallback held every frame (a forecast of one frame, the camera's, with no motion of its own)
+    while a crosser leaves the view: the memory moves it on along its track over the forecasts' first frames, as it
+    does one the frames lost, not standing where it was last seen."""
+    p = planner()
+    held, velocities = np.ones(p.config.horizon, bool), []
+    for i in range(45):
+        t = 0.1 * i
+        here = p.pose_at(t)
+        now = [Box(*(float(v) for v in relative_pose(np.array([b.x, b.y, 0.0]), here)[:2])) for b in crossing_box(t)]
+        p.on_prediction(replace(prediction(CAMERA, [now] * p.config.horizon, stamp=t), held=held), t)
+        p.step(t)
+        velocities += [o.velocity for o in p.remembered]
+    assert velocities, 'the crosser left the view and is remembered'
+    assert (np.array(velocities)[:, 1] < -0.1).all(), 'moving on to the right (−y) at 0.5 m/s'
+
+
 def test_an_obstacle_the_forecast_has_throughout_is_remembered_as_the_forecast_moves_it_not_along_its_track():
     """From one prediction to the next a box has come on at 0.3 m/s, and the newest predictions have it stop where it
     is (all their frames hold it): past the forecast `tracked` moves it on along its track, but what the memory
