@@ -260,8 +260,9 @@ class MpcPlanner:
         if c.obstacle_extrapolation == 'tracked':
             self._track(forecast, current, to_world)
         # the memory believes the forecast's own motion of an obstacle it has to its last frame, the track (when
-        # tracked) of one its frames lost and of every one in a forecast of one frame: those have no motion of their own
-        own_motion = forecast.horizon > 1
+        # tracked) of one its frames lost, and of every one in a forecast cut short before a held frame: a motion
+        # over its few own frames (0.1 s for two) is too short to move an obstacle on for seconds, one frame has none
+        own_motion = forecast.horizon >= c.horizon
         kept = [mine if own_motion and not o.lost else o.moved(to_world)
                 for o, mine in zip(current, as_forecast, strict=True)]
         self.remembered = [] if c.memory_timeout <= 0 else self.memory.update(

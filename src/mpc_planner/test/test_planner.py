@@ -435,12 +435,14 @@ def test_a_crosser_that_leaves_the_view_is_remembered_moving_on_along_its_track(
     assert (vy < -0.1).all() if extrapolation == 'tracked' else (vy == 0.0).all()
 
 
-def test_a_crosser_whose_every_frame_was_held_is_remembered_moving_on_along_its_track():
-    """The predictor's fallback held every frame (a forecast of one frame, the camera's, with no motion of its own)
-    while a crosser leaves the view: the memory moves it on along its track over the forecasts' first frames, as it
-    does one the frames lost, not standing where it was last seen."""
+@pytest.mark.parametrize('first_held', [0, 3])
+def test_a_crosser_in_forecasts_cut_short_by_held_frames_is_remembered_moving_on_along_its_track(first_held):
+    """The predictor's fallback held every frame (0: a forecast of one frame, the camera's, with no motion of its
+    own) or all from the fourth (3: three frames of the model's, which under-move the crosser) while a crosser
+    leaves the view: the memory moves it on along its track over the forecasts' first frames, as it does one the
+    frames lost, not standing where it was last seen."""
     p = planner()
-    held, velocities = np.ones(p.config.horizon, bool), []
+    held, velocities = np.arange(p.config.horizon) >= first_held, []
     for i in range(45):
         t = 0.1 * i
         here = p.pose_at(t)
