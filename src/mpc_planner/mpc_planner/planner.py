@@ -273,10 +273,14 @@ class MpcPlanner:
         points, believed = [], []
         for k in range(max(layers, forecast.horizon, c.horizon)):
             t = forecast.stamp + (k + 1) * forecast.frame_period
-            moved_on = np.concatenate([np.zeros((0, 2)), *(o.at(t, extrapolate) for o in current)])
-            own = [forecast.points[k], *(o.at(t, extrapolate) for o in lost)] if k < forecast.horizon else [moved_on]
+            if k < forecast.horizon:   # the forecast's own frame, and what its frames lost
+                seen = forecast.points[k]
+                own = [seen, *(o.at(t, extrapolate) for o in lost)]
+            else:                      # past it: its obstacles moved on
+                seen = np.concatenate([np.zeros((0, 2)), *(o.at(t, extrapolate) for o in current)])
+                own = [seen]
             points.append(np.concatenate([np.zeros((0, 2)), *own, *(o.at(t, extrapolate) for o in remembered)]))
-            believed.append(forecast.points[k] if k < forecast.horizon else moved_on)
+            believed.append(seen)
         self.believed = replace(forecast, points=believed[:max(forecast.horizon, c.horizon)],
                                 area_growth=_padded(forecast.area_growth, c.horizon),
                                 bearing=_padded(forecast.bearing, c.horizon))
