@@ -66,10 +66,10 @@ def clusters(points: np.ndarray, link: float = CLUSTER_LINK) -> list[np.ndarray]
 def obstacles_of(forecast: ObstacleForecast) -> list[Obstacle]:
     """The obstacles of a forecast at its last frame, in its frame, each with the velocity of its cluster between
     the first and the last frame (zero for a single-frame forecast, whose first frame is its last, or a cluster with
-    no first-frame match); and, in
-    a forecast from predicted frames, those of its first frame that no cluster of the last frame is near enough to
-    be (the prediction lost them, or they leave the view), held at the first frame's time where it had them: a
-    crosser that the prediction loses as it comes alongside must not drop out of the cost and the memory."""
+    no first-frame match); and, in a forecast from predicted frames, those of its first frame that no cluster of the
+    last frame is near enough to be (the prediction lost them, or they leave the view), held at the first frame's
+    time where it had them: a crosser that the prediction loses as it comes alongside must not drop out of the cost
+    and the memory."""
     K = forecast.horizon
     last_time = forecast.stamp + K * forecast.frame_period
     span = (K - 1) * forecast.frame_period

@@ -97,9 +97,10 @@ def own_frames(prediction: PredictedFrames) -> int:
     it is now; a forecast through it would read a crosser as stopping, and its motion from the first to the last
     frame as too slow. Cut there, the forecast ends at the model's last frame and the planner moves its obstacles
     on from it (obstacle_extrapolation), as it does past any forecast's end."""
-    if prediction.held is None:
+    held = prediction.held
+    if held is None or not held.any():
         return len(prediction.frames)
-    return max(1, int(np.argmax(prediction.held)) if prediction.held.any() else len(prediction.frames))
+    return max(1, int(np.argmax(held)))
 
 
 class PromNetPredictor:
